@@ -1,0 +1,22 @@
+# Every third-party package weft builds against; scripts/setup.sh installs them all from Debian.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCL REQUIRED)
+find_package(xsimd REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Debian 12's VTK config, pulled in by PCL, names MPI::MPI_C without finding MPI; weft needs neither, so an
+# empty stand-in lets PCL's config generate. Only the PCL components weft uses are requested.
+if(NOT TARGET MPI::MPI_C)
+  add_library(MPI::MPI_C INTERFACE IMPORTED)
+endif()
+find_package(PCL 1.13 REQUIRED COMPONENTS common io)
+
+if(WEFT_BUILD_HARNESS)
+  find_package(CLI11 REQUIRED)
+  find_package(benchmark REQUIRED)
+endif()
+if(WEFT_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()

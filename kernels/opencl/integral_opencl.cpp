@@ -1,0 +1,98 @@
+// Host side of the OpenCL integral image: pack the input, run the row and column kernels, unpack.
+#include "integral_opencl.hpp"
+
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "opencl_runtime.hpp"
+#include "weft/core/error.hpp"
+#include "weft/core/integral_types.hpp"
+
+namespace weft::opencl {
+namespace {
+
+template <class T>
+constexpr const char* cl_type_name() {
+  if constexpr (std::is_same_v<T, float>) return "float";
+  if constexpr (std::is_same_v<T, double>) return "double";
+  if constexpr (std::is_same_v<T, std::uint8_t>) return "uchar";
+  if constexpr (std::is_same_v<T, std::uint32_t>) return "uint";
+  if constexpr (std::is_same_v<T, std::int32_t>) return "int";
+  if constexpr (std::is_same_v<T, std::int64_t>) return "long";
+}
+
+// Copies a (possibly strided) view into one packed buffer, planes one after another.
+template <class T>
+std::vector<T> pack(ConstImageView<T> view) {
+  std::vector<T> packed(view.pixel_count() * view.planes);
+  T* out = packed.data();
+  for (int p = 0; p < view.planes; ++p) {
+    for (int y = 0; y < view.height; ++y, out += view.width) std::copy_n(view.row(y, p), view.width, out);
+  }
+  return packed;
+}
+
+template <class T>
+void unpack(const std::vector<T>& packed, ImageView<T> view) {
+  const T* in = packed.data();
+  for (int p = 0; p < view.planes; ++p) {
+    for (int y = 0; y < view.height; ++y, in += view.width) std::copy_n(in, view.width, view.row(y, p));
+  }
+}
+
+}  // namespace
+
+bool integral_supported(std::string& why) {
+  if (!Runtime::usable(why)) return false;
+  if (!Runtime::instance().has_fp64()) {
+    why = "the OpenCL device has no cl_khr_fp64, needed for double sums";
+    return false;
+  }
+  return true;
+}
+
+template <class In, class Sum>
+void integral(ConstImageView<In> src, ImageView<Sum> table) {
+  Runtime& rt = Runtime::instance();
+  constexpr bool sum_is_double = std::is_same_v<Sum, double>;
+  require(!sum_is_double || rt.has_fp64(), ErrorCode::backend_unavailable,
+          "the OpenCL device has no cl_khr_fp64, needed for double sums");
+
+  std::string options = std::string("-D IN_T=") + cl_type_name<In>() + " -D SUM_T=" + cl_type_name<Sum>();
+  if (sum_is_double) options += " -D SUM_IS_DOUBLE";
+  const cl::Program& program = rt.program("integral", options);
+
+  std::vector<In> input = pack(src);
+  std::vector<Sum> output(table.pixel_count() * table.planes);
+  try {
+    cl::Buffer src_buffer(rt.context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, input.size() * sizeof(In),
+                          input.data());
+    cl::Buffer table_buffer(rt.context(), CL_MEM_READ_WRITE, output.size() * sizeof(Sum));
+
+    cl::Kernel rows(program, "integral_rows");
+    rows.setArg(0, src_buffer);
+    rows.setArg(1, src.width);
+    rows.setArg(2, src.height);
+    rows.setArg(3, table_buffer);
+    rt.queue().enqueueNDRangeKernel(rows, cl::NullRange, cl::NDRange(src.height, src.planes));
+
+    cl::Kernel columns(program, "integral_columns");
+    columns.setArg(0, table_buffer);
+    columns.setArg(1, src.width);
+    columns.setArg(2, src.height);
+    rt.queue().enqueueNDRangeKernel(columns, cl::NullRange, cl::NDRange(src.width + 1, src.planes));
+
+    rt.queue().enqueueReadBuffer(table_buffer, CL_TRUE, 0, output.size() * sizeof(Sum), output.data());
+  } catch (const cl::Error& e) {
+    rethrow_as_weft_error(e, "running OpenCL kernels integral_rows/integral_columns [" + options + "]");
+  }
+  unpack(output, table);
+}
+
+#define WEFT_INSTANTIATE(In, Sum) template void integral<In, Sum>(ConstImageView<In>, ImageView<Sum>);
+WEFT_INTEGRAL_TYPE_PAIRS(WEFT_INSTANTIATE)
+#undef WEFT_INSTANTIATE
+
+}  // namespace weft::opencl

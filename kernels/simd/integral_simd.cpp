@@ -1,0 +1,89 @@
+// The simd integral image's schedule: which target's kernels run, and how rows, columns and planes are
+// shared among threads. Every schedule performs the reference's additions in the reference's order, so the
+// result does not depend on the thread count.
+#include "integral_simd.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+#include "weft/core/error.hpp"
+
+namespace weft::simd {
+namespace {
+
+template <class In, class Sum>
+IntegralRowKernels<In, Sum> kernels_for_this_cpu() {
+  SimdTarget target{};
+  std::string_view why;
+  require(active_target(target, &why), ErrorCode::backend_unavailable, std::string(why));
+  switch (target) {
+    case SimdTarget::sse4_2: return sse4_2::integral_row_kernels<In, Sum>();
+    case SimdTarget::avx2: return avx2::integral_row_kernels<In, Sum>();
+    case SimdTarget::avx512: return avx512::integral_row_kernels<In, Sum>();
+  }
+  throw Error(ErrorCode::backend_unavailable, "unknown SIMD target");
+}
+
+// Rows per block: the block's row prefixes stay in L1/L2 while they are accumulated down the columns.
+constexpr int block_rows = 8;
+
+template <class In, class Sum>
+void zero_top_row(ImageView<Sum> table, int plane) {
+  std::fill_n(table.row(0, plane), table.width, Sum{0});
+}
+
+// One plane on one thread: row prefixes of a block of rows, then that block added down the columns.
+template <class In, class Sum>
+void plane_on_one_thread(const IntegralRowKernels<In, Sum>& k, ConstImageView<In> src, ImageView<Sum> table,
+                         int plane) {
+  zero_top_row<In>(table, plane);
+  for (int y0 = 0; y0 < src.height; y0 += block_rows) {
+    const int rows = std::min(block_rows, src.height - y0);
+    k.row_prefixes(src.row(y0, plane), src.row_stride, table.row(y0 + 1, plane), table.row_stride, src.width,
+                   rows);
+    for (int r = 0; r < rows; ++r) {
+      k.add_row_above(table.row(y0 + r, plane) + 1, table.row(y0 + r + 1, plane) + 1, src.width);
+    }
+  }
+}
+
+// One plane on many threads: rows are independent for the row prefixes, columns for the accumulation.
+template <class In, class Sum>
+void plane_on_many_threads(const IntegralRowKernels<In, Sum>& k, ConstImageView<In> src, ImageView<Sum> table,
+                           int plane, int threads) {
+  zero_top_row<In>(table, plane);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int y0 = 0; y0 < src.height; y0 += block_rows) {
+    const int rows = std::min(block_rows, src.height - y0);
+    k.row_prefixes(src.row(y0, plane), src.row_stride, table.row(y0 + 1, plane), table.row_stride, src.width,
+                   rows);
+  }
+  // Column strips of whole cache lines (8 doubles), so no two threads write the same line.
+  const int strip = std::max(8, (src.width / threads + 7) / 8 * 8);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int x0 = 0; x0 < src.width; x0 += strip) {
+    const int count = std::min(strip, src.width - x0);
+    for (int y = 1; y < src.height; ++y) {
+      k.add_row_above(table.row(y, plane) + 1 + x0, table.row(y + 1, plane) + 1 + x0, count);
+    }
+  }
+}
+
+}  // namespace
+
+template <class In, class Sum>
+void integral(ConstImageView<In> src, ImageView<Sum> table, int threads) {
+  const IntegralRowKernels<In, Sum> k = kernels_for_this_cpu<In, Sum>();
+  if (threads <= 1 || src.planes >= threads) {
+#pragma omp parallel for num_threads(std::max(1, threads)) schedule(static)
+    for (int p = 0; p < src.planes; ++p) plane_on_one_thread(k, src, table, p);
+  } else {
+    for (int p = 0; p < src.planes; ++p) plane_on_many_threads(k, src, table, p, threads);
+  }
+}
+
+#define WEFT_INSTANTIATE(In, Sum) template void integral<In, Sum>(ConstImageView<In>, ImageView<Sum>, int);
+WEFT_INTEGRAL_TYPE_PAIRS(WEFT_INSTANTIATE)
+#undef WEFT_INSTANTIATE
+
+}  // namespace weft::simd

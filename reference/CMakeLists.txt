@@ -1,0 +1,8 @@
+# reference/: the scalar, single-threaded specification of every hot path. Depends on core types only.
+add_library(weft_reference
+  src/integral.cpp)
+add_library(weft::reference ALIAS weft_reference)
+target_include_directories(weft_reference PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(weft_reference PUBLIC weft_core)
+weft_set_warnings(weft_reference)

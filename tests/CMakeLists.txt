@@ -1,0 +1,23 @@
+# tests/: one GoogleTest executable per area, labelled so `ctest -L crosscheck` runs one kind.
+#   unit: one component on its own; crosscheck: fast backends against the reference; peer: against
+#   OpenCV/PCL/Embree; pipeline: stages and commands end to end; slow: long cases, run by `make check`.
+include(GoogleTest)
+
+set(WEFT_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data CACHE PATH "Real frames recorded by others")
+
+# weft_add_test(NAME LABEL label SOURCES ... [LIBRARIES ...])
+function(weft_add_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${ARG_LIBRARIES})
+  target_compile_definitions(${name} PRIVATE WEFT_TEST_DATA_DIR="${WEFT_TEST_DATA_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  weft_set_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(unit)
+add_subdirectory(crosscheck)
+add_subdirectory(peer)
+add_subdirectory(pipeline)
+add_subdirectory(install)
