@@ -9,6 +9,10 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# Shared libraries keep each library's private dependencies (PCL, OpenCL, OpenMP) out of what an installed
+# weft asks of its consumers.
+option(BUILD_SHARED_LIBS "Build weft's libraries as shared objects" ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
 option(WEFT_BUILD_TESTS "Build weft's GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
 option(WEFT_BUILD_HARNESS "Build the weft CLI and benchmark suites" ${PROJECT_IS_TOP_LEVEL})
 

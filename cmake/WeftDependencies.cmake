@@ -3,6 +3,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(OpenCL REQUIRED)
 find_package(xsimd REQUIRED)
+# Debian 12's xsimd target asks to link a library "xtl" that does not exist (xtl is header-only); weft
+# takes only xsimd's include directory.
+get_target_property(WEFT_XSIMD_INCLUDE_DIRS xsimd INTERFACE_INCLUDE_DIRECTORIES)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 

@@ -1,1 +1,8 @@
-# engine/
+# engine/: perception stages and planners built on the kernels; the robot loop and its hardware interfaces.
+add_library(weft_engine
+  src/depth_frame.cpp)
+add_library(weft::engine ALIAS weft_engine)
+target_include_directories(weft_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(weft_engine PUBLIC weft_kernels)
+weft_set_warnings(weft_engine)

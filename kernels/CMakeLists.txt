@@ -9,6 +9,7 @@ target_include_directories(weft_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(weft_core PUBLIC Eigen3::Eigen)
 weft_set_warnings(weft_core)
+add_subdirectory(io)
 
 add_library(weft_kernels
   src/backend.cpp
@@ -21,10 +22,10 @@ add_library(weft_kernels
 add_library(weft::kernels ALIAS weft_kernels)
 target_include_directories(weft_kernels
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/simd ${CMAKE_CURRENT_SOURCE_DIR}/opencl)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/simd ${CMAKE_CURRENT_SOURCE_DIR}/opencl ${WEFT_XSIMD_INCLUDE_DIRS})
 target_link_libraries(weft_kernels
   PUBLIC weft_core
-  PRIVATE weft_reference xsimd OpenCL::OpenCL OpenMP::OpenMP_CXX)
+  PRIVATE weft_reference OpenCL::OpenCL OpenMP::OpenMP_CXX)
 weft_add_simd_kernels(weft_kernels integral)
 weft_embed_opencl(weft_kernels opencl/integral.cl)
 weft_set_warnings(weft_kernels)

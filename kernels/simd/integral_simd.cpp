@@ -1,6 +1,6 @@
-// The simd integral image's schedule: which target's kernels run, and how rows, columns and planes are
-// shared among threads. Every schedule performs the reference's additions in the reference's order, so the
-// result does not depend on the thread count.
+// The simd integral image's schedule: which target's kernels run, and how planes are shared among threads.
+// Each plane performs the reference's additions in the reference's order, so the result does not depend on
+// the thread count.
 #include "integral_simd.hpp"
 
 #include <algorithm>
@@ -47,39 +47,17 @@ void plane_on_one_thread(const IntegralRowKernels<In, Sum>& k, ConstImageView<In
   }
 }
 
-// One plane on many threads: rows are independent for the row prefixes, columns for the accumulation.
-template <class In, class Sum>
-void plane_on_many_threads(const IntegralRowKernels<In, Sum>& k, ConstImageView<In> src, ImageView<Sum> table,
-                           int plane, int threads) {
-  zero_top_row<In>(table, plane);
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (int y0 = 0; y0 < src.height; y0 += block_rows) {
-    const int rows = std::min(block_rows, src.height - y0);
-    k.row_prefixes(src.row(y0, plane), src.row_stride, table.row(y0 + 1, plane), table.row_stride, src.width,
-                   rows);
-  }
-  // Column strips of whole cache lines (8 doubles), so no two threads write the same line.
-  const int strip = std::max(8, (src.width / threads + 7) / 8 * 8);
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (int x0 = 0; x0 < src.width; x0 += strip) {
-    const int count = std::min(strip, src.width - x0);
-    for (int y = 1; y < src.height; ++y) {
-      k.add_row_above(table.row(y, plane) + 1 + x0, table.row(y + 1, plane) + 1 + x0, count);
-    }
-  }
-}
-
 }  // namespace
 
 template <class In, class Sum>
 void integral(ConstImageView<In> src, ImageView<Sum> table, int threads) {
   const IntegralRowKernels<In, Sum> k = kernels_for_this_cpu<In, Sum>();
-  if (threads <= 1 || src.planes >= threads) {
-#pragma omp parallel for num_threads(std::max(1, threads)) schedule(static)
-    for (int p = 0; p < src.planes; ++p) plane_on_one_thread(k, src, table, p);
-  } else {
-    for (int p = 0; p < src.planes; ++p) plane_on_many_threads(k, src, table, p, threads);
-  }
+  // Planes are shared among threads; a plane is never split. Splitting one 640x480 plane over two threads
+  // (rows for the prefixes, then columns for the accumulation) measured 2.3x slower than one thread: the
+  // second pass over the table costs more memory traffic than the shared work saves.
+  const int used_threads = std::max(1, std::min(threads, src.planes));
+#pragma omp parallel for num_threads(used_threads) schedule(static)
+  for (int p = 0; p < src.planes; ++p) plane_on_one_thread(k, src, table, p);
 }
 
 #define WEFT_INSTANTIATE(In, Sum) template void integral<In, Sum>(ConstImageView<In>, ImageView<Sum>, int);

@@ -34,7 +34,7 @@ IntegralRowKernels<In, Sum> integral_row_kernels();
 }
 
 // The backend entry: the same additions, in the same order, as weft::reference::integral, spread over
-// `threads` threads (whole planes per thread when there are enough planes; otherwise rows, then columns).
+// up to `threads` threads, one whole plane at a time each.
 template <class In, class Sum>
 void integral(ConstImageView<In> src, ImageView<Sum> table, int threads);
 

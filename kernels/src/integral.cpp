@@ -30,24 +30,24 @@ void validate_sizes(ConstImageView<In> src, ImageView<Sum> table) {
           ErrorCode::invalid_argument, "table view strides overlap its rows or planes");
 }
 
-// Float input must be finite: NaN or infinity would silently spread to every sum after it.
-void validate_values(ConstImageView<float> src) {
+// Float input must be finite: NaN or infinity would silently spread to every sum after it. Checked after
+// the sums, from each plane's total: finite floats summed in double cannot overflow (2^62 · FLT_MAX is far
+// below DBL_MAX), so the total is finite exactly when every input is, and only a failing plane is scanned
+// to name the offending pixel. (A refused table's contents are unspecified.)
+void require_finite_input(ConstImageView<float> src, ConstImageView<double> table) {
   for (int p = 0; p < src.planes; ++p) {
+    if (std::isfinite(table.at(src.width, src.height, p))) continue;
     for (int y = 0; y < src.height; ++y) {
-      const float* row = src.row(y, p);
-      bool finite = true;
-      for (int x = 0; x < src.width; ++x) finite &= std::isfinite(row[x]);
-      if (finite) continue;
       for (int x = 0; x < src.width; ++x) {
-        require(std::isfinite(row[x]), ErrorCode::invalid_argument,
+        require(std::isfinite(src.at(x, y, p)), ErrorCode::invalid_argument,
                 "integral image input has a non-finite value at x=" + std::to_string(x) + ", y=" +
                     std::to_string(y) + ", plane " + std::to_string(p) + " (mask missing data first)");
       }
     }
   }
 }
-template <class In>
-void validate_values(ConstImageView<In>) {}
+template <class In, class Sum>
+void require_finite_input(ConstImageView<In>, ConstImageView<Sum>) {}
 
 // Inputs are non-negative, so a plane's largest table entry is its total: refuse the call if a total does
 // not fit the sum type. The bound width·height·max(In) settles most cases without reading any pixel.
@@ -77,13 +77,13 @@ void check_overflow(ConstImageView<In> src) {
 template <class In, class Sum>
 void dispatch(ConstImageView<In> src, ImageView<Sum> table, const ExecutionContext& ctx) {
   validate_sizes(src, table);
-  validate_values(src);
   check_overflow<In, Sum>(src);
   switch (select_backend(HotPath::integral, ctx)) {
-    case Backend::reference: return reference::integral(src, table);
-    case Backend::simd: return simd::integral(src, table, resolved_threads(ctx));
-    case Backend::opencl: return opencl::integral(src, table);
+    case Backend::reference: reference::integral(src, table); break;
+    case Backend::simd: simd::integral(src, table, resolved_threads(ctx)); break;
+    case Backend::opencl: opencl::integral(src, table); break;
   }
+  require_finite_input(src, ConstImageView<Sum>(table));
 }
 
 }  // namespace

@@ -67,6 +67,12 @@ std::vector<BackendStatus> backend_table() {
   return table;
 }
 
+void validate_environment() {
+  (void)ExecutionContext::from_environment();
+  simd::SimdTarget target{};
+  (void)simd::active_target(target);
+}
+
 Backend select_backend(HotPath hot_path, const ExecutionContext& ctx) {
   // Usability cannot change during a process (the CPU and the OpenCL device are fixed), so it is cached.
   static std::mutex mutex;

@@ -1,1 +1,9 @@
-# tests/crosscheck
+# Cross-checks: every fast backend against the reference.
+weft_add_test(integral_crosscheck_test LABEL crosscheck SOURCES integral_crosscheck_test.cpp
+  LIBRARIES weft_kernels weft_harness)
+
+# The CLI's own cross-check over every hot path, as a user runs it (more cases run in `make check`).
+add_test(NAME weft_check_all COMMAND weft check all --backend all --cases 40 --seed 7)
+set_tests_properties(weft_check_all PROPERTIES LABELS crosscheck)
+add_test(NAME weft_check_all_500 COMMAND weft check all --backend all --cases 500 --seed 8)
+set_tests_properties(weft_check_all_500 PROPERTIES LABELS slow)

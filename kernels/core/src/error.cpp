@@ -15,7 +15,16 @@ std::string_view to_string(ErrorCode code) {
   return "error";
 }
 
-Error::Error(ErrorCode code, const std::string& message)
-    : std::runtime_error(std::string(to_string(code)) + ": " + message), code_(code) {}
+namespace {
+
+std::string with_code(ErrorCode code, const std::string& message) {
+  std::string text(to_string(code));
+  text.append(": ").append(message);
+  return text;
+}
+
+}  // namespace
+
+Error::Error(ErrorCode code, const std::string& message) : std::runtime_error(with_code(code, message)), code_(code) {}
 
 }  // namespace weft

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 #include "weft/core/image.hpp"
 #include "weft/core/integral_types.hpp"
@@ -26,11 +27,11 @@ namespace weft::integral {
 WEFT_INTEGRAL_TYPE_PAIRS(WEFT_DECLARE_INTEGRAL)
 #undef WEFT_DECLARE_INTEGRAL
 
-// Allocates the table and computes it.
+// Allocates the table and computes it (src may be a view of const or mutable pixels).
 template <class Sum, class In>
-Image<Sum> compute(ConstImageView<In> src, const ExecutionContext& ctx = {}) {
+Image<Sum> compute(ImageView<In> src, const ExecutionContext& ctx = {}) {
   Image<Sum> table(src.width + 1, src.height + 1, src.planes);
-  compute(src, table.view(), ctx);
+  compute(ConstImageView<std::remove_const_t<In>>(src), table.view(), ctx);
   return table;
 }
 

@@ -22,6 +22,10 @@ struct BackendStatus {
 BackendStatus backend_status(HotPath hot_path, Backend backend);
 std::vector<BackendStatus> backend_table();  // every hot path × every backend
 
+// Throws weft::Error naming the variable when WEFT_BACKEND, WEFT_THREADS or WEFT_SIMD_TARGET holds a value
+// weft cannot honour, so a command fails up front instead of quietly skipping a backend.
+void validate_environment();
+
 // The backend a call with this context runs on. Throws weft::Error(backend_unavailable) when the requested
 // backend cannot run and ctx.allow_fallback is false.
 Backend select_backend(HotPath hot_path, const ExecutionContext& ctx);

@@ -1,0 +1,55 @@
+// Running the suites: weft's options become Google Benchmark flags, and the machine goes into the context.
+#include "weft/harness/bench.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <opencv2/core/version.hpp>
+#include <string>
+#include <vector>
+
+#include "weft/kernels/registry.hpp"
+
+namespace weft::harness {
+
+void register_benchmarks() {
+  static bool registered = false;
+  if (registered) return;
+  registered = true;
+  register_integral_benchmarks();
+}
+
+void add_benchmark_context() {
+  benchmark::AddCustomContext("weft_compiler", "g++ " __VERSION__);
+  benchmark::AddCustomContext("weft_opencv", CV_VERSION);
+  for (const BackendStatus& s : backend_table()) {
+    if (s.hot_path != HotPath::integral) continue;  // the same device and target serve every hot path
+    benchmark::AddCustomContext("weft_backend_" + std::string(to_string(s.backend)),
+                                (s.usable ? "" : "unusable: ") + s.detail);
+  }
+}
+
+int run_benchmarks(const BenchOptions& options) {
+  register_benchmarks();
+  add_benchmark_context();
+  std::vector<std::string> flags{"weft-bench",
+                                 "--benchmark_filter=" + options.filter,
+                                 "--benchmark_repetitions=" + std::to_string(options.repetitions),
+                                 "--benchmark_min_time=" + std::to_string(options.min_time_s),
+                                 "--benchmark_report_aggregates_only=false"};
+  if (!options.json_path.empty()) {
+    flags.push_back("--benchmark_out=" + options.json_path);
+    flags.push_back("--benchmark_out_format=json");
+  }
+  flags.insert(flags.end(), options.extra_flags.begin(), options.extra_flags.end());
+
+  std::vector<char*> argv;
+  for (std::string& f : flags) argv.push_back(f.data());
+  int argc = static_cast<int>(argv.size());
+  benchmark::Initialize(&argc, argv.data());
+  if (benchmark::ReportUnrecognizedArguments(argc, argv.data())) return 2;
+  const std::size_t ran = benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return ran > 0 ? 0 : 2;
+}
+
+}  // namespace weft::harness

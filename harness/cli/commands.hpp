@@ -1,0 +1,23 @@
+// The weft CLI's subcommands. Each adds itself to the app and returns what to run when it was chosen.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace weft::cli {
+
+// Exit codes, stable for scripts: 0 ok; 1 a check or comparison failed; 2 bad usage or bad input.
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_failed = 1;
+inline constexpr int exit_bad_input = 2;
+
+struct Command {
+  CLI::App* app;
+  std::function<int()> run;
+};
+
+Command add_backends_command(CLI::App& weft);
+Command add_check_command(CLI::App& weft);
+Command add_bench_command(CLI::App& weft);
+
+}  // namespace weft::cli

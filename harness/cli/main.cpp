@@ -1,0 +1,37 @@
+// weft: the command-line front of the engine (backends, check, bench, ...). See `weft --help`.
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+#include "commands.hpp"
+#include "weft/core/error.hpp"
+#include "weft/kernels/registry.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App weft{"weft: perception hot paths for robots that handle clothes"};
+  weft.require_subcommand(1);
+  const std::vector<weft::cli::Command> commands{
+      weft::cli::add_backends_command(weft),
+      weft::cli::add_check_command(weft),
+      weft::cli::add_bench_command(weft),
+  };
+  try {
+    weft.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = weft.exit(e);
+    return code == 0 ? weft::cli::exit_ok : weft::cli::exit_bad_input;
+  }
+  try {
+    weft::validate_environment();
+    for (const auto& command : commands) {
+      if (command.app->parsed()) return command.run();
+    }
+  } catch (const weft::Error& e) {
+    std::fprintf(stderr, "weft: %s\n", e.what());
+    return weft::cli::exit_bad_input;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "weft: internal error: %s\n", e.what());
+    return weft::cli::exit_bad_input;
+  }
+  return weft::cli::exit_bad_input;
+}

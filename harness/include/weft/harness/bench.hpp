@@ -1,0 +1,28 @@
+// Google Benchmark suites of every hot path, named hotpath/backend-or-peer/WxH[/variant]/threads:N.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace weft::harness {
+
+// Registers every suite with Google Benchmark (explicitly, so a static library's suites are never dropped
+// by the linker). Safe to call once per process.
+void register_benchmarks();
+void register_integral_benchmarks();
+
+// Records the machine and library versions in the benchmark JSON's "context" (bench_results/ relies on it).
+void add_benchmark_context();
+
+// Runs the registered benchmarks whose names match `filter` (a regex), with Google Benchmark's own flags
+// after weft's; returns the process exit code.
+struct BenchOptions {
+  std::string filter = ".*";
+  std::string json_path;         // empty: no JSON file
+  int repetitions = 5;
+  double min_time_s = 0.2;
+  std::vector<std::string> extra_flags;  // passed to Google Benchmark verbatim
+};
+int run_benchmarks(const BenchOptions& options);
+
+}  // namespace weft::harness
