@@ -1,0 +1,73 @@
+// hw_emul benchmarks: rendering an RGB-D frame with Embree, and XPBD cloth steps, against issue 5's targets
+// (a 50k-triangle frame ≤ 10 ms; one step of a 5k-node garment ≤ 5 ms; settling a dropped 3k-node garment
+// ≤ 2 s wall). No reference or peer computes these, so the figures stand alone.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "weft/harness/bench.hpp"
+#include "weft/hw_emul/cloth_scenarios.hpp"
+#include "weft/hw_emul/depth_renderer.hpp"
+#include "weft/hw_emul/named_scenes.hpp"
+#include "weft/kernels/backend.hpp"
+
+namespace weft::harness {
+namespace {
+
+hw_emul::Garment garment_with_nodes(hw_emul::GarmentType type, float spacing_m) {
+  hw_emul::GarmentOptions options;
+  options.vertex_spacing_m = spacing_m;
+  return hw_emul::make_garment(type, 1, options);
+}
+
+hw_emul::Scene dense_table_scene(float spacing_m) {
+  hw_emul::Scene scene = hw_emul::make_named_scene("tshirt-table", 1);
+  scene.objects.resize(1);  // keep the table, replace the garment by a finer one
+  scene.garment_types.clear();
+  hw_emul::add_garment(scene, garment_with_nodes(hw_emul::GarmentType::tshirt, spacing_m),
+                       Eigen::Isometry3f(Eigen::Translation3f(0, -0.35f, 0.004f)));
+  return scene;
+}
+
+std::string thousands(std::size_t n) { return std::to_string((n + 500) / 1000) + "k"; }
+
+void render(benchmark::State& state, float spacing_m) {
+  const hw_emul::Scene scene = dense_table_scene(spacing_m);
+  const hw_emul::DepthRenderer renderer(scene);
+  std::uint64_t seed = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(++seed).depth_mm.data());
+  state.counters["pixels_per_second"] = benchmark::Counter(640.0 * 480.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void cloth_step(benchmark::State& state, float spacing_m) {
+  const hw_emul::Garment g = garment_with_nodes(hw_emul::GarmentType::sweater, spacing_m);
+  hw_emul::ClothSimulation sim(g.mesh, hw_emul::ClothParameters{});
+  sim.attach(g.landmarks.at("right_sleeve_end"), g.mesh.vertices[g.landmarks.at("right_sleeve_end")] + Eigen::Vector3f(0, 0, 1));
+  for (auto _ : state) sim.step();
+}
+
+void cloth_settle(benchmark::State& state, float spacing_m) {
+  const std::vector<hw_emul::Garment> g{garment_with_nodes(hw_emul::GarmentType::tshirt, spacing_m)};
+  std::uint64_t seed = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(hw_emul::drop_and_crumple(g, ++seed).front().mesh.vertices.data());
+}
+
+}  // namespace
+
+void register_hw_emul_benchmarks() {
+  const float render_spacing = 0.0052f, step_spacing = 0.0135f, settle_spacing = 0.0155f;
+  const std::size_t triangles = dense_table_scene(render_spacing).objects.back().mesh.triangles.size();
+  const std::size_t step_nodes = garment_with_nodes(hw_emul::GarmentType::sweater, step_spacing).mesh.vertices.size();
+  const std::size_t settle_nodes = garment_with_nodes(hw_emul::GarmentType::tshirt, settle_spacing).mesh.vertices.size();
+  const int cores = resolved_threads(ExecutionContext{});
+  benchmark::RegisterBenchmark(("render/embree/640x480/triangles:" + thousands(triangles) + "/threads:" + std::to_string(cores)).c_str(),
+                               render, render_spacing)
+      ->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark(("cloth/xpbd/step/nodes:" + thousands(step_nodes) + "/threads:1").c_str(), cloth_step, step_spacing)
+      ->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark(("cloth/xpbd/drop-settle/nodes:" + thousands(settle_nodes) + "/threads:1").c_str(), cloth_settle,
+                               settle_spacing)
+      ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+}
+
+}  // namespace weft::harness

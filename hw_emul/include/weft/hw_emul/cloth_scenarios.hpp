@@ -1,0 +1,26 @@
+// The cloth scenarios of issue 5, built on ClothSimulation: garments dropped and crumpled on the table, a
+// pile, and garments hanging from grasped points.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "weft/hw_emul/cloth_simulation.hpp"
+#include "weft/hw_emul/garment.hpp"
+
+namespace weft::hw_emul {
+
+// Garments dropped one above the other from a crumpled start (compressed in-plane with seeded bumps, so the
+// stretch constraints buckle them) and simulated until they settle on the table (z = 0).
+// Returns each garment with its mesh in its settled, world-frame shape.
+std::vector<Garment> drop_and_crumple(const std::vector<Garment>& garments, std::uint64_t seed,
+                                      const ClothParameters& parameters = {});
+
+// A garment held at the named landmarks by grippers at the given world positions, hanging under gravity
+// until it settles. The garment's mesh comes back in its hanging, world-frame shape.
+Garment hang(const Garment& garment, const std::vector<std::string>& grasped_landmarks,
+             const std::vector<Eigen::Vector3f>& gripper_positions, const ClothParameters& parameters = {});
+
+}  // namespace weft::hw_emul

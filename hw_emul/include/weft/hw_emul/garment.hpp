@@ -1,0 +1,42 @@
+// Procedural garments: two-layer triangle meshes (front and back sewn at the seams, openings left open)
+// with UV coordinates, part labels and the named landmarks the papers grasp at.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "weft/core/mesh.hpp"
+
+namespace weft::hw_emul {
+
+enum class GarmentType { towel, tshirt, shirt, polo, sweater, shorts, trousers, cap };
+
+std::string_view to_string(GarmentType type);
+GarmentType parse_garment_type(std::string_view name);  // throws weft::Error for an unknown name
+
+// Which part of the garment a triangle belongs to; rendered into the label image.
+enum class GarmentPart : std::uint8_t { body = 1, sleeve = 2, collar = 3, leg = 4, crown = 5 };
+
+struct Garment {
+  GarmentType type = GarmentType::towel;
+  TriangleMesh mesh;                        // metres, garment frame: x right, y up the garment, z out of the front
+  std::vector<GarmentPart> triangle_parts;  // one per triangle
+  std::map<std::string, int> landmarks;     // name → vertex index (front layer): "left_shoulder", ...
+  Eigen::Vector3f colour{0.6f, 0.6f, 0.6f};  // linear RGB in [0, 1]
+  int stripe_count = 0;                     // 0: plain; n: n darker stripes across the UV's v axis
+};
+
+struct GarmentOptions {
+  float size_scale = 1.0f;        // 1 = an adult medium
+  float vertex_spacing_m = 0.02f;  // mesh resolution
+  float layer_gap_m = 0.004f;      // distance between front and back layers where they are not sewn
+};
+
+// Deterministic for a given seed: the seed varies proportions (±8 %), colour and stripes.
+Garment make_garment(GarmentType type, std::uint64_t seed, const GarmentOptions& options = {});
+
+}  // namespace weft::hw_emul

@@ -1,0 +1,114 @@
+// Cloth scenarios: all garments of a scenario share one simulation, so they collide with each other too.
+#include "weft/hw_emul/cloth_scenarios.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "weft/core/error.hpp"
+
+namespace weft::hw_emul {
+namespace {
+
+constexpr float settled_speed_m_s = 0.01f;
+constexpr int max_settle_frames = 360;  // 6 s of simulated time
+
+float uniform(std::mt19937_64& random, float lo, float hi) {
+  return lo + (hi - lo) * static_cast<float>(random() >> 11) * 0x1.0p-53f;
+}
+
+// Compresses the garment around its centre and adds smooth seeded bumps: the start of a crumple.
+std::vector<Eigen::Vector3f> crumpled_start(const Garment& g, std::mt19937_64& random, float drop_height) {
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+  for (const auto& v : g.mesh.vertices) centre += v;
+  centre /= static_cast<float>(g.mesh.vertices.size());
+  const float squeeze = uniform(random, 0.55f, 0.75f);
+  const float yaw = uniform(random, -3.14159f, 3.14159f);
+  const Eigen::Matrix2f turn = Eigen::Rotation2Df(yaw).toRotationMatrix();
+  float phase[3], kx[3], ky[3];
+  for (int k = 0; k < 3; ++k) phase[k] = uniform(random, 0, 6.28f), kx[k] = uniform(random, -25, 25), ky[k] = uniform(random, -25, 25);
+  std::vector<Eigen::Vector3f> start;
+  for (const auto& v : g.mesh.vertices) {
+    const Eigen::Vector2f planar = turn * (squeeze * Eigen::Vector2f(v.x() - centre.x(), v.y() - centre.y()));
+    float bump = 0;
+    for (int k = 0; k < 3; ++k) bump += 0.02f * std::sin(kx[k] * v.x() + ky[k] * v.y() + phase[k]);
+    start.emplace_back(planar.x(), planar.y(), drop_height + v.z() + bump);
+  }
+  return start;
+}
+
+struct Combined {
+  TriangleMesh mesh;
+  std::vector<int> first_vertex;  // per garment
+};
+
+Combined combine(const std::vector<Garment>& garments) {
+  Combined c;
+  for (const Garment& g : garments) {
+    const int offset = static_cast<int>(c.mesh.vertices.size());
+    c.first_vertex.push_back(offset);
+    c.mesh.vertices.insert(c.mesh.vertices.end(), g.mesh.vertices.begin(), g.mesh.vertices.end());
+    for (const auto& t : g.mesh.triangles) c.mesh.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
+  }
+  return c;
+}
+
+}  // namespace
+
+std::vector<Garment> drop_and_crumple(const std::vector<Garment>& garments, std::uint64_t seed,
+                                      const ClothParameters& parameters) {
+  require(!garments.empty(), ErrorCode::invalid_argument, "drop_and_crumple needs at least one garment");
+  std::mt19937_64 random(seed);
+  const Combined combined = combine(garments);
+  ClothSimulation sim(combined.mesh, parameters);
+  std::vector<Eigen::Vector3f> start;
+  for (std::size_t i = 0; i < garments.size(); ++i) {
+    const auto part = crumpled_start(garments[i], random, 0.06f + 0.08f * static_cast<float>(i));
+    start.insert(start.end(), part.begin(), part.end());
+  }
+  sim.set_positions(start);
+  sim.step_until_settled(settled_speed_m_s, max_settle_frames);
+  std::vector<Garment> settled = garments;
+  for (std::size_t i = 0; i < garments.size(); ++i) {
+    for (std::size_t v = 0; v < garments[i].mesh.vertices.size(); ++v) {
+      settled[i].mesh.vertices[v] = sim.positions()[combined.first_vertex[i] + v];
+    }
+  }
+  return settled;
+}
+
+Garment hang(const Garment& garment, const std::vector<std::string>& grasped, const std::vector<Eigen::Vector3f>& grippers,
+             const ClothParameters& parameters) {
+  require(!grasped.empty() && grasped.size() == grippers.size(), ErrorCode::invalid_argument,
+          "hang needs one gripper position per grasped landmark");
+  for (const std::string& name : grasped) {
+    require(garment.landmarks.count(name) == 1, ErrorCode::invalid_argument,
+            "hang: the " + std::string(to_string(garment.type)) + " has no landmark '" + name + "'");
+  }
+  ClothParameters p = parameters;
+  p.table_height_m = std::numeric_limits<float>::quiet_NaN();  // hanging in the air
+  // Start from the flat garment stood upright, turned in its plane so that its centre hangs straight below
+  // the first grasp: it then settles without a long pendulum swing.
+  const Eigen::Vector3f anchor = garment.mesh.vertices.at(garment.landmarks.at(grasped[0]));
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+  for (const auto& v : garment.mesh.vertices) centre += v;
+  centre /= static_cast<float>(garment.mesh.vertices.size());
+  const Eigen::Vector2f down = (centre - anchor).head<2>();
+  const Eigen::Matrix2f turn =
+      Eigen::Rotation2Df(-1.5707963f - std::atan2(down.y(), down.x())).toRotationMatrix();
+  std::vector<Eigen::Vector3f> start;
+  for (const auto& v : garment.mesh.vertices) {
+    const Eigen::Vector2f planar = turn * (v - anchor).head<2>();
+    start.emplace_back(planar.x() + grippers[0].x(), v.z() + grippers[0].y(), planar.y() + grippers[0].z());
+  }
+  ClothSimulation sim(garment.mesh, p);
+  sim.set_positions(start);
+  for (std::size_t k = 0; k < grasped.size(); ++k) sim.attach(garment.landmarks.at(grasped[k]), grippers[k]);
+  sim.step_until_settled(settled_speed_m_s, max_settle_frames);
+  Garment hanging = garment;
+  hanging.mesh.vertices = sim.positions();
+  return hanging;
+}
+
+}  // namespace weft::hw_emul

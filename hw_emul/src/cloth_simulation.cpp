@@ -1,0 +1,187 @@
+// XPBD cloth. Each substep predicts positions from velocities, projects every constraint once in a fixed
+// order (Gauss–Seidel, single-threaded, so the same input gives the same output bit for bit), and derives
+// velocities from the positional change.
+#include "weft/hw_emul/cloth_simulation.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+#include "weft/core/error.hpp"
+
+namespace weft::hw_emul {
+namespace {
+
+using Edge = std::pair<int, int>;
+Edge ordered(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+
+}  // namespace
+
+ClothSimulation::ClothSimulation(const TriangleMesh& rest, const ClothParameters& p) : topology_(rest), p_(p) {
+  validate(rest, "cloth mesh");
+  require(p.substeps > 0 && p.frame_dt_s > 0 && p.areal_density_kg_m2 > 0, ErrorCode::invalid_argument,
+          "cloth parameters need positive substeps, frame time and density");
+  const std::size_t n = rest.vertices.size();
+  x_ = rest.vertices;
+  v_.assign(n, Eigen::Vector3f::Zero());
+  previous_ = x_;
+  std::vector<float> mass(n, 0.0f);
+  // Stretch: one distance constraint per edge. Bending: one between the far corners of two triangles that
+  // share an edge — it resists folding along that edge (the "bending as distance" approximation).
+  std::map<Edge, int> opposite;  // edge → far corner of the first triangle seen on it
+  std::map<Edge, bool> seen;
+  neighbours_.assign(n, {});
+  for (const Eigen::Vector3i& t : rest.triangles) {
+    const float area = 0.5f * (rest.vertices[t[1]] - rest.vertices[t[0]]).cross(rest.vertices[t[2]] - rest.vertices[t[0]]).norm();
+    for (int k = 0; k < 3; ++k) {
+      mass[t[k]] += p.areal_density_kg_m2 * area / 3;
+      const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+      const Edge e = ordered(a, b);
+      if (!seen[e]) {
+        seen[e] = true;
+        constraints_.push_back({a, b, (rest.vertices[a] - rest.vertices[b]).norm(), p.stretch_compliance});
+        neighbours_[a].push_back(b);
+        neighbours_[b].push_back(a);
+        opposite[e] = c;
+      } else if (const int d = opposite[e]; d != c) {
+        constraints_.push_back({c, d, (rest.vertices[c] - rest.vertices[d]).norm(), p.bend_compliance});
+      }
+    }
+  }
+  inverse_mass_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) inverse_mass_[i] = mass[i] > 0 ? 1.0f / mass[i] : 0.0f;
+  free_inverse_mass_ = inverse_mass_;
+}
+
+void ClothSimulation::attach(int vertex, const Eigen::Vector3f& position) {
+  require(vertex >= 0 && vertex < static_cast<int>(x_.size()), ErrorCode::invalid_argument,
+          "attach: vertex " + std::to_string(vertex) + " is not in the cloth");
+  release(vertex);
+  attachments_.emplace_back(vertex, position);
+  inverse_mass_[vertex] = 0;  // held: the gripper is infinitely heavier than cloth
+  x_[vertex] = position;
+  v_[vertex].setZero();
+}
+
+void ClothSimulation::release(int vertex) {
+  attachments_.erase(std::remove_if(attachments_.begin(), attachments_.end(),
+                                    [&](const auto& a) { return a.first == vertex; }),
+                     attachments_.end());
+  if (vertex >= 0 && vertex < static_cast<int>(x_.size())) inverse_mass_[vertex] = free_inverse_mass_[vertex];
+}
+
+void ClothSimulation::set_positions(const std::vector<Eigen::Vector3f>& positions) {
+  require(positions.size() == x_.size(), ErrorCode::size_mismatch, "set_positions: wrong number of positions");
+  x_ = positions;
+  previous_ = positions;
+  for (auto& v : v_) v.setZero();
+}
+
+// XPBD distance constraint (Macklin et al. 2016, eq. 18 with α̃ = α / h²); λ restarts every substep, as
+// the small-steps scheme prescribes, so only the current correction is needed.
+void ClothSimulation::solve_distance(const Distance& c, float h) {
+  const float wa = inverse_mass_[c.a], wb = inverse_mass_[c.b];
+  const float w = wa + wb;
+  if (w == 0) return;
+  const Eigen::Vector3f d = x_[c.a] - x_[c.b];
+  const float length = d.norm();
+  if (length < 1e-9f) return;
+  const float alpha = c.compliance / (h * h);
+  const float delta_lambda = -(length - c.rest) / (w + alpha);
+  const Eigen::Vector3f correction = (delta_lambda / length) * d;
+  x_[c.a] += wa * correction;
+  x_[c.b] -= wb * correction;
+}
+
+void ClothSimulation::collide_table(int i) {
+  if (std::isnan(p_.table_height_m) || inverse_mass_[i] == 0) return;
+  const float floor = p_.table_height_m + 0.5f * p_.thickness_m;
+  if (x_[i].z() >= floor) return;
+  x_[i].z() = floor;
+  // Friction: remove part of this substep's sliding along the table.
+  Eigen::Vector3f slip = x_[i] - previous_[i];
+  slip.z() = 0;
+  x_[i] -= p_.friction * slip;
+}
+
+// Particles closer than the cloth's thickness and not joined by an edge are pushed apart. A spatial hash
+// with cells of one thickness finds the candidates. (Particle-level only: with a vertex spacing larger
+// than the thickness, a triangle can still pass between two particles of another layer.)
+void ClothSimulation::collide_self() {
+  const float d = p_.thickness_m;
+  const auto key = [&](const Eigen::Vector3f& q) {
+    const auto c = (q / d).array().floor().cast<std::int64_t>();
+    return (c.x() * 73856093) ^ (c.y() * 19349663) ^ (c.z() * 83492791);
+  };
+  std::unordered_multimap<std::int64_t, int> grid;
+  grid.reserve(x_.size());
+  for (int i = 0; i < static_cast<int>(x_.size()); ++i) grid.emplace(key(x_[i]), i);
+  for (int i = 0; i < static_cast<int>(x_.size()); ++i) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto range = grid.equal_range(key(x_[i] + d * Eigen::Vector3f(dx, dy, dz)));
+          for (auto it = range.first; it != range.second; ++it) {
+            const int j = it->second;
+            if (j <= i) continue;
+            const Eigen::Vector3f delta = x_[i] - x_[j];
+            const float dist = delta.norm();
+            const float w = inverse_mass_[i] + inverse_mass_[j];
+            if (dist >= d || dist < 1e-9f || w == 0) continue;
+            if (std::find(neighbours_[i].begin(), neighbours_[i].end(), j) != neighbours_[i].end()) continue;
+            const Eigen::Vector3f push = ((d - dist) / (dist * w)) * delta;
+            x_[i] += inverse_mass_[i] * push;
+            x_[j] -= inverse_mass_[j] * push;
+          }
+        }
+      }
+    }
+  }
+}
+
+void ClothSimulation::substep(float h) {
+  for (std::size_t i = 0; i < x_.size(); ++i) {
+    previous_[i] = x_[i];
+    if (inverse_mass_[i] == 0) continue;
+    v_[i] += h * p_.gravity;
+    x_[i] += h * v_[i];
+  }
+  for (const auto& [vertex, target] : attachments_) x_[vertex] = target;
+  for (const Distance& c : constraints_) solve_distance(c, h);
+  for (int i = 0; i < static_cast<int>(x_.size()); ++i) collide_table(i);
+  const float keep = std::max(0.0f, 1.0f - p_.damping_per_s * h);
+  for (std::size_t i = 0; i < x_.size(); ++i) v_[i] = keep * (x_[i] - previous_[i]) / h;
+}
+
+void ClothSimulation::step() {
+  const float h = p_.frame_dt_s / static_cast<float>(p_.substeps);
+  for (int s = 0; s < p_.substeps; ++s) substep(h);
+  collide_self();  // once a frame: the push-apart is positional, velocities follow next substep
+  for (int i = 0; i < static_cast<int>(x_.size()); ++i) collide_table(i);  // a push may not sink into the table
+  for (const auto& x : x_) {
+    require(x.allFinite(), ErrorCode::invalid_argument, "cloth simulation diverged (non-finite position)");
+  }
+}
+
+float ClothSimulation::max_speed() const {
+  float fastest = 0;
+  for (const auto& v : v_) fastest = std::max(fastest, v.norm());
+  return fastest;
+}
+
+void ClothSimulation::step_until_settled(float speed_m_s, int max_frames) {
+  for (int frame = 0; frame < max_frames; ++frame) {
+    step();
+    if (frame > 5 && max_speed() < speed_m_s) return;
+  }
+}
+
+TriangleMesh ClothSimulation::mesh() const {
+  TriangleMesh m = topology_;
+  m.vertices = x_;
+  return m;
+}
+
+}  // namespace weft::hw_emul

@@ -1,0 +1,96 @@
+// Cloth physics sanity: hanging cloth stays on its gripper and barely stretches, dropped cloth rests on the
+// table without passing through it, nothing becomes NaN, and the same seed gives the same cloth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "weft/core/error.hpp"
+#include "weft/hw_emul/cloth_scenarios.hpp"
+#include "weft/hw_emul/scene.hpp"
+
+namespace weft::hw_emul {
+namespace {
+
+GarmentOptions coarse() {
+  GarmentOptions o;
+  o.vertex_spacing_m = 0.04f;  // keeps the tests quick; the physics is the same
+  return o;
+}
+
+double max_edge_stretch(const TriangleMesh& rest, const TriangleMesh& now) {
+  double worst = 0;
+  for (const auto& t : rest.triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      const double r = (rest.vertices[a] - rest.vertices[b]).norm();
+      if (r > 1e-6) worst = std::max(worst, (now.vertices[a] - now.vertices[b]).norm() / r);
+    }
+  }
+  return worst;
+}
+
+TEST(Cloth, TowelHungByACornerStaysOnTheGripperAndBarelyStretches) {
+  const Garment towel = make_garment(GarmentType::towel, 1, coarse());
+  const Eigen::Vector3f gripper(0.1f, 0.2f, 1.2f);
+  const Garment hanging = hang(towel, {"corner_b"}, {gripper});
+  const auto& v = hanging.mesh.vertices;
+  EXPECT_EQ(v[towel.landmarks.at("corner_b")], gripper);
+  for (const auto& p : v) {
+    ASSERT_TRUE(p.allFinite());
+    EXPECT_LE(p.z(), gripper.z() + 1e-4f);
+  }
+  EXPECT_LT(max_edge_stretch(towel.mesh, hanging.mesh), 1.08);  // Bullet's soft body stretched 7x here
+  // The far corner hangs well below the gripper: the towel's diagonal is 0.72 m.
+  EXPECT_LT(v[towel.landmarks.at("corner_d")].z(), gripper.z() - 0.4f);
+}
+
+TEST(Cloth, TwoGrippersHoldTheirPointsApart) {
+  const Garment shirt = make_garment(GarmentType::tshirt, 2, coarse());
+  const Garment hanging = hang(shirt, {"left_shoulder", "right_shoulder"}, {{-0.2f, 0, 1.3f}, {0.2f, 0, 1.3f}});
+  EXPECT_EQ(hanging.mesh.vertices[shirt.landmarks.at("left_shoulder")], Eigen::Vector3f(-0.2f, 0, 1.3f));
+  EXPECT_EQ(hanging.mesh.vertices[shirt.landmarks.at("right_shoulder")], Eigen::Vector3f(0.2f, 0, 1.3f));
+  EXPECT_LT(hanging.mesh.vertices[shirt.landmarks.at("left_bottom_corner")].z(), 1.0f);
+}
+
+TEST(Cloth, DroppedGarmentsRestOnTheTableNotBelowIt) {
+  std::vector<Garment> garments{make_garment(GarmentType::towel, 3, coarse()), make_garment(GarmentType::shorts, 4, coarse())};
+  const std::vector<Garment> pile = drop_and_crumple(garments, 5);
+  const ClothParameters p;
+  float top = 0;
+  for (const Garment& g : pile) {
+    for (const auto& v : g.mesh.vertices) {
+      ASSERT_TRUE(v.allFinite());
+      EXPECT_GE(v.z(), p.table_height_m + 0.5f * p.thickness_m - 1e-5f);
+      top = std::max(top, v.z());
+    }
+    EXPECT_LT(max_edge_stretch(garments[0].mesh, pile[0].mesh), 1.1);
+  }
+  EXPECT_LT(top, 0.15f);  // settled, not floating where it was dropped from
+}
+
+TEST(Cloth, SameSeedSameCloth) {
+  const std::vector<Garment> g{make_garment(GarmentType::towel, 6, coarse())};
+  const auto a = drop_and_crumple(g, 9), b = drop_and_crumple(g, 9);
+  EXPECT_EQ(a[0].mesh.vertices, b[0].mesh.vertices);
+}
+
+TEST(Cloth, LandmarksFollowTheMeshIntoTheScene) {
+  const Garment towel = make_garment(GarmentType::towel, 1, coarse());
+  const Garment hanging = hang(towel, {"corner_a"}, {{0, 0, 1}});
+  Scene scene;
+  add_garment(scene, hanging, Eigen::Isometry3f::Identity());
+  EXPECT_EQ(scene.landmarks.at("garment1/corner_c"), hanging.mesh.vertices[towel.landmarks.at("corner_c")]);
+}
+
+TEST(Cloth, BadRequestsAreRefused) {
+  const Garment towel = make_garment(GarmentType::towel, 1, coarse());
+  EXPECT_THROW(hang(towel, {"left_sleeve_end"}, {{0, 0, 1}}), Error);
+  EXPECT_THROW(hang(towel, {"corner_a"}, {}), Error);
+  ClothSimulation sim(towel.mesh, ClothParameters{});
+  EXPECT_THROW(sim.attach(-1, {0, 0, 0}), Error);
+  EXPECT_THROW(sim.set_positions({}), Error);
+}
+
+}  // namespace
+}  // namespace weft::hw_emul
