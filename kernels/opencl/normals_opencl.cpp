@@ -1,0 +1,130 @@
+// Host side of the OpenCL normals: window sides and planes on the device, the planes' integral tables by the
+// OpenCL integral image, then one work-item per pixel for the normal.
+#include "normals_opencl.hpp"
+
+#include <vector>
+
+#include "../src/normals_frame.hpp"
+#include "integral_opencl.hpp"
+#include "opencl_runtime.hpp"
+#include "weft/core/error.hpp"
+
+namespace weft::opencl {
+namespace {
+
+constexpr const char* fp64_missing = "the OpenCL device has no cl_khr_fp64, needed for the normals' double sums";
+
+cl::Buffer input_buffer(const Runtime& rt, const Image<float>& plane) {
+  return cl::Buffer(rt.context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, plane.view().pixel_count() * sizeof(float),
+                    const_cast<float*>(plane.data()));
+}
+
+// Steps 1–3 on the device: the window side of every pixel.
+cl::Buffer window_sides(const Runtime& rt, const cl::Program& program, const OrganizedCloud& cloud,
+                        const normals::NormalParams& params, const cl::Buffer& z) {
+  const int w = cloud.width();
+  const int h = cloud.height();
+  cl::Buffer row_distance(rt.context(), CL_MEM_READ_WRITE, cloud.size() * sizeof(int));
+  cl::Buffer sides(rt.context(), CL_MEM_READ_WRITE, cloud.size() * sizeof(int));
+  cl::Kernel edges(program, "normal_row_edges");
+  edges.setArg(0, z);
+  edges.setArg(1, w);
+  edges.setArg(2, h);
+  edges.setArg(3, params.max_depth_change_factor);
+  edges.setArg(4, row_distance);
+  rt.queue().enqueueNDRangeKernel(edges, cl::NullRange, cl::NDRange(h));
+  cl::Kernel side(program, "normal_sides");
+  side.setArg(0, z);
+  side.setArg(1, row_distance);
+  side.setArg(2, w);
+  side.setArg(3, h);
+  side.setArg(4, normals::largest_cap_side(cloud, params) + 1);
+  side.setArg(5, params.normal_smoothing_size);
+  side.setArg(6, params.depth_dependent_smoothing ? 1 : 0);
+  side.setArg(7, params.method == normals::Method::average_3d_gradient ? 1 : 0);
+  side.setArg(8, sides);
+  rt.queue().enqueueNDRangeKernel(side, cl::NullRange, cl::NDRange(w, h));
+  return sides;
+}
+
+// The float planes of the method (15 for covariance, 6 for the gradient), read back for the integral.
+Image<float> planes(const Runtime& rt, const cl::Program& program, const OrganizedCloud& cloud, bool covariance,
+                    const cl::Buffer& x, const cl::Buffer& y, const cl::Buffer& z) {
+  const int w = cloud.width();
+  const int h = cloud.height();
+  Image<float> result(w, h, covariance ? normals::covariance_planes : 6);
+  cl::Buffer buffer(rt.context(), CL_MEM_WRITE_ONLY, result.view().pixel_count() * result.planes() * sizeof(float));
+  cl::Kernel kernel(program, covariance ? "normal_covariance_planes" : "normal_gradient_planes");
+  kernel.setArg(0, x);
+  kernel.setArg(1, y);
+  kernel.setArg(2, z);
+  kernel.setArg(3, w);
+  kernel.setArg(4, h);
+  if (covariance) {
+    const normals::PlaneFrame frame = normals::plane_frame(cloud, 0, h);
+    kernel.setArg(5, frame.reference[0]);
+    kernel.setArg(6, frame.reference[1]);
+    kernel.setArg(7, frame.reference[2]);
+    kernel.setArg(8, frame.scale);
+    kernel.setArg(9, buffer);
+  } else {
+    kernel.setArg(5, buffer);
+  }
+  rt.queue().enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(w, h));
+  rt.queue().enqueueReadBuffer(buffer, CL_TRUE, 0, result.view().pixel_count() * result.planes() * sizeof(float),
+                               result.data());
+  return result;
+}
+
+}  // namespace
+
+bool normals_supported(std::string& why) {
+  if (!Runtime::usable(why)) return false;
+  if (!Runtime::instance().has_fp64()) {
+    why = fp64_missing;
+    return false;
+  }
+  return true;
+}
+
+void normals(const OrganizedCloud& cloud, const normals::NormalParams& params, ImageView<float> out) {
+  Runtime& rt = Runtime::instance();
+  require(rt.has_fp64(), ErrorCode::backend_unavailable, fp64_missing);
+  const cl::Program& program = rt.program("normals", "");
+  const bool covariance = params.method == normals::Method::covariance;
+  const int w = cloud.width();
+  const int h = cloud.height();
+  std::vector<float> result(cloud.size() * normals::normal_planes);
+  try {
+    const cl::Buffer x = input_buffer(rt, cloud.x);
+    const cl::Buffer y = input_buffer(rt, cloud.y);
+    const cl::Buffer z = input_buffer(rt, cloud.z);
+    const cl::Buffer sides = window_sides(rt, program, cloud, params, z);
+    const Image<float> plane_images = planes(rt, program, cloud, covariance, x, y, z);
+    Image<double> tables(w + 1, h + 1, plane_images.planes());
+    integral(plane_images.view(), tables.view());
+    cl::Buffer table_buffer(rt.context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                            tables.view().pixel_count() * tables.planes() * sizeof(double), tables.data());
+    cl::Buffer out_buffer(rt.context(), CL_MEM_WRITE_ONLY, result.size() * sizeof(float));
+    cl::Kernel estimate(program, "normal_estimate");
+    estimate.setArg(0, table_buffer);
+    estimate.setArg(1, sides);
+    estimate.setArg(2, x);
+    estimate.setArg(3, y);
+    estimate.setArg(4, z);
+    estimate.setArg(5, w);
+    estimate.setArg(6, h);
+    estimate.setArg(7, covariance ? 1 : 0);
+    estimate.setArg(8, out_buffer);
+    rt.queue().enqueueNDRangeKernel(estimate, cl::NullRange, cl::NDRange(w, h));
+    rt.queue().enqueueReadBuffer(out_buffer, CL_TRUE, 0, result.size() * sizeof(float), result.data());
+  } catch (const cl::Error& e) {
+    rethrow_as_weft_error(e, "running the OpenCL normals kernels");
+  }
+  const float* in = result.data();
+  for (int p = 0; p < normals::normal_planes; ++p) {
+    for (int v = 0; v < h; ++v, in += w) std::copy_n(in, w, out.row(v, p));
+  }
+}
+
+}  // namespace weft::opencl
