@@ -1,0 +1,83 @@
+// FINDDD benchmarks (seed 000 Table 2's setting: a dense 640×480 frame, s = 43, 4×4 sub-regions, o = 13 and
+// 41), every backend in the same run, dense and inside a 160×120 box (the collar box of the lapel search).
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "weft/harness/bench.hpp"
+#include "weft/harness/finddd_cases.hpp"
+#include "weft/kernels/finddd.hpp"
+#include "weft/kernels/registry.hpp"
+
+namespace weft::harness {
+namespace {
+
+constexpr int frame_width = 640, frame_height = 480;
+
+struct Variant {
+  int bins;
+  finddd::PixelBox box;  // the whole frame for dense
+  bool dense;
+};
+
+Image<float> bench_normals() {
+  CaseRandom random(42);
+  Image<float> normals = wrinkled_normals(frame_width, frame_height, 6.0, 37.0, 0.6);
+  punch_nan_holes(normals, random, 12, 15);
+  return normals;
+}
+
+std::string name(const std::string& backend, const Variant& v, int threads) {
+  std::string n = "finddd/" + backend + "/" + std::to_string(frame_width) + "x" + std::to_string(frame_height);
+  if (!v.dense) n += "/box:" + std::to_string(v.box.width()) + "x" + std::to_string(v.box.height());
+  return n + "/o:" + std::to_string(v.bins) + "/s:43/threads:" + std::to_string(threads);
+}
+
+void run(benchmark::State& state, Backend backend, Variant v, int threads) {
+  const Image<float> normals = bench_normals();
+  finddd::Params params;
+  params.orientation_bins = v.bins;
+  Image<float> descriptors(v.box.width(), v.box.height(), params.descriptor_length());
+  Image<std::uint8_t> valid(v.box.width(), v.box.height());
+  ExecutionContext ctx;
+  ctx.backend = backend;
+  ctx.threads = threads;
+  // Warm-up: OpenCL builds its programs on first use, and the first touch of the output pages is not timed.
+  finddd::compute_in_box(normals.view(), v.box, params, descriptors.view(), valid.view(), ctx);
+  for (auto _ : state) {
+    finddd::compute_in_box(normals.view(), v.box, params, descriptors.view(), valid.view(), ctx);
+    benchmark::DoNotOptimize(descriptors.data());
+    benchmark::ClobberMemory();
+  }
+  const double pixels = static_cast<double>(v.box.width()) * v.box.height();
+  state.counters["descriptors_per_second"] = benchmark::Counter(pixels, benchmark::Counter::kIsIterationInvariantRate);
+  // The floor: the descriptor image written once.
+  state.counters["bytes_per_second"] =
+      benchmark::Counter(pixels * params.descriptor_length() * sizeof(float),
+                         benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::OneK::kIs1024);
+}
+
+void add(const std::string& backend_name, Backend backend, const Variant& v, int threads) {
+  benchmark::RegisterBenchmark(name(backend_name, v, threads).c_str(), run, backend, v, threads)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+}
+
+}  // namespace
+
+void register_finddd_benchmarks() {
+  const bool opencl_usable = backend_status(HotPath::finddd, Backend::opencl).usable;
+  const int all_cores = resolved_threads(ExecutionContext{});
+  const finddd::PixelBox frame{0, 0, frame_width, frame_height};
+  const finddd::PixelBox collar{240, 180, 400, 300};  // 160×120 in the middle of the frame
+  for (int bins : {13, 41}) {
+    for (const Variant v : {Variant{bins, frame, true}, Variant{bins, collar, false}}) {
+      add("reference", Backend::reference, v, 1);
+      for (int threads : {1, 2}) add("simd", Backend::simd, v, threads);
+      // POCL's CPU device runs on every core; its thread count is fixed when the device starts.
+      if (opencl_usable) add("opencl", Backend::opencl, v, all_cores);
+    }
+  }
+}
+
+}  // namespace weft::harness

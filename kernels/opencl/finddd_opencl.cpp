@@ -1,0 +1,168 @@
+// Host side of OpenCL FINDDD: pack the inputs, run finddd_votes or finddd_totals + finddd_cells, unpack the
+// outputs.
+#include "finddd_opencl.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include "integral_opencl.hpp"
+#include "opencl_runtime.hpp"
+#include "weft/core/error.hpp"
+
+namespace weft::opencl {
+namespace {
+
+// Correctly rounded √ and ÷ make the device's floats those of the reference (OpenCL 1.2 otherwise allows
+// 3 and 2.5 ulp).
+const cl::Program& finddd_program() {
+  return Runtime::instance().program(
+      "finddd", "-cl-fp32-correctly-rounded-divide-sqrt -D VOTE_SCALE=" + std::to_string(finddd::vote_scale));
+}
+
+// Work-groups of one row segment: POCL's own choice for these ranges measured slower than a 64-wide group
+// (its per-group overhead dominates tiny groups). Global sizes are rounded up; kernels skip the excess.
+constexpr int group_width = 64;
+int rounded_up(int n) { return (n + group_width - 1) / group_width * group_width; }
+
+template <class T>
+std::vector<T> packed(ConstImageView<T> view) {
+  std::vector<T> out(view.pixel_count() * view.planes);
+  auto it = out.begin();
+  for (int p = 0; p < view.planes; ++p) {
+    for (int y = 0; y < view.height; ++y) it = std::copy_n(view.row(y, p), view.width, it);
+  }
+  return out;
+}
+
+template <class T>
+void unpack(const std::vector<T>& in, ImageView<T> view) {
+  auto it = in.begin();
+  for (int p = 0; p < view.planes; ++p) {
+    for (int y = 0; y < view.height; ++y, it += view.width) std::copy_n(it, view.width, view.row(y, p));
+  }
+}
+
+template <class T>
+cl::Buffer input_buffer(std::vector<T>& host) {
+  return cl::Buffer(Runtime::instance().context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, host.size() * sizeof(T),
+                    host.data());
+}
+
+template <class T>
+void read_back(const cl::Buffer& buffer, std::vector<T>& host) {
+  Runtime::instance().queue().enqueueReadBuffer(buffer, CL_TRUE, 0, host.size() * sizeof(T), host.data());
+}
+
+}  // namespace
+
+bool finddd_supported(std::string& why) { return integral_supported(why); }
+
+void finddd_votes(ConstImageView<float> normals, const finddd::OrientationBins& bins, bool soft_voting,
+                  ImageView<std::uint8_t> votes) {
+  Runtime& rt = Runtime::instance();
+  std::vector<float> input = packed(normals);
+  std::vector<float> centres;
+  for (const auto& c : bins.centres) centres.insert(centres.end(), c.begin(), c.end());
+  std::vector<std::uint8_t> output(normals.pixel_count() * bins.count());
+  try {
+    cl::Buffer normal_buffer = input_buffer(input);
+    cl::Buffer centre_buffer = input_buffer(centres);
+    cl::Buffer vote_buffer(rt.context(), CL_MEM_WRITE_ONLY, output.size());
+    cl::Kernel kernel(finddd_program(), "finddd_votes");
+    kernel.setArg(0, normal_buffer);
+    kernel.setArg(1, normals.width);
+    kernel.setArg(2, normals.height);
+    kernel.setArg(3, centre_buffer);
+    kernel.setArg(4, bins.spacing);
+    kernel.setArg(5, bins.count());
+    kernel.setArg(6, soft_voting ? 1 : 0);
+    kernel.setArg(7, vote_buffer);
+    rt.queue().enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(rounded_up(normals.width), normals.height),
+                                    cl::NDRange(group_width, 1));
+    read_back(vote_buffer, output);
+  } catch (const cl::Error& e) {
+    rethrow_as_weft_error(e, "running OpenCL kernel finddd_votes");
+  }
+  unpack(output, votes);
+}
+
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
+                     const finddd::SupportGrid& grid, int origin_x, int origin_y, ImageView<float> descriptors,
+                     ImageView<std::uint8_t> valid) {
+  Runtime& rt = Runtime::instance();
+  std::vector<std::int32_t> sums = packed(table);
+  std::vector<float> input = packed(normals);
+  std::vector<int> edges;
+  for (int i = 0; i <= grid.cells_per_side; ++i) edges.push_back(grid.edge(i));
+  // A packed descriptor image (the usual case) is the device buffer itself (CL_MEM_USE_HOST_PTR, mapped
+  // back at the end): no 255 MB staging copy, and no fresh 255 MB allocation to fault in on every call,
+  // which measured 2 s of a 2.3 s call on this 2-core machine.
+  const std::size_t value_count = descriptors.pixel_count() * descriptors.planes;
+  const bool packed_output = descriptors.row_stride == descriptors.width &&
+                             descriptors.plane_stride == descriptors.row_stride * descriptors.height;
+  std::vector<float> values(packed_output ? 0 : value_count);
+  std::vector<std::uint8_t> flags(descriptors.pixel_count());
+  try {
+    cl::Buffer table_buffer = input_buffer(sums);
+    cl::Buffer normal_buffer = input_buffer(input);
+    cl::Buffer edge_buffer = input_buffer(edges);
+    cl::Buffer inverse_buffer(rt.context(), CL_MEM_READ_WRITE, flags.size() * sizeof(float));
+    cl::Buffer valid_buffer(rt.context(), CL_MEM_WRITE_ONLY, flags.size());
+    cl::Buffer value_buffer = packed_output ? cl::Buffer(rt.context(), CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR,
+                                                         value_count * sizeof(float), descriptors.data)
+                                            : cl::Buffer(rt.context(), CL_MEM_READ_WRITE, value_count * sizeof(float));
+    const cl::NDRange pixels(rounded_up(descriptors.width), descriptors.height);
+
+    cl::Kernel totals(finddd_program(), "finddd_totals");
+    int arg = 0;
+    totals.setArg(arg++, table_buffer);
+    totals.setArg(arg++, normal_buffer);
+    totals.setArg(arg++, normals.width);
+    totals.setArg(arg++, normals.height);
+    totals.setArg(arg++, table.planes);
+    totals.setArg(arg++, grid.support_side);
+    totals.setArg(arg++, origin_x);
+    totals.setArg(arg++, origin_y);
+    totals.setArg(arg++, descriptors.width);
+    totals.setArg(arg++, descriptors.height);
+    totals.setArg(arg++, inverse_buffer);
+    totals.setArg(arg++, valid_buffer);
+    rt.queue().enqueueNDRangeKernel(totals, cl::NullRange, pixels, cl::NDRange(group_width, 1));
+
+    // The output columns whose squares fit the region horizontally (pass 2 covers only those).
+    const int first = std::clamp(grid.half() - origin_x, 0, descriptors.width);
+    const int last = std::clamp(normals.width - grid.support_side + grid.half() - origin_x + 1, first, descriptors.width);
+    cl::Kernel cells(finddd_program(), "finddd_cells");
+    arg = 0;
+    cells.setArg(arg++, table_buffer);
+    cells.setArg(arg++, normals.width);
+    cells.setArg(arg++, normals.height);
+    cells.setArg(arg++, table.planes);
+    cells.setArg(arg++, edge_buffer);
+    cells.setArg(arg++, grid.cells_per_side);
+    cells.setArg(arg++, origin_x);
+    cells.setArg(arg++, origin_y);
+    cells.setArg(arg++, first);
+    cells.setArg(arg++, last);
+    cells.setArg(arg++, descriptors.width);
+    cells.setArg(arg++, descriptors.height);
+    cells.setArg(arg++, inverse_buffer);
+    cells.setArg(arg++, value_buffer);
+    rt.queue().enqueueNDRangeKernel(cells, cl::NullRange,
+                                    cl::NDRange(grid.cells(), table.planes, descriptors.height));
+    if (packed_output) {
+      void* mapped = rt.queue().enqueueMapBuffer(value_buffer, CL_TRUE, CL_MAP_READ, 0, value_count * sizeof(float));
+      rt.queue().enqueueUnmapMemObject(value_buffer, mapped);
+      rt.queue().finish();
+    } else {
+      read_back(value_buffer, values);
+    }
+    read_back(valid_buffer, flags);
+  } catch (const cl::Error& e) {
+    rethrow_as_weft_error(e, "running OpenCL kernels finddd_totals/finddd_cells");
+  }
+  if (!packed_output) unpack(values, descriptors);
+  unpack(flags, valid);
+}
+
+}  // namespace weft::opencl

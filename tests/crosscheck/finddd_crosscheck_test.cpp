@@ -1,0 +1,63 @@
+// FINDDD: each fast backend bit-exact against the reference (descriptors, validity, error outcomes) on
+// random dense, box and point-list cases, at every SIMD target this CPU supports and at several thread
+// counts. An unusable backend is skipped visibly.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+
+#include "weft/harness/check.hpp"
+#include "weft/harness/finddd_cases.hpp"
+#include "weft/kernels/finddd.hpp"
+#include "weft/kernels/registry.hpp"
+
+namespace weft {
+namespace {
+
+class FindddCrosscheck : public testing::TestWithParam<Backend> {
+ protected:
+  void SetUp() override {
+    const BackendStatus s = backend_status(HotPath::finddd, GetParam());
+    if (!s.usable) GTEST_SKIP() << to_string(GetParam()) << " unusable here: " << s.detail;
+  }
+};
+
+TEST_P(FindddCrosscheck, RandomCasesAreBitExact) {
+  harness::CheckOptions options;
+  options.cases = 40;
+  options.seed = 2025;
+  const harness::CheckResult r = harness::check_finddd(GetParam(), options);
+  EXPECT_EQ(r.cases, 40);
+  EXPECT_TRUE(r.passed) << r.failure;
+  EXPECT_EQ(r.max_abs_error, 0.0);
+}
+
+// A frame-sized case the random ones do not reach: 41 bins, the paper's s = 43, a wrinkled field with holes.
+TEST_P(FindddCrosscheck, WrinkledFrameIsBitExact) {
+  harness::CaseRandom random(17);
+  Image<float> normals = harness::wrinkled_normals(161, 97, 4.0, 23.0, 0.7);
+  harness::punch_nan_holes(normals, random, 6, 9);
+  finddd::Params p;
+  p.orientation_bins = 41;
+  ExecutionContext ctx;
+  ctx.backend = Backend::reference;
+  const finddd::DescriptorImage expected = finddd::compute_dense(normals.view(), p, ctx);
+  ctx.backend = GetParam();
+  ctx.threads = 2;
+  const finddd::DescriptorImage actual = finddd::compute_dense(normals.view(), p, ctx);
+  EXPECT_TRUE(actual.valid == expected.valid);
+  const std::size_t n = expected.descriptors.width() * std::size_t(expected.descriptors.height()) * p.descriptor_length();
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float e = expected.descriptors.data()[i], a = actual.descriptors.data()[i];
+    differing += !(e == a || (std::isnan(e) && std::isnan(a)));
+  }
+  EXPECT_EQ(differing, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(FastBackends, FindddCrosscheck, testing::Values(Backend::simd, Backend::opencl),
+                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+
+}  // namespace
+}  // namespace weft
