@@ -1,0 +1,84 @@
+// Loading, generating and resampling depth frames (depth_input.hpp).
+#include "weft/harness/depth_input.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "weft/core/error.hpp"
+#include "weft/harness/random_cases.hpp"
+#include "weft/io/image_io.hpp"
+
+namespace weft::harness {
+namespace {
+
+Image<std::uint16_t> resample(const Image<std::uint16_t>& src, int width, int height) {
+  Image<std::uint16_t> out(width, height);
+  for (int y = 0; y < height; ++y) {
+    const int sy = static_cast<int>(static_cast<long>(y) * src.height() / height);
+    for (int x = 0; x < width; ++x) out.at(x, y) = src.at(static_cast<int>(static_cast<long>(x) * src.width() / width), sy);
+  }
+  return out;
+}
+
+struct Fold {
+  double x, y, radius, height_m;
+};
+
+}  // namespace
+
+std::string data_dir() {
+  const char* env = std::getenv("WEFT_DATA_DIR");
+  const std::filesystem::path dir = env != nullptr && *env != '\0' ? env : WEFT_DEFAULT_DATA_DIR;
+  return dir.lexically_normal().string();
+}
+
+DepthInput load_depth_input(const std::string& path, int width, int height, std::uint64_t seed) {
+  require(width >= 0 && height >= 0 && (width == 0) == (height == 0), ErrorCode::invalid_argument,
+          "frame size " + std::to_string(width) + "x" + std::to_string(height) + " (give both, both positive)");
+  const std::string frame = path.empty() ? data_dir() + "/clopema/cloD01158.png" : path;
+  DepthInput input;
+  if (path == "synthetic" || (path.empty() && !std::filesystem::exists(frame))) {
+    input.depth = synthetic_depth(width > 0 ? width : 640, height > 0 ? height : 480, seed);
+    input.description = "generated frame (seed " + std::to_string(seed) + ")";
+    return input;
+  }
+  input.depth = io::read_depth(frame);
+  input.description = frame;
+  if (width > 0 && (width != input.depth.width() || height != input.depth.height())) {
+    input.depth = resample(input.depth, width, height);
+    input.description += " resampled to " + std::to_string(width) + "x" + std::to_string(height);
+  }
+  return input;
+}
+
+Image<std::uint16_t> synthetic_depth(int width, int height, std::uint64_t seed) {
+  require(width > 0 && height > 0, ErrorCode::invalid_argument, "generated frame needs a positive size");
+  CaseRandom random(seed);
+  std::vector<Fold> folds(12);
+  for (Fold& f : folds) f = {random.uniform(0.3, 0.7) * width, random.uniform(0.3, 0.7) * height,
+                             random.uniform(0.04, 0.15) * width, random.uniform(0.01, 0.06)};
+  Image<std::uint16_t> depth(width, height);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      double lift_m = 0;
+      for (const Fold& f : folds) {
+        const double d2 = ((x - f.x) * (x - f.x) + (y - f.y) * (y - f.y)) / (f.radius * f.radius);
+        lift_m = std::max(lift_m, f.height_m * std::exp(-d2));
+      }
+      const bool edge = lift_m > 0.004 && lift_m < 0.0045 && random.chance(0.5);
+      depth.at(x, y) = edge ? 0 : static_cast<std::uint16_t>(std::lround(1000 * (1.1 - lift_m)));
+    }
+  }
+  return depth;
+}
+
+Image<float> depth_metres(ConstImageView<std::uint16_t> depth, double depth_scale_m) {
+  Image<float> metres(depth.width, depth.height);
+  for (int y = 0; y < depth.height; ++y) {
+    for (int x = 0; x < depth.width; ++x) metres.at(x, y) = static_cast<float>(depth.at(x, y) * depth_scale_m);
+  }
+  return metres;
+}
+
+}  // namespace weft::harness
