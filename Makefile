@@ -29,9 +29,11 @@ test: build
 check: build
 	ctest --preset check
 
-# Refreshes the committed baseline: every suite, 5 repetitions, pinned to cores 0 and 1 where taskset exists.
+# Refreshes the committed baseline: every suite, 5 repetitions, every thread pinned to CPUS (default 0,1).
+# Judge a new run against it with `weft compare $(BENCH_JSON) NEW.json`.
+CPUS ?= 0,1
 bench: build
-	$(WEFT) bench all --repetitions 5 --json $(BENCH_JSON)
+	$(WEFT) bench all --repetitions 5 --cpus $(CPUS) --json $(BENCH_JSON)
 
 clean:
 	rm -rf build

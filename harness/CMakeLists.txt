@@ -2,25 +2,67 @@
 add_library(weft_harness
   check/check.cpp
   check/integral_check.cpp
+  check/finddd_cases.cpp
+  check/finddd_check.cpp
+  check/normal_cases.cpp
+  check/normals_check.cpp
+  check/zhang_suen_cases.cpp
+  check/zhang_suen_check.cpp
   check/random_cases.cpp
   bench/bench.cpp
   bench/bench_results.cpp
-  bench/integral_bench.cpp)
+  bench/compare.cpp
+  bench/cpu_affinity.cpp
+  bench/instructions.cpp
+  bench/progress_reporter.cpp
+  common/depth_input.cpp
+  common/progress.cpp
+  loop/latency_budgets.cpp
+  loop/loop_chart.cpp
+  loop/perception_loop.cpp
+  loop/perception_stages.cpp
+  profile/bandwidth.cpp
+  profile/integral_workload.cpp
+  profile/profile.cpp
+  bench/mann_whitney.cpp
+  bench/integral_bench.cpp
+  bench/normals_bench.cpp
+  bench/zhang_suen_bench.cpp
+  bench/finddd_bench.cpp
+  bench/hw_emul_bench.cpp)
 add_library(weft::harness ALIAS weft_harness)
 target_include_directories(weft_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(weft_harness
-  PUBLIC weft_engine
-  PRIVATE benchmark::benchmark nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+  PUBLIC weft_engine weft_hw_emul
+  PRIVATE weft_reference pcl_features benchmark::benchmark nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 weft_set_warnings(weft_harness)
+target_link_libraries(weft_harness PRIVATE weft_io)
+# The latency budgets are data (bench_results/latency_budgets.json), compiled in so `weft loop` needs no files.
+set(WEFT_LATENCY_BUDGETS ${PROJECT_SOURCE_DIR}/bench_results/latency_budgets.json)
+file(READ ${WEFT_LATENCY_BUDGETS} WEFT_LATENCY_BUDGETS_JSON)
+configure_file(loop/latency_budgets_data.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/latency_budgets_data.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${WEFT_LATENCY_BUDGETS})
+target_sources(weft_harness PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/latency_budgets_data.cpp)
+target_compile_definitions(weft_harness PRIVATE WEFT_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 add_executable(weft
   cli/main.cpp
   cli/backends_command.cpp
   cli/bench_command.cpp
-  cli/check_command.cpp)
-target_link_libraries(weft PRIVATE weft_harness CLI11::CLI11 nlohmann_json::nlohmann_json)
+  cli/check_command.cpp
+  cli/thin_command.cpp
+  cli/scene_command.cpp
+  cli/compare_command.cpp
+  cli/loop_command.cpp
+  cli/profile_command.cpp
+  cli/trace_option.cpp)
+target_link_libraries(weft PRIVATE weft_harness weft_hw_emul CLI11::CLI11 nlohmann_json::nlohmann_json)
 weft_set_warnings(weft)
 
 add_executable(weft_benchmarks bench/benchmarks_main.cpp)
 target_link_libraries(weft_benchmarks PRIVATE weft_harness benchmark::benchmark)
 weft_set_warnings(weft_benchmarks)
+# cv::ximgproc::thinning, the peer of the Zhang-Suen benchmarks (zhang_suen_bench.cpp).
+target_link_libraries(weft_harness PRIVATE ${WEFT_OPENCV_XIMGPROC})
+# `weft thin` reads and writes PNGs (thin_command.cpp).
+target_link_libraries(weft PRIVATE weft_io)

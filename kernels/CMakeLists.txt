@@ -2,8 +2,10 @@
 add_library(weft_core
   core/src/camera.cpp
   core/src/error.cpp
+  core/src/orientation_bins.cpp
   core/src/mesh.cpp
-  core/src/point_cloud.cpp)
+  core/src/point_cloud.cpp
+  core/src/trace.cpp)
 add_library(weft::core ALIAS weft_core)
 target_include_directories(weft_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include> $<INSTALL_INTERFACE:include>)
@@ -14,11 +16,21 @@ add_subdirectory(io)
 add_library(weft_kernels
   src/backend.cpp
   src/integral.cpp
+  src/normals.cpp
+  src/normals_frame.cpp
+  src/finddd.cpp
+  src/zhang_suen.cpp
   src/registry.cpp
   simd/simd_target.cpp
   simd/integral_simd.cpp
+  simd/normals_simd.cpp
+  simd/finddd_simd.cpp
+  simd/zhang_suen_simd.cpp
   opencl/opencl_runtime.cpp
-  opencl/integral_opencl.cpp)
+  opencl/integral_opencl.cpp
+  opencl/normals_opencl.cpp
+  opencl/finddd_opencl.cpp
+  opencl/zhang_suen_opencl.cpp)
 add_library(weft::kernels ALIAS weft_kernels)
 target_include_directories(weft_kernels
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
@@ -27,5 +39,14 @@ target_link_libraries(weft_kernels
   PUBLIC weft_core
   PRIVATE weft_reference OpenCL::OpenCL OpenMP::OpenMP_CXX)
 weft_add_simd_kernels(weft_kernels integral)
-weft_embed_opencl(weft_kernels opencl/integral.cl)
+weft_add_simd_kernels(weft_kernels normals)
+weft_add_simd_kernels(weft_kernels finddd)
+# FINDDD's votes are defined by separate IEEE multiplies and adds (orientation_bins.hpp): no FMA contraction.
+foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
+  set_property(SOURCE ${CMAKE_CURRENT_BINARY_DIR}/simd/finddd_simd_${simd_target}.cpp
+    APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off -fno-math-errno)
+endforeach()
+set_property(SOURCE core/src/orientation_bins.cpp APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
+weft_add_simd_kernels(weft_kernels zhang_suen)
+weft_embed_opencl(weft_kernels opencl/integral.cl opencl/normals.cl opencl/finddd.cl opencl/zhang_suen.cl)
 weft_set_warnings(weft_kernels)

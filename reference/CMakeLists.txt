@@ -1,6 +1,9 @@
 # reference/: the scalar, single-threaded specification of every hot path. Depends on core types only.
 add_library(weft_reference
-  src/integral.cpp)
+  src/integral.cpp
+  src/normals.cpp
+  src/finddd.cpp
+  src/zhang_suen.cpp)
 add_library(weft::reference ALIAS weft_reference)
 target_include_directories(weft_reference PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -4,9 +4,12 @@
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core/version.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "progress_reporter.hpp"
+#include "weft/harness/cpu_affinity.hpp"
 #include "weft/kernels/registry.hpp"
 
 namespace weft::harness {
@@ -16,6 +19,10 @@ void register_benchmarks() {
   if (registered) return;
   registered = true;
   register_integral_benchmarks();
+  register_normals_benchmarks();
+  register_zhang_suen_benchmarks();
+  register_finddd_benchmarks();
+  register_hw_emul_benchmarks();
 }
 
 void add_benchmark_context() {
@@ -28,10 +35,40 @@ void add_benchmark_context() {
   }
 }
 
-int run_benchmarks(const BenchOptions& options) {
+namespace {
+
+void initialize(std::vector<std::string> flags) {
+  std::vector<char*> argv;
+  for (std::string& f : flags) argv.push_back(f.data());
+  int argc = static_cast<int>(argv.size());
+  benchmark::Initialize(&argc, argv.data());
+}
+
+}  // namespace
+
+std::vector<std::string> list_benchmarks(const std::string& filter) {
   register_benchmarks();
+  initialize({"weft-bench", "--benchmark_list_tests=true", "--benchmark_filter=" + filter});
+  std::ostringstream listing;
+  benchmark::ConsoleReporter lister;
+  lister.SetOutputStream(&listing);
+  lister.SetErrorStream(&listing);
+  benchmark::RunSpecifiedBenchmarks(&lister);
+  std::vector<std::string> names;
+  std::istringstream lines(listing.str());
+  for (std::string line; std::getline(lines, line);) {
+    if (!line.empty()) names.push_back(line);
+  }
+  return names;
+}
+
+int run_benchmarks(const BenchOptions& options) {
+  if (!options.cpus.empty()) pin_to_cpus(options.cpus);  // first: before any runtime starts its threads
+  const std::size_t runs = list_benchmarks(options.filter).size() * static_cast<std::size_t>(options.repetitions);
   add_benchmark_context();
+  benchmark::AddCustomContext("weft_cpus", current_cpus());
   std::vector<std::string> flags{"weft-bench",
+                                 "--benchmark_list_tests=false",
                                  "--benchmark_filter=" + options.filter,
                                  "--benchmark_repetitions=" + std::to_string(options.repetitions),
                                  "--benchmark_min_time=" + std::to_string(options.min_time_s),
@@ -47,7 +84,8 @@ int run_benchmarks(const BenchOptions& options) {
   int argc = static_cast<int>(argv.size());
   benchmark::Initialize(&argc, argv.data());
   if (benchmark::ReportUnrecognizedArguments(argc, argv.data())) return 2;
-  const std::size_t ran = benchmark::RunSpecifiedBenchmarks();
+  ProgressReporter reporter(runs);
+  const std::size_t ran = benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return ran > 0 ? 0 : 2;
 }

@@ -78,6 +78,7 @@ BenchmarkName parse_benchmark_name(const std::string& name) {
   std::vector<std::string> parts;
   std::stringstream stream(name);
   for (std::string part; std::getline(stream, part, '/');) parts.push_back(part);
+  if (!parts.empty() && parts.back() == "real_time") parts.pop_back();  // Google Benchmark's UseRealTime() suffix
   if (parts.size() < 4 || parts.back().rfind("threads:", 0) != 0) return parsed;
   parsed.hot_path = parts[0];
   parsed.who = parts[1];

@@ -18,6 +18,9 @@ CheckResult check(HotPath hot_path, Backend backend, const CheckOptions& options
   }
   switch (hot_path) {
     case HotPath::integral: return check_integral(backend, options);
+    case HotPath::finddd: return check_finddd(backend, options);
+    case HotPath::normals: return check_normals(backend, options);
+    case HotPath::zhang_suen: return check_zhang_suen(backend, options);
   }
   throw Error(ErrorCode::invalid_argument, "no checker for hot path " + std::string(to_string(hot_path)));
 }

@@ -13,7 +13,12 @@ int main(int argc, char** argv) {
   const std::vector<weft::cli::Command> commands{
       weft::cli::add_backends_command(weft),
       weft::cli::add_check_command(weft),
+      weft::cli::add_thin_command(weft),
       weft::cli::add_bench_command(weft),
+      weft::cli::add_scene_command(weft),
+      weft::cli::add_compare_command(weft),
+      weft::cli::add_profile_command(weft),
+      weft::cli::add_loop_command(weft),
   };
   try {
     weft.parse(argc, argv);

@@ -22,6 +22,9 @@ std::string_view to_string(Backend backend) {
 std::string_view to_string(HotPath hot_path) {
   switch (hot_path) {
     case HotPath::integral: return "integral";
+    case HotPath::normals: return "normals";
+    case HotPath::finddd: return "finddd";
+    case HotPath::zhang_suen: return "zhang_suen";
   }
   return "?";
 }

@@ -8,6 +8,7 @@
 #include "../opencl/integral_opencl.hpp"
 #include "../simd/integral_simd.hpp"
 #include "weft/core/error.hpp"
+#include "weft/core/trace.hpp"
 #include "weft/kernels/registry.hpp"
 #include "weft/reference/integral.hpp"
 
@@ -78,7 +79,9 @@ template <class In, class Sum>
 void dispatch(ConstImageView<In> src, ImageView<Sum> table, const ExecutionContext& ctx) {
   validate_sizes(src, table);
   check_overflow<In, Sum>(src);
-  switch (select_backend(HotPath::integral, ctx)) {
+  const Backend backend = select_backend(HotPath::integral, ctx);
+  const trace::Scope scope("integral", "kernel", to_string(backend));
+  switch (backend) {
     case Backend::reference: reference::integral(src, table); break;
     case Backend::simd: simd::integral(src, table, resolved_threads(ctx)); break;
     case Backend::opencl: opencl::integral(src, table); break;

@@ -8,7 +8,10 @@
 #include <set>
 #include <utility>
 
+#include "../opencl/finddd_opencl.hpp"
 #include "../opencl/integral_opencl.hpp"
+#include "../opencl/normals_opencl.hpp"
+#include "../opencl/zhang_suen_opencl.hpp"
 #include "../simd/simd_target.hpp"
 #include "weft/core/error.hpp"
 
@@ -31,6 +34,9 @@ BackendStatus opencl_status(HotPath hot_path) {
   bool usable = false;
   switch (hot_path) {
     case HotPath::integral: usable = opencl::integral_supported(detail); break;
+    case HotPath::normals: usable = opencl::normals_supported(detail); break;
+    case HotPath::finddd: usable = opencl::finddd_supported(detail); break;
+    case HotPath::zhang_suen: usable = opencl::zhang_suen_supported(detail); break;
   }
   return {hot_path, Backend::opencl, usable, detail};
 }

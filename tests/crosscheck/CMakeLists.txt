@@ -1,5 +1,13 @@
 # Cross-checks: every fast backend against the reference.
+weft_add_test(every_hot_path_test LABEL crosscheck SOURCES every_hot_path_test.cpp
+  LIBRARIES weft_kernels weft_harness)
 weft_add_test(integral_crosscheck_test LABEL crosscheck SOURCES integral_crosscheck_test.cpp
+  LIBRARIES weft_kernels weft_harness)
+weft_add_test(zhang_suen_crosscheck_test LABEL crosscheck SOURCES zhang_suen_crosscheck_test.cpp
+  LIBRARIES weft_kernels weft_harness)
+weft_add_test(normals_crosscheck_test LABEL crosscheck SOURCES normals_crosscheck_test.cpp
+  LIBRARIES weft_kernels weft_harness)
+weft_add_test(finddd_crosscheck_test LABEL crosscheck SOURCES finddd_crosscheck_test.cpp
   LIBRARIES weft_kernels weft_harness)
 
 # The CLI's own cross-check over every hot path, as a user runs it (more cases run in `make check`).

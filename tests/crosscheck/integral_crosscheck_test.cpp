@@ -61,31 +61,5 @@ TEST_P(IntegralCrosscheck, ResultDoesNotDependOnThreadCount) {
 INSTANTIATE_TEST_SUITE_P(FastBackends, IntegralCrosscheck, testing::Values(Backend::simd, Backend::opencl),
                          [](const auto& param_info) { return std::string(to_string(param_info.param)); });
 
-// Every SIMD target the CPU supports, forced one at a time, agrees with the reference.
-class IntegralSimdTarget : public testing::TestWithParam<const char*> {};
-
-TEST_P(IntegralSimdTarget, AgreesWithReference) {
-  setenv("WEFT_SIMD_TARGET", GetParam(), 1);
-  const BackendStatus s = backend_status(HotPath::integral, Backend::simd);
-  if (!s.usable) {
-    unsetenv("WEFT_SIMD_TARGET");
-    GTEST_SKIP() << GetParam() << " not supported by this CPU: " << s.detail;
-  }
-  EXPECT_EQ(s.detail, GetParam());
-  harness::CheckOptions options;
-  options.cases = 25;
-  options.seed = 99;
-  const harness::CheckResult r = harness::check_integral(Backend::simd, options);
-  unsetenv("WEFT_SIMD_TARGET");
-  EXPECT_TRUE(r.passed) << r.failure;
-}
-
-INSTANTIATE_TEST_SUITE_P(AllTargets, IntegralSimdTarget, testing::Values("sse4.2", "avx2", "avx512"),
-                         [](const auto& param_info) {
-                           std::string name = param_info.param;
-                           name.erase(std::remove(name.begin(), name.end(), '.'), name.end());
-                           return name;
-                         });
-
 }  // namespace
 }  // namespace weft

@@ -1,3 +1,7 @@
 # Peer checks: weft against OpenCV, PCL and Embree where they compute the same thing.
 weft_add_test(integral_opencv_test LABEL peer SOURCES integral_opencv_test.cpp
   LIBRARIES weft_kernels weft_harness ${OpenCV_LIBS})
+weft_add_test(normals_pcl_test LABEL peer SOURCES normals_pcl_test.cpp
+  LIBRARIES weft_kernels weft_reference weft_harness weft_io pcl_features)
+weft_add_test(zhang_suen_peer_test LABEL peer SOURCES zhang_suen_peer_test.cpp
+  LIBRARIES weft_kernels weft_harness weft_io ${OpenCV_LIBS} ${WEFT_OPENCV_XIMGPROC})

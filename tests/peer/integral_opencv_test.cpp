@@ -17,7 +17,7 @@ namespace {
 
 TEST(IntegralPeerOpenCV, Uint8To32BitSumsAreIdentical) {
   harness::CaseRandom random(5);
-  for (const auto [w, h] : {std::pair{640, 480}, std::pair{1, 1}, std::pair{997, 3}, std::pair{33, 301}}) {
+  for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1, 1}, std::pair{997, 3}, std::pair{33, 301}}) {
     cv::Mat src(h, w, CV_8U);
     Image<std::uint8_t> image(w, h);
     for (int y = 0; y < h; ++y)

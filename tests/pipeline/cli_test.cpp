@@ -38,8 +38,11 @@ TEST(Cli, BackendsJsonIsMachineReadable) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto json = nlohmann::json::parse(r.output);
   ASSERT_TRUE(json.is_array());
-  EXPECT_EQ(json.size(), 3u);
+  EXPECT_EQ(json.size() % 3, 0u);  // every hot path × reference, simd, opencl
+  EXPECT_EQ(json[0]["hot_path"], "integral");
   EXPECT_EQ(json[0]["backend"], "reference");
+  EXPECT_EQ(json[1]["backend"], "simd");
+  EXPECT_EQ(json[2]["backend"], "opencl");
 }
 
 TEST(Cli, CheckPassesAndPrintsTheTable) {

@@ -1,7 +1,14 @@
 # Unit tests: one component at a time.
 weft_add_test(io_test LABEL unit SOURCES io_test.cpp LIBRARIES weft_io ${PCL_LIBRARIES})
 weft_add_test(integral_test LABEL unit SOURCES integral_test.cpp LIBRARIES weft_kernels weft_harness)
+weft_add_test(normals_test LABEL unit SOURCES normals_test.cpp LIBRARIES weft_kernels weft_harness)
+weft_add_test(zhang_suen_test LABEL unit SOURCES zhang_suen_test.cpp LIBRARIES weft_kernels weft_harness)
+weft_add_test(contour_graph_test LABEL unit SOURCES contour_graph_test.cpp LIBRARIES weft_engine)
+weft_add_test(finddd_test LABEL unit SOURCES finddd_test.cpp LIBRARIES weft_kernels weft_harness)
 weft_add_test(backend_test LABEL unit SOURCES backend_test.cpp LIBRARIES weft_kernels)
+weft_add_test(mann_whitney_test LABEL unit SOURCES mann_whitney_test.cpp LIBRARIES weft_harness)
+weft_add_test(compare_test LABEL unit SOURCES compare_test.cpp LIBRARIES weft_harness)
+weft_add_test(trace_test LABEL unit SOURCES trace_test.cpp LIBRARIES weft_kernels nlohmann_json::nlohmann_json)
 
 # The same process with no OpenCL platform at all: the ICD loader is pointed at an empty vendor folder.
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/no_opencl_vendors)
@@ -10,3 +17,8 @@ target_link_libraries(no_opencl_test PRIVATE GTest::gtest GTest::gtest_main weft
 weft_set_warnings(no_opencl_test)
 gtest_discover_tests(no_opencl_test PROPERTIES LABELS unit
   ENVIRONMENT "OCL_ICD_VENDORS=${CMAKE_CURRENT_BINARY_DIR}/no_opencl_vendors")
+
+# hw_emul: procedural garments and the emulated RGB-D camera.
+weft_add_test(garment_test LABEL unit SOURCES garment_test.cpp LIBRARIES weft_hw_emul)
+weft_add_test(depth_renderer_test LABEL unit SOURCES depth_renderer_test.cpp LIBRARIES weft_hw_emul)
+weft_add_test(cloth_test LABEL unit SOURCES cloth_test.cpp LIBRARIES weft_hw_emul)

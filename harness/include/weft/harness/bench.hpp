@@ -10,6 +10,10 @@ namespace weft::harness {
 // by the linker). Safe to call once per process.
 void register_benchmarks();
 void register_integral_benchmarks();
+void register_normals_benchmarks();
+void register_zhang_suen_benchmarks();
+void register_finddd_benchmarks();
+void register_hw_emul_benchmarks();
 
 // Records the machine and library versions in the benchmark JSON's "context" (bench_results/ relies on it).
 void add_benchmark_context();
@@ -21,8 +25,12 @@ struct BenchOptions {
   std::string json_path;         // empty: no JSON file
   int repetitions = 5;
   double min_time_s = 0.2;
+  std::vector<int> cpus;         // empty: not pinned; else every thread runs on these CPUs (cpu_affinity.hpp)
   std::vector<std::string> extra_flags;  // passed to Google Benchmark verbatim
 };
 int run_benchmarks(const BenchOptions& options);
+
+// The names of the registered benchmarks that match `filter`, in the order they would run.
+std::vector<std::string> list_benchmarks(const std::string& filter);
 
 }  // namespace weft::harness

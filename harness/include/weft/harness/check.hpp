@@ -33,5 +33,8 @@ CheckResult check(HotPath hot_path, Backend backend, const CheckOptions& options
 
 // Per hot path: the function that knows its cases and comparison (integral_check.cpp, ...).
 CheckResult check_integral(Backend backend, const CheckOptions& options);
+CheckResult check_finddd(Backend backend, const CheckOptions& options);
+CheckResult check_normals(Backend backend, const CheckOptions& options);
+CheckResult check_zhang_suen(Backend backend, const CheckOptions& options);
 
 }  // namespace weft::harness
