@@ -2,7 +2,7 @@
 # builds first, so a fresh Debian 12 clone needs nothing else.
 PRESET ?= release
 WEFT := build/$(PRESET)/bin/weft
-BENCH_JSON := bench_results/integral-$(shell hostname -s 2>/dev/null || echo machine).json
+BENCH_JSON ?= bench_results/baseline-2core-epyc.json
 
 .PHONY: setup configure build run test check bench clean
 
@@ -33,7 +33,8 @@ check: build
 # Judge a new run against it with `weft compare $(BENCH_JSON) NEW.json`.
 CPUS ?= 0,1
 bench: build
-	$(WEFT) bench all --repetitions 5 --cpus $(CPUS) --json $(BENCH_JSON)
+	scripts/describe_machine.sh > $(BENCH_JSON:.json=.machine.md)
+	$(WEFT) bench all --repetitions 5 --min-time 0.1 --cpus $(CPUS) --json $(BENCH_JSON)
 
 clean:
 	rm -rf build

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <iterator>
+#include <regex>
 #include <sstream>
 
 #include "weft/core/error.hpp"
@@ -48,9 +50,13 @@ double BenchmarkSamples::median_ms() const {
 std::vector<BenchmarkSamples> read_benchmark_json(const std::string& path) {
   std::ifstream file(path);
   require(file.good(), ErrorCode::bad_file, path + ": cannot open benchmark JSON");
+  // Google Benchmark writes a counter's undefined aggregate (e.g. the spread of a constant) as a bare NaN
+  // or inf, which JSON does not allow; Python's reader accepts it, so weft's does too, reading it as null.
+  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  static const std::regex non_finite(R"(:\s*-?(NaN|nan|inf|Infinity)\b)");
   nlohmann::json json;
   try {
-    file >> json;
+    json = nlohmann::json::parse(std::regex_replace(text, non_finite, ": null"));
   } catch (const nlohmann::json::exception& e) {
     throw Error(ErrorCode::bad_file, path + ": not valid JSON (" + e.what() + ")");
   }

@@ -7,6 +7,7 @@
 #include "../opencl/finddd_opencl.hpp"
 #include "../simd/finddd_simd.hpp"
 #include "weft/core/error.hpp"
+#include "weft/core/trace.hpp"
 #include "weft/kernels/integral.hpp"
 #include "weft/kernels/registry.hpp"
 #include "weft/reference/finddd.hpp"
@@ -108,6 +109,7 @@ void compute_in_box(ConstImageView<float> normals, const PixelBox& box, const Pa
   const PixelBox region = voting_region(normals, box, grid);
   const ConstImageView<float> region_normals = window(normals, region);
   const Backend backend = select_backend(HotPath::finddd, ctx);
+  const trace::Scope scope("finddd", "kernel", to_string(backend));
   const Image<std::int32_t> table = vote_table(region_normals, bins, params, backend, ctx);
   const int ox = box.x0 - region.x0, oy = box.y0 - region.y0;
   switch (backend) {

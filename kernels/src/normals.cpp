@@ -7,6 +7,7 @@
 #include "../opencl/normals_opencl.hpp"
 #include "../simd/normals_simd.hpp"
 #include "weft/core/error.hpp"
+#include "weft/core/trace.hpp"
 #include "weft/kernels/registry.hpp"
 #include "weft/reference/normals.hpp"
 
@@ -68,7 +69,9 @@ void compute(const OrganizedCloud& cloud, const NormalParams& params, ImageView<
   validate_sizes(cloud, normals);
   validate_params(params);
   validate_points(cloud);
-  switch (select_backend(HotPath::normals, ctx)) {
+  const Backend backend = select_backend(HotPath::normals, ctx);
+  const trace::Scope scope("normals", "kernel", to_string(backend));
+  switch (backend) {
     case Backend::reference: reference::normals(cloud, params, normals); break;
     case Backend::simd: simd::normals(cloud, params, normals, resolved_threads(ctx)); break;
     case Backend::opencl: opencl::normals(cloud, params, normals); break;

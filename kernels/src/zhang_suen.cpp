@@ -4,6 +4,7 @@
 #include "../opencl/zhang_suen_opencl.hpp"
 #include "../simd/zhang_suen_simd.hpp"
 #include "weft/core/error.hpp"
+#include "weft/core/trace.hpp"
 #include "weft/kernels/registry.hpp"
 #include "weft/reference/zhang_suen.hpp"
 
@@ -30,7 +31,9 @@ void validate(ConstImageView<std::uint8_t> binary, ImageView<std::uint8_t> skele
 
 int thin(ConstImageView<std::uint8_t> binary, ImageView<std::uint8_t> skeleton, const ExecutionContext& ctx) {
   validate(binary, skeleton);
-  switch (select_backend(HotPath::zhang_suen, ctx)) {
+  const Backend backend = select_backend(HotPath::zhang_suen, ctx);
+  const trace::Scope scope("zhang_suen", "kernel", to_string(backend));
+  switch (backend) {
     case Backend::reference: return reference::zhang_suen(binary, skeleton);
     case Backend::simd: return simd::zhang_suen(binary, skeleton, resolved_threads(ctx));
     case Backend::opencl: return opencl::zhang_suen(binary, skeleton);
