@@ -17,7 +17,7 @@ namespace {
 
 // Output rows per band: the band's planes and tables (≈ 2 MB for 640 columns) stay in L2.
 constexpr int band_rows = 16;
-constexpr std::int32_t axis_step = 10;  // chamfer weights in tenths, as in the reference
+constexpr std::int32_t axis_step = normals::chamfer_axis_step;
 constexpr std::int32_t diagonal_extra = 4;
 
 NormalRowKernels kernels_for_this_cpu() {
@@ -56,21 +56,6 @@ void row_edge_distances(const Image<float>& z, float factor, int v, int none, in
   for (int u = w - 2; u >= 0; --u) h[u] = std::min(h[u], h[u + 1] + 1);
 }
 
-// Step 3 for one pixel, in the reference's words.
-std::int32_t window_side(float z, std::int32_t distance_tenths, const normals::NormalParams& params, int u, int v,
-                         int w, int h) {
-  if (!std::isfinite(z)) return 0;
-  const float cap = params.depth_dependent_smoothing ? params.normal_smoothing_size + z / 10.0f
-                                                     : params.normal_smoothing_size;
-  if (distance_tenths <= 2 * axis_step || !(cap > 2.0f)) return 0;
-  const auto cap_side = static_cast<std::int32_t>(std::floor(std::min(cap, static_cast<float>(w + h))));
-  const std::int32_t side = std::min(distance_tenths / axis_step, cap_side);
-  const int margin = params.method == normals::Method::average_3d_gradient ? 1 : 0;
-  const int u0 = u - side / 2;
-  const int v0 = v - side / 2;
-  const bool fits = u0 >= margin && v0 >= margin && u0 + side <= w - margin && v0 + side <= h - margin;
-  return fits ? side : 0;
-}
 
 // The largest side in rows [v0, v1) of `sides`.
 int largest_side(const Image<std::int32_t>& sides, int v0, int v1) {
@@ -218,7 +203,7 @@ Image<std::int32_t> normal_window_sides(const OrganizedCloud& cloud, const norma
           distance[u] = std::min(distance[u], cost);
         }
       }
-      for (int u = 0; u < w; ++u) sides.at(u, v) = window_side(cloud.z.at(u, v), distance[u], params, u, v, w, h);
+      for (int u = 0; u < w; ++u) sides.at(u, v) = normals::window_side(cloud.z.at(u, v), distance[u], params, u, v, w, h);
     }
   }
   return sides;

@@ -12,8 +12,8 @@ namespace weft::reference {
 namespace {
 
 constexpr float nan_f = std::numeric_limits<float>::quiet_NaN();
-constexpr std::int32_t axis_step = 10;      // chamfer weights in tenths of a pixel: PCL's 1 and 1.4
-constexpr std::int32_t diagonal_step = 14;
+constexpr std::int32_t axis_step = normals::chamfer_axis_step;
+constexpr std::int32_t diagonal_step = normals::chamfer_diagonal_step;
 
 // PCL's depth-dependent jump threshold, evaluated in float in this order by every backend.
 bool depth_jump(float z, float z_neighbour, float factor) {
@@ -69,21 +69,6 @@ Image<std::int32_t> chamfer_tenths(const std::vector<bool>& edge, int w, int h) 
   return d;
 }
 
-// Step 3 for one pixel: the window side, or 0.
-std::int32_t window_side(float z, std::int32_t distance_tenths, const normals::NormalParams& params, int u,
-                         int v, int w, int h) {
-  if (!std::isfinite(z)) return 0;
-  const float cap = params.depth_dependent_smoothing ? params.normal_smoothing_size + z / 10.0f
-                                                     : params.normal_smoothing_size;
-  if (distance_tenths <= 2 * axis_step || !(cap > 2.0f)) return 0;
-  const auto cap_side = static_cast<std::int32_t>(std::floor(std::min(cap, static_cast<float>(w + h))));
-  const std::int32_t side = std::min(distance_tenths / axis_step, cap_side);
-  const int margin = params.method == normals::Method::average_3d_gradient ? 1 : 0;
-  const int u0 = u - side / 2;
-  const int v0 = v - side / 2;
-  const bool fits = u0 >= margin && v0 >= margin && u0 + side <= w - margin && v0 + side <= h - margin;
-  return fits ? side : 0;
-}
 
 Eigen::Vector3d point(const OrganizedCloud& c, int u, int v) {
   return {c.x.at(u, v), c.y.at(u, v), c.z.at(u, v)};
@@ -154,7 +139,9 @@ Image<std::int32_t> normal_window_sides(const OrganizedCloud& cloud, const norma
       chamfer_tenths(depth_change_edges(cloud.z, params.max_depth_change_factor), w, h);
   Image<std::int32_t> sides(w, h);
   for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) sides.at(u, v) = window_side(cloud.z.at(u, v), distance.at(u, v), params, u, v, w, h);
+    for (int u = 0; u < w; ++u) {
+      sides.at(u, v) = normals::window_side(cloud.z.at(u, v), distance.at(u, v), params, u, v, w, h);
+    }
   }
   return sides;
 }
