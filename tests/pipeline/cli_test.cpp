@@ -1,28 +1,17 @@
 // The weft CLI as a user runs it: output, exit codes (0 ok, 1 failed, 2 bad usage or input), JSON.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_runner.hpp"
+
 namespace {
 
-struct CliRun {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
+using weft::testing_cli::CliRun;
 
 CliRun run(const std::string& arguments, const std::string& environment = "") {
-  const std::string command = environment + " " WEFT_CLI " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return {-1, "popen failed"};
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+  return weft::testing_cli::run_weft(arguments, environment);
 }
 
 TEST(Cli, BackendsListsAllThreeWithSimdTargetAndDevice) {

@@ -1,7 +1,6 @@
 // The harness commands end to end: weft compare on synthetic and real benchmark JSON, weft bench --cpus,
 // weft profile, weft loop with its chart, and the traces they write.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,25 +12,15 @@
 #include <random>
 #include <string>
 
+#include "cli_runner.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
+using weft::testing_cli::CliRun;
 
-CliRun run(const std::string& arguments) {
-  const std::string command = WEFT_CLI " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return {-1, "popen failed"};
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+CliRun run(const std::string& arguments) { return weft::testing_cli::run_weft(arguments); }
 
 fs::path scratch_dir() { return fs::temp_directory_path() / ("weft-harness-cli-" + std::to_string(getpid())); }
 

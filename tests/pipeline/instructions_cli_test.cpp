@@ -1,10 +1,8 @@
 // `weft bench --instructions` end to end: callgrind counts each benchmark's timed loop, and the counts are
 // the same on every run (the point of the mode). Label slow: each benchmark is a valgrind run of ~10 s.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,17 +10,16 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_runner.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 int run(const std::string& arguments, std::string& output) {
-  FILE* pipe = popen((WEFT_CLI " " + arguments + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return -1;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const weft::testing_cli::CliRun r = weft::testing_cli::run_weft(arguments);
+  output += r.output;
+  return r.exit_code;
 }
 
 std::map<std::string, double> counts(const std::string& filter, const fs::path& out) {

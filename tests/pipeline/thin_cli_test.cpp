@@ -1,13 +1,12 @@
 // `weft thin` end to end: a real PNG in, a skeleton PNG out, equal to the library's own thinning in every
 // backend; bad input exits with 2.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
+#include "cli_runner.hpp"
 #include "weft/io/image_io.hpp"
 #include "weft/kernels/registry.hpp"
 #include "weft/kernels/zhang_suen.hpp"
@@ -17,21 +16,9 @@ namespace {
 
 const std::string bw_text = std::string(WEFT_TEST_DATA_DIR) + "/skimage/bw_text.png";
 
-struct CliRun {
-  int exit_code;
-  std::string output;
-};
+using weft::testing_cli::CliRun;
 
-CliRun run(const std::string& arguments) {
-  const std::string command = std::string(WEFT_CLI) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return {-1, "popen failed"};
-  std::string output;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+CliRun run(const std::string& arguments) { return weft::testing_cli::run_weft(arguments); }
 
 std::string temp_png(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("weft_thin_test_" + name + ".png")).string();
