@@ -15,12 +15,13 @@ configure: setup
 build: configure
 	cmake --build --preset $(PRESET)
 
-# The main job. Until the robot loop exists, the most complete real job: which backends run here, every
-# fast backend cross-checked against the reference, and a short benchmark with its speed-up ratios.
+# The main job: every perception stage that exists, timed against the papers' latency budgets, on frames
+# of an emulated pile of garments and on recorded Kinect frames (tables, JSON, charts and a Chrome trace in
+# build/$(PRESET)/), after the table of which backends this machine can run.
 run: build
 	$(WEFT) backends
-	$(WEFT) check all --backend all --cases 200
-	$(WEFT) bench integral --filter '640x480/planes:(1|13)/' --repetitions 3 --min-time 0.1 --json build/$(PRESET)/run-bench.json
+	$(WEFT) loop --scene pile-3 --json build/$(PRESET)/loop-pile-3.json --trace build/$(PRESET)/loop-pile-3.trace.json
+	$(WEFT) loop --scene clopema --json build/$(PRESET)/loop-clopema.json
 
 # Every test but the slow ones (ctest label `slow`); `make check` runs those too.
 test: build
@@ -34,7 +35,7 @@ check: build
 CPUS ?= 0,1
 bench: build
 	scripts/describe_machine.sh > $(BENCH_JSON:.json=.machine.md)
-	$(WEFT) bench all --repetitions 5 --min-time 0.1 --cpus $(CPUS) --json $(BENCH_JSON)
+	$(WEFT) bench all --repetitions 5 --min-time 0.1 --cpus $(CPUS) --json $(BENCH_JSON) --chart $(BENCH_JSON:.json=.speedups.png)
 
 clean:
 	rm -rf build

@@ -21,6 +21,9 @@ add_library(weft_harness
   loop/loop_chart.cpp
   loop/perception_loop.cpp
   loop/perception_stages.cpp
+  report/comparison_chart.cpp
+  report/gnuplot.cpp
+  report/speedup_chart.cpp
   profile/bandwidth.cpp
   profile/integral_workload.cpp
   profile/profile.cpp

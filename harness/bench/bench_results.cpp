@@ -94,7 +94,7 @@ BenchmarkName parse_benchmark_name(const std::string& name) {
   return parsed;
 }
 
-std::string summarize_benchmarks(const std::vector<BenchmarkSamples>& runs) {
+std::vector<Speedup> speedups(const std::vector<BenchmarkSamples>& runs) {
   std::map<std::string, double> reference_ms;                    // hot_path/shape
   std::map<std::string, std::map<std::string, double>> peer_ms;  // hot_path/shape/threads -> peer -> ms
   for (const auto& run : runs) {
@@ -103,24 +103,38 @@ std::string summarize_benchmarks(const std::vector<BenchmarkSamples>& runs) {
     if (n.who == "reference") reference_ms[n.hot_path + "/" + n.shape] = run.median_ms();
     if (is_peer(n.who)) peer_ms[n.hot_path + "/" + n.shape + "/" + std::to_string(n.threads)][n.who] = run.median_ms();
   }
+  std::vector<Speedup> result;
+  for (const auto& run : runs) {
+    const BenchmarkName n = parse_benchmark_name(run.name);
+    const double median = run.median_ms();
+    if (!n.valid || is_peer(n.who) || n.who == "reference" || median <= 0) continue;
+    Speedup speedup{run.name, n, median, std::nullopt, {}};
+    const auto ref = reference_ms.find(n.hot_path + "/" + n.shape);
+    if (ref != reference_ms.end()) speedup.over_reference = ref->second / median;
+    const auto peers = peer_ms.find(n.hot_path + "/" + n.shape + "/" + std::to_string(n.threads));
+    if (peers != peer_ms.end()) {
+      for (const auto& [peer, ms] : peers->second) speedup.over_peers[peer] = ms / median;
+    }
+    result.push_back(std::move(speedup));
+  }
+  return result;
+}
 
+std::string summarize_benchmarks(const std::vector<BenchmarkSamples>& runs) {
+  std::map<std::string, Speedup> by_name;
+  for (auto& s : speedups(runs)) by_name.emplace(s.name, std::move(s));
   std::ostringstream out;
   out << "| benchmark | median ms | min–max ms | reps | × reference | × peer |\n";
   out << "|---|---:|---:|---:|---:|---|\n";
   for (const auto& run : runs) {
-    const BenchmarkName n = parse_benchmark_name(run.name);
-    const double median = run.median_ms();
     const auto [lo, hi] = std::minmax_element(run.real_time_ms.begin(), run.real_time_ms.end());
-    out << "| " << run.name << " | " << format_ms(median) << " | " << format_ms(*lo) << "–" << format_ms(*hi)
-        << " | " << run.real_time_ms.size() << " | ";
-    if (n.valid && !is_peer(n.who) && n.who != "reference") {
-      const auto ref = reference_ms.find(n.hot_path + "/" + n.shape);
-      if (ref != reference_ms.end() && median > 0) out << format_ratio(ref->second / median);
+    out << "| " << run.name << " | " << format_ms(run.median_ms()) << " | " << format_ms(*lo) << "–"
+        << format_ms(*hi) << " | " << run.real_time_ms.size() << " | ";
+    const auto s = by_name.find(run.name);
+    if (s != by_name.end()) {
+      if (s->second.over_reference) out << format_ratio(*s->second.over_reference);
       out << " | ";
-      const auto peers = peer_ms.find(n.hot_path + "/" + n.shape + "/" + std::to_string(n.threads));
-      if (peers != peer_ms.end()) {
-        for (const auto& [peer, ms] : peers->second) out << format_ratio(ms / median) << " " << peer << " ";
-      }
+      for (const auto& [peer, ratio] : s->second.over_peers) out << format_ratio(ratio) << " " << peer << " ";
       out << "|\n";
     } else {
       out << " | |\n";

@@ -23,6 +23,7 @@ struct BenchArgs {
   std::string filter;
   std::string summarize;
   std::string cpus;
+  std::string chart;
   bool instructions = false;
   harness::BenchOptions options;
 };
@@ -45,6 +46,17 @@ int run_instruction_counts(const BenchArgs& args) {
   return exit_ok;
 }
 
+// The ratio table of a run, and its speed-up chart when one was asked for.
+int report(const std::string& json_path, const std::string& chart) {
+  const auto runs = harness::read_benchmark_json(json_path);
+  std::printf("%s", harness::summarize_benchmarks(runs).c_str());
+  if (!chart.empty()) {
+    harness::write_speedup_chart(harness::speedups(runs), chart);
+    std::printf("speed-up chart: %s\n", chart.c_str());
+  }
+  return exit_ok;
+}
+
 }  // namespace
 
 Command add_bench_command(CLI::App& weft) {
@@ -58,14 +70,12 @@ Command add_bench_command(CLI::App& weft) {
       ->check(CLI::PositiveNumber)->capture_default_str();
   app->add_option("--filter", args->filter, "Regex on benchmark names, within the hot path");
   app->add_option("--summarize", args->summarize, "Print the ratio table of an existing JSON file and exit");
+  app->add_option("--chart", args->chart, "Also draw the speed-ups as a PNG chart (gnuplot) here");
   app->add_option("--cpus", args->cpus, "Pin every thread to these CPUs, e.g. 0,1 or 0-3");
   app->add_flag("--instructions", args->instructions,
                 "Count instructions per iteration under callgrind instead of timing (noise-free)");
   return with_trace_option({app, [args] {
-            if (!args->summarize.empty()) {
-              std::printf("%s", harness::summarize_benchmarks(harness::read_benchmark_json(args->summarize)).c_str());
-              return exit_ok;
-            }
+            if (!args->summarize.empty()) return report(args->summarize, args->chart);
             const std::string prefix = args->hot_path == "all" ? "" : std::string(to_string(parse_hot_path(args->hot_path))) + "/";
             args->options.filter = "^" + prefix + (args->filter.empty() ? ".*" : ".*" + args->filter);
             if (!args->cpus.empty()) args->options.cpus = harness::parse_cpu_list(args->cpus);
@@ -74,8 +84,8 @@ Command add_bench_command(CLI::App& weft) {
             if (json_path.empty()) args->options.json_path = json_path = "/tmp/weft-bench-last.json";
             const int code = harness::run_benchmarks(args->options);
             if (code != 0) return code;
-            std::printf("\n%s", harness::summarize_benchmarks(harness::read_benchmark_json(json_path)).c_str());
-            return exit_ok;
+            std::printf("\n");
+            return report(json_path, args->chart);
           }});
 }
 

@@ -18,6 +18,7 @@ struct CompareArgs {
   std::string threshold = "5%";
   harness::CompareOptions options;
   bool json = false;
+  std::string chart;
 };
 
 int run_compare(const CompareArgs& args) {
@@ -29,6 +30,7 @@ int run_compare(const CompareArgs& args) {
   const std::string report = args.json ? harness::comparison_json(comparison, options)
                                        : harness::format_comparison(comparison, options);
   std::printf("%s", report.c_str());
+  if (!args.chart.empty()) harness::write_comparison_chart(comparison, options, args.chart);
   return comparison.regressed() ? exit_failed : exit_ok;
 }
 
@@ -49,6 +51,7 @@ Command add_compare_command(CLI::App& weft) {
                   "Fewer repetitions than this on a side: show the change but claim no significance")
       ->check(CLI::PositiveNumber)->capture_default_str();
   app->add_flag("--json", args->json, "Print the comparison as JSON");
+  app->add_option("--chart", args->chart, "Also draw each median's change as a PNG chart (gnuplot) here");
   return with_trace_option({app, [args] { return run_compare(*args); }});
 }
 

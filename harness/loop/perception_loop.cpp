@@ -11,6 +11,8 @@
 #include "weft/harness/depth_input.hpp"
 #include "weft/harness/profile.hpp"
 #include "weft/harness/progress.hpp"
+#include "weft/hw_emul/depth_renderer.hpp"
+#include "weft/hw_emul/named_scenes.hpp"
 
 namespace weft::harness {
 namespace {
@@ -30,6 +32,29 @@ void add_recorded(SceneFrames& scene, const std::string& path, double depth_scal
   const DepthInput input = load_depth_input(path, 0, 0, 0);
   scene.frames.push_back(frame_of(input.depth, depth_scale_m, cx, cy));
   scene.descriptions.push_back(input.description);
+}
+
+bool is_named_scene(const std::string& scene) {
+  for (const auto& named : hw_emul::named_scenes()) {
+    if (named.name == scene) return true;
+  }
+  return false;
+}
+
+// hw_emul's emulated camera on one of its named scenes: three noisy frames, each with its own noise seed.
+void add_rendered(SceneFrames& scene, const std::string& name, std::uint64_t seed) {
+  hw_emul::EmulatedRgbdCamera camera(hw_emul::make_named_scene(name, seed), seed);
+  for (int i = 0; i < 3; ++i) {
+    scene.frames.push_back(camera.capture().depth);
+    scene.descriptions.push_back("hw_emul scene " + name + ", seed " + std::to_string(seed) + ", frame " +
+                                 std::to_string(i + 1) + " (rendered)");
+  }
+}
+
+std::string scene_names() {
+  std::string names = "clopema, tum, synthetic";
+  for (const auto& named : hw_emul::named_scenes()) names += ", " + named.name;
+  return names;
 }
 
 std::vector<double> time_stage(const PerceptionStage& stage, const SceneFrames& scene, int repeats) {
@@ -70,8 +95,10 @@ SceneFrames load_scene(const std::string& scene, std::uint64_t seed) {
       frames.frames.push_back(frame_of(synthetic_depth(640, 480, s), 0.001, 320.0, 240.0));
       frames.descriptions.push_back("generated 640x480 frame, seed " + std::to_string(s));
     }
+  } else if (is_named_scene(scene)) {
+    add_rendered(frames, scene, seed);
   } else {
-    throw Error(ErrorCode::invalid_argument, "unknown scene '" + scene + "' (expected clopema, tum or synthetic)");
+    throw Error(ErrorCode::invalid_argument, "unknown scene '" + scene + "' (expected one of " + scene_names() + ")");
   }
   return frames;
 }

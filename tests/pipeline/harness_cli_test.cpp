@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
@@ -128,6 +129,59 @@ TEST(CompareCli, ARenamedBenchmarkIsVanishedAndNewNotCompared) {
   EXPECT_EQ(comparison["appeared"], nlohmann::json::array({"BM_Sort/fast/65536"}));
   EXPECT_EQ(verdict_of(comparison, "BM_Sort/fast/65536"), "not compared");
   EXPECT_EQ(comparison["changes"].size(), 3u);
+}
+
+// A PNG starts with these eight bytes; gnuplot writing one means the chart was really drawn.
+bool is_png(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::array<char, 8> magic{};
+  file.read(magic.data(), magic.size());
+  return file.gcount() == 8 && std::string(magic.data(), 8) == "\x89PNG\r\n\x1a\n";
+}
+
+TEST(CompareCli, ChartsTheChangesWithTheSlowdownMarked) {
+  write_json(scratch("base.json"), synthetic_run(1));
+  write_json(scratch("slow.json"), synthetic_run(2, "BM_Hash/4096", 1.25));
+  const fs::path chart = scratch("changes.png");
+  const CliRun r = run("compare " + scratch("base.json").string() + " " + scratch("slow.json").string() +
+                       " --chart " + chart.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(is_png(chart)) << r.output;
+  std::ifstream data(scratch("changes.dat"));
+  const std::string text((std::istreambuf_iterator<char>(data)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("SLOWER \"BM_Hash/4096\""), std::string::npos) << text;
+}
+
+// weft-named benchmarks: a simd run 4× faster than its reference and 2× faster than its peer.
+nlohmann::json weft_named_run() {
+  nlohmann::json benchmarks = nlohmann::json::array();
+  for (const auto& [name, ms] : std::vector<std::pair<std::string, double>>{
+           {"integral/reference/64x64/threads:1", 4.0},
+           {"integral/simd/64x64/threads:2", 1.0},
+           {"integral/opencv/64x64/threads:2", 2.0}}) {
+    for (int r = 0; r < 3; ++r) {
+      benchmarks.push_back({{"name", name}, {"run_name", name}, {"run_type", "iteration"},
+                            {"real_time", ms}, {"cpu_time", ms}, {"time_unit", "ms"}});
+    }
+  }
+  return {{"benchmarks", benchmarks}};
+}
+
+TEST(BenchCli, SummarizeDrawsTheSpeedupChart) {
+  write_json(scratch("weft.json"), weft_named_run());
+  const fs::path chart = scratch("speedups.png");
+  const CliRun r = run("bench --summarize " + scratch("weft.json").string() + " --chart " + chart.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("4.00× | 2.00× opencv"), std::string::npos) << r.output;
+  EXPECT_TRUE(is_png(chart)) << r.output;
+}
+
+TEST(BenchCli, AChartOfARunWithoutRatiosIsAClearError) {
+  write_json(scratch("plain.json"), synthetic_run(1));
+  const CliRun r = run("bench --summarize " + scratch("plain.json").string() + " --chart " +
+                       scratch("none.png").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no speed-up to chart"), std::string::npos) << r.output;
 }
 
 TEST(CompareCli, BadInputExitsTwo) {

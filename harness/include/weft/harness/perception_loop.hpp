@@ -21,7 +21,8 @@ struct PerceptionStage {
 std::vector<PerceptionStage> perception_stages();
 
 // The frames of a scene: "clopema" (two recorded CloPeMa frames, garments on a table), "tum" (a TUM RGB-D
-// office frame) or "synthetic" (three generated frames from `seed`). weft::Error for an unknown scene.
+// office frame), "synthetic" (three generated frames from `seed`) or any of hw_emul's named scenes (three
+// frames of its emulated camera, `seed` choosing the scene and the noise). weft::Error for an unknown scene.
 struct SceneFrames {
   std::vector<engine::DepthFrame> frames;
   std::vector<std::string> descriptions;
