@@ -25,7 +25,11 @@ add_library(weft_harness
   report/gnuplot.cpp
   report/speedup_chart.cpp
   profile/bandwidth.cpp
+  profile/finddd_workload.cpp
+  profile/frame_cloud.cpp
   profile/integral_workload.cpp
+  profile/normals_workload.cpp
+  profile/zhang_suen_workload.cpp
   profile/profile.cpp
   bench/mann_whitney.cpp
   bench/integral_bench.cpp

@@ -16,7 +16,10 @@
 namespace weft::harness {
 namespace {
 
-constexpr std::array<ProfiledHotPath, 1> hot_paths{{{"integral", integral_workload}}};
+constexpr std::array<ProfiledHotPath, 4> hot_paths{{{"integral", integral_workload},
+                                                    {"normals", normals_workload},
+                                                    {"finddd", finddd_workload},
+                                                    {"zhang_suen", zhang_suen_workload}}};
 
 const ProfiledHotPath& find_hot_path(const std::string& name) {
   std::string known;

@@ -250,6 +250,20 @@ TEST(ProfileCli, IntegralReportsThroughputAndBandwidthShareAndTraces) {
   EXPECT_TRUE(trace_has(trace, "weft profile"));
 }
 
+// Every profiled hot path runs on the real frame and its kernel calls show in the trace as "<hot path>/<backend>".
+TEST(ProfileCli, EveryHotPathRunsAndTracesItsKernel) {
+  for (const std::string hot_path : {"normals", "finddd", "zhang_suen"}) {
+    const fs::path trace = scratch("profile-" + hot_path + ".json");
+    const CliRun r = run("profile " + hot_path + " --seconds 0.2 --size 160x120 --trace " + trace.string());
+    ASSERT_EQ(r.exit_code, 0) << hot_path << "\n" << r.output;
+    EXPECT_NE(r.output.find("Mpixel/s"), std::string::npos) << r.output;
+    expect_valid_trace(trace);
+    EXPECT_TRUE(trace_has(trace, hot_path + "/simd") || trace_has(trace, hot_path + "/opencl") ||
+                trace_has(trace, hot_path + "/reference"))
+        << hot_path;
+  }
+}
+
 TEST(ProfileCli, BadInputExitsTwo) {
   EXPECT_EQ(run("profile nothing --seconds 0.1").exit_code, 2);
   EXPECT_EQ(run("profile integral --size 0x5").exit_code, 2);

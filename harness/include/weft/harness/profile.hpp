@@ -30,6 +30,9 @@ struct ProfiledHotPath {
 };
 std::span<const ProfiledHotPath> profiled_hot_paths();
 Workload integral_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
+Workload normals_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
+Workload finddd_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
+Workload zhang_suen_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
 
 struct ProfileOptions {
   std::string hot_path = "integral";
