@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "trace_option.hpp"
 #include "weft/harness/check.hpp"
 
 namespace weft::cli {
@@ -67,7 +68,7 @@ Command add_check_command(CLI::App& weft) {
   app->add_option("--threads", args->options.threads, "Threads for the fast backend (0: all cores)")
       ->check(CLI::NonNegativeNumber)->envname("WEFT_THREADS");
   app->add_flag("--json", args->json, "Print JSON instead of a table");
-  return {app, [args] {
+  return with_trace_option({app, [args] {
             std::vector<harness::CheckResult> results;
             bool all_passed = true;
             bool named_backend_skipped = false;  // a backend asked for by name must be able to run
@@ -82,7 +83,7 @@ Command add_check_command(CLI::App& weft) {
             else print_table(results);
             if (!all_passed) return exit_failed;
             return named_backend_skipped ? exit_bad_input : exit_ok;
-          }};
+          }});
 }
 
 }  // namespace weft::cli

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "trace_option.hpp"
 #include "weft/core/error.hpp"
 #include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/named_scenes.hpp"
@@ -39,7 +40,7 @@ Command add_scene_command(CLI::App& weft) {
   app->add_option("--out", args->out, "Output folder (created if missing)");
   app->add_flag("--exact", args->exact, "Noise-free depth (no sensor model)");
   app->add_flag("--list", args->list, "List the named scenes");
-  return {app, [args] {
+  return with_trace_option({app, [args] {
             if (args->list) return list_scenes();
             require(!args->name.empty() && !args->out.empty(), ErrorCode::invalid_argument,
                     "weft scene needs a scene name and --out DIR (or --list)");
@@ -52,7 +53,7 @@ Command add_scene_command(CLI::App& weft) {
             std::printf("wrote %s (seed %llu) to %s\n", args->name.c_str(),
                         static_cast<unsigned long long>(args->seed), args->out.c_str());
             return exit_ok;
-          }};
+          }});
 }
 
 }  // namespace weft::cli

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "trace_option.hpp"
 #include "weft/io/image_io.hpp"
 #include "weft/kernels/zhang_suen.hpp"
 
@@ -58,7 +59,7 @@ Command add_thin_command(CLI::App& weft) {
   app->add_flag("--invert", args->invert, "foreground = pixels equal to 0");
   app->add_option("--threads", args->threads, "threads for the simd backend (0: every core)")
       ->check(CLI::NonNegativeNumber);
-  return {app, [args] { return run_thin(*args); }};
+  return with_trace_option({app, [args] { return run_thin(*args); }});
 }
 
 }  // namespace weft::cli
