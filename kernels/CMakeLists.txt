@@ -19,6 +19,9 @@ add_library(weft_kernels
   src/normals.cpp
   src/normals_frame.cpp
   src/finddd.cpp
+  src/descriptor_pca_fit.cpp
+  src/descriptor_pca_file.cpp
+  src/descriptor_pca_project.cpp
   src/zhang_suen.cpp
   src/registry.cpp
   simd/simd_target.cpp

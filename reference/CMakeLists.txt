@@ -3,6 +3,7 @@ add_library(weft_reference
   src/integral.cpp
   src/normals.cpp
   src/finddd.cpp
+  src/descriptor_pca.cpp
   src/zhang_suen.cpp)
 add_library(weft::reference ALIAS weft_reference)
 target_include_directories(weft_reference PUBLIC

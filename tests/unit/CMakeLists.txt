@@ -5,6 +5,8 @@ weft_add_test(normals_test LABEL unit SOURCES normals_test.cpp LIBRARIES weft_ke
 weft_add_test(zhang_suen_test LABEL unit SOURCES zhang_suen_test.cpp LIBRARIES weft_kernels weft_harness)
 weft_add_test(contour_graph_test LABEL unit SOURCES contour_graph_test.cpp LIBRARIES weft_engine)
 weft_add_test(finddd_test LABEL unit SOURCES finddd_test.cpp LIBRARIES weft_kernels weft_harness)
+weft_add_test(descriptor_pca_test LABEL unit SOURCES descriptor_pca_test.cpp LIBRARIES weft_kernels weft_harness)
+weft_add_test(descriptor_clusters_test LABEL unit SOURCES descriptor_clusters_test.cpp LIBRARIES weft_engine weft_harness)
 weft_add_test(backend_test LABEL unit SOURCES backend_test.cpp LIBRARIES weft_kernels)
 weft_add_test(mann_whitney_test LABEL unit SOURCES mann_whitney_test.cpp LIBRARIES weft_harness)
 weft_add_test(compare_test LABEL unit SOURCES compare_test.cpp LIBRARIES weft_harness)
