@@ -16,6 +16,7 @@ add_library(weft_harness
   bench/instructions.cpp
   bench/progress_reporter.cpp
   common/depth_input.cpp
+  common/finddd_frame.cpp
   common/progress.cpp
   loop/latency_budgets.cpp
   loop/loop_chart.cpp
@@ -29,6 +30,8 @@ add_library(weft_harness
   bench/normals_bench.cpp
   bench/zhang_suen_bench.cpp
   bench/finddd_bench.cpp
+  bench/finddd_peers_bench.cpp
+  bench/finddd_pca_bench.cpp
   bench/hw_emul_bench.cpp)
 add_library(weft::harness ALIAS weft_harness)
 target_include_directories(weft_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -54,6 +57,7 @@ add_executable(weft
   cli/scene_command.cpp
   cli/compare_command.cpp
   cli/loop_command.cpp
+  cli/finddd_command.cpp
   cli/profile_command.cpp
   cli/trace_option.cpp)
 target_link_libraries(weft PRIVATE weft_harness weft_hw_emul CLI11::CLI11 nlohmann_json::nlohmann_json)

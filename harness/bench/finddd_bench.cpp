@@ -1,18 +1,20 @@
 // FINDDD benchmarks (seed 000 Table 2's setting: a dense 640×480 frame, s = 43, 4×4 sub-regions, o = 13 and
-// 41), every backend in the same run, dense and inside a 160×120 box (the collar box of the lapel search).
+// 41), every backend in the same run, dense and inside a 160×120 box (the collar box of the lapel search),
+// then PCL's FPFH and SHOT on the same frame (finddd_peers_bench.cpp). The input is the Table 2 frame's
+// normals (finddd_frame.hpp); normals are timed in normals_bench.cpp, not here.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "weft/harness/bench.hpp"
-#include "weft/harness/finddd_cases.hpp"
+#include "weft/harness/finddd_frame.hpp"
 #include "weft/kernels/finddd.hpp"
 #include "weft/kernels/registry.hpp"
 
 namespace weft::harness {
 namespace {
 
-constexpr int frame_width = 640, frame_height = 480;
+constexpr int frame_width = table2_width, frame_height = table2_height;
 
 struct Variant {
   int bins;
@@ -20,11 +22,12 @@ struct Variant {
   bool dense;
 };
 
-Image<float> bench_normals() {
-  CaseRandom random(42);
-  Image<float> normals = wrinkled_normals(frame_width, frame_height, 6.0, 37.0, 0.6);
-  punch_nan_holes(normals, random, 12, 15);
-  return normals;
+std::size_t valid_count(const Image<std::uint8_t>& valid) {
+  std::size_t n = 0;
+  for (int y = 0; y < valid.height(); ++y) {
+    for (int x = 0; x < valid.width(); ++x) n += valid.at(x, y);
+  }
+  return n;
 }
 
 std::string name(const std::string& backend, const Variant& v, int threads) {
@@ -34,7 +37,7 @@ std::string name(const std::string& backend, const Variant& v, int threads) {
 }
 
 void run(benchmark::State& state, Backend backend, Variant v, int threads) {
-  const Image<float> normals = bench_normals();
+  const Image<float>& normals = table2_frame().normals;
   finddd::Params params;
   params.orientation_bins = v.bins;
   Image<float> descriptors(v.box.width(), v.box.height(), params.descriptor_length());
@@ -51,6 +54,13 @@ void run(benchmark::State& state, Backend backend, Variant v, int threads) {
   }
   const double pixels = static_cast<double>(v.box.width()) * v.box.height();
   state.counters["descriptors_per_second"] = benchmark::Counter(pixels, benchmark::Counter::kIsIterationInvariantRate);
+  // Table 2's per-descriptor time counts the descriptors a frame yields (valid pixels), as the peers' rows do.
+  const double described = static_cast<double>(valid_count(valid));
+  using C = benchmark::Counter;
+  state.counters["descriptors"] = C(described);
+  state.counters["timed_descriptors"] = C(described);
+  state.counters["s_per_descriptor"] = C(described, C::kIsIterationInvariantRate | C::kInvert);
+  state.counters["frame_s"] = C(1.0, C::kIsIterationInvariantRate | C::kInvert);
   // The floor: the descriptor image written once.
   state.counters["bytes_per_second"] =
       benchmark::Counter(pixels * params.descriptor_length() * sizeof(float),
@@ -78,6 +88,8 @@ void register_finddd_benchmarks() {
       if (opencl_usable) add("opencl", Backend::opencl, v, all_cores);
     }
   }
+  register_finddd_pca_benchmarks();
+  register_finddd_peer_benchmarks();
 }
 
 }  // namespace weft::harness

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <set>
 #include <string>
 
 #include "cli_runner.hpp"
@@ -219,16 +220,21 @@ TEST(LoopCli, PrintsTheBudgetTableWritesJsonChartAndAValidTrace) {
 
   const auto json = read_json(json_path);
   int implemented = 0;
+  std::set<std::string> implemented_names;
   for (const auto& s : json["stages"]) {
     if (!s["implemented"].get<bool>()) {
       EXPECT_TRUE(s["wall_ms_median"].is_null()) << s.dump();
       continue;
     }
     ++implemented;
+    implemented_names.insert(s["stage"].get<std::string>());
     EXPECT_EQ(s["samples"], 4);  // two frames, two repeats
     EXPECT_GT(s["wall_ms_median"].get<double>(), 0.0);
   }
-  EXPECT_GE(implemented, 2);
+  EXPECT_GE(implemented, 4);
+  for (const char* stage : {"depth_to_cloud", "finddd_dense_o13", "finddd_dense_o41"}) {
+    EXPECT_EQ(implemented_names.count(stage), 1u) << stage;
+  }
 
   std::ifstream png(scratch("loop.png"), std::ios::binary);
   std::array<char, 4> magic{};

@@ -12,7 +12,9 @@ void register_benchmarks();
 void register_integral_benchmarks();
 void register_normals_benchmarks();
 void register_zhang_suen_benchmarks();
-void register_finddd_benchmarks();
+void register_finddd_benchmarks();  // with PCA and PCL peers (register_finddd_{pca,peer}_benchmarks)
+void register_finddd_pca_benchmarks();
+void register_finddd_peer_benchmarks();
 void register_hw_emul_benchmarks();
 
 // Records the machine and library versions in the benchmark JSON's "context" (bench_results/ relies on it).
