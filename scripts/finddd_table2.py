@@ -51,6 +51,15 @@ def rows(benchmarks):
     return found
 
 
+def contention_warning(context):
+    """A line saying whether the machine was busy when the run started (its 1-minute load vs its CPUs)."""
+    load, cpus = context.get("load_avg", [0])[0], context.get("num_cpus", 0)
+    if cpus and load > 0.5 * cpus:
+        return ("**Contended run**: the 1-minute load average was %.1f on %d CPUs when it started, so these "
+                "figures are slower than this machine can do; rerun on an idle machine.\n" % (load, cpus))
+    return "The machine was quiet when the run started (1-minute load %.1f on %s CPUs).\n" % (load, cpus)
+
+
 def table(data):
     found = rows(data["benchmarks"])
     context = data.get("context", {})
@@ -62,6 +71,7 @@ def table(data):
            "loading, normals and storing (the paper's include them; `weft bench normals` times normals)."
            % (context.get("date", "?"), context.get("num_cpus", "?"), context.get("mhz_per_cpu", "?"),
               context.get("load_avg", "?")), "",
+           contention_warning(context),
            "| descriptor | benchmark | paper: time (s) | paper: per desc. (ms) | here: time (s) | "
            "here: per desc. (ms) | descriptors | paper / here | FPFH here / this, per desc. |",
            "|---|---|---:|---:|---:|---:|---:|---:|---:|"]

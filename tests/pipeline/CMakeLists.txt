@@ -14,3 +14,13 @@ add_dependencies(harness_cli_test weft weft_benchmarks)
 weft_add_test(instructions_cli_test LABEL slow SOURCES instructions_cli_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
 target_compile_definitions(instructions_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(instructions_cli_test weft weft_benchmarks)
+# The Table 2 generator on the committed benchmark JSON: every descriptor of the paper's table gets a row.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME finddd_table2_script
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/finddd_table2.py
+            ${PROJECT_SOURCE_DIR}/bench_results/finddd_table2.json)
+  set_tests_properties(finddd_table2_script PROPERTIES LABELS pipeline
+    PASS_REGULAR_EXPRESSION "FINDDD \\(o = 13\\).*FINDDD \\(o = 41\\).*FPFH.*SHOT.*extrapolated"
+    FAIL_REGULAR_EXPRESSION "Not in this run|Traceback")
+endif()
