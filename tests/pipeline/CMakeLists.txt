@@ -5,9 +5,22 @@ add_dependencies(cli_test weft)
 weft_add_test(thin_cli_test LABEL pipeline SOURCES thin_cli_test.cpp LIBRARIES weft_kernels weft_io)
 target_compile_definitions(thin_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(thin_cli_test weft)
+weft_add_test(finddd_cli_test LABEL pipeline SOURCES finddd_cli_test.cpp LIBRARIES weft_kernels weft_io)
+target_compile_definitions(finddd_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
+add_dependencies(finddd_cli_test weft)
 weft_add_test(harness_cli_test LABEL pipeline SOURCES harness_cli_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
 target_compile_definitions(harness_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(harness_cli_test weft weft_benchmarks)
 weft_add_test(instructions_cli_test LABEL slow SOURCES instructions_cli_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
 target_compile_definitions(instructions_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(instructions_cli_test weft weft_benchmarks)
+# The Table 2 generator on the committed benchmark JSON: every descriptor of the paper's table gets a row.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME finddd_table2_script
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/finddd_table2.py
+            ${PROJECT_SOURCE_DIR}/bench_results/finddd_table2.json)
+  set_tests_properties(finddd_table2_script PROPERTIES LABELS pipeline
+    PASS_REGULAR_EXPRESSION "FINDDD \\(o = 13\\).*FINDDD \\(o = 41\\).*FPFH.*SHOT.*extrapolated"
+    FAIL_REGULAR_EXPRESSION "Not in this run|Traceback")
+endif()
