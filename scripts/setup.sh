@@ -10,7 +10,7 @@ packages=(
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   libcli11-dev nlohmann-json3-dev
   libbenchmark-dev libgtest-dev libgmock-dev
-  gnuplot-nox valgrind
+  gnuplot-nox valgrind python3
 )
 
 missing=()
