@@ -1,10 +1,10 @@
 // The perception stages that exist today, as `weft loop` runs them (perception_loop.hpp). Each is named as
 // its entry in bench_results/latency_budgets.json.
 #include "weft/harness/depth_input.hpp"
-#include "weft/harness/finddd_frame.hpp"
 #include "weft/harness/perception_loop.hpp"
 #include "weft/kernels/finddd.hpp"
 #include "weft/kernels/integral.hpp"
+#include "weft/kernels/normals.hpp"
 
 namespace weft::harness {
 namespace {
@@ -22,17 +22,45 @@ void depth_integral(const engine::DepthFrame& frame) {
   static_cast<void>(table);
 }
 
-// Seed 000 Table 2's work on a frame less its disk I/O: covariance normals, then dense FINDDD (s = 43, 4×4).
-void finddd_dense(const engine::DepthFrame& frame, int orientation_bins) {
-  const NormalFrame normals = normal_frame(frame);
-  finddd::Params params;
-  params.orientation_bins = orientation_bins;
-  const finddd::DescriptorImage descriptors = finddd::compute_dense(normals.normals.view(), params);
-  static_cast<void>(descriptors);
+// Buffers kept from frame to frame, as a robot's perception loop keeps them: a fresh descriptor image
+// (255 MB for o = 13, 805 MB for o = 41) per frame is mmap'd anew and its first-touch page faults, not
+// FINDDD, then dominate the stage on this VM.
+struct FindddBuffers {
+  Image<float> normals;
+  Image<float> descriptors;
+  Image<std::uint8_t> valid;
+};
+
+template <class T>
+void ensure_size(Image<T>& image, int width, int height, int planes) {
+  if (image.width() != width || image.height() != height || image.planes() != planes) {
+    image = Image<T>(width, height, planes);
+  }
 }
 
-void finddd_dense_o13(const engine::DepthFrame& frame) { finddd_dense(frame, 13); }
-void finddd_dense_o41(const engine::DepthFrame& frame) { finddd_dense(frame, 41); }
+// Seed 000 Table 2's work on a frame less its disk I/O: covariance normals, then dense FINDDD (s = 43, 4×4).
+void finddd_dense(const engine::DepthFrame& frame, int orientation_bins, FindddBuffers& buffers) {
+  const OrganizedCloud cloud = engine::to_cloud(frame);
+  const int w = cloud.width(), h = cloud.height();
+  finddd::Params params;
+  params.orientation_bins = orientation_bins;
+  ensure_size(buffers.normals, w, h, normals::normal_planes);
+  ensure_size(buffers.descriptors, w, h, params.descriptor_length());
+  ensure_size(buffers.valid, w, h, 1);
+  normals::compute(cloud, normals::NormalParams{}, buffers.normals.view());
+  finddd::compute_in_box(buffers.normals.view(), finddd::PixelBox{0, 0, w, h}, params, buffers.descriptors.view(),
+                         buffers.valid.view());
+}
+
+void finddd_dense_o13(const engine::DepthFrame& frame) {
+  static FindddBuffers buffers;
+  finddd_dense(frame, 13, buffers);
+}
+
+void finddd_dense_o41(const engine::DepthFrame& frame) {
+  static FindddBuffers buffers;
+  finddd_dense(frame, 41, buffers);
+}
 
 }  // namespace
 
