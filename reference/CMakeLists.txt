@@ -9,3 +9,6 @@ target_include_directories(weft_reference PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(weft_reference PUBLIC weft_core)
 weft_set_warnings(weft_reference)
+# The ridge filter is defined by separate IEEE multiplies and adds (kernels/include/weft/kernels/ridge.hpp).
+target_sources(weft_reference PRIVATE src/ridge.cpp)
+set_property(SOURCE src/ridge.cpp APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)

@@ -11,6 +11,7 @@
 #include "../opencl/finddd_opencl.hpp"
 #include "../opencl/integral_opencl.hpp"
 #include "../opencl/normals_opencl.hpp"
+#include "../opencl/ridge_opencl.hpp"
 #include "../opencl/zhang_suen_opencl.hpp"
 #include "../simd/simd_target.hpp"
 #include "weft/core/error.hpp"
@@ -37,6 +38,7 @@ BackendStatus opencl_status(HotPath hot_path) {
     case HotPath::normals: usable = opencl::normals_supported(detail); break;
     case HotPath::finddd: usable = opencl::finddd_supported(detail); break;
     case HotPath::zhang_suen: usable = opencl::zhang_suen_supported(detail); break;
+    case HotPath::ridge: usable = opencl::ridge_supported(detail); break;
   }
   return {hot_path, Backend::opencl, usable, detail};
 }

@@ -1,0 +1,108 @@
+// Cross-check of the ridge filter: every plane bit-exact against the reference, and the same non-maxima
+// suppression and pruned points, on random height maps at two thread counts each.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <string>
+
+#include "weft/core/error.hpp"
+#include "weft/harness/check.hpp"
+#include "weft/harness/ridge_cases.hpp"
+#include "weft/kernels/ridge.hpp"
+#include "weft/kernels/ridge_points.hpp"
+
+namespace weft::harness {
+namespace {
+
+struct Outcome {
+  Image<float> maps;
+  std::vector<ridge::RidgePoint> points;
+  Image<std::uint8_t> ridges;
+  std::optional<ErrorCode> error;
+};
+
+Outcome run(const HeightCase& input, Backend backend, int threads) {
+  ExecutionContext ctx;
+  ctx.backend = backend;
+  ctx.threads = threads;
+  Outcome outcome;
+  try {
+    outcome.maps = ridge::filter(input.view, ridge::Params{input.sigmas}, ctx);
+    outcome.ridges = ridge::suppress_non_maxima(outcome.maps.view());
+    outcome.points = ridge::prune(outcome.maps.view(), outcome.ridges.view());
+  } catch (const Error& e) {
+    outcome.error = e.code();
+  }
+  return outcome;
+}
+
+const char* plane_name(int plane) {
+  static const char* names[] = {"response", "normal_x", "normal_y", "sigma"};
+  return names[plane];
+}
+
+void fail(CheckResult& result, const std::string& why) {
+  if (result.passed) result.failure = why;
+  result.passed = false;
+}
+
+void compare_maps(const Image<float>& e, const Image<float>& a, CheckResult& result, const std::string& where) {
+  for (int p = 0; p < ridge::plane_count; ++p) {
+    for (int y = 0; y < e.height(); ++y) {
+      for (int x = 0; x < e.width(); ++x) {
+        const float ev = e.at(x, y, p), av = a.at(x, y, p);
+        if (std::memcmp(&ev, &av, sizeof(float)) == 0) continue;
+        const double diff = std::fabs(static_cast<double>(av) - ev);
+        result.max_abs_error = std::max(result.max_abs_error, diff);
+        if (ev != 0) result.max_rel_error = std::max(result.max_rel_error, diff / std::fabs(ev));
+        fail(result, where + ": " + plane_name(p) + " (" + std::to_string(x) + "," + std::to_string(y) +
+                         ") = " + std::to_string(av) + ", reference " + std::to_string(ev));
+      }
+    }
+  }
+}
+
+bool same_points(const std::vector<ridge::RidgePoint>& a, const std::vector<ridge::RidgePoint>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const ridge::RidgePoint& p, const ridge::RidgePoint& q) {
+    return p.x == q.x && p.y == q.y && p.response == q.response && p.sigma == q.sigma;
+  });
+}
+
+void compare(const Outcome& expected, const Outcome& actual, CheckResult& result, const std::string& where) {
+  if (expected.error != actual.error) return fail(result, where + ": error outcome differs from the reference");
+  if (expected.error) return;
+  compare_maps(expected.maps, actual.maps, result, where);
+  if (!(expected.ridges == actual.ridges)) fail(result, where + ": non-maxima suppression differs from the reference");
+  if (!same_points(expected.points, actual.points)) {
+    fail(result, where + ": " + std::to_string(actual.points.size()) + " pruned points, reference " +
+                     std::to_string(expected.points.size()) + " (or they differ)");
+  }
+}
+
+void check_case(Backend backend, const CheckOptions& options, int index, CheckResult& result) {
+  CaseRandom random(options.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(index));
+  const HeightCase input = random_height_case(random, case_size(random, index));
+  const std::string where = "case " + std::to_string(index) + " (" + input.description + ")";
+  const Outcome expected = run(input, Backend::reference, 1);
+  // The same backend at two thread counts: the result must not depend on how the rows were shared.
+  for (int threads : {options.threads, 1 + index % 3}) {
+    compare(expected, run(input, backend, threads), result, where + " threads " + std::to_string(threads));
+  }
+}
+
+}  // namespace
+
+CheckResult check_ridge(Backend backend, const CheckOptions& options) {
+  CheckResult result;
+  result.hot_path = HotPath::ridge;
+  result.backend = backend;
+  result.tolerance = "bit-exact (response, normal, sigma planes; identical NMS and pruned points)";
+  for (int index = 0; index < options.cases; ++index) {
+    check_case(backend, options, index, result);
+    ++result.cases;
+  }
+  return result;
+}
+
+}  // namespace weft::harness

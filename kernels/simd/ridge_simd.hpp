@@ -1,0 +1,56 @@
+// simd backend of the multiscale ridge filter: each step of the spec as a row kernel vectorized across x,
+// compiled per ISA, and a schedule that shares rows among threads.
+#pragma once
+
+#include <vector>
+
+#include "simd_target.hpp"
+#include "weft/core/image.hpp"
+
+namespace weft::simd {
+
+// The gradient planes and one row of the structure matrix that step 5 of the spec reads.
+struct RidgeResponseRow {
+  const float* gx;   // whole W×H planes, rows packed
+  const float* gy;
+  const float* jxx;  // row y of the smoothed products
+  const float* jxy;
+  const float* jyy;
+  float* response;   // row y of the four output planes, updated where this scale is better (step 6)
+  float* normal_x;
+  float* normal_y;
+  float* sigma_out;
+  int width;
+  int height;
+  int y;
+  float sigma;
+};
+
+struct RidgeKernels {
+  // Step 1 along a row: out[x] = w0·in[x] + Σ_{k=1..r} wk·(in[x−k] + in[x+k]), x ∈ [0, width), where
+  // `padded` points at in[−r] (r replicated pixels on each side).
+  void (*smooth_row)(const float* padded, float* out, int width, const float* w, int radius);
+  // Step 1 down the columns: rows[j] is row y − r + j (already clamped), out the same sum over rows.
+  void (*smooth_column)(const float* const* rows, float* out, int width, const float* w, int radius);
+  // Steps 2–3 for one row: Sobel slopes and their products, from the smoothed rows above, at and below.
+  void (*sobel_row)(const float* above, const float* row, const float* below, int width, float* gx, float* gy,
+                    float* gxx, float* gxy, float* gyy);
+  // Steps 4–6 for one row.
+  void (*response_row)(const RidgeResponseRow& row);
+};
+
+// One definition per target, in ridge_simd_kernels.hpp.
+namespace sse4_2 {
+RidgeKernels ridge_kernels();
+}
+namespace avx2 {
+RidgeKernels ridge_kernels();
+}
+namespace avx512 {
+RidgeKernels ridge_kernels();
+}
+
+// The backend entry: the function of kernels/include/weft/kernels/ridge.hpp on up to `threads` threads.
+void ridge(ConstImageView<float> height, ImageView<float> maps, const std::vector<float>& sigmas, int threads);
+
+}  // namespace weft::simd
