@@ -30,6 +30,7 @@ add_library(weft_harness
   bench/integral_bench.cpp
   bench/normals_bench.cpp
   bench/zhang_suen_bench.cpp
+  bench/ridge_bench.cpp
   bench/finddd_bench.cpp
   bench/hw_emul_bench.cpp)
 add_library(weft::harness ALIAS weft_harness)

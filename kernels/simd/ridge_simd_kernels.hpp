@@ -95,19 +95,38 @@ void sobel_row(const float* above, const float* row, const float* below, int wid
   }
 }
 
-// Step 5's bilinear sample of `plane` at positions already clamped into the image.
-Batch bilinear(const float* plane, Batch px, Batch py, int width, int height) {
+// Lanes of `plane` at `index`: the ISA's gather instruction where it has one (xsimd 8 emulates AVX-512's
+// with scalar loads, which profiled as the filter's largest cost).
+Batch gather(const float* plane, IntBatch index) {
+#if defined(__AVX512F__)
+  return _mm512_i32gather_ps(index, plane, 4);
+#elif defined(__AVX2__)
+  return _mm256_i32gather_ps(plane, index, 4);
+#else
+  return Batch::gather(plane, index);
+#endif
+}
+
+struct Slopes {
+  Batch gx, gy;
+};
+
+// Step 5's bilinear samples of both gradient planes at positions already clamped into the image.
+Slopes bilinear(const float* gx, const float* gy, Batch px, Batch py, int width, int height) {
   const Batch fx = xsimd::floor(px), fy = xsimd::floor(py);
   const IntBatch x0 = xsimd::batch_cast<std::int32_t>(fx), y0 = xsimd::batch_cast<std::int32_t>(fy);
   const IntBatch x1 = xsimd::min(x0 + IntBatch(1), IntBatch(width - 1));
   const IntBatch y1 = xsimd::min(y0 + IntBatch(1), IntBatch(height - 1));
   const Batch tx = px - fx, ty = py - fy;
   const IntBatch r0 = y0 * IntBatch(width), r1 = y1 * IntBatch(width);
-  const Batch v00 = Batch::gather(plane, r0 + x0), v10 = Batch::gather(plane, r0 + x1);
-  const Batch v01 = Batch::gather(plane, r1 + x0), v11 = Batch::gather(plane, r1 + x1);
-  const Batch a = v00 + tx * (v10 - v00);
-  const Batch b = v01 + tx * (v11 - v01);
-  return a + ty * (b - a);
+  const IntBatch i00 = r0 + x0, i10 = r0 + x1, i01 = r1 + x0, i11 = r1 + x1;
+  const auto sample = [&](const float* plane) {
+    const Batch v00 = gather(plane, i00), v10 = gather(plane, i10), v01 = gather(plane, i01), v11 = gather(plane, i11);
+    const Batch a = v00 + tx * (v10 - v00);
+    const Batch b = v01 + tx * (v11 - v01);
+    return a + ty * (b - a);
+  };
+  return {sample(gx), sample(gy)};
 }
 
 // Steps 4–6 for the `lanes` pixels starting at x; `j*` and the map pointers address those pixels.
@@ -131,8 +150,10 @@ void response_lanes(const RidgeResponseRow& r, int x, const float* jxx, const fl
   const Batch max_x(static_cast<float>(r.width - 1)), max_y(static_cast<float>(r.height - 1));
   const Batch xl = smaller(pos(xs - ox), max_x), yl = smaller(pos(ys - oy), max_y);
   const Batch xr = smaller(pos(xs + ox), max_x), yr = smaller(pos(ys + oy), max_y);
-  const Batch sl = bilinear(r.gx, xl, yl, r.width, r.height) * nx + bilinear(r.gy, xl, yl, r.width, r.height) * ny;
-  const Batch sr = bilinear(r.gx, xr, yr, r.width, r.height) * nx + bilinear(r.gy, xr, yr, r.width, r.height) * ny;
+  const Slopes left = bilinear(r.gx, r.gy, xl, yl, r.width, r.height);
+  const Slopes right = bilinear(r.gx, r.gy, xr, yr, r.width, r.height);
+  const Batch sl = left.gx * nx + left.gy * ny;
+  const Batch sr = right.gx * nx + right.gy * ny;
   const Batch value = sigma * smaller(pos(sl), pos(Batch(-1.0f) * sr));
 
   const Batch best = Batch::load_unaligned(response);

@@ -27,10 +27,12 @@ void validate_heights(ConstImageView<float> height) {
   for (int y = 0; y < height.height; ++y) {
     const float* row = height.row(y);
     for (int x = 0; x < height.width; ++x) {
-      // NaN is a documented hole; anything else must be a finite height within the bound.
-      require(std::isnan(row[x]) || std::fabs(row[x]) <= max_abs_height, ErrorCode::invalid_argument,
-              "ridge filter input (" + std::to_string(x) + "," + std::to_string(y) + ") = " + std::to_string(row[x]) +
-                  " is infinite or beyond ±" + std::to_string(max_abs_height));
+      // NaN is a documented hole; anything else must be a finite height within the bound. The message is
+      // built only for the offending pixel.
+      if (std::isnan(row[x]) || std::fabs(row[x]) <= max_abs_height) continue;
+      throw Error(ErrorCode::invalid_argument, "ridge filter input (" + std::to_string(x) + "," + std::to_string(y) +
+                                                   ") = " + std::to_string(row[x]) + " is infinite or beyond ±" +
+                                                   std::to_string(max_abs_height));
     }
   }
 }

@@ -134,7 +134,29 @@ void scale_into(const Plane& h, float sigma, ImageView<float> maps) {
   }
 }
 
+Plane plane_of(ConstImageView<float> in) {
+  Plane p(in.width, in.height);
+  for (int y = 0; y < in.height; ++y) std::copy_n(in.row(y), in.width, &p.at(0, y));
+  return p;
+}
+
+Image<float> image_of(const Plane& p) {
+  Image<float> image(p.width, p.height);
+  std::copy(p.values.begin(), p.values.end(), image.data());
+  return image;
+}
+
 }  // namespace
+
+Image<float> ridge_gaussian(ConstImageView<float> in, float sigma) {
+  return image_of(smooth(plane_of(in), gaussian_half_kernel(sigma)));
+}
+
+void ridge_sobel(ConstImageView<float> smoothed, Image<float>& gx, Image<float>& gy) {
+  const Gradients g = sobel(plane_of(smoothed));
+  gx = image_of(g.gx);
+  gy = image_of(g.gy);
+}
 
 void ridge(ConstImageView<float> height, ImageView<float> maps, const std::vector<float>& sigmas) {
   Plane h(height.width, height.height);
