@@ -1,9 +1,18 @@
 # engine/: perception stages and planners built on the kernels; the robot loop and its hardware interfaces.
 add_library(weft_engine
   src/contour_graph.cpp
-  src/depth_frame.cpp)
+  src/depth_frame.cpp
+  src/table_plane.cpp
+  src/graspability.cpp
+  src/texture_segmentation.cpp
+  src/region_order.cpp
+  src/workspace_box.cpp
+  src/grasp_attempts.cpp
+  src/pile_pickup.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(weft_engine PUBLIC weft_kernels)
 weft_set_warnings(weft_engine)
+# Texture segmentation: Gabor filters (imgproc) and Felzenszwalb–Huttenlocher (ximgproc).
+target_link_libraries(weft_engine PRIVATE ${OpenCV_LIBS} ${WEFT_OPENCV_XIMGPROC})

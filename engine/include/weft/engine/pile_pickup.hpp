@@ -1,0 +1,47 @@
+// Picking one garment from a pile (seed 002 §III): table plane and height map, multiscale ridges, sparse
+// ridge points, virtual-gripper graspability, texture segments, region order and reachability, giving the
+// ranked grasps that the robot tries (with grasp_attempts.hpp's check) top to bottom.
+#pragma once
+
+#include <vector>
+
+#include "weft/engine/depth_frame.hpp"
+#include "weft/engine/graspability.hpp"
+#include "weft/engine/region_order.hpp"
+#include "weft/engine/table_plane.hpp"
+#include "weft/engine/texture_segmentation.hpp"
+#include "weft/engine/workspace_box.hpp"
+#include "weft/kernels/backend.hpp"
+#include "weft/kernels/ridge.hpp"
+#include "weft/kernels/ridge_points.hpp"
+
+namespace weft::engine {
+
+struct PileGraspParams {
+  TablePlaneParams table;
+  ridge::Params ridge;
+  float min_ridge_response_m = 0.002f;  // non-maxima with a weaker response are not ridges
+  ridge::PruneParams prune;
+  GraspabilityParams graspability;      // its metres_per_pixel is replaced by the table's (distance / fx)
+  TextureSegmentationParams texture;
+  int region_border_px = 6;
+  WorkspaceBox workspace;
+};
+
+struct PileGraspSelection {
+  TablePlane table;
+  Image<float> height;                     // metres above the table, NaN where the sensor had nothing
+  Image<float> ridge_maps;                 // weft::ridge::filter's planes
+  Image<std::uint8_t> ridges;              // after non-maxima suppression
+  std::vector<ridge::RidgePoint> points;   // pruned candidates
+  Segmentation segments;
+  std::vector<RankedGrasp> grasps;         // reachable, in the order to try them
+  int unreachable = 0;                     // ranked candidates outside the workspace box
+};
+
+// The whole selection on one frame. `texture` is the image to segment (grey levels of the RGB image, same
+// size as the depth); when it is empty the height map is segmented instead (a depth-only sensor).
+PileGraspSelection select_pile_grasps(const DepthFrame& frame, ConstImageView<float> texture,
+                                      const PileGraspParams& params = {}, const ExecutionContext& ctx = {});
+
+}  // namespace weft::engine

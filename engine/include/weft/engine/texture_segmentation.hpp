@@ -1,0 +1,32 @@
+// Texture segmentation of the pile (seed 002 §III-C): Gabor filter-bank magnitudes over several
+// wavelengths and orientations as the pixel features of Felzenszwalb–Huttenlocher graph segmentation
+// (OpenCV contrib's ximgproc::segmentation::GraphSegmentation, which takes any number of channels).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "weft/core/image.hpp"
+
+namespace weft::engine {
+
+struct TextureSegmentationParams {
+  std::vector<double> wavelengths_px{4.0, 8.0, 16.0};  // Gabor wavelengths at the working resolution
+  int orientations = 4;                               // evenly spaced over 180°
+  double working_scale = 0.5;                         // features and graph at this fraction of the size
+  double graph_sigma = 0.5;                           // FH pre-smoothing
+  float graph_k = 400.0f;                             // FH scale: larger gives larger regions
+  int min_region_px = 150;                            // at the working resolution
+};
+
+struct Segmentation {
+  Image<std::int32_t> labels;  // full resolution, 0 … count − 1
+  int count = 0;
+};
+
+// Segments `intensity` (one plane; NaN counts as 0). The intensity is rescaled to [0, 255] first so the
+// FH scale does not depend on its unit (grey levels or metres of height). Throws weft::Error for an empty
+// input or parameters out of range.
+Segmentation segment_texture(ConstImageView<float> intensity, const TextureSegmentationParams& params = {});
+
+}  // namespace weft::engine
