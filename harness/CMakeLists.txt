@@ -18,6 +18,7 @@ add_library(weft_harness
   bench/instructions.cpp
   bench/progress_reporter.cpp
   common/depth_input.cpp
+  common/pickup_overlay.cpp
   common/progress.cpp
   loop/latency_budgets.cpp
   loop/loop_chart.cpp
@@ -31,6 +32,7 @@ add_library(weft_harness
   bench/normals_bench.cpp
   bench/zhang_suen_bench.cpp
   bench/ridge_bench.cpp
+  bench/pile_pickup_bench.cpp
   bench/finddd_bench.cpp
   bench/hw_emul_bench.cpp)
 add_library(weft::harness ALIAS weft_harness)
@@ -54,6 +56,7 @@ add_executable(weft
   cli/bench_command.cpp
   cli/check_command.cpp
   cli/thin_command.cpp
+  cli/pickup_command.cpp
   cli/scene_command.cpp
   cli/compare_command.cpp
   cli/loop_command.cpp

@@ -1,6 +1,7 @@
 // The perception stages that exist today, as `weft loop` runs them (perception_loop.hpp). Each is named as
 // its entry in bench_results/latency_budgets.json.
 #include "weft/harness/depth_input.hpp"
+#include "weft/engine/pile_pickup.hpp"
 #include "weft/harness/perception_loop.hpp"
 #include "weft/kernels/integral.hpp"
 
@@ -20,10 +21,17 @@ void depth_integral(const engine::DepthFrame& frame) {
   static_cast<void>(table);
 }
 
+// The whole pick-up grasp selection of seed 002 §III on a depth-only frame (segments from the height map).
+void pile_grasp_point(const engine::DepthFrame& frame) {
+  const engine::PileGraspSelection selection = engine::select_pile_grasps(frame, ConstImageView<float>{});
+  static_cast<void>(selection);
+}
+
 }  // namespace
 
 std::vector<PerceptionStage> perception_stages() {
-  return {{"depth_to_cloud", depth_to_cloud}, {"depth_integral", depth_integral}};
+  return {{"depth_to_cloud", depth_to_cloud}, {"depth_integral", depth_integral},
+          {"pile_grasp_point", pile_grasp_point}};
 }
 
 }  // namespace weft::harness

@@ -20,8 +20,8 @@ struct TablePlane {
 
 struct TablePlaneParams {
   float inlier_distance_m = 0.01f;  // a point within this of a hypothesis supports it
-  int iterations = 200;             // hypotheses drawn (three distinct valid points each)
-  int sample_stride = 3;            // hypotheses are scored on every stride-th row and column
+  int iterations = 100;             // hypotheses drawn (three valid points each)
+  int sample_stride = 4;            // hypotheses are scored on every stride-th row and column
   std::uint64_t seed = 1;           // same seed → same plane, to the bit
 };
 

@@ -11,12 +11,14 @@
 namespace weft::engine {
 
 struct TextureSegmentationParams {
-  std::vector<double> wavelengths_px{4.0, 8.0, 16.0};  // Gabor wavelengths at the working resolution
-  int orientations = 4;                               // evenly spaced over 180°
-  double working_scale = 0.5;                         // features and graph at this fraction of the size
-  double graph_sigma = 0.5;                           // FH pre-smoothing
-  float graph_k = 400.0f;                             // FH scale: larger gives larger regions
-  int min_region_px = 150;                            // at the working resolution
+  // Garments are tens of centimetres across, so texture is segmented at a quarter of the frame's size
+  // (measured: at half size the Gabor bank alone took most of the pick-up budget).
+  std::vector<double> wavelengths_px{3.0, 6.0, 12.0};  // Gabor wavelengths at the working resolution
+  int orientations = 4;                                // evenly spaced over 180°
+  double working_scale = 0.25;                         // features and graph at this fraction of the size
+  double graph_sigma = 0.5;                            // FH pre-smoothing
+  float graph_k = 400.0f;                              // FH scale: larger gives larger regions
+  int min_region_px = 60;                              // at the working resolution
 };
 
 struct Segmentation {
