@@ -8,6 +8,8 @@ add_library(weft_harness
   check/normals_check.cpp
   check/zhang_suen_cases.cpp
   check/zhang_suen_check.cpp
+  check/ridge_cases.cpp
+  check/ridge_check.cpp
   check/random_cases.cpp
   bench/bench.cpp
   bench/bench_results.cpp
@@ -17,6 +19,7 @@ add_library(weft_harness
   bench/progress_reporter.cpp
   common/depth_input.cpp
   common/finddd_frame.cpp
+  common/pickup_overlay.cpp
   common/progress.cpp
   loop/latency_budgets.cpp
   loop/loop_chart.cpp
@@ -36,6 +39,8 @@ add_library(weft_harness
   bench/integral_bench.cpp
   bench/normals_bench.cpp
   bench/zhang_suen_bench.cpp
+  bench/ridge_bench.cpp
+  bench/pile_pickup_bench.cpp
   bench/finddd_bench.cpp
   bench/finddd_peers_bench.cpp
   bench/finddd_pca_bench.cpp
@@ -61,6 +66,7 @@ add_executable(weft
   cli/bench_command.cpp
   cli/check_command.cpp
   cli/thin_command.cpp
+  cli/pickup_command.cpp
   cli/scene_command.cpp
   cli/compare_command.cpp
   cli/loop_command.cpp

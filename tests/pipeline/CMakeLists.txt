@@ -24,3 +24,6 @@ if(Python3_Interpreter_FOUND)
     PASS_REGULAR_EXPRESSION "FINDDD \\(o = 13\\).*FINDDD \\(o = 41\\).*FPFH.*SHOT.*extrapolated"
     FAIL_REGULAR_EXPRESSION "Not in this run|Traceback")
 endif()
+weft_add_test(pickup_cli_test LABEL pipeline SOURCES pickup_cli_test.cpp LIBRARIES weft_io)
+target_compile_definitions(pickup_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
+add_dependencies(pickup_cli_test weft)
