@@ -1,6 +1,7 @@
 # engine/: perception stages and planners built on the kernels; the robot loop and its hardware interfaces.
 add_library(weft_engine
   src/contour_graph.cpp
+  src/simple_cycles.cpp
   src/depth_frame.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC

@@ -4,6 +4,7 @@ weft_add_test(integral_test LABEL unit SOURCES integral_test.cpp LIBRARIES weft_
 weft_add_test(normals_test LABEL unit SOURCES normals_test.cpp LIBRARIES weft_kernels weft_harness)
 weft_add_test(zhang_suen_test LABEL unit SOURCES zhang_suen_test.cpp LIBRARIES weft_kernels weft_harness)
 weft_add_test(contour_graph_test LABEL unit SOURCES contour_graph_test.cpp LIBRARIES weft_engine)
+weft_add_test(simple_cycles_test LABEL unit SOURCES simple_cycles_test.cpp LIBRARIES weft_engine)
 weft_add_test(finddd_test LABEL unit SOURCES finddd_test.cpp LIBRARIES weft_kernels weft_harness)
 weft_add_test(backend_test LABEL unit SOURCES backend_test.cpp LIBRARIES weft_kernels)
 weft_add_test(mann_whitney_test LABEL unit SOURCES mann_whitney_test.cpp LIBRARIES weft_harness)
