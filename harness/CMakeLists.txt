@@ -8,6 +8,8 @@ add_library(weft_harness
   check/normals_check.cpp
   check/zhang_suen_cases.cpp
   check/zhang_suen_check.cpp
+  check/normal_edge_cases.cpp
+  check/normal_edges_check.cpp
   check/random_cases.cpp
   bench/bench.cpp
   bench/bench_results.cpp
@@ -28,6 +30,7 @@ add_library(weft_harness
   bench/integral_bench.cpp
   bench/normals_bench.cpp
   bench/zhang_suen_bench.cpp
+  bench/normal_edges_bench.cpp
   bench/finddd_bench.cpp
   bench/hw_emul_bench.cpp)
 add_library(weft::harness ALIAS weft_harness)

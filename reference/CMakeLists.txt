@@ -3,9 +3,12 @@ add_library(weft_reference
   src/integral.cpp
   src/normals.cpp
   src/finddd.cpp
-  src/zhang_suen.cpp)
+  src/zhang_suen.cpp
+  src/normal_edges.cpp)
 add_library(weft::reference ALIAS weft_reference)
 target_include_directories(weft_reference PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(weft_reference PUBLIC weft_core)
 weft_set_warnings(weft_reference)
+# Normal-based edges are defined by separate IEEE products and sums (normal_edges.hpp): no FMA contraction.
+set_property(SOURCE src/normal_edges.cpp APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)

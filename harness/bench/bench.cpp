@@ -21,6 +21,7 @@ void register_benchmarks() {
   register_integral_benchmarks();
   register_normals_benchmarks();
   register_zhang_suen_benchmarks();
+  register_normal_edges_benchmarks();
   register_finddd_benchmarks();
   register_hw_emul_benchmarks();
 }

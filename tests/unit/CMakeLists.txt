@@ -3,6 +3,7 @@ weft_add_test(io_test LABEL unit SOURCES io_test.cpp LIBRARIES weft_io ${PCL_LIB
 weft_add_test(integral_test LABEL unit SOURCES integral_test.cpp LIBRARIES weft_kernels weft_harness)
 weft_add_test(normals_test LABEL unit SOURCES normals_test.cpp LIBRARIES weft_kernels weft_harness)
 weft_add_test(zhang_suen_test LABEL unit SOURCES zhang_suen_test.cpp LIBRARIES weft_kernels weft_harness)
+weft_add_test(normal_edges_test LABEL unit SOURCES normal_edges_test.cpp LIBRARIES weft_kernels)
 weft_add_test(contour_graph_test LABEL unit SOURCES contour_graph_test.cpp LIBRARIES weft_engine)
 weft_add_test(simple_cycles_test LABEL unit SOURCES simple_cycles_test.cpp LIBRARIES weft_engine)
 weft_add_test(finddd_test LABEL unit SOURCES finddd_test.cpp LIBRARIES weft_kernels weft_harness)
