@@ -2,6 +2,11 @@
 add_library(weft_engine
   src/contour_graph.cpp
   src/simple_cycles.cpp
+  src/skeleton_cleanup.cpp
+  src/edge_cleanup.cpp
+  src/boundary_criteria.cpp
+  src/contour_polygon.cpp
+  src/boundary_component.cpp
   src/depth_frame.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC
