@@ -54,6 +54,7 @@ add_executable(weft
   cli/bench_command.cpp
   cli/check_command.cpp
   cli/thin_command.cpp
+  cli/boundary_command.cpp
   cli/scene_command.cpp
   cli/compare_command.cpp
   cli/loop_command.cpp

@@ -19,6 +19,7 @@ struct Command {
 Command add_backends_command(CLI::App& weft);
 Command add_check_command(CLI::App& weft);
 Command add_thin_command(CLI::App& weft);
+Command add_boundary_command(CLI::App& weft);
 Command add_bench_command(CLI::App& weft);
 Command add_scene_command(CLI::App& weft);
 Command add_compare_command(CLI::App& weft);

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
       weft::cli::add_backends_command(weft),
       weft::cli::add_check_command(weft),
       weft::cli::add_thin_command(weft),
+      weft::cli::add_boundary_command(weft),
       weft::cli::add_bench_command(weft),
       weft::cli::add_scene_command(weft),
       weft::cli::add_compare_command(weft),

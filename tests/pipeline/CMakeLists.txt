@@ -13,3 +13,6 @@ target_compile_definitions(instructions_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE
 add_dependencies(instructions_cli_test weft weft_benchmarks)
 weft_add_test(boundary_component_test LABEL pipeline SOURCES boundary_component_test.cpp
   LIBRARIES weft_engine weft_hw_emul ${OpenCV_LIBS})
+weft_add_test(boundary_cli_test LABEL pipeline SOURCES boundary_cli_test.cpp LIBRARIES weft_io)
+target_compile_definitions(boundary_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
+add_dependencies(boundary_cli_test weft)
