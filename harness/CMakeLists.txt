@@ -31,6 +31,7 @@ add_library(weft_harness
   bench/normals_bench.cpp
   bench/zhang_suen_bench.cpp
   bench/normal_edges_bench.cpp
+  bench/boundary_bench.cpp
   bench/finddd_bench.cpp
   bench/hw_emul_bench.cpp)
 add_library(weft::harness ALIAS weft_harness)

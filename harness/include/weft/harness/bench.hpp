@@ -13,6 +13,7 @@ void register_integral_benchmarks();
 void register_normals_benchmarks();
 void register_zhang_suen_benchmarks();
 void register_normal_edges_benchmarks();
+void register_boundary_benchmarks();
 void register_finddd_benchmarks();
 void register_hw_emul_benchmarks();
 
