@@ -8,6 +8,7 @@ add_library(weft_engine
   src/contour_polygon.cpp
   src/boundary_component.cpp
   src/boundary_grasp.cpp
+  src/pickup_grasp.cpp
   src/depth_frame.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC

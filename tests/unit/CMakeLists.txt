@@ -8,6 +8,7 @@ weft_add_test(contour_graph_test LABEL unit SOURCES contour_graph_test.cpp LIBRA
 weft_add_test(simple_cycles_test LABEL unit SOURCES simple_cycles_test.cpp LIBRARIES weft_engine)
 weft_add_test(boundary_steps_test LABEL unit SOURCES boundary_steps_test.cpp LIBRARIES weft_engine)
 weft_add_test(boundary_grasp_test LABEL unit SOURCES boundary_grasp_test.cpp LIBRARIES weft_engine)
+weft_add_test(pickup_grasp_test LABEL unit SOURCES pickup_grasp_test.cpp LIBRARIES weft_engine)
 weft_add_test(finddd_test LABEL unit SOURCES finddd_test.cpp LIBRARIES weft_kernels weft_harness)
 weft_add_test(backend_test LABEL unit SOURCES backend_test.cpp LIBRARIES weft_kernels)
 weft_add_test(mann_whitney_test LABEL unit SOURCES mann_whitney_test.cpp LIBRARIES weft_harness)
