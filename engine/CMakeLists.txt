@@ -9,7 +9,15 @@ add_library(weft_engine
   src/region_order.cpp
   src/workspace_box.cpp
   src/grasp_attempts.cpp
-  src/pile_pickup.cpp)
+  src/pile_pickup.cpp
+  src/simple_cycles.cpp
+  src/skeleton_cleanup.cpp
+  src/edge_cleanup.cpp
+  src/boundary_criteria.cpp
+  src/contour_polygon.cpp
+  src/boundary_component.cpp
+  src/boundary_grasp.cpp
+  src/pickup_grasp.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

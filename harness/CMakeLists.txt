@@ -10,6 +10,8 @@ add_library(weft_harness
   check/zhang_suen_check.cpp
   check/ridge_cases.cpp
   check/ridge_check.cpp
+  check/normal_edge_cases.cpp
+  check/normal_edges_check.cpp
   check/random_cases.cpp
   bench/bench.cpp
   bench/bench_results.cpp
@@ -41,6 +43,8 @@ add_library(weft_harness
   bench/zhang_suen_bench.cpp
   bench/ridge_bench.cpp
   bench/pile_pickup_bench.cpp
+  bench/normal_edges_bench.cpp
+  bench/boundary_bench.cpp
   bench/finddd_bench.cpp
   bench/finddd_peers_bench.cpp
   bench/finddd_pca_bench.cpp
@@ -67,6 +71,7 @@ add_executable(weft
   cli/check_command.cpp
   cli/thin_command.cpp
   cli/pickup_command.cpp
+  cli/boundary_command.cpp
   cli/scene_command.cpp
   cli/compare_command.cpp
   cli/loop_command.cpp

@@ -26,6 +26,7 @@ add_library(weft_kernels
   src/zhang_suen.cpp
   src/ridge.cpp
   src/ridge_points.cpp
+  src/normal_edges.cpp
   src/registry.cpp
   simd/simd_target.cpp
   simd/integral_simd.cpp
@@ -33,12 +34,14 @@ add_library(weft_kernels
   simd/finddd_simd.cpp
   simd/zhang_suen_simd.cpp
   simd/ridge_simd.cpp
+  simd/normal_edges_simd.cpp
   opencl/opencl_runtime.cpp
   opencl/integral_opencl.cpp
   opencl/normals_opencl.cpp
   opencl/finddd_opencl.cpp
   opencl/zhang_suen_opencl.cpp
-  opencl/ridge_opencl.cpp)
+  opencl/ridge_opencl.cpp
+  opencl/normal_edges_opencl.cpp)
 add_library(weft::kernels ALIAS weft_kernels)
 target_include_directories(weft_kernels
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
@@ -62,6 +65,12 @@ foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
   set_property(SOURCE ${CMAKE_CURRENT_BINARY_DIR}/simd/ridge_simd_${simd_target}.cpp
     APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off -fno-math-errno)
 endforeach()
+weft_add_simd_kernels(weft_kernels normal_edges)
+# Normal-based edges are defined by separate IEEE products and sums (normal_edges.hpp): no FMA contraction.
+foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
+  set_property(SOURCE ${CMAKE_CURRENT_BINARY_DIR}/simd/normal_edges_simd_${simd_target}.cpp
+    APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
+endforeach()
 weft_embed_opencl(weft_kernels opencl/integral.cl opencl/normals.cl opencl/finddd.cl opencl/zhang_suen.cl
-  opencl/ridge.cl)
+  opencl/ridge.cl opencl/normal_edges.cl)
 weft_set_warnings(weft_kernels)

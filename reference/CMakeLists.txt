@@ -4,7 +4,8 @@ add_library(weft_reference
   src/normals.cpp
   src/finddd.cpp
   src/descriptor_pca.cpp
-  src/zhang_suen.cpp)
+  src/zhang_suen.cpp
+  src/normal_edges.cpp)
 add_library(weft::reference ALIAS weft_reference)
 target_include_directories(weft_reference PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
@@ -13,3 +14,5 @@ weft_set_warnings(weft_reference)
 # The ridge filter is defined by separate IEEE multiplies and adds (kernels/include/weft/kernels/ridge.hpp).
 target_sources(weft_reference PRIVATE src/ridge.cpp)
 set_property(SOURCE src/ridge.cpp APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
+# Normal-based edges are defined by separate IEEE products and sums (normal_edges.hpp): no FMA contraction.
+set_property(SOURCE src/normal_edges.cpp APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)

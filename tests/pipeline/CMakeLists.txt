@@ -27,3 +27,8 @@ endif()
 weft_add_test(pickup_cli_test LABEL pipeline SOURCES pickup_cli_test.cpp LIBRARIES weft_io)
 target_compile_definitions(pickup_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(pickup_cli_test weft)
+weft_add_test(boundary_component_test LABEL pipeline SOURCES boundary_component_test.cpp
+  LIBRARIES weft_engine weft_hw_emul ${OpenCV_LIBS})
+weft_add_test(boundary_cli_test LABEL pipeline SOURCES boundary_cli_test.cpp LIBRARIES weft_io)
+target_compile_definitions(boundary_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
+add_dependencies(boundary_cli_test weft)

@@ -17,6 +17,8 @@ void register_finddd_pca_benchmarks();
 void register_finddd_peer_benchmarks();
 void register_ridge_benchmarks();
 void register_pile_pickup_benchmarks();
+void register_normal_edges_benchmarks();
+void register_boundary_benchmarks();
 void register_hw_emul_benchmarks();
 
 // Records the machine and library versions in the benchmark JSON's "context" (bench_results/ relies on it).
