@@ -1,9 +1,17 @@
 # engine/: perception stages and planners built on the kernels; the robot loop and its hardware interfaces.
 add_library(weft_engine
   src/contour_graph.cpp
-  src/depth_frame.cpp)
+  src/depth_frame.cpp
+  src/mesh_scaling.cpp
+  src/fast_sweeping.cpp
+  src/exact_closest_points.cpp
+  src/rigid_icp.cpp
+  src/nonrigid_registration.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(weft_engine PUBLIC weft_kernels)
+# Embree answers the exact closest-point queries of distance-field registration (exact_closest_points.cpp).
+find_package(embree 3 REQUIRED)
+target_link_libraries(weft_engine PRIVATE embree OpenMP::OpenMP_CXX)
 weft_set_warnings(weft_engine)

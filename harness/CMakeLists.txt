@@ -8,6 +8,8 @@ add_library(weft_harness
   check/normals_check.cpp
   check/zhang_suen_cases.cpp
   check/zhang_suen_check.cpp
+  check/icp_cases.cpp
+  check/icp_check.cpp
   check/random_cases.cpp
   bench/bench.cpp
   bench/bench_results.cpp

@@ -1,0 +1,173 @@
+// ICP correspondence kernels, written once and compiled per SIMD target (see cmake/WeftSimd.cmake), each
+// into its own namespace (weft::simd::sse4_2, ::avx2, ::avx512). Built with -ffp-contract=off: the function
+// is defined by separate IEEE multiplies and adds (kernels/include/weft/kernels/icp.hpp).
+#pragma once
+
+#if !defined(WEFT_SIMD_ARCH) || !defined(WEFT_SIMD_NAMESPACE)
+#error "icp_simd_kernels.hpp is included only by the per-target translation units"
+#endif
+
+// GCC 12 reports -W(maybe-)uninitialized inside avx512fintrin.h for the gathers: its _mm512_undefined_*()
+// is the deliberate self-initialisation `__m512i __Y = __Y`. Silenced for this translation unit only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <xsimd/xsimd.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "icp_simd.hpp"
+
+namespace weft::simd::WEFT_SIMD_NAMESPACE {
+namespace {
+
+using Floats = xsimd::batch<float, WEFT_SIMD_ARCH>;
+using Ints = xsimd::batch<std::int32_t, WEFT_SIMD_ARCH>;
+constexpr int lanes = static_cast<int>(Floats::size);
+
+// The lower cell corner along one axis: (p − origin)·inverse_spacing clamped to [0, n − 2], truncated.
+Ints cell(Floats p, float origin, float inverse_spacing, int n) {
+  const Floats u = xsimd::min(xsimd::max((p - Floats(origin)) * Floats(inverse_spacing), Floats(0.0f)),
+                              Floats(static_cast<float>(n - 2)));
+  return xsimd::to_int(u);  // truncation, exact for the non-negative u
+}
+
+// The scalar form, for the tail of the vertex range: exactly the reference.
+void correspond_one(const IcpFieldView& f, const float* v, const float* r, const float* t, std::int32_t* grid_point,
+                    float* closest, float* distance) {
+  float p[3];
+  for (int k = 0; k < 3; ++k) p[k] = ((r[3 * k] * v[0] + r[3 * k + 1] * v[1]) + r[3 * k + 2] * v[2]) + t[k];
+  if (std::isnan(p[0]) || std::isnan(p[1]) || std::isnan(p[2])) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    *grid_point = -1;
+    closest[0] = closest[1] = closest[2] = *distance = nan;
+    return;
+  }
+  const int points[3] = {f.nx, f.ny, f.nz};
+  int c[3];
+  for (int k = 0; k < 3; ++k) {
+    const float u = std::min(std::max((p[k] - f.origin[k]) * f.inverse_spacing, 0.0f), static_cast<float>(points[k] - 2));
+    c[k] = static_cast<int>(u);
+  }
+  const int base = (c[2] * f.ny + c[1]) * f.nx + c[0];
+  int chosen_corner = 0;
+  float best = 0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const int i = base + (corner & 1) + ((corner >> 1) & 1) * f.nx + (corner >> 2) * f.nx * f.ny;
+    const float ex = p[0] - f.closest_x[i], ey = p[1] - f.closest_y[i], ez = p[2] - f.closest_z[i];
+    const float d2 = (ex * ex + ey * ey) + ez * ez;
+    if (corner == 0 || d2 < best) {
+      best = d2;
+      chosen_corner = corner;
+    }
+  }
+  const int at[3] = {c[0] + (chosen_corner & 1), c[1] + ((chosen_corner >> 1) & 1), c[2] + (chosen_corner >> 2)};
+  const int chosen = (at[2] * f.ny + at[1]) * f.nx + at[0];
+  *grid_point = chosen;
+  const float q[3] = {f.closest_x[chosen], f.closest_y[chosen], f.closest_z[chosen]};
+  float e[3];
+  for (int k = 0; k < 3; ++k) e[k] = (f.origin[k] + f.spacing * static_cast<float>(at[k])) - q[k];
+  const float l2 = (e[0] * e[0] + e[1] * e[1]) + e[2] * e[2];
+  if (!(l2 > f.min_normal_squared)) {  // a grid point on the surface: no tangent plane
+    for (int k = 0; k < 3; ++k) closest[k] = q[k];
+    *distance = std::sqrt(best);
+    return;
+  }
+  const float l = std::sqrt(l2);
+  const float n[3] = {e[0] / l, e[1] / l, e[2] / l};
+  const float s = ((p[0] - q[0]) * n[0] + (p[1] - q[1]) * n[1]) + (p[2] - q[2]) * n[2];
+  for (int k = 0; k < 3; ++k) closest[k] = p[k] - s * n[k];
+  *distance = std::abs(s);
+}
+
+// `lanes` vertices from j on: gathers of the interleaved source, eight corners each gathered from the
+// three planes, the running minimum kept per lane with the corner that holds it.
+void correspond_batch(const IcpFieldView& f, const float* source, const float* r, const float* t, int j,
+                      std::int32_t* grid_point, float* closest, float* distance) {
+  alignas(64) std::int32_t offsets[lanes];
+  for (int l = 0; l < lanes; ++l) offsets[l] = 3 * (j + l);
+  const Ints from = Ints::load_aligned(offsets);
+  const Floats vx = Floats::gather(source, from), vy = Floats::gather(source + 1, from), vz = Floats::gather(source + 2, from);
+  Floats p[3];
+  for (int k = 0; k < 3; ++k) p[k] = ((Floats(r[3 * k]) * vx + Floats(r[3 * k + 1]) * vy) + Floats(r[3 * k + 2]) * vz) + Floats(t[k]);
+  const auto valid = (p[0] == p[0]) && (p[1] == p[1]) && (p[2] == p[2]);
+  for (auto& q : p) q = xsimd::select(valid, q, Floats(0.0f));  // invalid lanes compute on 0 and are replaced
+
+  const Ints cx = cell(p[0], f.origin[0], f.inverse_spacing, f.nx), cy = cell(p[1], f.origin[1], f.inverse_spacing, f.ny),
+             cz = cell(p[2], f.origin[2], f.inverse_spacing, f.nz);
+  const Ints base = (cz * Ints(f.ny) + cy) * Ints(f.nx) + cx;
+  Floats best(0.0f), best_corner(0.0f), qx(0.0f), qy(0.0f), qz(0.0f);
+  for (int corner = 0; corner < 8; ++corner) {
+    const Ints i = base + Ints((corner & 1) + ((corner >> 1) & 1) * f.nx + (corner >> 2) * f.nx * f.ny);
+    const Floats x = Floats::gather(f.closest_x, i), y = Floats::gather(f.closest_y, i),
+                 z = Floats::gather(f.closest_z, i);
+    const Floats ex = p[0] - x, ey = p[1] - y, ez = p[2] - z;
+    const Floats d2 = (ex * ex + ey * ey) + ez * ez;
+    if (corner == 0) {  // corner 0 is always taken, whatever its d² (the reference's first candidate)
+      best = d2;
+      qx = x, qy = y, qz = z;
+      continue;
+    }
+    const auto better = d2 < best;
+    best = xsimd::select(better, d2, best);
+    best_corner = xsimd::select(better, Floats(static_cast<float>(corner)), best_corner);
+    qx = xsimd::select(better, x, qx);
+    qy = xsimd::select(better, y, qy);
+    qz = xsimd::select(better, z, qz);
+  }
+  const Ints k = xsimd::to_int(best_corner);
+  const Ints at[3] = {cx + (k & Ints(1)), cy + ((k >> 1) & Ints(1)), cz + (k >> 2)};
+  const Ints chosen = (at[2] * Ints(f.ny) + at[1]) * Ints(f.nx) + at[0];
+
+  // The tangent plane at q, its normal from the chosen grid point (icp.hpp).
+  const Floats q[3] = {qx, qy, qz};
+  Floats e[3];
+  for (int a = 0; a < 3; ++a) e[a] = (Floats(f.origin[a]) + Floats(f.spacing) * xsimd::to_float(at[a])) - q[a];
+  const Floats l2 = (e[0] * e[0] + e[1] * e[1]) + e[2] * e[2];
+  const auto has_plane = l2 > Floats(f.min_normal_squared);
+  const Floats length = xsimd::sqrt(l2);
+  const Floats n[3] = {e[0] / length, e[1] / length, e[2] / length};
+  const Floats s = ((p[0] - q[0]) * n[0] + (p[1] - q[1]) * n[1]) + (p[2] - q[2]) * n[2];
+  qx = xsimd::select(has_plane, p[0] - s * n[0], qx);
+  qy = xsimd::select(has_plane, p[1] - s * n[1], qy);
+  qz = xsimd::select(has_plane, p[2] - s * n[2], qz);
+  const Floats d = xsimd::select(has_plane, xsimd::abs(s), xsimd::sqrt(best));
+
+  alignas(64) float out_x[lanes], out_y[lanes], out_z[lanes], out_d[lanes], out_valid[lanes];
+  qx.store_aligned(out_x);
+  qy.store_aligned(out_y);
+  qz.store_aligned(out_z);
+  d.store_aligned(out_d);
+  xsimd::select(valid, Floats(1.0f), Floats(0.0f)).store_aligned(out_valid);
+  chosen.store_unaligned(grid_point + j);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int l = 0; l < lanes; ++l) {
+    float* c = closest + 3 * static_cast<std::ptrdiff_t>(j + l);
+    const bool ok = out_valid[l] != 0.0f;
+    c[0] = ok ? out_x[l] : nan;
+    c[1] = ok ? out_y[l] : nan;
+    c[2] = ok ? out_z[l] : nan;
+    distance[j + l] = ok ? out_d[l] : nan;
+    if (!ok) grid_point[j + l] = -1;
+  }
+}
+
+void correspond(const IcpFieldView& field, const float* source, const float* r, const float* t, int first, int count,
+                std::int32_t* grid_point, float* closest, float* distance) {
+  const int end = first + count;
+  int j = first;
+  for (; j + lanes <= end; j += lanes) correspond_batch(field, source, r, t, j, grid_point, closest, distance);
+  for (; j < end; ++j) {
+    correspond_one(field, source + 3 * static_cast<std::ptrdiff_t>(j), r, t, grid_point + j,
+                   closest + 3 * static_cast<std::ptrdiff_t>(j), distance + j);
+  }
+}
+
+}  // namespace
+
+IcpKernels icp_kernels() { return {&correspond}; }
+
+}  // namespace weft::simd::WEFT_SIMD_NAMESPACE
+
+#pragma GCC diagnostic pop
