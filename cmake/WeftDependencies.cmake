@@ -20,7 +20,7 @@ find_package(nlohmann_json 3 REQUIRED)
 if(NOT TARGET MPI::MPI_C)
   add_library(MPI::MPI_C INTERFACE IMPORTED)
 endif()
-find_package(PCL 1.13 REQUIRED COMPONENTS common io features)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io features registration)
 
 if(WEFT_BUILD_HARNESS)
   find_package(CLI11 REQUIRED)

@@ -6,7 +6,8 @@ add_library(weft_engine
   src/fast_sweeping.cpp
   src/exact_closest_points.cpp
   src/rigid_icp.cpp
-  src/nonrigid_registration.cpp)
+  src/nonrigid_registration.cpp
+  src/registration.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -31,7 +31,9 @@ add_library(weft_harness
   bench/normals_bench.cpp
   bench/zhang_suen_bench.cpp
   bench/finddd_bench.cpp
-  bench/hw_emul_bench.cpp)
+  bench/hw_emul_bench.cpp
+  bench/icp_workload.cpp
+  bench/icp_bench.cpp)
 add_library(weft::harness ALIAS weft_harness)
 target_include_directories(weft_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(weft_harness
@@ -57,6 +59,7 @@ add_executable(weft
   cli/compare_command.cpp
   cli/loop_command.cpp
   cli/profile_command.cpp
+  cli/register_command.cpp
   cli/trace_option.cpp)
 target_link_libraries(weft PRIVATE weft_harness weft_hw_emul CLI11::CLI11 nlohmann_json::nlohmann_json)
 weft_set_warnings(weft)
@@ -66,5 +69,7 @@ target_link_libraries(weft_benchmarks PRIVATE weft_harness benchmark::benchmark)
 weft_set_warnings(weft_benchmarks)
 # cv::ximgproc::thinning, the peer of the Zhang-Suen benchmarks (zhang_suen_bench.cpp).
 target_link_libraries(weft_harness PRIVATE ${WEFT_OPENCV_XIMGPROC})
+# pcl::IterativeClosestPoint, the peer of the ICP benchmarks (icp_bench.cpp, icp_workload.cpp).
+target_link_libraries(weft_harness PRIVATE pcl_registration)
 # `weft thin` reads and writes PNGs (thin_command.cpp).
 target_link_libraries(weft PRIVATE weft_io)

@@ -23,6 +23,7 @@ void register_benchmarks() {
   register_zhang_suen_benchmarks();
   register_finddd_benchmarks();
   register_hw_emul_benchmarks();
+  register_icp_benchmarks();
 }
 
 void add_benchmark_context() {

@@ -11,3 +11,7 @@ add_dependencies(harness_cli_test weft weft_benchmarks)
 weft_add_test(instructions_cli_test LABEL slow SOURCES instructions_cli_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
 target_compile_definitions(instructions_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(instructions_cli_test weft weft_benchmarks)
+weft_add_test(register_cli_test LABEL pipeline SOURCES register_cli_test.cpp
+  LIBRARIES weft_engine weft_harness weft_io nlohmann_json::nlohmann_json)
+target_compile_definitions(register_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
+add_dependencies(register_cli_test weft)

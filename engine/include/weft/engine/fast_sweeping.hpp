@@ -13,7 +13,7 @@ namespace weft::engine {
 struct FastSweepingOptions {
   int seed_band_cells = 1;  // seeds: grid points within this many cells of a triangle's bounding box
   int sweep_rounds = 1;     // rounds of the 8 orderings; one reaches every grid point from the seeds
-  int threads = 0;          // seeding threads (0: every core); the result does not depend on it
+  int threads = 0;          // threads for seeding and sweeps (0: every core); the result does not depend on it
 };
 
 // The field on `grid` around `target` (weft::validate'd, at least one triangle). Every grid point gets

@@ -14,6 +14,7 @@ void register_normals_benchmarks();
 void register_zhang_suen_benchmarks();
 void register_finddd_benchmarks();
 void register_hw_emul_benchmarks();
+void register_icp_benchmarks();
 
 // Records the machine and library versions in the benchmark JSON's "context" (bench_results/ relies on it).
 void add_benchmark_context();
