@@ -1,6 +1,7 @@
 // Fast sweeping of closest points (Zhao 2005; Tsai 2002's closest-point form): seed, then sweep.
 #include "weft/engine/fast_sweeping.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>

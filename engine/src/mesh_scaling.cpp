@@ -1,6 +1,7 @@
 // Area-weighted centre and representative size of a mesh, seed 003 eqs. (6) and (7).
 #include "weft/engine/mesh_scaling.hpp"
 
+#include <Eigen/Geometry>
 #include <string>
 
 #include "weft/core/error.hpp"

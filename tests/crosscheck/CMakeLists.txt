@@ -15,3 +15,5 @@ add_test(NAME weft_check_all COMMAND weft check all --backend all --cases 40 --s
 set_tests_properties(weft_check_all PROPERTIES LABELS crosscheck)
 add_test(NAME weft_check_all_500 COMMAND weft check all --backend all --cases 500 --seed 8)
 set_tests_properties(weft_check_all_500 PROPERTIES LABELS slow)
+weft_add_test(icp_crosscheck_test LABEL crosscheck SOURCES icp_crosscheck_test.cpp
+  LIBRARIES weft_kernels weft_engine weft_harness)
