@@ -7,7 +7,10 @@ add_library(weft_engine
   src/exact_closest_points.cpp
   src/rigid_icp.cpp
   src/nonrigid_registration.cpp
-  src/registration.cpp)
+  src/registration.cpp
+  src/regrasp_objective.cpp
+  src/regrasp_point.cpp
+  src/ir_scan_refinement.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
