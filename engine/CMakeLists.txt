@@ -17,13 +17,25 @@ add_library(weft_engine
   src/contour_polygon.cpp
   src/boundary_component.cpp
   src/boundary_grasp.cpp
-  src/pickup_grasp.cpp)
+  src/pickup_grasp.cpp
+  src/mesh_scaling.cpp
+  src/fast_sweeping.cpp
+  src/exact_closest_points.cpp
+  src/rigid_icp.cpp
+  src/nonrigid_registration.cpp
+  src/registration.cpp
+  src/regrasp_objective.cpp
+  src/regrasp_point.cpp
+  src/ir_scan_refinement.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(weft_engine PUBLIC weft_kernels)
 # cv::kmeans clusters dense descriptors (descriptor_clusters.cpp).
 target_link_libraries(weft_engine PRIVATE ${OpenCV_LIBS})
+# Embree answers the exact closest-point queries of distance-field registration (exact_closest_points.cpp).
+find_package(embree 3 REQUIRED)
+target_link_libraries(weft_engine PRIVATE embree OpenMP::OpenMP_CXX)
 weft_set_warnings(weft_engine)
 # Texture segmentation: Gabor filters (imgproc) and Felzenszwalb–Huttenlocher (ximgproc).
 target_link_libraries(weft_engine PRIVATE ${OpenCV_LIBS} ${WEFT_OPENCV_XIMGPROC})

@@ -5,6 +5,8 @@ add_library(weft_core
   core/src/gaussian_kernel.cpp
   core/src/orientation_bins.cpp
   core/src/mesh.cpp
+  core/src/distance_field.cpp
+  core/src/closest_point_triangle.cpp
   core/src/point_cloud.cpp
   core/src/trace.cpp)
 add_library(weft::core ALIAS weft_core)
@@ -27,6 +29,7 @@ add_library(weft_kernels
   src/ridge.cpp
   src/ridge_points.cpp
   src/normal_edges.cpp
+  src/icp.cpp
   src/registry.cpp
   simd/simd_target.cpp
   simd/integral_simd.cpp
@@ -35,13 +38,15 @@ add_library(weft_kernels
   simd/zhang_suen_simd.cpp
   simd/ridge_simd.cpp
   simd/normal_edges_simd.cpp
+  simd/icp_simd.cpp
   opencl/opencl_runtime.cpp
   opencl/integral_opencl.cpp
   opencl/normals_opencl.cpp
   opencl/finddd_opencl.cpp
   opencl/zhang_suen_opencl.cpp
   opencl/ridge_opencl.cpp
-  opencl/normal_edges_opencl.cpp)
+  opencl/normal_edges_opencl.cpp
+  opencl/icp_opencl.cpp)
 add_library(weft::kernels ALIAS weft_kernels)
 target_include_directories(weft_kernels
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
@@ -71,6 +76,12 @@ foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
   set_property(SOURCE ${CMAKE_CURRENT_BINARY_DIR}/simd/normal_edges_simd_${simd_target}.cpp
     APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
 endforeach()
+weft_add_simd_kernels(weft_kernels icp)
+# ICP correspondences are defined by separate IEEE multiplies and adds (icp.hpp): no FMA contraction.
+foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
+  set_property(SOURCE ${CMAKE_CURRENT_BINARY_DIR}/simd/icp_simd_${simd_target}.cpp
+    APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
+endforeach()
 weft_embed_opencl(weft_kernels opencl/integral.cl opencl/normals.cl opencl/finddd.cl opencl/zhang_suen.cl
-  opencl/ridge.cl opencl/normal_edges.cl)
+  opencl/ridge.cl opencl/normal_edges.cl opencl/icp.cl)
 weft_set_warnings(weft_kernels)

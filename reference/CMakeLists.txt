@@ -5,7 +5,10 @@ add_library(weft_reference
   src/finddd.cpp
   src/descriptor_pca.cpp
   src/zhang_suen.cpp
-  src/normal_edges.cpp)
+  src/normal_edges.cpp
+  src/icp.cpp)
+# ICP correspondences are defined by separate IEEE multiplies and adds (kernels/.../icp.hpp).
+set_property(SOURCE src/icp.cpp APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
 add_library(weft::reference ALIAS weft_reference)
 target_include_directories(weft_reference PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

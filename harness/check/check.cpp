@@ -23,6 +23,7 @@ CheckResult check(HotPath hot_path, Backend backend, const CheckOptions& options
     case HotPath::zhang_suen: return check_zhang_suen(backend, options);
     case HotPath::ridge: return check_ridge(backend, options);
     case HotPath::normal_edges: return check_normal_edges(backend, options);
+    case HotPath::icp: return check_icp(backend, options);
   }
   throw Error(ErrorCode::invalid_argument, "no checker for hot path " + std::string(to_string(hot_path)));
 }

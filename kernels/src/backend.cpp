@@ -27,6 +27,7 @@ std::string_view to_string(HotPath hot_path) {
     case HotPath::zhang_suen: return "zhang_suen";
     case HotPath::ridge: return "ridge";
     case HotPath::normal_edges: return "normal_edges";
+    case HotPath::icp: return "icp";
   }
   return "?";
 }

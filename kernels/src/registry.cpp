@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "../opencl/finddd_opencl.hpp"
+#include "../opencl/icp_opencl.hpp"
 #include "../opencl/integral_opencl.hpp"
 #include "../opencl/normal_edges_opencl.hpp"
 #include "../opencl/normals_opencl.hpp"
@@ -41,6 +42,7 @@ BackendStatus opencl_status(HotPath hot_path) {
     case HotPath::zhang_suen: usable = opencl::zhang_suen_supported(detail); break;
     case HotPath::ridge: usable = opencl::ridge_supported(detail); break;
     case HotPath::normal_edges: usable = opencl::normal_edges_supported(detail); break;
+    case HotPath::icp: usable = opencl::icp_supported(detail); break;
   }
   return {hot_path, Backend::opencl, usable, detail};
 }

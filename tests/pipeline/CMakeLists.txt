@@ -32,3 +32,7 @@ weft_add_test(boundary_component_test LABEL pipeline SOURCES boundary_component_
 weft_add_test(boundary_cli_test LABEL pipeline SOURCES boundary_cli_test.cpp LIBRARIES weft_io)
 target_compile_definitions(boundary_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(boundary_cli_test weft)
+weft_add_test(register_cli_test LABEL pipeline SOURCES register_cli_test.cpp
+  LIBRARIES weft_engine weft_harness weft_io nlohmann_json::nlohmann_json)
+target_compile_definitions(register_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
+add_dependencies(register_cli_test weft)

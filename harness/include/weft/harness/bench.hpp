@@ -20,6 +20,7 @@ void register_pile_pickup_benchmarks();
 void register_normal_edges_benchmarks();
 void register_boundary_benchmarks();
 void register_hw_emul_benchmarks();
+void register_icp_benchmarks();
 
 // Records the machine and library versions in the benchmark JSON's "context" (bench_results/ relies on it).
 void add_benchmark_context();

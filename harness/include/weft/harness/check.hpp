@@ -38,5 +38,6 @@ CheckResult check_normals(Backend backend, const CheckOptions& options);
 CheckResult check_zhang_suen(Backend backend, const CheckOptions& options);
 CheckResult check_ridge(Backend backend, const CheckOptions& options);
 CheckResult check_normal_edges(Backend backend, const CheckOptions& options);
+CheckResult check_icp(Backend backend, const CheckOptions& options);
 
 }  // namespace weft::harness

@@ -14,9 +14,10 @@ enum class Backend { reference, simd, opencl };
 inline constexpr std::array<Backend, 3> all_backends{Backend::reference, Backend::simd, Backend::opencl};
 
 // Every hot path weft accelerates. Adding one: a value here, its name in backend.cpp, its needs in registry.cpp.
-enum class HotPath { integral, zhang_suen, finddd, normals, ridge, normal_edges };
-inline constexpr std::array<HotPath, 6> all_hot_paths{HotPath::integral, HotPath::zhang_suen, HotPath::finddd,
-                                                      HotPath::normals, HotPath::ridge, HotPath::normal_edges};
+enum class HotPath { integral, zhang_suen, finddd, normals, ridge, normal_edges, icp };
+inline constexpr std::array<HotPath, 7> all_hot_paths{HotPath::integral, HotPath::zhang_suen, HotPath::finddd,
+                                                      HotPath::normals, HotPath::ridge, HotPath::normal_edges,
+                                                      HotPath::icp};
 
 std::string_view to_string(Backend backend);
 std::string_view to_string(HotPath hot_path);
