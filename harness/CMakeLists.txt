@@ -50,7 +50,6 @@ add_library(weft_harness
   bench/finddd_bench.cpp
   bench/finddd_peers_bench.cpp
   bench/finddd_pca_bench.cpp
-  bench/hw_emul_bench.cpp)
   bench/hw_emul_bench.cpp
   bench/icp_workload.cpp
   bench/icp_bench.cpp)
