@@ -60,6 +60,8 @@ add_executable(weft
   cli/loop_command.cpp
   cli/profile_command.cpp
   cli/register_command.cpp
+  cli/regrasp_command.cpp
+  cli/read_surface.cpp
   cli/trace_option.cpp)
 target_link_libraries(weft PRIVATE weft_harness weft_hw_emul CLI11::CLI11 nlohmann_json::nlohmann_json)
 weft_set_warnings(weft)

@@ -25,5 +25,6 @@ Command add_compare_command(CLI::App& weft);
 Command add_profile_command(CLI::App& weft);
 Command add_loop_command(CLI::App& weft);
 Command add_register_command(CLI::App& weft);
+Command add_regrasp_command(CLI::App& weft);
 
 }  // namespace weft::cli

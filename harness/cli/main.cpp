@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
       weft::cli::add_profile_command(weft),
       weft::cli::add_loop_command(weft),
       weft::cli::add_register_command(weft),
+      weft::cli::add_regrasp_command(weft),
   };
   try {
     weft.parse(argc, argv);

@@ -1,9 +1,6 @@
 // `weft register SOURCE TARGET [--nonrigid] [--json F] [--out MESH] ...`: seed 003 §IV-A's registration of
 // a source mesh (or cloud) to a target mesh (or cloud): PLY, OBJ or organized PCD. Prints the scale, the
 // rigid motion, iterations, the final RMS distance and the time of each stage.
-#include <algorithm>
-#include <cctype>
-#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -12,10 +9,10 @@
 #include <string>
 
 #include "commands.hpp"
+#include "read_surface.hpp"
 #include "weft/core/error.hpp"
 #include "weft/engine/registration.hpp"
 #include "weft/io/mesh_io.hpp"
-#include "weft/io/pcd_io.hpp"
 
 namespace weft::cli {
 namespace {
@@ -29,27 +26,6 @@ struct RegisterArgs {
   int max_iterations = 100;
   std::string backend = "best";
 };
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.'));
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-// A mesh, or a PCD's valid points as a mesh without triangles.
-TriangleMesh read_surface(const std::string& path) {
-  if (lower_extension(path) != ".pcd") return io::read_mesh(path);
-  const OrganizedCloud cloud = io::read_pcd(path);
-  TriangleMesh points;
-  for (int v = 0; v < cloud.height(); ++v) {
-    for (int u = 0; u < cloud.width(); ++u) {
-      if (cloud.valid(u, v) && std::isfinite(cloud.x.at(u, v)) && std::isfinite(cloud.y.at(u, v)))
-        points.vertices.emplace_back(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v));
-    }
-  }
-  require(!points.vertices.empty(), ErrorCode::bad_file, path + " has no valid points");
-  return points;
-}
 
 nlohmann::json report_json(const engine::RegistrationResult& r, double total_ms) {
   nlohmann::json rotation = nlohmann::json::array();

@@ -15,3 +15,7 @@ weft_add_test(register_cli_test LABEL pipeline SOURCES register_cli_test.cpp
   LIBRARIES weft_engine weft_harness weft_io nlohmann_json::nlohmann_json)
 target_compile_definitions(register_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(register_cli_test weft)
+weft_add_test(regrasp_cli_test LABEL pipeline SOURCES regrasp_cli_test.cpp
+  LIBRARIES weft_engine weft_hw_emul weft_io nlohmann_json::nlohmann_json)
+target_compile_definitions(regrasp_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
+add_dependencies(regrasp_cli_test weft)
