@@ -43,14 +43,20 @@ double energy(const std::vector<Eigen::Vector3d>& p, const std::optional<Segment
   return params.alpha * curvature + params.beta * distance + params.gamma * reachability;
 }
 
-// Limits v's angle to the plane z = 0 to max_deg, keeping its heading.
-Eigen::Vector3d limit_elevation(const Eigen::Vector3d& v, double max_deg) {
+// Limits v's angle to the plane z = 0 to max_deg (§IV-D: a relaxed elbow). A steeper v keeps the sign of its
+// elevation but takes the heading of `into_opening`: the heading of a near-vertical plane normal is only the
+// plane's slight tilt, noise for an opening that faces up or down, while the hand has to come from the side
+// the opening is seen from.
+Eigen::Vector3d limit_elevation(const Eigen::Vector3d& v, const Eigen::Vector3d& into_opening, double max_deg) {
   const Eigen::Vector3d flat(v.x(), v.y(), 0);
   const double elevation = std::atan2(v.z(), flat.norm());
   const double max_rad = max_deg * pi / 180;
-  if (std::abs(elevation) <= max_rad || flat.norm() == 0) return v.normalized();
+  if (std::abs(elevation) <= max_rad) return v.normalized();
+  const Eigen::Vector3d seen(into_opening.x(), into_opening.y(), 0);
+  const Eigen::Vector3d heading = seen.norm() > 0 ? seen.normalized() : flat.normalized();
+  if (!heading.allFinite()) return v.normalized();  // vertical on both counts: no heading to keep
   const double e = std::copysign(max_rad, elevation);
-  return (flat.normalized() * std::cos(e) + Eigen::Vector3d::UnitZ() * std::sin(e)).normalized();
+  return (heading * std::cos(e) + Eigen::Vector3d::UnitZ() * std::sin(e)).normalized();
 }
 
 }  // namespace
@@ -88,7 +94,7 @@ std::optional<Segment> best_segment(const std::vector<Eigen::Vector3d>& boundary
   return best;
 }
 
-Eigen::Vector3d ransac_plane_normal(const std::vector<Eigen::Vector3d>& points, const GraspParams& params) {
+std::vector<std::size_t> ransac_plane_inliers(const std::vector<Eigen::Vector3d>& points, const GraspParams& params) {
   require(points.size() >= 3, ErrorCode::invalid_argument,
           "a plane through " + std::to_string(points.size()) + " points (needs 3)");
   std::mt19937_64 random(params.seed);
@@ -106,11 +112,16 @@ Eigen::Vector3d ransac_plane_normal(const std::vector<Eigen::Vector3d>& points, 
     if (inliers.size() > best_inliers.size()) best_inliers = std::move(inliers);
   }
   require(best_inliers.size() >= 3, ErrorCode::invalid_argument, "boundary points are collinear: no plane");
+  return best_inliers;
+}
+
+Eigen::Vector3d ransac_plane_normal(const std::vector<Eigen::Vector3d>& points, const GraspParams& params) {
+  const std::vector<std::size_t> inliers = ransac_plane_inliers(points, params);
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (std::size_t i : best_inliers) mean += points[i];
-  mean /= static_cast<double>(best_inliers.size());
+  for (std::size_t i : inliers) mean += points[i];
+  mean /= static_cast<double>(inliers.size());
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (std::size_t i : best_inliers) scatter += (points[i] - mean) * (points[i] - mean).transpose();
+  for (std::size_t i : inliers) scatter += (points[i] - mean) * (points[i] - mean).transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
   return solver.eigenvectors().col(0).normalized();  // least spread: the normal
 }
@@ -118,13 +129,18 @@ Eigen::Vector3d ransac_plane_normal(const std::vector<Eigen::Vector3d>& points, 
 std::optional<BoundaryGrasp> boundary_grasp(const std::vector<Eigen::Vector3d>& boundary,
                                             const std::optional<Segment>& previous, const Eigen::Vector3d& into_opening,
                                             const GraspParams& params) {
-  std::optional<Segment> segment = best_segment(boundary, previous, params);
+  if (boundary.size() < 3) return std::nullopt;
+  // Segments run along the plane's inliers only: a corner lifted onto the garment's inside, seen through
+  // the opening, would otherwise make a long straight (low E_curv) chord across the hole.
+  std::vector<Eigen::Vector3d> rim;
+  for (std::size_t i : ransac_plane_inliers(boundary, params)) rim.push_back(boundary[i]);
+  std::optional<Segment> segment = best_segment(rim, previous, params);
   if (!segment) return std::nullopt;
   BoundaryGrasp g;
   g.segment = std::move(*segment);
   g.plane_normal = ransac_plane_normal(boundary, params);
   const Eigen::Vector3d normal = g.plane_normal.dot(into_opening) < 0 ? -g.plane_normal : g.plane_normal;
-  g.approach = limit_elevation(normal, params.max_elevation_deg);
+  g.approach = limit_elevation(normal, into_opening, params.max_elevation_deg);
   const Eigen::Vector3d first = g.segment.points.front(), last = g.segment.points.back();
   const Eigen::Vector3d along = (first - last) - g.plane_normal * g.plane_normal.dot(first - last);
   g.orientation = (along - g.approach * g.approach.dot(along)).normalized();
@@ -132,4 +148,16 @@ std::optional<BoundaryGrasp> boundary_grasp(const std::vector<Eigen::Vector3d>& 
   return g;
 }
 
+std::optional<BoundaryGrasp> boundary_grasp_seen(const std::vector<Eigen::Vector3d>& boundary_camera,
+                                                 const Eigen::Isometry3d& camera_to_robot,
+                                                 const std::optional<Segment>& previous, const GraspParams& params) {
+  std::vector<Eigen::Vector3d> boundary;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : boundary_camera) boundary.push_back(camera_to_robot * p), centre += boundary.back();
+  if (boundary.empty()) return std::nullopt;
+  centre /= static_cast<double>(boundary.size());
+  return boundary_grasp(boundary, previous, centre - camera_to_robot.translation(), params);
+}
+
 }  // namespace weft::boundary
+

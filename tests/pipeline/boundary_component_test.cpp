@@ -1,7 +1,8 @@
 // The boundary component of a cap's opening (seed 004 §IV) on frames rendered by hw_emul's `cap-hanging`
 // scene, fixed seeds: the chosen cycle must trace the true rim. The truth is the rim of the cap's mesh (its
 // only open boundary: the edges used by one triangle) projected into the image. Metrics: the mean distance
-// of the chosen contour's pixels to the projected rim, and the IoU of the regions the two enclose.
+// of the chosen contour's pixels to the projected rim, and the IoU of the regions the two enclose; for the
+// boundary grasp, the 3D distance of the grasped point to the mesh rim.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "weft/engine/boundary_component.hpp"
+#include "weft/engine/boundary_grasp.hpp"
 #include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/named_scenes.hpp"
 
@@ -48,17 +50,27 @@ cv::Point2d project(const CameraIntrinsics& c, const Eigen::Vector3d& p) {
   return {c.cx + c.fx * p.x() / p.z(), c.cy + c.fy * p.y() / p.z()};
 }
 
-// The cap's rim in the image: vertices of the mesh edges that only one triangle uses, projected and put in
-// order of their angle around the rim's centre (the rim is a circle, its image convex).
-std::vector<cv::Point2d> projected_rim(const hw_emul::Scene& s) {
-  const hw_emul::SceneObject& cap = *std::find_if(s.objects.begin(), s.objects.end(),
-                                                  [](const hw_emul::SceneObject& o) { return o.garment_id == 1; });
+const hw_emul::SceneObject& cap_object(const hw_emul::Scene& s) {
+  return *std::find_if(s.objects.begin(), s.objects.end(), [](const hw_emul::SceneObject& o) { return o.garment_id == 1; });
+}
+
+// The cap's rim: the mesh edges that only one triangle uses (its only open boundary), as vertex pairs.
+std::vector<std::pair<int, int>> rim_edges(const hw_emul::SceneObject& cap) {
   std::map<std::pair<int, int>, int> uses;
   for (const Eigen::Vector3i& t : cap.mesh.triangles)
     for (int k = 0; k < 3; ++k) ++uses[std::minmax(t[k], t[(k + 1) % 3])];
-  std::vector<int> rim;
+  std::vector<std::pair<int, int>> rim;
   for (const auto& [edge, n] : uses)
-    if (n == 1) rim.push_back(edge.first), rim.push_back(edge.second);
+    if (n == 1) rim.push_back(edge);
+  return rim;
+}
+
+// The rim in the image: its vertices projected and put in order of their angle around the rim's centre (the
+// rim is a circle, its image convex).
+std::vector<cv::Point2d> projected_rim(const hw_emul::Scene& s) {
+  const hw_emul::SceneObject& cap = cap_object(s);
+  std::vector<int> rim;
+  for (const auto& [a, b] : rim_edges(cap)) rim.push_back(a), rim.push_back(b);
   std::sort(rim.begin(), rim.end());
   rim.erase(std::unique(rim.begin(), rim.end()), rim.end());
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -71,6 +83,19 @@ std::vector<cv::Point2d> projected_rim(const hw_emul::Scene& s) {
     return std::atan2(a.y - c.y, a.x - c.x) < std::atan2(b.y - c.y, b.x - c.x);
   });
   return points;
+}
+
+// The distance in 3D (world frame) from p to the nearest point of the cap's mesh rim.
+double distance_to_rim(const hw_emul::Scene& s, const Eigen::Vector3d& p) {
+  const hw_emul::SceneObject& cap = cap_object(s);
+  double best = INFINITY;
+  for (const auto& [i, j] : rim_edges(cap)) {
+    const Eigen::Vector3d a = cap.mesh.vertices[static_cast<std::size_t>(i)].cast<double>();
+    const Eigen::Vector3d ab = cap.mesh.vertices[static_cast<std::size_t>(j)].cast<double>() - a;
+    const double t = std::clamp((p - a).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
+    best = std::min(best, (p - (a + t * ab)).norm());
+  }
+  return best;
 }
 
 Eigen::Vector3d gripper_in_camera(const hw_emul::Scene& s) {
@@ -140,6 +165,35 @@ TEST_P(CapOpening, ChosenCycleTracesTheProjectedRim) {
   EXPECT_GE(d.corners.size(), 3u);
   EXPECT_EQ(d.polygon_3d.size(), d.corners.size());  // every corner has a reading near it
   for (const Eigen::Vector3d& p : d.polygon_3d) EXPECT_NEAR(p.z(), 0.78, 0.1);  // the rim is ~0.78 m away
+}
+
+// The boundary grasp (eqs. 1–5) on the detected 3D polygon, in the world frame (z up). Metric: the grasped
+// point, halfway between the chosen segment's end points, lies within 2 cm (3D) of the mesh rim; the
+// approach is at most 20° from the table plane; the pose vectors are unit and orthogonal; the hand's
+// position is 7 cm along the approach.
+TEST_P(CapOpening, BoundaryGraspHoldsTheRim) {
+  const CapFrames cap = render_cap(GetParam());
+  const boundary::Roi roi = boundary::roi_around(gripper_in_camera(cap.scene), 0.3, cap.scene.camera);
+  const boundary::Detection d = boundary::detect(cap.frames.view(), cap.scene.camera, roi, {});
+  ASSERT_TRUE(d.chosen.has_value()) << d.failure;
+  const boundary::GraspParams params;
+  const std::optional<boundary::BoundaryGrasp> g =
+      boundary::boundary_grasp_seen(d.polygon_3d, cap.scene.camera_to_world.cast<double>(), std::nullopt, params);
+  ASSERT_TRUE(g.has_value());
+  const Eigen::Vector3d held = 0.5 * (g->segment.points.front() + g->segment.points.back());
+  const double off_rim = distance_to_rim(cap.scene, held);
+  const double elevation_deg = std::asin(std::abs(g->approach.z())) * 180 / 3.14159265358979323846;
+  std::printf("seed %lu: grasped point %.1f mm from the rim, approach %.1f° from the table, %zu polygon points\n",
+              static_cast<unsigned long>(GetParam()), 1000 * off_rim, elevation_deg, d.polygon_3d.size());
+  RecordProperty("grasp_off_rim_mm", std::to_string(1000 * off_rim));
+  EXPECT_LT(off_rim, 0.02);
+  EXPECT_LE(elevation_deg, params.max_elevation_deg + 1e-6);
+  EXPECT_NEAR(g->approach.norm(), 1, 1e-9);
+  EXPECT_NEAR(g->orientation.norm(), 1, 1e-9);
+  EXPECT_NEAR(g->approach.dot(g->orientation), 0, 1e-9);
+  EXPECT_TRUE(g->position.isApprox(held + params.reach_m * g->approach, 1e-9));
+  // The thumb goes into the opening: the approach points away from the camera, as the line of sight does.
+  EXPECT_GT(g->approach.dot(held - cap.scene.camera_to_world.translation().cast<double>()), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, CapOpening, testing::Values(1u, 2u, 3u));

@@ -88,6 +88,34 @@ TEST(BoundaryGrasp, PoseFromRansacPlaneWithOutliers) {
   EXPECT_NEAR((g->position - mid).norm(), 0.07, 1e-9);
 }
 
+TEST(BoundaryGrasp, SegmentsAvoidPointsOffThePlane) {
+  // A flat rim with one point lifted 5 cm (a corner lifted onto the inside of the garment): the straight
+  // chords to it would win on E_curv; the segment runs along the plane's inliers instead.
+  std::vector<Eigen::Vector3d> rim = circle({0.5, 0.4, 1}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 0.09, 16);
+  rim[5].z() += 0.05;
+  const boundary::GraspParams params;
+  const std::vector<std::size_t> inliers = boundary::ransac_plane_inliers(rim, params);
+  EXPECT_EQ(inliers.size(), rim.size() - 1);
+  EXPECT_EQ(std::count(inliers.begin(), inliers.end(), 5u), 0);
+  const std::optional<boundary::BoundaryGrasp> g = boundary::boundary_grasp(rim, std::nullopt, {0, 1, 0.3}, params);
+  ASSERT_TRUE(g.has_value());
+  for (const Eigen::Vector3d& p : g->segment.points) EXPECT_NEAR(p.z(), 1, 1e-9);
+}
+
+TEST(BoundaryGrasp, HorizontalOpeningIsApproachedFromWhereItIsSeen) {
+  // An opening facing down, tilted 3° toward −y, seen from −y below: the limited approach keeps the upward
+  // elevation but heads along the line of sight (+y), not along the tilt.
+  const double tilt = 3 * pi / 180;
+  const Eigen::Vector3d u = Eigen::Vector3d::UnitX(), v(0, std::cos(tilt), std::sin(tilt));
+  const auto rim = circle({0, 0, 1}, u, v, 0.09, 100);
+  const boundary::GraspParams params;
+  const std::optional<boundary::BoundaryGrasp> g = boundary::boundary_grasp(rim, std::nullopt, {0, 0.75, 0.2}, params);
+  ASSERT_TRUE(g.has_value());
+  EXPECT_NEAR(std::asin(g->approach.z()) * 180 / pi, 20, 1e-6);
+  EXPECT_NEAR(g->approach.x(), 0, 1e-9);
+  EXPECT_GT(g->approach.y(), 0.9);
+}
+
 TEST(BoundaryGrasp, TooShortOrBadInput) {
   const auto tiny = circle({0, 0, 1}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(), 0.01, 20);
   EXPECT_FALSE(boundary::best_segment(tiny, std::nullopt, {}).has_value());

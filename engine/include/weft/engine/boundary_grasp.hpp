@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -43,13 +44,24 @@ int rotation_direction(const std::vector<Eigen::Vector3d>& boundary);
 std::optional<Segment> best_segment(const std::vector<Eigen::Vector3d>& boundary, const std::optional<Segment>& previous,
                                     const GraspParams& params);
 
+// Indices (increasing) of the points within ransac_inlier_m of the plane through three of them that has
+// most such points; seeded by params.seed. Throws weft::Error for fewer than 3 points or collinear ones.
+std::vector<std::size_t> ransac_plane_inliers(const std::vector<Eigen::Vector3d>& points, const GraspParams& params);
+
 // The unit normal of the plane with most points within ransac_inlier_m, refined by least squares over them.
 Eigen::Vector3d ransac_plane_normal(const std::vector<Eigen::Vector3d>& points, const GraspParams& params);
 
-// The whole regrasp: best segment, plane, approach (the plane normal turned to point along `into_opening`,
+// The whole regrasp: best segment along the plane's inliers, plane, approach (the plane normal turned to point along `into_opening`,
 // then limited in elevation), orientation and position. nullopt as best_segment.
 std::optional<BoundaryGrasp> boundary_grasp(const std::vector<Eigen::Vector3d>& boundary,
                                             const std::optional<Segment>& previous, const Eigen::Vector3d& into_opening,
                                             const GraspParams& params);
+
+// The regrasp of a boundary seen by a camera: `boundary_camera` (camera frame, metres, in order, e.g. the
+// detection's 3D polygon) moved into the robot frame by `camera_to_robot`; the hand reaches into the opening
+// along the sensor's line of sight to it, the direction the opening shows itself in.
+std::optional<BoundaryGrasp> boundary_grasp_seen(const std::vector<Eigen::Vector3d>& boundary_camera,
+                                                 const Eigen::Isometry3d& camera_to_robot,
+                                                 const std::optional<Segment>& previous, const GraspParams& params);
 
 }  // namespace weft::boundary
