@@ -1,16 +1,22 @@
 // `weft boundary FRAME [--png OUT.png] [--roi X0,Y0,X1,Y1] [intrinsics]`: the boundary component of a garment's
 // opening in one 16-bit depth PNG (seed 004 §IV, k = 1). Prints the graph, the cycles and the chosen one;
 // --png draws the edges (dim), the skeleton (grey), the graph's nodes (yellow), the chosen cycle (red) and
-// its polygon corners (green).
+// its polygon corners (green). With --camera-pose (the camera_to_world of `weft scene`'s truth.json) it also
+// computes the boundary grasp (eqs. 1–5) in that frame, prints it and draws the grasped segment (blue), the
+// grasped point (white) and the approach (cyan, 5 cm).
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
 #include "weft/core/error.hpp"
 #include "weft/engine/boundary_component.hpp"
+#include "weft/engine/boundary_grasp.hpp"
 #include "weft/io/image_io.hpp"
 
 namespace weft::cli {
@@ -20,6 +26,7 @@ struct BoundaryArgs {
   std::string frame;
   std::string png;
   std::vector<int> roi;  // empty: the whole frame
+  std::string camera_pose;  // JSON with camera_to_world; empty: no grasp
   double depth_scale_m = 0.001;
   double fx = 525, fy = 525, cx = -1, cy = -1;  // cx, cy < 0: the image centre
 };
@@ -37,6 +44,61 @@ void paint(Image<std::uint8_t>& rgb, contour::Pixel p, std::uint8_t r, std::uint
   rgb.at(p.x, p.y, 0) = r;
   rgb.at(p.x, p.y, 1) = g;
   rgb.at(p.x, p.y, 2) = b;
+}
+
+// The camera_to_world matrix (4 rows of 4) of a JSON file such as truth.json.
+Eigen::Isometry3d read_camera_pose(const std::string& path) {
+  std::ifstream in(path);
+  require(in.good(), ErrorCode::bad_file, "cannot open camera pose " + path);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  require(!j.is_discarded() && j.contains("camera_to_world") && j["camera_to_world"].size() == 4,
+          ErrorCode::bad_file, path + ": no camera_to_world of 4 rows");
+  Eigen::Matrix4d m;
+  for (int r = 0; r < 4; ++r) {
+    const nlohmann::json& row = j["camera_to_world"][static_cast<std::size_t>(r)];
+    require(row.is_array() && row.size() == 4, ErrorCode::bad_file, path + ": camera_to_world rows need 4 numbers");
+    for (int c = 0; c < 4; ++c) {
+      require(row[static_cast<std::size_t>(c)].is_number(), ErrorCode::bad_file, path + ": camera_to_world not numbers");
+      m(r, c) = row[static_cast<std::size_t>(c)].get<double>();
+    }
+  }
+  const Eigen::Matrix3d rotation = m.topLeftCorner<3, 3>();
+  require((rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).norm() < 1e-3 &&
+              m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1)),
+          ErrorCode::invalid_argument, path + ": camera_to_world is not a rigid transform");
+  Eigen::Isometry3d pose;
+  pose.matrix() = m;
+  return pose;
+}
+
+void paint_world_point(Image<std::uint8_t>& rgb, const CameraIntrinsics& camera, const Eigen::Isometry3d& world_to_camera,
+                       const Eigen::Vector3d& world, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  const Eigen::Vector3d p = world_to_camera * world;
+  if (p.z() <= 0) return;
+  const contour::Pixel px{static_cast<int>(std::lround(camera.fx * p.x() / p.z() + camera.cx)),
+                          static_cast<int>(std::lround(camera.fy * p.y() / p.z() + camera.cy))};
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) paint(rgb, {px.x + dx, px.y + dy}, r, g, b);
+}
+
+void draw_grasp(Image<std::uint8_t>& rgb, const CameraIntrinsics& camera, const Eigen::Isometry3d& camera_to_world,
+                const boundary::BoundaryGrasp& g) {
+  const Eigen::Isometry3d world_to_camera = camera_to_world.inverse();
+  const Eigen::Vector3d held = 0.5 * (g.segment.points.front() + g.segment.points.back());
+  for (int i = 0; i <= 20; ++i) paint_world_point(rgb, camera, world_to_camera, held + 0.0025 * i * g.approach, 0, 255, 255);
+  for (const Eigen::Vector3d& p : g.segment.points) paint_world_point(rgb, camera, world_to_camera, p, 0, 80, 255);
+  paint_world_point(rgb, camera, world_to_camera, held, 255, 255, 255);
+}
+
+void print_grasp(const boundary::BoundaryGrasp& g) {
+  const Eigen::Vector3d held = 0.5 * (g.segment.points.front() + g.segment.points.back());
+  std::printf("boundary grasp (world frame, E = %.3f):\n", g.segment.energy);
+  std::printf("  grasped point %.3f %.3f %.3f m\n", held.x(), held.y(), held.z());
+  std::printf("  position      %.3f %.3f %.3f m (7 cm along the approach)\n", g.position.x(), g.position.y(),
+              g.position.z());
+  std::printf("  approach      %.3f %.3f %.3f (%.1f deg from the table)\n", g.approach.x(), g.approach.y(),
+              g.approach.z(), std::asin(std::abs(g.approach.z())) * 180 / 3.14159265358979323846);
+  std::printf("  orientation   %.3f %.3f %.3f\n", g.orientation.x(), g.orientation.y(), g.orientation.z());
 }
 
 Image<std::uint8_t> drawing(const boundary::Detection& d) {
@@ -74,7 +136,19 @@ int run_boundary(const BoundaryArgs& args) {
   else
     std::printf("no boundary component: %s\n", d.failure.c_str());
   for (const Eigen::Vector3d& p : d.polygon_3d) std::printf("  corner %.3f %.3f %.3f m\n", p.x(), p.y(), p.z());
-  if (!args.png.empty()) io::write_color_png(args.png, drawing(d).view());
+  Image<std::uint8_t> picture = drawing(d);
+  if (!args.camera_pose.empty()) {
+    const Eigen::Isometry3d camera_to_world = read_camera_pose(args.camera_pose);
+    const std::optional<boundary::BoundaryGrasp> g =
+        boundary::boundary_grasp_seen(d.polygon_3d, camera_to_world, std::nullopt, {});
+    if (g) {
+      print_grasp(*g);
+      draw_grasp(picture, camera, camera_to_world, *g);
+    } else {
+      std::printf("no boundary grasp: the boundary is shorter than two segments\n");
+    }
+  }
+  if (!args.png.empty()) io::write_color_png(args.png, picture.view());
   return exit_ok;
 }
 
@@ -86,6 +160,8 @@ Command add_boundary_command(CLI::App& weft) {
   app->add_option("FRAME", args->frame, "16-bit depth PNG (0 = no reading)")->required()->check(CLI::ExistingFile);
   app->add_option("--png", args->png, "draw edges, skeleton, graph nodes, chosen cycle and corners here");
   app->add_option("--roi", args->roi, "region of interest X0,Y0,X1,Y1 (default: the whole frame)")->delimiter(',');
+  app->add_option("--camera-pose", args->camera_pose, "JSON with camera_to_world (truth.json of weft scene): grasp")
+      ->check(CLI::ExistingFile);
   app->add_option("--depth-scale", args->depth_scale_m, "metres per depth unit")->capture_default_str();
   app->add_option("--fx", args->fx, "focal length x, px")->capture_default_str();
   app->add_option("--fy", args->fy, "focal length y, px")->capture_default_str();

@@ -31,6 +31,8 @@ nlohmann::json truth(const Scene& scene, std::uint64_t seed) {
   j["scene"] = scene.name;
   j["seed"] = seed;
   j["camera"] = {{"fx", c.fx}, {"fy", c.fy}, {"cx", c.cx}, {"cy", c.cy}, {"width", c.width}, {"height", c.height}};
+  const Eigen::Matrix4f pose = scene.camera_to_world.matrix();
+  for (int r = 0; r < 4; ++r) j["camera_to_world"].push_back({pose(r, 0), pose(r, 1), pose(r, 2), pose(r, 3)});
   for (std::size_t i = 0; i < scene.garment_types.size(); ++i) {
     j["garments"].push_back({{"id", i + 1}, {"type", to_string(scene.garment_types[i])}});
   }
