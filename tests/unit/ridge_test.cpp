@@ -117,9 +117,9 @@ TEST_P(SyntheticFold, RidgePointsLieOnTheCrestAlongTheFold) {
 INSTANTIATE_TEST_SUITE_P(Folds, SyntheticFold,
                          testing::Values(FoldCase{0, 3, 1}, FoldCase{30, 4, 2}, FoldCase{77, 5, 3},
                                          FoldCase{90, 3, 4}, FoldCase{135, 6, 5}, FoldCase{161, 2.5, 6}),
-                         [](const auto& info) {
-                           return "deg" + std::to_string(static_cast<int>(info.param.direction_deg)) + "_width" +
-                                  std::to_string(static_cast<int>(10 * info.param.half_width_px));
+                         [](const auto& fold) {
+                           return "deg" + std::to_string(static_cast<int>(fold.param.direction_deg)) + "_width" +
+                                  std::to_string(static_cast<int>(10 * fold.param.half_width_px));
                          });
 
 TEST(RidgePoints, PruneKeepsTheStrongestAndRejectsBadParameters) {
