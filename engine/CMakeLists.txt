@@ -1,7 +1,8 @@
 # engine/: perception stages and planners built on the kernels; the robot loop and its hardware interfaces.
 add_library(weft_engine
   src/contour_graph.cpp
-  src/depth_frame.cpp)
+  src/depth_frame.cpp
+  src/robot_clock.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libopencv-dev libopencv-contrib-dev libpcl-dev
   libembree-dev libxsimd-dev libtbb-dev
   ocl-icd-opencl-dev opencl-headers opencl-clhpp-headers pocl-opencl-icd clinfo
-  libcli11-dev nlohmann-json3-dev
+  libcli11-dev nlohmann-json3-dev liborocos-kdl-dev
   libbenchmark-dev libgtest-dev libgmock-dev
   gnuplot-nox valgrind
 )

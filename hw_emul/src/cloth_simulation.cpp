@@ -72,6 +72,25 @@ void ClothSimulation::release(int vertex) {
   if (vertex >= 0 && vertex < static_cast<int>(x_.size())) inverse_mass_[vertex] = free_inverse_mass_[vertex];
 }
 
+bool ClothSimulation::attached(int vertex) const {
+  return std::any_of(attachments_.begin(), attachments_.end(), [&](const auto& a) { return a.first == vertex; });
+}
+
+int ClothSimulation::add_collider(const Capsule& capsule) {
+  require(capsule.a.allFinite() && capsule.b.allFinite() && capsule.radius_m > 0, ErrorCode::invalid_argument,
+          "collider: a capsule needs finite ends and a positive radius");
+  colliders_.push_back(capsule);
+  return static_cast<int>(colliders_.size()) - 1;
+}
+
+void ClothSimulation::move_collider(int index, const Capsule& capsule) {
+  require(index >= 0 && index < static_cast<int>(colliders_.size()), ErrorCode::invalid_argument,
+          "move_collider: no collider " + std::to_string(index));
+  require(capsule.a.allFinite() && capsule.b.allFinite() && capsule.radius_m > 0, ErrorCode::invalid_argument,
+          "collider: a capsule needs finite ends and a positive radius");
+  colliders_[static_cast<std::size_t>(index)] = capsule;
+}
+
 void ClothSimulation::set_positions(const std::vector<Eigen::Vector3f>& positions) {
   require(positions.size() == x_.size(), ErrorCode::size_mismatch, "set_positions: wrong number of positions");
   x_ = positions;
@@ -104,6 +123,27 @@ void ClothSimulation::collide_table(int i) {
   Eigen::Vector3f slip = x_[i] - previous_[i];
   slip.z() = 0;
   x_[i] -= p_.friction * slip;
+}
+
+// A particle inside a capsule (grown by half the cloth's thickness) goes to its surface along the shortest
+// way out and loses part of its slip along it, as on the table.
+void ClothSimulation::collide_capsules(int i) {
+  if (inverse_mass_[i] == 0) return;
+  for (const Capsule& c : colliders_) {
+    const Eigen::Vector3f axis = c.b - c.a;
+    const float length2 = axis.squaredNorm();
+    const float s = length2 > 0 ? std::clamp((x_[i] - c.a).dot(axis) / length2, 0.0f, 1.0f) : 0.0f;
+    const Eigen::Vector3f closest = c.a + s * axis;
+    const Eigen::Vector3f out = x_[i] - closest;
+    const float distance = out.norm();
+    const float surface = c.radius_m + 0.5f * p_.thickness_m;
+    if (distance >= surface) continue;
+    const Eigen::Vector3f normal = distance > 1e-9f ? Eigen::Vector3f(out / distance) : Eigen::Vector3f::UnitZ();
+    x_[i] = closest + surface * normal;
+    Eigen::Vector3f slip = x_[i] - previous_[i];
+    slip -= slip.dot(normal) * normal;
+    x_[i] -= p_.friction * slip;
+  }
 }
 
 // Particles closer than the cloth's thickness and not joined by an edge are pushed apart. A spatial hash
@@ -150,7 +190,10 @@ void ClothSimulation::substep(float h) {
   }
   for (const auto& [vertex, target] : attachments_) x_[vertex] = target;
   for (const Distance& c : constraints_) solve_distance(c, h);
-  for (int i = 0; i < static_cast<int>(x_.size()); ++i) collide_table(i);
+  for (int i = 0; i < static_cast<int>(x_.size()); ++i) {
+    collide_table(i);
+    collide_capsules(i);
+  }
   const float keep = std::max(0.0f, 1.0f - p_.damping_per_s * h);
   for (std::size_t i = 0; i < x_.size(); ++i) v_[i] = keep * (x_[i] - previous_[i]) / h;
 }

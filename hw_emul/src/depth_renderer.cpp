@@ -1,12 +1,11 @@
 // Embree ray casting and the structured-light sensor model.
 #include "weft/hw_emul/depth_renderer.hpp"
 
-#include <embree3/rtcore.h>
-
 #include <cmath>
 #include <limits>
 
 #include "weft/core/error.hpp"
+#include "weft/hw_emul/ray_caster.hpp"
 
 namespace weft::hw_emul {
 namespace {
@@ -34,87 +33,14 @@ std::uint8_t to_srgb8(float linear) {
 }  // namespace
 
 struct DepthRenderer::Impl {
-  RTCDevice device = nullptr;
-  RTCScene rtc_scene = nullptr;
   Scene scene;
-
-  ~Impl() {
-    if (rtc_scene) rtcReleaseScene(rtc_scene);
-    if (device) rtcReleaseDevice(device);
-  }
-
-  struct Hit {
-    bool found = false;
-    float t = 0;
-    unsigned object = 0, triangle = 0;
-    float u = 0, v = 0;
-    Eigen::Vector3f normal;
-  };
-
-  Hit cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction) const {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRayHit rh{};
-    rh.ray.org_x = origin.x(), rh.ray.org_y = origin.y(), rh.ray.org_z = origin.z();
-    rh.ray.dir_x = direction.x(), rh.ray.dir_y = direction.y(), rh.ray.dir_z = direction.z();
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = std::numeric_limits<float>::infinity();
-    rh.ray.mask = 0xFFFFFFFFu;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(rtc_scene, &context, &rh);
-    Hit hit;
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
-    hit.found = true;
-    hit.t = rh.ray.tfar;
-    hit.object = rh.hit.geomID;
-    hit.triangle = rh.hit.primID;
-    hit.u = rh.hit.u, hit.v = rh.hit.v;
-    hit.normal = Eigen::Vector3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
-    return hit;
-  }
-
-  bool occluded(const Eigen::Vector3f& from, const Eigen::Vector3f& to) const {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    const Eigen::Vector3f d = to - from;
-    RTCRay ray{};
-    ray.org_x = from.x(), ray.org_y = from.y(), ray.org_z = from.z();
-    ray.dir_x = d.x(), ray.dir_y = d.y(), ray.dir_z = d.z();
-    ray.tnear = 1e-4f;  // leave the surface the ray starts on
-    ray.tfar = 0.999f;
-    ray.mask = 0xFFFFFFFFu;
-    rtcOccluded1(rtc_scene, &context, &ray);
-    return ray.tfar < 0;  // Embree marks an occluded ray with tfar = −inf
-  }
+  RayCaster caster;
+  explicit Impl(const Scene& s) : scene(s), caster(s) {}
 };
 
-DepthRenderer::DepthRenderer(const Scene& scene) : impl_(std::make_unique<Impl>()) {
+DepthRenderer::DepthRenderer(const Scene& scene) {
   validate(scene.camera);
-  impl_->scene = scene;
-  impl_->device = rtcNewDevice("threads=1");  // weft's own threads cast the rays; the BVH build is small
-  require(impl_->device != nullptr, ErrorCode::backend_unavailable, "Embree could not create a device");
-  impl_->rtc_scene = rtcNewScene(impl_->device);
-  for (const SceneObject& object : impl_->scene.objects) {
-    validate(object.mesh, "scene object");
-    RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    // Embree allocates its own (padded) buffers: it reads vertices with 16-byte loads past the last one.
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                                 3 * sizeof(float), object.mesh.vertices.size()));
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(unsigned), object.mesh.triangles.size()));
-    for (std::size_t i = 0; i < object.mesh.vertices.size(); ++i) {
-      for (int k = 0; k < 3; ++k) vertices[3 * i + k] = object.mesh.vertices[i][k];
-    }
-    for (std::size_t i = 0; i < object.mesh.triangles.size(); ++i) {
-      for (int k = 0; k < 3; ++k) indices[3 * i + k] = static_cast<unsigned>(object.mesh.triangles[i][k]);
-    }
-    rtcCommitGeometry(geometry);
-    rtcAttachGeometry(impl_->rtc_scene, geometry);  // ids follow object order
-    rtcReleaseGeometry(geometry);
-  }
-  rtcCommitScene(impl_->rtc_scene);
-  require(rtcGetDeviceError(impl_->device) == RTC_ERROR_NONE, ErrorCode::invalid_argument,
-          "Embree rejected the scene geometry");
+  impl_ = std::make_unique<Impl>(scene);
 }
 
 DepthRenderer::~DepthRenderer() = default;
@@ -139,7 +65,7 @@ RenderedFrame DepthRenderer::render(std::uint64_t seed, const SensorModel& model
       // z-depth equals the ray parameter because the camera-frame direction has unit z.
       const Eigen::Vector3f direction = rotation * Eigen::Vector3f(static_cast<float>((u - cam.cx) / cam.fx),
                                                                    static_cast<float>((v - cam.cy) / cam.fy), 1.0f);
-      const Impl::Hit hit = impl_->cast(eye, direction);
+      const RayHit hit = impl_->caster.cast(eye, direction);
       if (!hit.found) continue;
       const SceneObject& object = scene.objects[hit.object];
       const Eigen::Vector3i tri = object.mesh.triangles[hit.triangle];
@@ -162,7 +88,7 @@ RenderedFrame DepthRenderer::render(std::uint64_t seed, const SensorModel& model
       double z = hit.t;
       if (model.enabled) {
         const Eigen::Vector3f point = eye + hit.t * direction;
-        if (cos_view < cos_grazing || impl_->occluded(point, projector)) continue;  // grazing, IR shadow
+        if (cos_view < cos_grazing || impl_->caster.occluded(point, projector)) continue;  // grazing, IR shadow
         const double sigma = model.axial_a + model.axial_b * (z - model.axial_c) * (z - model.axial_c);
         z += sigma * standard_normal(seed, static_cast<std::uint64_t>(v) * w + u);
         if (model.disparity_step_px > 0) {

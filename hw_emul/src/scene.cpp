@@ -1,6 +1,8 @@
 // Building scenes: garments placed by a pose, a table, box props, and camera placement.
 #include "weft/hw_emul/scene.hpp"
 
+#include <cmath>
+
 #include "weft/core/error.hpp"
 
 namespace weft::hw_emul {
@@ -41,6 +43,36 @@ void add_box(Scene& scene, const Eigen::Vector3f& centre, const Eigen::Vector3f&
 
 void add_table(Scene& scene, float size_x_m, float size_y_m) {
   add_box(scene, {0, 0, -0.02f}, {size_x_m / 2, size_y_m / 2, 0.02f}, {0.55f, 0.42f, 0.30f});
+}
+
+void add_capsule(Scene& scene, const Capsule& capsule, const Eigen::Vector3f& colour, int sides) {
+  require(sides >= 3 && capsule.radius_m > 0, ErrorCode::invalid_argument, "add_capsule: needs 3 sides and a radius");
+  Eigen::Vector3f axis = capsule.b - capsule.a;
+  if (axis.norm() < 1e-6f) axis = Eigen::Vector3f(0, 0, 2 * capsule.radius_m);  // a knob: a short upright drum
+  const Eigen::Vector3f unit = axis.normalized();
+  const Eigen::Vector3f start = capsule.a - capsule.radius_m * unit;  // cover the round ends too
+  const Eigen::Vector3f end = capsule.a + axis + capsule.radius_m * unit;
+  const Eigen::Vector3f side = unit.unitOrthogonal(), other = unit.cross(side);
+  SceneObject drum;
+  for (int k = 0; k < sides; ++k) {
+    const float angle = 6.2831853f * static_cast<float>(k) / static_cast<float>(sides);
+    const Eigen::Vector3f radial = capsule.radius_m * (std::cos(angle) * side + std::sin(angle) * other);
+    drum.mesh.vertices.push_back(start + radial);
+    drum.mesh.vertices.push_back(end + radial);
+  }
+  drum.mesh.vertices.push_back(start);
+  drum.mesh.vertices.push_back(end);
+  const int bottom = 2 * sides, top = 2 * sides + 1;
+  for (int k = 0; k < sides; ++k) {
+    const int a = 2 * k, b = 2 * ((k + 1) % sides);
+    drum.mesh.triangles.emplace_back(a, b, b + 1);
+    drum.mesh.triangles.emplace_back(a, b + 1, a + 1);
+    drum.mesh.triangles.emplace_back(bottom, b, a);
+    drum.mesh.triangles.emplace_back(top, a + 1, b + 1);
+  }
+  drum.triangle_parts.assign(drum.mesh.triangles.size(), 0);
+  drum.colour = colour;
+  scene.objects.push_back(std::move(drum));
 }
 
 Eigen::Isometry3f look_at(const Eigen::Vector3f& eye, const Eigen::Vector3f& target, const Eigen::Vector3f& up) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "weft/core/mesh.hpp"
+#include "weft/hw_emul/capsule.hpp"
 
 namespace weft::hw_emul {
 
@@ -24,6 +25,7 @@ struct ClothParameters {
   Eigen::Vector3f gravity{0, 0, -9.81f};
 };
 
+
 class ClothSimulation {
  public:
   // Vertices that coincide (the sewn seams of a two-layer garment) are one particle already in the mesh.
@@ -32,6 +34,12 @@ class ClothSimulation {
   // Holds `vertex` at `position` (a gripper's grasp), until released. Moving the target moves the cloth.
   void attach(int vertex, const Eigen::Vector3f& position);
   void release(int vertex);
+  bool attached(int vertex) const;
+
+  // Rigid obstacles, in the order added; a collider can be moved (a brush sweeping the table).
+  int add_collider(const Capsule& capsule);
+  void move_collider(int index, const Capsule& capsule);
+  const std::vector<Capsule>& colliders() const { return colliders_; }
 
   void step();                                  // advances one frame
   void step_until_settled(float speed_m_s, int max_frames);  // stops once every particle is slower
@@ -51,6 +59,7 @@ class ClothSimulation {
   void substep(float h);
   void solve_distance(const Distance& c, float h);
   void collide_table(int i);
+  void collide_capsules(int i);
   void collide_self();
 
   TriangleMesh topology_;
@@ -59,6 +68,7 @@ class ClothSimulation {
   std::vector<float> inverse_mass_, free_inverse_mass_;
   std::vector<Distance> constraints_;
   std::vector<std::pair<int, Eigen::Vector3f>> attachments_;
+  std::vector<Capsule> colliders_;
   std::vector<std::vector<int>> neighbours_;  // particles joined by an edge: never pushed apart
 };
 

@@ -10,6 +10,7 @@
 
 #include "weft/core/camera.hpp"
 #include "weft/core/mesh.hpp"
+#include "weft/hw_emul/capsule.hpp"
 #include "weft/hw_emul/garment.hpp"
 
 namespace weft::hw_emul {
@@ -37,6 +38,10 @@ int add_garment(Scene& scene, const Garment& garment, const Eigen::Isometry3f& p
 void add_table(Scene& scene, float size_x_m, float size_y_m);
 // Adds an axis-aligned box prop (e.g. a gripper jaw) with the given centre and half sizes.
 void add_box(Scene& scene, const Eigen::Vector3f& centre, const Eigen::Vector3f& half_size, const Eigen::Vector3f& colour);
+
+// Adds a capsule prop (a hook, a pole, a brush) as a closed cylinder of `sides` faces; the round ends are
+// left flat, which is within a radius of the capsule the cloth collides with.
+void add_capsule(Scene& scene, const Capsule& capsule, const Eigen::Vector3f& colour, int sides = 16);
 
 // A camera at `eye` looking at `target`, with image "up" as close to `up` as the view allows.
 Eigen::Isometry3f look_at(const Eigen::Vector3f& eye, const Eigen::Vector3f& target, const Eigen::Vector3f& up);

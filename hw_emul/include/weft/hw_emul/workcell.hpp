@@ -1,0 +1,81 @@
+// The emulated workcell of seed 002: a dual-arm robot (or a single arm) with jaw grippers, IR range sensors
+// and wrist cameras, a base camera over the table, the cloth world, the simulated clock and the fault
+// injector. Its composite actions are the robot motions the papers time: each charges the clock the
+// duration of ActionDurations, split over its motions.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "weft/engine/robot_clock.hpp"
+#include "weft/hw_emul/action_durations.hpp"
+#include "weft/hw_emul/cloth_world.hpp"
+#include "weft/hw_emul/fault_injector.hpp"
+#include "weft/hw_emul/ir_range_sensor.hpp"
+#include "weft/hw_emul/jaw_gripper.hpp"
+#include "weft/hw_emul/kinematic_arm.hpp"
+#include "weft/hw_emul/workcell_camera.hpp"
+
+namespace weft::hw_emul {
+
+struct WorkcellOptions {
+  std::uint64_t seed = 0;  // sensor noise and faults
+  bool dual_arm = true;    // false: one WAM arm
+  FaultRates faults;
+  ActionDurations durations;
+  ClothParameters cloth;
+};
+
+class Workcell {
+ public:
+  // `garments` are in the world frame (e.g. from drop_and_crumple).
+  Workcell(std::vector<Garment> garments, const WorkcellOptions& options = {});
+
+  engine::SimulatedClock& clock() { return clock_; }
+  ClothWorld& world() { return world_; }
+  FaultInjector& faults() { return faults_; }
+  const ActionDurations& durations() const { return options_.durations; }
+  int arm_count() const { return static_cast<int>(arms_.size()); }
+  KinematicArm& arm(int i);
+  JawGripper& gripper(int i);
+  EmulatedRangeSensor& range_sensor(int i);
+  WorkcellCamera& wrist_camera(int i);
+  WorkcellCamera& base_camera() { return *base_camera_; }
+
+  // A tool pose with the fingers pointing straight down at `point` and the jaws closing along the
+  // table direction at `jaw_yaw_rad` from x.
+  static Eigen::Isometry3d pointing_down(const Eigen::Vector3d& point, double jaw_yaw_rad);
+
+  // Seed 002 §III: approach above `point`, descend, close, lift by `lift_m`. Returns whether cloth is held.
+  bool grasp_from_pile(int arm, const Eigen::Vector3d& point, double jaw_yaw_rad, double lift_m = 0.6);
+  // Seed 002 §IV: a regrasp of a hanging garment with the open gripper at `pose`.
+  bool regrasp(int arm, const Eigen::Isometry3d& pose);
+  // Turns the held garment about the gripper axis to show the cameras another side.
+  void rotate_for_viewpoint(int arm, double angle_rad);
+  // Seed 003 §V / seed 002 Fig. 1e–f: with both arms holding, stretch the garment between them and lay it
+  // flat on the table along +y, then open both grippers.
+  void stretch_and_lay_flat(double width_m);
+  // Seed 002 §V: sweep a brush (a capsule lying on the table) from `from` to `to`.
+  void spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to);
+  // Seed 002 §VI: a g-fold. Every holding arm moves its grasped point along a triangle to its mirror image
+  // across the fold line (a point and a direction on the table), then releases.
+  void fold(const Eigen::Vector2d& line_point, const Eigen::Vector2d& line_direction);
+
+ private:
+  std::size_t index(int arm) const;  // throws weft::Error for an arm that does not exist
+  void move_arms(const std::vector<int>& arms, const std::vector<Eigen::Isometry3d>& targets, double duration_s);
+
+  WorkcellOptions options_;
+  engine::SimulatedClock clock_;
+  FaultInjector faults_;
+  ClothWorld world_;
+  std::vector<std::unique_ptr<KinematicArm>> arms_;
+  std::vector<std::unique_ptr<JawGripper>> grippers_;
+  std::vector<std::unique_ptr<EmulatedRangeSensor>> range_sensors_;
+  std::vector<std::unique_ptr<WorkcellCamera>> wrist_cameras_;
+  std::unique_ptr<WorkcellCamera> base_camera_;
+  int brush_ = -1;
+};
+
+}  // namespace weft::hw_emul

@@ -1,0 +1,136 @@
+// Jaw gripper on cloth. The cloth follows the tool in small steps, one simulation frame each, so it swings
+// and drapes on the way instead of being teleported; robot time is the arm's, not the frames'.
+#include "weft/hw_emul/jaw_gripper.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "weft/core/error.hpp"
+
+namespace weft::hw_emul {
+namespace {
+
+constexpr int frames_after_motion = 30;  // let the cloth catch up once the tool stops (0.5 s of physics)
+
+}  // namespace
+
+JawGripper::JawGripper(ClothWorld& world, KinematicArm& arm, engine::SimulatedClock& clock, FaultInjector* faults,
+                       const JawGeometry& geometry, const ActionDurations& durations)
+    : world_(&world), arm_(&arm), clock_(&clock), faults_(faults), geometry_(geometry), durations_(durations),
+      opening_m_(geometry.max_opening_m) {
+  require(geometry.max_opening_m > 0 && geometry.finger_length_m > 0 && geometry.finger_width_m > 0 &&
+              geometry.max_step_m > 0 && geometry.max_step_rad > 0,
+          ErrorCode::invalid_argument, "jaw gripper: sizes and step limits must be positive");
+  arm.set_follower([this](const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) { follow(from, to); });
+}
+
+std::vector<int> JawGripper::between_jaws(const Eigen::Isometry3f& tool) const {
+  const Eigen::Isometry3f to_tool = tool.inverse();
+  const auto& x = world_->simulation().positions();
+  std::vector<int> inside;
+  for (int i = 0; i < static_cast<int>(x.size()); ++i) {
+    const Eigen::Vector3f p = to_tool * x[static_cast<std::size_t>(i)];
+    if (std::abs(p.x()) <= 0.5f * static_cast<float>(opening_m_) && std::abs(p.y()) <= 0.5f * geometry_.finger_width_m &&
+        p.z() <= 0 && p.z() >= -geometry_.finger_length_m) {
+      inside.push_back(i);
+    }
+  }
+  return inside;
+}
+
+// A double pick: the nearest particles of another garment, within reach of the fingertips, come along too.
+std::vector<int> JawGripper::second_garment_near(const Eigen::Isometry3f& tool, const std::vector<int>& taken) const {
+  std::set<int> held_garments;
+  for (int p : taken) held_garments.insert(world_->garment_of(p));
+  const auto& x = world_->simulation().positions();
+  int other = 0;
+  float nearest = geometry_.double_pick_reach_m;
+  for (int i = 0; i < static_cast<int>(x.size()); ++i) {
+    const float d = (x[static_cast<std::size_t>(i)] - tool.translation()).norm();
+    if (d < nearest && held_garments.count(world_->garment_of(i)) == 0) nearest = d, other = world_->garment_of(i);
+  }
+  std::vector<int> extra;
+  if (other == 0) return extra;
+  for (int i = 0; i < static_cast<int>(x.size()); ++i) {
+    if (world_->garment_of(i) == other && (x[static_cast<std::size_t>(i)] - tool.translation()).norm() < nearest + geometry_.finger_width_m) {
+      extra.push_back(i);
+    }
+  }
+  return extra;
+}
+
+void JawGripper::hold(const std::vector<int>& particles, const Eigen::Isometry3f& tool) {
+  const Eigen::Isometry3f to_tool = tool.inverse();
+  for (int p : particles) {
+    Eigen::Vector3f offset = to_tool * world_->simulation().positions()[static_cast<std::size_t>(p)];
+    offset.x() = 0;  // pinched between the closed jaws
+    grip_.push_back({p, offset});
+    held_.push_back(p);
+    world_->simulation().attach(p, tool * offset);
+  }
+}
+
+bool JawGripper::close() {
+  clock_->advance(durations_.gripper_actuation_s, arm_->name() + ": close gripper");
+  const Eigen::Isometry3f tool = arm_->tool_pose().cast<float>();
+  std::vector<int> grasped = between_jaws(tool);
+  opening_m_ = 0;
+  if (grasped.empty()) return false;
+  if (faults_ != nullptr && faults_->occurs(Fault::double_pick)) {
+    const std::vector<int> extra = second_garment_near(tool, grasped);
+    grasped.insert(grasped.end(), extra.begin(), extra.end());
+  }
+  hold(grasped, tool);
+  opening_m_ = 2 * world_->parameters().thickness_m;  // the jaws stop on the pinched cloth
+  slip_pending_ = faults_ != nullptr && faults_->occurs(Fault::grasp_slip);
+  return true;
+}
+
+void JawGripper::open() {
+  clock_->advance(durations_.gripper_actuation_s, arm_->name() + ": open gripper");
+  for (int p : held_) world_->simulation().release(p);
+  held_.clear();
+  grip_.clear();
+  slip_pending_ = false;
+  opening_m_ = geometry_.max_opening_m;
+}
+
+void JawGripper::follow(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) {
+  if (grip_.empty()) {  // nothing held: the cloth only goes on settling while the arm moves
+    world_->step(frames_after_motion);
+    return;
+  }
+  const Eigen::Quaterniond q0(from.linear()), q1(to.linear());
+  const double distance = (to.translation() - from.translation()).norm();
+  const double angle = q0.angularDistance(q1);
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::max(distance / geometry_.max_step_m, angle / geometry_.max_step_rad))));
+  for (int s = 1; s <= steps; ++s) {
+    const double t = static_cast<double>(s) / steps;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = q0.slerp(t, q1).toRotationMatrix();
+    pose.translation() = (1 - t) * from.translation() + t * to.translation();
+    if (slip_pending_ && 2 * s >= steps) {  // the injected slip: the cloth slides out half way
+      for (int p : held_) world_->simulation().release(p);
+      held_.clear();
+      grip_.clear();
+      slip_pending_ = false;
+    }
+    const Eigen::Isometry3f tool = pose.cast<float>();
+    for (const Held& h : grip_) world_->simulation().attach(h.particle, tool * h.offset);
+    world_->step(1);
+  }
+  world_->step(frames_after_motion);
+}
+
+std::vector<int> JawGripper::held_objects() const {
+  std::set<int> ids;
+  for (int p : held_) ids.insert(world_->garment_of(p));
+  return {ids.begin(), ids.end()};
+}
+
+engine::TactileReading JawGripper::read() const {
+  return {!held_.empty(), static_cast<int>(held_.size())};
+}
+
+}  // namespace weft::hw_emul

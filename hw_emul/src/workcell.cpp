@@ -1,0 +1,185 @@
+// The workcell's composite actions. Arms that move together advance in short joint steps taken in turn, so
+// the cloth between two grippers is never stretched by one arm running ahead; the clock is charged once.
+#include "weft/hw_emul/workcell.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "weft/core/error.hpp"
+
+namespace weft::hw_emul {
+namespace {
+
+constexpr double pi = 3.141592653589793;
+constexpr double joint_step_m = 0.05;  // arms moving together take turns every 5 cm
+constexpr float brush_radius_m = 0.015f, brush_half_length_m = 0.1f;
+
+Capsule parked_brush() {  // off the table's near-left corner, out of the cameras' way
+  return {{-0.75f, -0.7f, 0.3f}, {-0.75f, -0.5f, 0.3f}, brush_radius_m};
+}
+
+Eigen::Isometry3d lerp(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double t) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::Quaterniond(a.linear()).slerp(t, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  pose.translation() = (1 - t) * a.translation() + t * b.translation();
+  return pose;
+}
+
+}  // namespace
+
+Workcell::Workcell(std::vector<Garment> garments, const WorkcellOptions& options)
+    : options_(options), faults_(options.seed, options.faults), world_(std::move(garments), options.cloth) {
+  if (options.dual_arm) {
+    DualArmRobot robot = make_dual_arm_robot(clock_, &faults_);
+    arms_.push_back(std::move(robot.left));
+    arms_.push_back(std::move(robot.right));
+  } else {
+    arms_.push_back(make_single_arm(clock_, &faults_));
+  }
+  const CameraIntrinsics kinect{525, 525, 319.5, 239.5, 640, 480};
+  Eigen::Isometry3f wrist_mount = Eigen::Isometry3f::Identity();  // beside the gripper, looking along its fingers
+  wrist_mount.translation() = Eigen::Vector3f(0, 0.06f, -0.12f);
+  for (std::size_t i = 0; i < arms_.size(); ++i) {
+    grippers_.push_back(std::make_unique<JawGripper>(world_, *arms_[i], clock_, &faults_, JawGeometry{}, options.durations));
+    range_sensors_.push_back(std::make_unique<EmulatedRangeSensor>(world_, clock_, options.seed + 101 * (i + 1),
+                                                                   RangeSensorModel{}, options.durations));
+    wrist_cameras_.push_back(std::make_unique<WorkcellCamera>(world_, kinect, *arms_[i], wrist_mount,
+                                                              options.seed + 1000003 * (i + 1), &faults_));
+  }
+  base_camera_ = std::make_unique<WorkcellCamera>(world_, kinect, look_at({0, -0.30f, 0.90f}, {0, 0, 0}, {0, 1, 0}),
+                                                  options.seed, &faults_);
+  brush_ = world_.add_prop("brush", parked_brush());
+}
+
+std::size_t Workcell::index(int i) const {
+  require(i >= 0 && i < arm_count(), ErrorCode::invalid_argument, "workcell: no arm " + std::to_string(i));
+  return static_cast<std::size_t>(i);
+}
+KinematicArm& Workcell::arm(int i) { return *arms_[index(i)]; }
+JawGripper& Workcell::gripper(int i) { return *grippers_[index(i)]; }
+EmulatedRangeSensor& Workcell::range_sensor(int i) { return *range_sensors_[index(i)]; }
+WorkcellCamera& Workcell::wrist_camera(int i) { return *wrist_cameras_[index(i)]; }
+
+Eigen::Isometry3d Workcell::pointing_down(const Eigen::Vector3d& point, double jaw_yaw_rad) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = point;
+  pose.linear() = (Eigen::AngleAxisd(jaw_yaw_rad, Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(pi, Eigen::Vector3d::UnitX())).toRotationMatrix();  // tool z = world −z
+  return pose;
+}
+
+void Workcell::move_arms(const std::vector<int>& arms, const std::vector<Eigen::Isometry3d>& targets, double duration_s) {
+  std::vector<Eigen::Isometry3d> starts;
+  double longest = 0;
+  for (std::size_t k = 0; k < arms.size(); ++k) {
+    starts.push_back(arm(arms[k]).tool_pose());
+    longest = std::max(longest, (targets[k].translation() - starts[k].translation()).norm());
+  }
+  const int steps = std::max(1, static_cast<int>(std::ceil(longest / joint_step_m)));
+  for (int s = 1; s <= steps; ++s) {
+    for (std::size_t k = 0; k < arms.size(); ++k) {
+      const double charge = k == 0 ? duration_s / steps : 0.0;  // the arms move at the same time
+      arm(arms[k]).move_to(lerp(starts[k], targets[k], static_cast<double>(s) / steps), charge);
+    }
+  }
+}
+
+bool Workcell::grasp_from_pile(int a, const Eigen::Vector3d& point, double jaw_yaw_rad, double lift_m) {
+  require(point.allFinite() && lift_m >= 0, ErrorCode::invalid_argument, "grasp: needs a finite point and a lift ≥ 0");
+  JawGripper& jaws = gripper(a);
+  require(!jaws.holding(), ErrorCode::invalid_argument, "grasp: the gripper already holds something");
+  const double motion_s = options_.durations.grasp_from_pile_s - 2 * options_.durations.gripper_actuation_s;
+  // Fingertips 1 cm below the seen surface (never below the table top), so the cloth is between the jaws.
+  const double table = std::isnan(options_.cloth.table_height_m) ? -INFINITY : options_.cloth.table_height_m;
+  const Eigen::Vector3d tip(point.x(), point.y(), std::max(point.z() - 0.01, table));
+  jaws.open();
+  move_arms({a}, {pointing_down(tip + Eigen::Vector3d(0, 0, 0.15), jaw_yaw_rad)}, 0.4 * motion_s);
+  move_arms({a}, {pointing_down(tip, jaw_yaw_rad)}, 0.2 * motion_s);
+  const bool held = jaws.close();
+  move_arms({a}, {pointing_down(tip + Eigen::Vector3d(0, 0, lift_m), jaw_yaw_rad)}, 0.4 * motion_s);
+  return held && jaws.holding();
+}
+
+bool Workcell::regrasp(int a, const Eigen::Isometry3d& pose) {
+  JawGripper& jaws = gripper(a);
+  jaws.open();
+  move_arms({a}, {pose}, options_.durations.regrasp_s - 2 * options_.durations.gripper_actuation_s);
+  return jaws.close();
+}
+
+void Workcell::rotate_for_viewpoint(int a, double angle_rad) {
+  arm(a).rotate_gripper(angle_rad, std::abs(angle_rad) / (2 * pi) * options_.durations.rotation_per_turn_s);
+}
+
+void Workcell::stretch_and_lay_flat(double width_m) {
+  require(arm_count() == 2 && gripper(0).holding() && gripper(1).holding(), ErrorCode::invalid_argument,
+          "lay flat: needs two arms, both holding the garment");
+  require(width_m > 0 && width_m < 1.2, ErrorCode::invalid_argument, "lay flat: the stretch width must be in (0, 1.2) m");
+  const double motion_s = options_.durations.place_flat_s - 2 * options_.durations.gripper_actuation_s;
+  const double height = 0.5 * (arm(0).tool_pose().translation().z() + arm(1).tool_pose().translation().z());
+  const double start_y = 0.35;
+  move_arms({0, 1}, {pointing_down({-width_m / 2, start_y, height}, 0), pointing_down({width_m / 2, start_y, height}, 0)},
+            0.3 * motion_s);
+  world_.settle(240);
+  float lowest = INFINITY;
+  for (const auto& x : world_.simulation().positions()) lowest = std::min(lowest, x.z());
+  // Lower the grippers while drawing them back by the hanging length: the cloth lands along +y from the
+  // near grippers, as a person lays a shirt down.
+  const double hanging = std::max(0.0, height - std::max(0.0f, lowest));
+  const double end_y = start_y - hanging;
+  const double low = options_.cloth.thickness_m * 2 + 0.01;
+  move_arms({0, 1}, {pointing_down({-width_m / 2, end_y, low}, 0), pointing_down({width_m / 2, end_y, low}, 0)},
+            0.7 * motion_s);
+  gripper(0).open();
+  gripper(1).open();
+  world_.settle();
+}
+
+void Workcell::spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  const Eigen::Vector3d sweep = to - from;
+  require(from.allFinite() && to.allFinite() && sweep.head<2>().norm() > 1e-3, ErrorCode::invalid_argument,
+          "spreading step: needs two distinct finite points on the table");
+  const Eigen::Vector3f across = Eigen::Vector3f(static_cast<float>(-sweep.y()), static_cast<float>(sweep.x()), 0).normalized();
+  const auto brush_at = [&](const Eigen::Vector3d& centre) {
+    const Eigen::Vector3f c(static_cast<float>(centre.x()), static_cast<float>(centre.y()), brush_radius_m);
+    return Capsule{c - brush_half_length_m * across, c + brush_half_length_m * across, brush_radius_m};
+  };
+  clock_.advance(options_.durations.spreading_step_s, "spreading step (brush)");
+  const int steps = std::max(1, static_cast<int>(std::ceil(sweep.norm() / 0.005)));  // 5 mm per frame
+  for (int s = 0; s <= steps; ++s) {
+    world_.move_prop(brush_, brush_at(from + (static_cast<double>(s) / steps) * sweep));
+    world_.step(1);
+  }
+  world_.move_prop(brush_, parked_brush());
+  world_.settle();
+}
+
+void Workcell::fold(const Eigen::Vector2d& line_point, const Eigen::Vector2d& line_direction) {
+  require(line_point.allFinite() && line_direction.allFinite() && line_direction.norm() > 1e-9,
+          ErrorCode::invalid_argument, "fold: needs a finite fold line with a direction");
+  std::vector<int> holding;
+  std::vector<Eigen::Isometry3d> apex, end;
+  const Eigen::Vector2d d = line_direction.normalized();
+  for (int a = 0; a < arm_count(); ++a) {
+    if (!gripper(a).holding()) continue;
+    const Eigen::Isometry3d pose = arm(a).tool_pose();
+    const Eigen::Vector2d p = pose.translation().head<2>();
+    const Eigen::Vector2d foot = line_point + (p - line_point).dot(d) * d;
+    const Eigen::Vector2d mirror = 2 * foot - p;
+    const double span = (mirror - p).norm();
+    Eigen::Isometry3d top = pose, down = pose;
+    top.translation() << foot.x(), foot.y(), pose.translation().z() + 0.5 * span;  // the triangle's apex
+    down.translation() << mirror.x(), mirror.y(), pose.translation().z();
+    holding.push_back(a);
+    apex.push_back(top);
+    end.push_back(down);
+  }
+  require(!holding.empty(), ErrorCode::invalid_argument, "fold: no gripper holds the garment");
+  const double motion_s = options_.durations.fold_s - options_.durations.gripper_actuation_s;
+  move_arms(holding, apex, 0.5 * motion_s);
+  move_arms(holding, end, 0.5 * motion_s);
+  for (int a : holding) gripper(a).open();
+  world_.settle();
+}
+
+}  // namespace weft::hw_emul
