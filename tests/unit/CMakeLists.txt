@@ -22,3 +22,6 @@ gtest_discover_tests(no_opencl_test PROPERTIES LABELS unit
 weft_add_test(garment_test LABEL unit SOURCES garment_test.cpp LIBRARIES weft_hw_emul)
 weft_add_test(depth_renderer_test LABEL unit SOURCES depth_renderer_test.cpp LIBRARIES weft_hw_emul)
 weft_add_test(cloth_test LABEL unit SOURCES cloth_test.cpp LIBRARIES weft_hw_emul)
+weft_add_test(kinematic_arm_test LABEL unit SOURCES kinematic_arm_test.cpp LIBRARIES weft_hw_emul)
+weft_add_test(fault_injector_test LABEL unit SOURCES fault_injector_test.cpp LIBRARIES weft_hw_emul)
+weft_add_test(workcell_test LABEL unit SOURCES workcell_test.cpp LIBRARIES weft_hw_emul)
