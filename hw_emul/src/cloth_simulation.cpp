@@ -118,15 +118,23 @@ void ClothSimulation::collide_table(int i) {
   if (std::isnan(p_.table_height_m) || inverse_mass_[i] == 0) return;
   const float floor = p_.table_height_m + 0.5f * p_.thickness_m;
   if (x_[i].z() >= floor) return;
+  const float depth = floor - x_[i].z();
   x_[i].z() = floor;
-  // Friction: remove part of this substep's sliding along the table.
+  apply_friction(i, Eigen::Vector3f::UnitZ(), depth);
+}
+
+// Friction of a contact that pushed particle i out by `depth` along `normal`. Sliding within friction·depth
+// sticks (the static part of position-based Coulomb friction, Macklin et al. 2014, eq. 24): without it a
+// steady pull — a stretched edge, gravity on a flap over a rail — makes cloth creep forever. Faster sliding
+// loses the share `friction` of this substep's slip.
+void ClothSimulation::apply_friction(int i, const Eigen::Vector3f& normal, float depth) {
   Eigen::Vector3f slip = x_[i] - previous_[i];
-  slip.z() = 0;
-  x_[i] -= p_.friction * slip;
+  slip -= slip.dot(normal) * normal;
+  x_[i] -= slip.norm() <= p_.friction * depth ? slip : Eigen::Vector3f(p_.friction * slip);
 }
 
 // A particle inside a capsule (grown by half the cloth's thickness) goes to its surface along the shortest
-// way out and loses part of its slip along it, as on the table.
+// way out, with the table's friction along the surface.
 void ClothSimulation::collide_capsules(int i) {
   if (inverse_mass_[i] == 0) return;
   for (const Capsule& c : colliders_) {
@@ -139,10 +147,9 @@ void ClothSimulation::collide_capsules(int i) {
     const float surface = c.radius_m + 0.5f * p_.thickness_m;
     if (distance >= surface) continue;
     const Eigen::Vector3f normal = distance > 1e-9f ? Eigen::Vector3f(out / distance) : Eigen::Vector3f::UnitZ();
+    const float depth = surface - distance;
     x_[i] = closest + surface * normal;
-    Eigen::Vector3f slip = x_[i] - previous_[i];
-    slip -= slip.dot(normal) * normal;
-    x_[i] -= p_.friction * slip;
+    apply_friction(i, normal, depth);
   }
 }
 

@@ -63,8 +63,9 @@ std::vector<int> JawGripper::second_garment_near(const Eigen::Isometry3f& tool, 
 void JawGripper::hold(const std::vector<int>& particles, const Eigen::Isometry3f& tool) {
   const Eigen::Isometry3f to_tool = tool.inverse();
   for (int p : particles) {
-    Eigen::Vector3f offset = to_tool * world_->simulation().positions()[static_cast<std::size_t>(p)];
-    offset.x() = 0;  // pinched between the closed jaws
+    // Held where it lies between the jaws: pinching a coarse mesh onto the jaws' mid-plane would jerk
+    // particles by up to half the opening and drag the whole cloth.
+    const Eigen::Vector3f offset = to_tool * world_->simulation().positions()[static_cast<std::size_t>(p)];
     grip_.push_back({p, offset});
     held_.push_back(p);
     world_->simulation().attach(p, tool * offset);

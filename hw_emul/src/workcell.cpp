@@ -111,12 +111,12 @@ void Workcell::rotate_for_viewpoint(int a, double angle_rad) {
   arm(a).rotate_gripper(angle_rad, std::abs(angle_rad) / (2 * pi) * options_.durations.rotation_per_turn_s);
 }
 
-void Workcell::stretch_and_lay_flat(double width_m) {
+void Workcell::stretch_and_lay_flat(double width_m, double height) {
   require(arm_count() == 2 && gripper(0).holding() && gripper(1).holding(), ErrorCode::invalid_argument,
           "lay flat: needs two arms, both holding the garment");
   require(width_m > 0 && width_m < 1.2, ErrorCode::invalid_argument, "lay flat: the stretch width must be in (0, 1.2) m");
   const double motion_s = options_.durations.place_flat_s - 2 * options_.durations.gripper_actuation_s;
-  const double height = 0.5 * (arm(0).tool_pose().translation().z() + arm(1).tool_pose().translation().z());
+  require(height > 0.05 && height < 1.2, ErrorCode::invalid_argument, "lay flat: the lift height must be in (0.05, 1.2) m");
   const double start_y = 0.35;
   move_arms({0, 1}, {pointing_down({-width_m / 2, start_y, height}, 0), pointing_down({width_m / 2, start_y, height}, 0)},
             0.3 * motion_s);
@@ -141,13 +141,21 @@ void Workcell::spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d
           "spreading step: needs two distinct finite points on the table");
   const Eigen::Vector3f across = Eigen::Vector3f(static_cast<float>(-sweep.y()), static_cast<float>(sweep.x()), 0).normalized();
   const auto brush_at = [&](const Eigen::Vector3d& centre) {
-    const Eigen::Vector3f c(static_cast<float>(centre.x()), static_cast<float>(centre.y()), brush_radius_m);
+    // The bristles reach down to the table, so cloth ahead of the brush is pushed along, not run over.
+  const Eigen::Vector3f c(static_cast<float>(centre.x()), static_cast<float>(centre.y()), 0.5f * brush_radius_m);
     return Capsule{c - brush_half_length_m * across, c + brush_half_length_m * across, brush_radius_m};
   };
   clock_.advance(options_.durations.spreading_step_s, "spreading step (brush)");
   const int steps = std::max(1, static_cast<int>(std::ceil(sweep.norm() / 0.005)));  // 5 mm per frame
   for (int s = 0; s <= steps; ++s) {
     world_.move_prop(brush_, brush_at(from + (static_cast<double>(s) / steps) * sweep));
+    world_.step(1);
+  }
+  for (int s = 1; s <= 20; ++s) {  // lift the brush off slowly, so the pushed cloth settles where it is
+    Capsule lifted = brush_at(to);
+    lifted.a.z() += 0.003f * static_cast<float>(s);
+    lifted.b.z() += 0.003f * static_cast<float>(s);
+    world_.move_prop(brush_, lifted);
     world_.step(1);
   }
   world_.move_prop(brush_, parked_brush());
@@ -175,11 +183,8 @@ void Workcell::fold(const Eigen::Vector2d& line_point, const Eigen::Vector2d& li
     end.push_back(down);
   }
   require(!holding.empty(), ErrorCode::invalid_argument, "fold: no gripper holds the garment");
-  const double motion_s = options_.durations.fold_s - options_.durations.gripper_actuation_s;
-  move_arms(holding, apex, 0.5 * motion_s);
-  move_arms(holding, end, 0.5 * motion_s);
-  for (int a : holding) gripper(a).open();
-  world_.settle();
+  move_arms(holding, apex, 0.5 * options_.durations.fold_s);
+  move_arms(holding, end, 0.5 * options_.durations.fold_s);
 }
 
 }  // namespace weft::hw_emul

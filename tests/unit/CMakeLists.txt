@@ -25,3 +25,4 @@ weft_add_test(cloth_test LABEL unit SOURCES cloth_test.cpp LIBRARIES weft_hw_emu
 weft_add_test(kinematic_arm_test LABEL unit SOURCES kinematic_arm_test.cpp LIBRARIES weft_hw_emul)
 weft_add_test(fault_injector_test LABEL unit SOURCES fault_injector_test.cpp LIBRARIES weft_hw_emul)
 weft_add_test(workcell_test LABEL unit SOURCES workcell_test.cpp LIBRARIES weft_hw_emul)
+weft_add_test(workcell_scenario_test LABEL unit SOURCES workcell_scenario_test.cpp LIBRARIES weft_hw_emul)

@@ -60,11 +60,10 @@ TEST(Workcell, GraspFromThePileLiftsTheTowelInTwentySeconds) {
   EXPECT_EQ(jaws.held_objects(), std::vector<int>{1});
   EXPECT_TRUE(jaws.read().contact);
   EXPECT_EQ(jaws.read().contact_points, static_cast<int>(jaws.held_particles().size()));
-  // Held cloth stays pinched in the jaws, on their mid-plane, all the way up.
+  // Held cloth stays between the jaws all the way up.
   const Eigen::Isometry3f tool = cell.arm(0).tool_pose().cast<float>();
+  ASSERT_FALSE(jaws.held_particles().empty());
   for (int p : jaws.held_particles()) {
-    const Eigen::Vector3f q = tool.inverse() * cell.world().simulation().positions()[static_cast<std::size_t>(p)];
-    EXPECT_NEAR(q.x(), 0, 1e-4);
     EXPECT_TRUE(between_jaws(tool, cell.world().simulation().positions()[static_cast<std::size_t>(p)]));
   }
   float top = -1;

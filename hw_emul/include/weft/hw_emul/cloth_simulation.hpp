@@ -20,7 +20,7 @@ struct ClothParameters {
   float bend_compliance = 2e-4f;       // inverse stiffness against folding: larger = limper
   float damping_per_s = 2.5f;          // fraction of velocity lost per second (air drag and internal friction)
   float table_height_m = 0.0f;         // the table's top; NaN for no table
-  float friction = 0.6f;               // table friction: share of the tangential slip removed while in contact
+  float friction = 0.6f;  // table and props: slip below friction × contact depth sticks, faster slip loses this share
   float thickness_m = 0.003f;          // particles keep at least this distance from the table and each other
   Eigen::Vector3f gravity{0, 0, -9.81f};
 };
@@ -60,6 +60,7 @@ class ClothSimulation {
   void solve_distance(const Distance& c, float h);
   void collide_table(int i);
   void collide_capsules(int i);
+  void apply_friction(int i, const Eigen::Vector3f& normal, float depth);
   void collide_self();
 
   TriangleMesh topology_;

@@ -45,7 +45,7 @@ class JawGripper final : public engine::Gripper, public engine::TactileSensor {
  private:
   struct Held {
     int particle;
-    Eigen::Vector3f offset;  // in the tool frame, pinched onto the jaws' mid-plane (x = 0)
+    Eigen::Vector3f offset;  // in the tool frame, where the particle was when the jaws closed
   };
   void follow(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to);
   void hold(const std::vector<int>& particles, const Eigen::Isometry3f& tool);

@@ -53,13 +53,13 @@ class Workcell {
   bool regrasp(int arm, const Eigen::Isometry3d& pose);
   // Turns the held garment about the gripper axis to show the cameras another side.
   void rotate_for_viewpoint(int arm, double angle_rad);
-  // Seed 003 §V / seed 002 Fig. 1e–f: with both arms holding, stretch the garment between them and lay it
-  // flat on the table along +y, then open both grippers.
-  void stretch_and_lay_flat(double width_m);
+  // Seed 003 §V / seed 002 Fig. 1e–f: with both arms holding, lift the grippers to `height_m` `width_m`
+  // apart so the garment hangs stretched between them, then lay it flat on the table along +y and let go.
+  void stretch_and_lay_flat(double width_m, double height_m = 0.6);
   // Seed 002 §V: sweep a brush (a capsule lying on the table) from `from` to `to`.
   void spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to);
   // Seed 002 §VI: a g-fold. Every holding arm moves its grasped point along a triangle to its mirror image
-  // across the fold line (a point and a direction on the table), then releases.
+  // across the fold line (a point and a direction on the table) and holds it there; open the grippers next.
   void fold(const Eigen::Vector2d& line_point, const Eigen::Vector2d& line_direction);
 
  private:

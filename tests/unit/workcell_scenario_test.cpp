@@ -1,0 +1,180 @@
+// The cloth scenarios of issue 5 part 2 run by the emulated robot: a pile of five, a towel draped over the
+// hat-stand, stretched between two grippers and laid flat, pushed by the brush, g-folded — each with the
+// physics sanity checks (no NaN, nothing below the table or inside a prop, grasped points in their
+// grippers) — and the same seed giving byte-identical files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <unistd.h>
+
+#include "weft/hw_emul/cloth_scenarios.hpp"
+#include "weft/hw_emul/scene_files.hpp"
+#include "weft/hw_emul/workcell.hpp"
+
+namespace weft::hw_emul {
+namespace {
+
+GarmentOptions coarse() {
+  GarmentOptions o;
+  o.vertex_spacing_m = 0.04f;
+  return o;
+}
+
+Garment towel_at(std::uint64_t seed, const Eigen::Vector3f& centre) {
+  Garment towel = make_garment(GarmentType::towel, seed, coarse());
+  Eigen::Vector3f middle = Eigen::Vector3f::Zero();
+  for (const auto& v : towel.mesh.vertices) middle += v;
+  middle /= static_cast<float>(towel.mesh.vertices.size());
+  for (auto& v : towel.mesh.vertices) v += centre - middle;
+  return towel;
+}
+
+void expect_sane(const ClothWorld& world) {
+  const float floor = world.parameters().table_height_m + 0.5f * world.parameters().thickness_m - 1e-5f;
+  for (const auto& x : world.simulation().positions()) {
+    ASSERT_TRUE(x.allFinite());
+    EXPECT_GE(x.z(), floor);
+    for (const Capsule& c : world.simulation().colliders()) {
+      const Eigen::Vector3f axis = c.b - c.a;
+      const float s = axis.squaredNorm() > 0 ? std::clamp((x - c.a).dot(axis) / axis.squaredNorm(), 0.0f, 1.0f) : 0.0f;
+      EXPECT_GE((x - (c.a + s * axis)).norm(), c.radius_m - 1e-4f);
+    }
+  }
+}
+
+Eigen::Vector3d landmark(Workcell& cell, const std::string& name) {
+  return cell.world().simulation().positions()[static_cast<std::size_t>(cell.world().particle(1, name))].cast<double>();
+}
+
+TEST(WorkcellScenario, APileOfFiveSettlesOnTheTable) {
+  std::vector<Garment> garments;
+  const GarmentType types[] = {GarmentType::towel, GarmentType::tshirt, GarmentType::shorts, GarmentType::sweater,
+                               GarmentType::towel};
+  for (int i = 0; i < 5; ++i) garments.push_back(make_garment(types[i], 20 + i, coarse()));
+  const std::vector<Garment> pile = drop_and_crumple(garments, 3);
+  ASSERT_EQ(pile.size(), 5u);
+  float top = 0;
+  for (const Garment& g : pile) {
+    for (const auto& v : g.mesh.vertices) {
+      ASSERT_TRUE(v.allFinite());
+      EXPECT_GE(v.z(), 0.0015f - 1e-5f);
+      top = std::max(top, v.z());
+    }
+  }
+  EXPECT_LT(top, 0.4f);  // dropped from up to 0.38 m: it came down
+}
+
+TEST(WorkcellScenario, ATowelHangsOverARail) {
+  ClothWorld world({towel_at(1, {0.5f, 0.3f, 1.06f})});
+  // A towel rail along y, thicker than the towel's 4 cm vertex spacing so no row of particles slips past.
+  world.add_prop("rail", {{0.5f, -0.1f, 1.0f}, {0.5f, 0.7f, 1.0f}, 0.03f});
+  add_hat_stand(world, {-0.5f, 0.3f, 0}, 1.2f);  // a prop beside it: collides and renders, holds nothing here
+  world.settle(600);
+  expect_sane(world);
+  float highest = 0, lowest = INFINITY;
+  for (const auto& x : world.simulation().positions()) highest = std::max(highest, x.z()), lowest = std::min(lowest, x.z());
+  EXPECT_GT(highest, 1.02f);  // resting on the rail, not fallen to the table
+  EXPECT_LT(lowest, 0.85f);   // its two halves hang down on either side
+  EXPECT_GT(lowest, 0.6f);
+}
+
+TEST(WorkcellScenario, StretchedBetweenTwoGrippersAndLaidFlat) {
+  Workcell cell({towel_at(2, {0, 0, 0.002f})});
+  // Both corners of one short side, grasped where the towel lies (no lift: the second grasp needs the cloth
+  // where the first left it).
+  ASSERT_TRUE(cell.grasp_from_pile(0, landmark(cell, "corner_d"), 0.0, 0.0));
+  ASSERT_TRUE(cell.grasp_from_pile(1, landmark(cell, "corner_a"), 0.0, 0.0));
+  const double edge = (landmark(cell, "corner_a") - landmark(cell, "corner_d")).norm();
+  const double before = cell.clock().now_s();
+  cell.stretch_and_lay_flat(0.95 * edge, 0.6);
+  EXPECT_NEAR(cell.clock().now_s() - before, cell.durations().place_flat_s, 1e-9);
+  expect_sane(cell.world());
+  for (const auto& x : cell.world().simulation().positions()) EXPECT_LT(x.z(), 0.03f);
+  EXPECT_NEAR((landmark(cell, "corner_a") - landmark(cell, "corner_d")).norm(), 0.95 * edge, 0.06);
+  EXPECT_GT((landmark(cell, "corner_b") - landmark(cell, "corner_c")).norm(), 0.4);  // the far edge spread too
+  EXPECT_GT((landmark(cell, "corner_b") - landmark(cell, "corner_a")).norm(), 0.3);  // lying at length, not bunched
+}
+
+TEST(WorkcellScenario, TheBrushPushesTheClothAlongItsSweep) {
+  Workcell cell({towel_at(3, {0, 0, 0.002f})});
+  const auto mean_x = [&] {
+    double sum = 0;
+    for (const auto& x : cell.world().simulation().positions()) sum += x.x();
+    return sum / static_cast<double>(cell.world().simulation().positions().size());
+  };
+  const auto min_x = [&] {  // of the cloth in the brush's path (it is 20 cm long, the towel 40 cm wide)
+    float lowest = INFINITY;
+    for (const auto& x : cell.world().simulation().positions()) {
+      if (std::abs(x.y()) < 0.08f) lowest = std::min(lowest, x.x());
+    }
+    return lowest;
+  };
+  const double x0 = mean_x();
+  ASSERT_LT(min_x(), -0.28f);
+  // A long stroke, past the towel's middle: a short one only compresses the edge, which springs back once
+  // the brush lifts (the stretch constraints resist compression as much as stretch).
+  cell.spreading_step({-0.45, 0, 0}, {0.1, 0, 0});
+  EXPECT_DOUBLE_EQ(cell.clock().now_s(), cell.durations().spreading_step_s);
+  expect_sane(cell.world());
+  EXPECT_GT(mean_x() - x0, 0.03);
+  EXPECT_GT(min_x(), -0.2f);  // the towel's edge went ahead of the brush
+}
+
+TEST(WorkcellScenario, AGFoldLaysTheFarEdgeOntoTheNearHalf) {
+  Workcell cell({towel_at(4, {0, 0, 0.002f})});
+  ASSERT_TRUE(cell.grasp_from_pile(0, landmark(cell, "corner_c"), 0.0, 0.0));
+  ASSERT_TRUE(cell.grasp_from_pile(1, landmark(cell, "corner_b"), 0.0, 0.0));
+  const Eigen::Vector3d c0 = landmark(cell, "corner_c"), b0 = landmark(cell, "corner_b");
+  const double before = cell.clock().now_s();
+  const double fold_line_y = 0.5 * (c0.y() + landmark(cell, "corner_d").y());
+  cell.fold({0, fold_line_y}, {1, 0});
+  EXPECT_NEAR(cell.clock().now_s() - before, cell.durations().fold_s, 1e-9);
+  expect_sane(cell.world());
+  // The grasped corners were carried over the triangle's apex onto their mirror images across the line.
+  EXPECT_LT(std::abs(landmark(cell, "corner_c").y() - (2 * fold_line_y - c0.y())), 0.03);
+  EXPECT_LT(std::abs(landmark(cell, "corner_b").y() - (2 * fold_line_y - b0.y())), 0.03);
+  float min_y = INFINITY, max_y = -INFINITY;
+  for (const auto& x : cell.world().simulation().positions()) min_y = std::min(min_y, x.y()), max_y = std::max(max_y, x.y());
+  EXPECT_LT(max_y - min_y, 0.3f);  // half of the 0.4 m towel, and some slack for the fold's bulge
+  cell.gripper(0).open();
+  cell.gripper(1).open();
+  cell.world().settle();
+  expect_sane(cell.world());
+}
+
+std::string bytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void run_and_write(std::uint64_t seed, const std::filesystem::path& directory) {
+  WorkcellOptions options;
+  options.seed = seed;
+  options.faults.noisy_frame = 0.5;
+  Workcell cell({towel_at(5, {0, 0, 0.002f})}, options);
+  cell.grasp_from_pile(0, landmark(cell, "corner_b"), 0.3, 0.5);
+  cell.rotate_for_viewpoint(0, 1.0);
+  WorkcellCamera& camera = cell.base_camera();
+  const RenderedFrame frame = camera.capture_with_truth();
+  std::filesystem::create_directories(directory);
+  write_scene_files(cell.world().scene(camera.intrinsics(), camera.pose()), frame, seed, directory.string());
+}
+
+TEST(WorkcellScenario, TheSameSeedGivesByteIdenticalFiles) {
+  const auto root = std::filesystem::temp_directory_path() / ("weft_workcell_" + std::to_string(::getpid()));
+  run_and_write(9, root / "a");
+  run_and_write(9, root / "b");
+  int compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(root / "a")) {
+    EXPECT_EQ(bytes(entry.path()), bytes(root / "b" / entry.path().filename())) << entry.path().filename();
+    ++compared;
+  }
+  EXPECT_GE(compared, 6);
+  std::filesystem::remove_all(root);
+}
+
+}  // namespace
+}  // namespace weft::hw_emul
