@@ -1,13 +1,17 @@
 // hw_emul benchmarks: rendering an RGB-D frame with Embree, and XPBD cloth steps, against issue 5's targets
 // (a 50k-triangle frame ≤ 10 ms; one step of a 5k-node garment ≤ 5 ms; settling a dropped 3k-node garment
-// ≤ 2 s wall). No reference or peer computes these, so the figures stand alone.
+// ≤ 2 s wall), and the emulated arms' inverse kinematics (KDL), which every robot action runs. No reference or
+// peer computes these, so the figures stand alone.
 #include <benchmark/benchmark.h>
 
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "weft/harness/bench.hpp"
 #include "weft/hw_emul/cloth_scenarios.hpp"
 #include "weft/hw_emul/depth_renderer.hpp"
+#include "weft/hw_emul/kinematic_arm.hpp"
 #include "weft/hw_emul/named_scenes.hpp"
 #include "weft/kernels/backend.hpp"
 
@@ -52,6 +56,22 @@ void cloth_settle(benchmark::State& state, float spacing_m) {
   for (auto _ : state) benchmark::DoNotOptimize(hw_emul::drop_and_crumple(g, ++seed).front().mesh.vertices.data());
 }
 
+// IK of reachable poses: FK of seeded joints within the limits, solved from the arm's current joints.
+void inverse_kinematics(benchmark::State& state, bool dual_arm) {
+  engine::SimulatedClock clock;
+  hw_emul::DualArmRobot robot = hw_emul::make_dual_arm_robot(clock);
+  std::unique_ptr<hw_emul::KinematicArm> wam = hw_emul::make_single_arm(clock);
+  const hw_emul::KinematicArm& arm = dual_arm ? *robot.left : *wam;
+  std::vector<Eigen::Isometry3d> poses;
+  Eigen::VectorXd q = arm.joints();
+  for (int k = 0; k < 16; ++k) {
+    q[k % q.size()] += 0.15;  // a walk near home, inside the limits
+    poses.push_back(arm.forward_kinematics(q));
+  }
+  std::size_t next = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(arm.inverse_kinematics(poses[next++ % poses.size()]));
+}
+
 }  // namespace
 
 void register_hw_emul_benchmarks() {
@@ -68,6 +88,8 @@ void register_hw_emul_benchmarks() {
   benchmark::RegisterBenchmark(("cloth/xpbd/drop-settle/nodes:" + thousands(settle_nodes) + "/threads:1").c_str(), cloth_settle,
                                settle_spacing)
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+  benchmark::RegisterBenchmark("arm/kdl-lma/ik/motoman:6dof/threads:1", inverse_kinematics, true)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("arm/kdl-lma/ik/wam:7dof/threads:1", inverse_kinematics, false)->Unit(benchmark::kMicrosecond);
 }
 
 }  // namespace weft::harness
