@@ -5,9 +5,9 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
-#include <unordered_map>
 
 #include "weft/core/error.hpp"
 
@@ -154,38 +154,63 @@ void ClothSimulation::collide_capsules(int i) {
 }
 
 // Particles closer than the cloth's thickness and not joined by an edge are pushed apart. A spatial hash
-// with cells of one thickness finds the candidates. (Particle-level only: with a vertex spacing larger
-// than the thickness, a triangle can still pass between two particles of another layer.)
+// with cells of one thickness finds the candidates: particles are counting-sorted by bucket into flat
+// arrays (rebuilt every frame, no per-frame allocation once sized), and each particle visits the distinct
+// buckets of its 27 neighbour cells in a fixed order, so the pushes are deterministic. (Particle-level only:
+// with a vertex spacing larger than the thickness, a triangle can still pass between two particles of
+// another layer.)
 void ClothSimulation::collide_self() {
   const float d = p_.thickness_m;
-  const auto key = [&](const Eigen::Vector3f& q) {
+  const int n = static_cast<int>(x_.size());
+  std::size_t buckets = 1;
+  while (buckets < 2 * x_.size()) buckets <<= 1;
+  const std::uint64_t mask = buckets - 1;
+  const auto bucket = [&](const Eigen::Vector3f& q, int dx, int dy, int dz) {
     const auto c = (q / d).array().floor().cast<std::int64_t>();
-    return (c.x() * 73856093) ^ (c.y() * 19349663) ^ (c.z() * 83492791);
+    const auto h = static_cast<std::uint64_t>(((c.x() + dx) * 73856093) ^ ((c.y() + dy) * 19349663) ^ ((c.z() + dz) * 83492791));
+    return static_cast<int>(h & mask);
   };
-  std::unordered_multimap<std::int64_t, int> grid;
-  grid.reserve(x_.size());
-  for (int i = 0; i < static_cast<int>(x_.size()); ++i) grid.emplace(key(x_[i]), i);
-  for (int i = 0; i < static_cast<int>(x_.size()); ++i) {
+  cell_key_.resize(x_.size());
+  cell_order_.resize(x_.size());
+  cell_start_.assign(buckets + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    cell_key_[static_cast<std::size_t>(i)] = bucket(x_[static_cast<std::size_t>(i)], 0, 0, 0);
+    ++cell_start_[static_cast<std::size_t>(cell_key_[static_cast<std::size_t>(i)]) + 1];
+  }
+  for (std::size_t b = 0; b < buckets; ++b) cell_start_[b + 1] += cell_start_[b];
+  cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (int i = 0; i < n; ++i) {  // in particle order within each bucket: a stable counting sort
+    cell_order_[static_cast<std::size_t>(cell_fill_[static_cast<std::size_t>(cell_key_[static_cast<std::size_t>(i)])]++)] = i;
+  }
+  std::array<int, 27> visited{};
+  for (int i = 0; i < n; ++i) {
+    int seen = 0;
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dz = -1; dz <= 1; ++dz) {
-          const auto range = grid.equal_range(key(x_[i] + d * Eigen::Vector3f(dx, dy, dz)));
-          for (auto it = range.first; it != range.second; ++it) {
-            const int j = it->second;
-            if (j <= i) continue;
-            const Eigen::Vector3f delta = x_[i] - x_[j];
-            const float dist = delta.norm();
-            const float w = inverse_mass_[i] + inverse_mass_[j];
-            if (dist >= d || dist < 1e-9f || w == 0) continue;
-            if (std::find(neighbours_[i].begin(), neighbours_[i].end(), j) != neighbours_[i].end()) continue;
-            const Eigen::Vector3f push = ((d - dist) / (dist * w)) * delta;
-            x_[i] += inverse_mass_[i] * push;
-            x_[j] -= inverse_mass_[j] * push;
+          const int b = bucket(x_[i], dx, dy, dz);
+          if (std::find(visited.begin(), visited.begin() + seen, b) != visited.begin() + seen) continue;  // a collision
+          visited[static_cast<std::size_t>(seen++)] = b;
+          for (int k = cell_start_[static_cast<std::size_t>(b)]; k < cell_start_[static_cast<std::size_t>(b) + 1]; ++k) {
+            push_apart(i, cell_order_[static_cast<std::size_t>(k)]);
           }
         }
       }
     }
   }
+}
+
+void ClothSimulation::push_apart(int i, int j) {
+  if (j <= i) return;
+  const float d = p_.thickness_m;
+  const Eigen::Vector3f delta = x_[i] - x_[j];
+  const float dist = delta.norm();
+  const float w = inverse_mass_[i] + inverse_mass_[j];
+  if (dist >= d || dist < 1e-9f || w == 0) return;
+  if (std::find(neighbours_[i].begin(), neighbours_[i].end(), j) != neighbours_[i].end()) return;
+  const Eigen::Vector3f push = ((d - dist) / (dist * w)) * delta;
+  x_[i] += inverse_mass_[i] * push;
+  x_[j] -= inverse_mass_[j] * push;
 }
 
 void ClothSimulation::substep(float h) {

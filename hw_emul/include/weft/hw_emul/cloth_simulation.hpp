@@ -62,6 +62,7 @@ class ClothSimulation {
   void collide_capsules(int i);
   void apply_friction(int i, const Eigen::Vector3f& normal, float depth);
   void collide_self();
+  void push_apart(int i, int j);
 
   TriangleMesh topology_;
   ClothParameters p_;
@@ -71,6 +72,7 @@ class ClothSimulation {
   std::vector<std::pair<int, Eigen::Vector3f>> attachments_;
   std::vector<Capsule> colliders_;
   std::vector<std::vector<int>> neighbours_;  // particles joined by an edge: never pushed apart
+  std::vector<int> cell_key_, cell_order_, cell_start_, cell_fill_;  // collide_self's spatial hash, kept to reuse memory
 };
 
 }  // namespace weft::hw_emul
