@@ -9,7 +9,8 @@ add_library(weft_engine
   src/region_order.cpp
   src/workspace_box.cpp
   src/grasp_attempts.cpp
-  src/pile_pickup.cpp)
+  src/pile_pickup.cpp
+  src/robot_clock.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

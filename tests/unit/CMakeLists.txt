@@ -26,3 +26,7 @@ weft_add_test(depth_renderer_test LABEL unit SOURCES depth_renderer_test.cpp LIB
 weft_add_test(cloth_test LABEL unit SOURCES cloth_test.cpp LIBRARIES weft_hw_emul)
 weft_add_test(ridge_test LABEL unit SOURCES ridge_test.cpp LIBRARIES weft_kernels weft_harness)
 weft_add_test(pile_pickup_test LABEL unit SOURCES pile_pickup_test.cpp LIBRARIES weft_engine weft_harness)
+weft_add_test(kinematic_arm_test LABEL unit SOURCES kinematic_arm_test.cpp LIBRARIES weft_hw_emul)
+weft_add_test(fault_injector_test LABEL unit SOURCES fault_injector_test.cpp LIBRARIES weft_hw_emul)
+weft_add_test(workcell_test LABEL unit SOURCES workcell_test.cpp LIBRARIES weft_hw_emul)
+weft_add_test(workcell_scenario_test LABEL unit SOURCES workcell_scenario_test.cpp LIBRARIES weft_hw_emul)
