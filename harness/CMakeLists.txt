@@ -8,6 +8,10 @@ add_library(weft_harness
   check/normals_check.cpp
   check/zhang_suen_cases.cpp
   check/zhang_suen_check.cpp
+  check/arf_cases.cpp
+  check/arf_check.cpp
+  arf/arf_dataset.cpp
+  arf/arf_evaluation.cpp
   check/random_cases.cpp
   bench/bench.cpp
   bench/bench_results.cpp
@@ -29,6 +33,8 @@ add_library(weft_harness
   bench/normals_bench.cpp
   bench/zhang_suen_bench.cpp
   bench/finddd_bench.cpp
+  bench/arf_bench.cpp
+  bench/arf_rtrees.cpp
   bench/hw_emul_bench.cpp)
 add_library(weft::harness ALIAS weft_harness)
 target_include_directories(weft_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -55,7 +61,8 @@ add_executable(weft
   cli/compare_command.cpp
   cli/loop_command.cpp
   cli/profile_command.cpp
-  cli/trace_option.cpp)
+  cli/trace_option.cpp
+  cli/arf_command.cpp)
 target_link_libraries(weft PRIVATE weft_harness weft_hw_emul CLI11::CLI11 nlohmann_json::nlohmann_json)
 weft_set_warnings(weft)
 
@@ -64,5 +71,7 @@ target_link_libraries(weft_benchmarks PRIVATE weft_harness benchmark::benchmark)
 weft_set_warnings(weft_benchmarks)
 # cv::ximgproc::thinning, the peer of the Zhang-Suen benchmarks (zhang_suen_bench.cpp).
 target_link_libraries(weft_harness PRIVATE ${WEFT_OPENCV_XIMGPROC})
+# cv::ml::RTrees, the peer of the ARF benchmarks (arf_bench.cpp, arf_rtrees.cpp).
+target_link_libraries(weft_harness PUBLIC ${WEFT_OPENCV_ML})
 # `weft thin` reads and writes PNGs (thin_command.cpp).
 target_link_libraries(weft PRIVATE weft_io)

@@ -1,5 +1,6 @@
 # kernels/: core types (weft_core), file I/O (weft_io) and the dispatched hot paths (weft_kernels).
 add_library(weft_core
+  core/src/arf_forest.cpp
   core/src/camera.cpp
   core/src/error.cpp
   core/src/orientation_bins.cpp
@@ -20,17 +21,20 @@ add_library(weft_kernels
   src/normals_frame.cpp
   src/finddd.cpp
   src/zhang_suen.cpp
+  src/arf.cpp
   src/registry.cpp
   simd/simd_target.cpp
   simd/integral_simd.cpp
   simd/normals_simd.cpp
   simd/finddd_simd.cpp
   simd/zhang_suen_simd.cpp
+  simd/arf_simd.cpp
   opencl/opencl_runtime.cpp
   opencl/integral_opencl.cpp
   opencl/normals_opencl.cpp
   opencl/finddd_opencl.cpp
-  opencl/zhang_suen_opencl.cpp)
+  opencl/zhang_suen_opencl.cpp
+  opencl/arf_opencl.cpp)
 add_library(weft::kernels ALIAS weft_kernels)
 target_include_directories(weft_kernels
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
@@ -48,5 +52,11 @@ foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
 endforeach()
 set_property(SOURCE core/src/orientation_bins.cpp APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
 weft_add_simd_kernels(weft_kernels zhang_suen)
-weft_embed_opencl(weft_kernels opencl/integral.cl opencl/normals.cl opencl/finddd.cl opencl/zhang_suen.cl)
+weft_add_simd_kernels(weft_kernels arf)
+# ARF leaves are decided by float compares after separate divides, floors and adds: no FMA contraction.
+foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
+  set_property(SOURCE ${CMAKE_CURRENT_BINARY_DIR}/simd/arf_simd_${simd_target}.cpp
+    APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
+endforeach()
+weft_embed_opencl(weft_kernels opencl/integral.cl opencl/normals.cl opencl/finddd.cl opencl/zhang_suen.cl opencl/arf.cl)
 weft_set_warnings(weft_kernels)

@@ -3,7 +3,8 @@ add_library(weft_reference
   src/integral.cpp
   src/normals.cpp
   src/finddd.cpp
-  src/zhang_suen.cpp)
+  src/zhang_suen.cpp
+  src/arf.cpp)
 add_library(weft::reference ALIAS weft_reference)
 target_include_directories(weft_reference PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -22,6 +22,7 @@ void register_benchmarks() {
   register_normals_benchmarks();
   register_zhang_suen_benchmarks();
   register_finddd_benchmarks();
+  register_arf_benchmarks();
   register_hw_emul_benchmarks();
 }
 

@@ -21,6 +21,7 @@ CheckResult check(HotPath hot_path, Backend backend, const CheckOptions& options
     case HotPath::finddd: return check_finddd(backend, options);
     case HotPath::normals: return check_normals(backend, options);
     case HotPath::zhang_suen: return check_zhang_suen(backend, options);
+    case HotPath::arf: return check_arf(backend, options);
   }
   throw Error(ErrorCode::invalid_argument, "no checker for hot path " + std::string(to_string(hot_path)));
 }

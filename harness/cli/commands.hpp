@@ -24,5 +24,6 @@ Command add_scene_command(CLI::App& weft);
 Command add_compare_command(CLI::App& weft);
 Command add_profile_command(CLI::App& weft);
 Command add_loop_command(CLI::App& weft);
+Command add_arf_command(CLI::App& weft);
 
 }  // namespace weft::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       weft::cli::add_compare_command(weft),
       weft::cli::add_profile_command(weft),
       weft::cli::add_loop_command(weft),
+      weft::cli::add_arf_command(weft),
   };
   try {
     weft.parse(argc, argv);

@@ -25,6 +25,7 @@ std::string_view to_string(HotPath hot_path) {
     case HotPath::normals: return "normals";
     case HotPath::finddd: return "finddd";
     case HotPath::zhang_suen: return "zhang_suen";
+    case HotPath::arf: return "arf";
   }
   return "?";
 }

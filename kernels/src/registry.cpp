@@ -8,6 +8,7 @@
 #include <set>
 #include <utility>
 
+#include "../opencl/arf_opencl.hpp"
 #include "../opencl/finddd_opencl.hpp"
 #include "../opencl/integral_opencl.hpp"
 #include "../opencl/normals_opencl.hpp"
@@ -37,6 +38,7 @@ BackendStatus opencl_status(HotPath hot_path) {
     case HotPath::normals: usable = opencl::normals_supported(detail); break;
     case HotPath::finddd: usable = opencl::finddd_supported(detail); break;
     case HotPath::zhang_suen: usable = opencl::zhang_suen_supported(detail); break;
+    case HotPath::arf: usable = opencl::arf_supported(detail); break;
   }
   return {hot_path, Backend::opencl, usable, detail};
 }

@@ -13,6 +13,7 @@ void register_integral_benchmarks();
 void register_normals_benchmarks();
 void register_zhang_suen_benchmarks();
 void register_finddd_benchmarks();
+void register_arf_benchmarks();
 void register_hw_emul_benchmarks();
 
 // Records the machine and library versions in the benchmark JSON's "context" (bench_results/ relies on it).

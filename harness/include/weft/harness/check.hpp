@@ -36,5 +36,6 @@ CheckResult check_integral(Backend backend, const CheckOptions& options);
 CheckResult check_finddd(Backend backend, const CheckOptions& options);
 CheckResult check_normals(Backend backend, const CheckOptions& options);
 CheckResult check_zhang_suen(Backend backend, const CheckOptions& options);
+CheckResult check_arf(Backend backend, const CheckOptions& options);
 
 }  // namespace weft::harness

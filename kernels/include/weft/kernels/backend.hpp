@@ -14,9 +14,9 @@ enum class Backend { reference, simd, opencl };
 inline constexpr std::array<Backend, 3> all_backends{Backend::reference, Backend::simd, Backend::opencl};
 
 // Every hot path weft accelerates. Adding one: a value here, its name in backend.cpp, its needs in registry.cpp.
-enum class HotPath { integral, zhang_suen, finddd, normals };
-inline constexpr std::array<HotPath, 4> all_hot_paths{HotPath::integral, HotPath::zhang_suen, HotPath::finddd,
-                                                      HotPath::normals};
+enum class HotPath { integral, zhang_suen, finddd, normals, arf };
+inline constexpr std::array<HotPath, 5> all_hot_paths{HotPath::integral, HotPath::zhang_suen, HotPath::finddd,
+                                                      HotPath::normals, HotPath::arf};
 
 std::string_view to_string(Backend backend);
 std::string_view to_string(HotPath hot_path);

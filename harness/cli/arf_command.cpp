@@ -1,0 +1,73 @@
+// `weft arf evaluate [...]`: trains an Active Random Forest and a plain Random Forest on procedural hanging
+// garments, infers on held-out ones and prints (and with --out writes) Table I of seed 002 beside the
+// paper's. Fixed seeds give the same table on any machine and thread count.
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "weft/core/error.hpp"
+#include "weft/harness/arf_evaluation.hpp"
+
+namespace weft::cli {
+namespace {
+
+struct ArfArgs {
+  harness::ArfEvaluationOptions options;
+  int train_instances = 10;
+  int test_instances = 4;
+  int viewpoints = 8;
+  int size = 64;
+  std::uint64_t seed = 1;
+  std::string out;
+};
+
+int run_evaluate(ArfArgs& a) {
+  harness::ArfEvaluationOptions& o = a.options;
+  o.train.instances_per_class = a.train_instances;
+  o.test.instances_per_class = a.test_instances;
+  o.train.viewpoints = o.test.viewpoints = a.viewpoints;
+  o.train.width = o.train.height = o.test.width = o.test.height = a.size;
+  o.train.seed = a.seed;
+  o.test.seed = a.seed + 1000;  // other garments
+  o.arf.seed = a.seed;
+  const harness::ArfEvaluation e = harness::evaluate_arf(o);
+  const std::string table = harness::arf_table1_markdown(e, o);
+  std::fputs(table.c_str(), stdout);
+  if (!a.out.empty()) {
+    std::ofstream file(a.out);
+    file << table;
+    require(static_cast<bool>(file), ErrorCode::bad_file, a.out + ": cannot write");
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+Command add_arf_command(CLI::App& weft) {
+  auto a = std::make_shared<ArfArgs>();
+  CLI::App* app = weft.add_subcommand("arf", "Active Random Forests (seed 002 §IV): training and Table I");
+  app->require_subcommand(1);
+  CLI::App* evaluate = app->add_subcommand("evaluate", "train ARF and a plain RF, score them on held-out garments");
+  evaluate->add_option("--train-instances", a->train_instances, "training garments per class")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  evaluate->add_option("--test-instances", a->test_instances, "held-out garments per class")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  evaluate->add_option("--viewpoints", a->viewpoints, "rotations about the gripper axis")
+      ->capture_default_str()->check(CLI::Range(2, 64));
+  evaluate->add_option("--size", a->size, "views are SIZE×SIZE pixels")->capture_default_str()->check(CLI::Range(16, 640));
+  evaluate->add_option("--trees", a->options.arf.trees, "trees per forest")->capture_default_str()->check(CLI::PositiveNumber);
+  evaluate->add_option("--depth", a->options.arf.max_depth, "maximum tree depth")->capture_default_str()->check(CLI::Range(1, 30));
+  evaluate->add_option("--tests", a->options.arf.tests_per_node, "random tests per node")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  evaluate->add_option("--divergence", a->options.arf.divergence_threshold, "t_Δ")->capture_default_str();
+  evaluate->add_option("--seed", a->seed, "seed of the data and the forests")->capture_default_str();
+  evaluate->add_option("--threads", a->options.arf.threads, "training threads (0: every core)")
+      ->check(CLI::NonNegativeNumber);
+  evaluate->add_option("--save-model", a->options.save_model, "write the trained ARF here");
+  evaluate->add_option("--out", a->out, "also write the table here (e.g. bench_results/arf_table1.md)");
+  return {app, [a] { return run_evaluate(*a); }};
+}
+
+}  // namespace weft::cli

@@ -1,0 +1,135 @@
+// Dense Active Random Forest traversal kernels, written once and compiled per SIMD target (see
+// cmake/WeftSimd.cmake), each into its own namespace (weft::simd::sse4_2, ::avx2, ::avx512).
+//
+// A vector holds consecutive pixels of a row; all lanes walk the same tree, each down its own path. Node
+// fields are gathered from the flat node array (9 floats a node), the three probes from the view. A lane
+// that reached a leaf keeps its node while the others go on. Each lane performs the reference's IEEE
+// operations in its order (divide, floor, add; the differences of f2 left to right), and this file is
+// compiled with -ffp-contract=off, so the leaves are the reference's bit for bit.
+#pragma once
+
+#if !defined(WEFT_SIMD_ARCH) || !defined(WEFT_SIMD_NAMESPACE)
+#error "arf_simd_kernels.hpp is included only by the per-target translation units"
+#endif
+
+#include <xsimd/xsimd.hpp>
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+
+#include "arf_simd.hpp"
+
+namespace weft::simd::WEFT_SIMD_NAMESPACE {
+namespace {
+
+using Float = xsimd::batch<float, WEFT_SIMD_ARCH>;
+using Int = xsimd::batch<std::int32_t, WEFT_SIMD_ARCH>;
+using FloatMask = xsimd::batch_bool<float, WEFT_SIMD_ARCH>;
+using IntMask = xsimd::batch_bool<std::int32_t, WEFT_SIMD_ARCH>;
+constexpr int lanes = static_cast<int>(Float::size);
+
+IntMask as_int_mask(FloatMask m) {
+  return xsimd::bitwise_cast<Int>(xsimd::bitwise_cast(m)) != Int(0);
+}
+FloatMask as_float_mask(IntMask m) { return xsimd::to_float(xsimd::bitwise_cast(m)) != Float(0.0f); }
+
+Int iota() {
+  alignas(64) std::int32_t v[lanes];
+  for (int i = 0; i < lanes; ++i) v[i] = i;
+  return Int::load_aligned(v);
+}
+
+// The fields of the nodes at `node` (one per lane).
+struct NodeFields {
+  Float u[6];
+  Float threshold;
+  Int left;
+  Int meta;
+};
+
+NodeFields gather_node(const arf::Node* nodes, Int node) {
+  const float* f = reinterpret_cast<const float*>(nodes);
+  const std::int32_t* i = reinterpret_cast<const std::int32_t*>(nodes);
+  const Int base = node * Int(arf::node_fields);
+  NodeFields n;
+  for (int k = 0; k < 6; ++k) n.u[k] = Float::gather(f, base + Int(k));
+  n.threshold = Float::gather(f, base + Int(6));
+  n.left = Int::gather(i, base + Int(arf::node_field_left));
+  n.meta = Int::gather(i, base + Int(arf::node_field_meta));
+  return n;
+}
+
+// I_c(qx, qy) per lane, or the channel's background outside the view or on a NaN (reference::probe).
+Float probe(const ArfDenseRow& view, Int channel_offset, Float background, Float qx, Float qy) {
+  const FloatMask inside = (qx >= Float(0.0f)) & (qx < Float(static_cast<float>(view.width))) &
+                           (qy >= Float(0.0f)) & (qy < Float(static_cast<float>(view.height)));
+  const Int ix = xsimd::to_int(xsimd::select(inside, qx, Float(0.0f)));
+  const Int iy = xsimd::to_int(xsimd::select(inside, qy, Float(0.0f)));
+  const Int index = xsimd::select(as_int_mask(inside), channel_offset + iy * Int(view.row_stride) + ix, Int(0));
+  const Float v = Float::gather(view.data, index);
+  return xsimd::select(inside & !xsimd::isnan(v), v, background);
+}
+
+// One step of every active lane: the test at the lane's node, then left or left + 1.
+Int step(const NodeFields& n, const ArfDenseRow& view, Float x, Float y, Float depth) {
+  const Int channel = (n.meta >> 8) & Int(0xFF);
+  const Int test = n.meta & Int(0xFF);
+  const IntMask on_depth = channel == Int(static_cast<int>(arf::Channel::depth));
+  const Float background = xsimd::select(as_float_mask(on_depth), Float(arf::background_depth_m),
+                                         Float(arf::background_curvature));
+  const Int channel_offset = channel * Int(view.plane_stride);
+  Float value[3];
+  for (int k = 0; k < 3; ++k) {
+    const Float qx = x + xsimd::floor(n.u[2 * k] / depth);
+    const Float qy = y + xsimd::floor(n.u[2 * k + 1] / depth);
+    value[k] = probe(view, channel_offset, background, qx, qy);
+  }
+  const Float f1 = value[0] - value[1];
+  const Float f2 = (value[0] - value[2]) - (value[2] - value[1]);
+  const Float f3 = xsimd::abs(value[0]);
+  const FloatMask is_two = as_float_mask(test == Int(static_cast<int>(arf::PixelTest::two_pixel)));
+  const FloatMask is_three = as_float_mask(test == Int(static_cast<int>(arf::PixelTest::three_pixel)));
+  const Float f = xsimd::select(is_two, f1, xsimd::select(is_three, f2, f3));
+  return n.left + xsimd::select(as_int_mask(f > n.threshold), Int(1), Int(0));
+}
+
+Int traverse(const arf::Node* nodes, std::int32_t root, const ArfDenseRow& view, Float x, Float y, Float depth,
+             IntMask valid) {
+  Int node(root);
+  NodeFields n = gather_node(nodes, node);
+  IntMask active = valid & (n.left >= Int(0));
+  while (xsimd::any(active)) {
+    node = xsimd::select(active, step(n, view, x, y, depth), node);
+    n = gather_node(nodes, node);
+    active = active & (n.left >= Int(0));
+  }
+  return xsimd::select(valid, node, Int(-1));
+}
+
+void dense_row(const arf::Node* nodes, const std::int32_t* roots, int first_tree, int last_tree,
+               const ArfDenseRow& view, int y, std::int32_t* const* leaves) {
+  const Int lane = iota();
+  const float* depth_row = view.data + static_cast<std::ptrdiff_t>(y) * view.row_stride;
+  for (int x0 = 0; x0 < view.width; x0 += lanes) {
+    const Int xs = lane + Int(x0);
+    const IntMask in_row = xs < Int(view.width);
+    const Float depth = Float::gather(depth_row, xsimd::min(xs, Int(view.width - 1)));
+    const FloatMask depth_ok = (depth > Float(0.0f)) & (depth < Float(std::numeric_limits<float>::infinity()));
+    const IntMask valid = in_row & as_int_mask(depth_ok);
+    const Float x = xsimd::to_float(xs);
+    const Float yf(static_cast<float>(y));
+    const int count = std::min(lanes, view.width - x0);
+    for (int t = first_tree; t < last_tree; ++t) {
+      alignas(64) std::int32_t out[lanes];
+      traverse(nodes, roots[t], view, x, yf, depth, valid).store_aligned(out);
+      std::memcpy(leaves[t] + x0, out, sizeof(std::int32_t) * static_cast<std::size_t>(count));
+    }
+  }
+}
+
+}  // namespace
+
+ArfKernels arf_kernels() { return {dense_row}; }
+
+}  // namespace weft::simd::WEFT_SIMD_NAMESPACE
