@@ -22,3 +22,6 @@ gtest_discover_tests(no_opencl_test PROPERTIES LABELS unit
 weft_add_test(garment_test LABEL unit SOURCES garment_test.cpp LIBRARIES weft_hw_emul)
 weft_add_test(depth_renderer_test LABEL unit SOURCES depth_renderer_test.cpp LIBRARIES weft_hw_emul)
 weft_add_test(cloth_test LABEL unit SOURCES cloth_test.cpp LIBRARIES weft_hw_emul)
+
+# Active Random Forests: layout, traversal definition, model file, training and inference.
+weft_add_test(arf_test LABEL unit SOURCES arf_test.cpp LIBRARIES weft_kernels weft_engine weft_harness)
