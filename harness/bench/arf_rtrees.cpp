@@ -16,7 +16,7 @@ cv::Mat pixel_features(const std::vector<arf::Node>& pool, ConstImageView<float>
     for (int x = 0; x < view.width; ++x) {
       const float depth = view.at(x, y, static_cast<int>(arf::Channel::depth));
       if (!(std::isfinite(depth) && depth > 0.0f)) continue;
-      for (const arf::Node& n : pool) values.push_back(reference::arf_pixel_test(n, view, x, y, depth));
+      for (const arf::Node& n : pool) values.push_back(reference::arf_pixel_test(n, view, x, y, 1.0f / depth));
       if (pixels) pixels->emplace_back(x, y);
       ++rows;
     }

@@ -43,14 +43,15 @@ __kernel void arf_dense(__global const float* nodes, __global const int* roots, 
   if (x >= width || y >= height) return;
   const float depth = view[y * width + x];
   const int valid = isfinite(depth) && depth > 0.0f;
+  const float inverse_depth = 1.0f / depth;
   for (int t = 0; t < trees; ++t) {
     int i = roots[t];
     while (valid && as_int(nodes[i * NODE_FIELDS + 7]) >= 0) {
       __global const float* n = nodes + i * NODE_FIELDS;
       float qx[3], qy[3];
       for (int k = 0; k < 3; ++k) {
-        qx[k] = (float)x + floor(n[2 * k] / depth);
-        qy[k] = (float)y + floor(n[2 * k + 1] / depth);
+        qx[k] = (float)x + floor(n[2 * k] * inverse_depth);
+        qy[k] = (float)y + floor(n[2 * k + 1] * inverse_depth);
       }
       i = next_node(nodes, i, view, width, height, qx, qy);
     }

@@ -11,7 +11,7 @@
 namespace weft::opencl {
 namespace {
 
-// Correctly rounded division makes the device's u / depth the reference's (OpenCL 1.2 otherwise allows
+// Correctly rounded division makes the device's 1 / depth the reference's (OpenCL 1.2 otherwise allows
 // 2.5 ulp, enough to move a probe across a pixel boundary).
 const cl::Program& arf_program() {
   return Runtime::instance().program("arf", "-cl-fp32-correctly-rounded-divide-sqrt");

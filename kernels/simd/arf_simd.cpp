@@ -23,9 +23,10 @@ ArfKernels kernels_for_this_cpu() {
   throw Error(ErrorCode::backend_unavailable, "unknown SIMD target");
 }
 
-// Trees walked per pass over a row: a block's nodes near the root stay in cache across the row's vectors.
+// Trees walked per pass over a row. One: a 100-tree, depth-20 forest is ≈ 9 MB, a tree ≈ 90 kB, so one
+// tree and the 600 kB view can stay in L2 while a row's vectors walk it.
 // Rows are the unit of work between threads; a 320×240 view has 240 of them for 2 threads.
-constexpr int trees_per_block = 8;
+constexpr int trees_per_block = 1;
 
 }  // namespace
 

@@ -4,7 +4,7 @@
 // A vector holds consecutive pixels of a row; all lanes walk the same tree, each down its own path. Node
 // fields are gathered from the flat node array (9 floats a node), the three probes from the view. A lane
 // that reached a leaf keeps its node while the others go on. Each lane performs the reference's IEEE
-// operations in its order (divide, floor, add; the differences of f2 left to right), and this file is
+// operations in its order (1/d once; multiply, floor, add; the differences of f2 left to right), and this file is
 // compiled with -ffp-contract=off, so the leaves are the reference's bit for bit.
 #pragma once
 
@@ -12,6 +12,11 @@
 #error "arf_simd_kernels.hpp is included only by the per-target translation units"
 #endif
 
+// GCC 12 reports -Wmaybe-uninitialized inside avx512fintrin.h for its deliberate _mm512_undefined_*()
+// self-initialisation (as zhang_suen_simd_kernels.hpp explains); silenced for this translation unit only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include <immintrin.h>
 #include <xsimd/xsimd.hpp>
 
 #include <algorithm>
@@ -34,6 +39,28 @@ IntMask as_int_mask(FloatMask m) {
 }
 FloatMask as_float_mask(IntMask m) { return xsimd::to_float(xsimd::bitwise_cast(m)) != Float(0.0f); }
 
+// Hardware gathers: xsimd 8.1 falls back to a scalar loop for every gather on these targets (its AVX-512
+// integer overloads never match, and its float ones were not selected either: perf showed
+// detail::gather taking 30 % of the dense traversal), so the intrinsics are called directly.
+Float gather(const float* base, Int index) {
+#if defined(__AVX512F__)
+  return _mm512_i32gather_ps(index, base, 4);
+#elif defined(__AVX2__)
+  return _mm256_i32gather_ps(base, index, 4);
+#else
+  return Float::gather(base, index);
+#endif
+}
+Int gather(const std::int32_t* base, Int index) {
+#if defined(__AVX512F__)
+  return _mm512_i32gather_epi32(index, base, 4);
+#elif defined(__AVX2__)
+  return _mm256_i32gather_epi32(base, index, 4);
+#else
+  return Int::gather(base, index);
+#endif
+}
+
 Int iota() {
   alignas(64) std::int32_t v[lanes];
   for (int i = 0; i < lanes; ++i) v[i] = i;
@@ -53,10 +80,10 @@ NodeFields gather_node(const arf::Node* nodes, Int node) {
   const std::int32_t* i = reinterpret_cast<const std::int32_t*>(nodes);
   const Int base = node * Int(arf::node_fields);
   NodeFields n;
-  for (int k = 0; k < 6; ++k) n.u[k] = Float::gather(f, base + Int(k));
-  n.threshold = Float::gather(f, base + Int(6));
-  n.left = Int::gather(i, base + Int(arf::node_field_left));
-  n.meta = Int::gather(i, base + Int(arf::node_field_meta));
+  for (int k = 0; k < 6; ++k) n.u[k] = gather(f, base + Int(k));
+  n.threshold = gather(f, base + Int(6));
+  n.left = gather(i, base + Int(arf::node_field_left));
+  n.meta = gather(i, base + Int(arf::node_field_meta));
   return n;
 }
 
@@ -67,12 +94,12 @@ Float probe(const ArfDenseRow& view, Int channel_offset, Float background, Float
   const Int ix = xsimd::to_int(xsimd::select(inside, qx, Float(0.0f)));
   const Int iy = xsimd::to_int(xsimd::select(inside, qy, Float(0.0f)));
   const Int index = xsimd::select(as_int_mask(inside), channel_offset + iy * Int(view.row_stride) + ix, Int(0));
-  const Float v = Float::gather(view.data, index);
+  const Float v = gather(view.data, index);
   return xsimd::select(inside & !xsimd::isnan(v), v, background);
 }
 
 // One step of every active lane: the test at the lane's node, then left or left + 1.
-Int step(const NodeFields& n, const ArfDenseRow& view, Float x, Float y, Float depth) {
+Int step(const NodeFields& n, const ArfDenseRow& view, Float x, Float y, Float inverse_depth) {
   const Int channel = (n.meta >> 8) & Int(0xFF);
   const Int test = n.meta & Int(0xFF);
   const IntMask on_depth = channel == Int(static_cast<int>(arf::Channel::depth));
@@ -81,8 +108,8 @@ Int step(const NodeFields& n, const ArfDenseRow& view, Float x, Float y, Float d
   const Int channel_offset = channel * Int(view.plane_stride);
   Float value[3];
   for (int k = 0; k < 3; ++k) {
-    const Float qx = x + xsimd::floor(n.u[2 * k] / depth);
-    const Float qy = y + xsimd::floor(n.u[2 * k + 1] / depth);
+    const Float qx = x + xsimd::floor(n.u[2 * k] * inverse_depth);
+    const Float qy = y + xsimd::floor(n.u[2 * k + 1] * inverse_depth);
     value[k] = probe(view, channel_offset, background, qx, qy);
   }
   const Float f1 = value[0] - value[1];
@@ -94,35 +121,63 @@ Int step(const NodeFields& n, const ArfDenseRow& view, Float x, Float y, Float d
   return n.left + xsimd::select(as_int_mask(f > n.threshold), Int(1), Int(0));
 }
 
-Int traverse(const arf::Node* nodes, std::int32_t root, const ArfDenseRow& view, Float x, Float y, Float depth,
-             IntMask valid) {
-  Int node(root);
-  NodeFields n = gather_node(nodes, node);
-  IntMask active = valid & (n.left >= Int(0));
-  while (xsimd::any(active)) {
-    node = xsimd::select(active, step(n, view, x, y, depth), node);
-    n = gather_node(nodes, node);
-    active = active & (n.left >= Int(0));
+// Vectors of pixels walked together: a step's gathers wait on memory (the node gather's latency dominated
+// a profile of one vector at a time), and independent vectors let the core overlap them.
+constexpr int vectors_in_flight = 4;
+
+// The pixels of `vectors_in_flight` vectors, each lane with its own position, 1/d and validity.
+struct PixelGroup {
+  Float x[vectors_in_flight];
+  Float inverse_depth[vectors_in_flight];
+  IntMask valid[vectors_in_flight];
+};
+
+void traverse(const arf::Node* nodes, std::int32_t root, const ArfDenseRow& view, const PixelGroup& g, Float y,
+              Int (&node)[vectors_in_flight]) {
+  NodeFields n[vectors_in_flight];
+  IntMask active[vectors_in_flight];
+  bool any = false;
+  for (int v = 0; v < vectors_in_flight; ++v) {
+    node[v] = Int(root);
+    n[v] = gather_node(nodes, node[v]);
+    active[v] = g.valid[v] & (n[v].left >= Int(0));
+    any |= xsimd::any(active[v]);
   }
-  return xsimd::select(valid, node, Int(-1));
+  while (any) {
+    any = false;
+    for (int v = 0; v < vectors_in_flight; ++v) {
+      node[v] = xsimd::select(active[v], step(n[v], view, g.x[v], y, g.inverse_depth[v]), node[v]);
+      n[v] = gather_node(nodes, node[v]);
+      active[v] = active[v] & (n[v].left >= Int(0));
+      any |= xsimd::any(active[v]);
+    }
+  }
+  for (int v = 0; v < vectors_in_flight; ++v) node[v] = xsimd::select(g.valid[v], node[v], Int(-1));
 }
 
 void dense_row(const arf::Node* nodes, const std::int32_t* roots, int first_tree, int last_tree,
                const ArfDenseRow& view, int y, std::int32_t* const* leaves) {
   const Int lane = iota();
   const float* depth_row = view.data + static_cast<std::ptrdiff_t>(y) * view.row_stride;
-  for (int x0 = 0; x0 < view.width; x0 += lanes) {
-    const Int xs = lane + Int(x0);
-    const IntMask in_row = xs < Int(view.width);
-    const Float depth = Float::gather(depth_row, xsimd::min(xs, Int(view.width - 1)));
-    const FloatMask depth_ok = (depth > Float(0.0f)) & (depth < Float(std::numeric_limits<float>::infinity()));
-    const IntMask valid = in_row & as_int_mask(depth_ok);
-    const Float x = xsimd::to_float(xs);
-    const Float yf(static_cast<float>(y));
-    const int count = std::min(lanes, view.width - x0);
+  const Float yf(static_cast<float>(y));
+  constexpr int group_pixels = lanes * vectors_in_flight;
+  for (int x0 = 0; x0 < view.width; x0 += group_pixels) {
+    PixelGroup g;
+    for (int v = 0; v < vectors_in_flight; ++v) {
+      const Int xs = lane + Int(x0 + v * lanes);
+      const IntMask in_row = xs < Int(view.width);
+      const Float depth = gather(depth_row, xsimd::min(xs, Int(view.width - 1)));
+      const FloatMask depth_ok = (depth > Float(0.0f)) & (depth < Float(std::numeric_limits<float>::infinity()));
+      g.valid[v] = in_row & as_int_mask(depth_ok);
+      g.inverse_depth[v] = Float(1.0f) / depth;
+      g.x[v] = xsimd::to_float(xs);
+    }
+    const int count = std::min(group_pixels, view.width - x0);
     for (int t = first_tree; t < last_tree; ++t) {
-      alignas(64) std::int32_t out[lanes];
-      traverse(nodes, roots[t], view, x, yf, depth, valid).store_aligned(out);
+      Int node[vectors_in_flight];
+      traverse(nodes, roots[t], view, g, yf, node);
+      alignas(64) std::int32_t out[group_pixels];
+      for (int v = 0; v < vectors_in_flight; ++v) node[v].store_aligned(out + v * lanes);
       std::memcpy(leaves[t] + x0, out, sizeof(std::int32_t) * static_cast<std::size_t>(count));
     }
   }
@@ -133,3 +188,5 @@ void dense_row(const arf::Node* nodes, const std::int32_t* roots, int first_tree
 ArfKernels arf_kernels() { return {dense_row}; }
 
 }  // namespace weft::simd::WEFT_SIMD_NAMESPACE
+
+#pragma GCC diagnostic pop

@@ -49,11 +49,11 @@ std::int32_t traverse_view_tree(const arf::Forest& forest, std::span<const ArfVi
   return i;
 }
 
-std::int32_t traverse_pixel_tree(const arf::Forest& forest, ConstImageView<float> view, int x, int y, float depth,
-                                 std::int32_t i) {
+std::int32_t traverse_pixel_tree(const arf::Forest& forest, ConstImageView<float> view, int x, int y,
+                                 float inverse_depth, std::int32_t i) {
   while (!forest.nodes[i].is_leaf()) {
     const arf::Node& n = forest.nodes[i];
-    i = next_node(n, arf_pixel_test(n, view, x, y, depth));
+    i = next_node(n, arf_pixel_test(n, view, x, y, inverse_depth));
   }
   return i;
 }
@@ -71,11 +71,11 @@ float arf_view_test(const arf::Node& n, const ArfView& view) {
   return response(n, view.image, qx, qy);
 }
 
-float arf_pixel_test(const arf::Node& n, ConstImageView<float> view, int x, int y, float depth) {
+float arf_pixel_test(const arf::Node& n, ConstImageView<float> view, int x, int y, float inverse_depth) {
   float qx[3], qy[3];
   for (int k = 0; k < 3; ++k) {
-    qx[k] = static_cast<float>(x) + std::floor(n.u[2 * k] / depth);
-    qy[k] = static_cast<float>(y) + std::floor(n.u[2 * k + 1] / depth);
+    qx[k] = static_cast<float>(x) + std::floor(n.u[2 * k] * inverse_depth);
+    qy[k] = static_cast<float>(y) + std::floor(n.u[2 * k + 1] * inverse_depth);
   }
   return response(n, view, qx, qy);
 }
@@ -90,7 +90,7 @@ void arf_traverse_dense(const arf::Forest& forest, ConstImageView<float> view, I
       const float depth = view.at(x, y, static_cast<int>(arf::Channel::depth));
       const bool valid = std::isfinite(depth) && depth > 0.0f;
       for (int t = 0; t < forest.trees(); ++t) {
-        leaves.at(x, y, t) = valid ? traverse_pixel_tree(forest, view, x, y, depth, forest.tree_first[t]) : -1;
+        leaves.at(x, y, t) = valid ? traverse_pixel_tree(forest, view, x, y, 1.0f / depth, forest.tree_first[t]) : -1;
       }
     }
   }

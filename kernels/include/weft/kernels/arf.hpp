@@ -14,11 +14,12 @@
 //    placed relative to the box ("the upper left of the garment") means the same thing on every sample;
 //    offsets outside [0, 1] reach beside the garment, and may leave the image.
 //  - Dense mode: one sample per pixel (x, y) whose depth d is finite and > 0 (others get -1 in every tree).
-//    Offsets are in pixel·metres scaled by 1/depth: qx = x + floor(ux / d), qy likewise, so a test spans
-//    the same metric distance on the garment at any range (Shotton et al.'s depth-invariant offsets).
+//    Offsets are in pixel·metres scaled by 1/depth: with r = 1 / d (one division per pixel),
+//    qx = x + floor(ux · r), qy likewise, so a test spans the same metric distance on the garment at any
+//    range (Shotton et al.'s depth-invariant offsets).
 //    Every test reads this one view whatever its viewpoint.
 //
-// Every step is one IEEE float operation in this order (one multiply or divide, floor, one add; the
+// Every step is one IEEE float operation in this order (r = 1 / d once; a multiply, floor, an add; the
 // differences of f2 left to right; |·| and one compare), with no contraction into fused multiply-adds and
 // a correctly rounded divide in OpenCL, so every backend and every thread count reaches the same node:
 // leaf indices are bit-identical.

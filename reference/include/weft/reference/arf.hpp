@@ -17,10 +17,10 @@ struct ArfView {
 };
 
 // The response f of split node n (seed 002 §IV-B) on one sample: view mode at the view's garment box,
-// dense mode at pixel (x, y) of depth `depth` (finite, > 0). Training evaluates candidate tests with these,
+// dense mode at pixel (x, y) whose depth d is finite and > 0, given r = 1.0f / d. Training evaluates candidate tests with these,
 // so the trees it grows are traversed exactly as they were scored.
 float arf_view_test(const arf::Node& n, const ArfView& view);
-float arf_pixel_test(const arf::Node& n, ConstImageView<float> view, int x, int y, float depth);
+float arf_pixel_test(const arf::Node& n, ConstImageView<float> view, int x, int y, float inverse_depth);
 
 // Sizes are checked by the dispatcher. reached[t]: where tree t stopped.
 void arf_traverse_views(const arf::Forest& forest, std::span<const ArfView> views, std::span<std::int32_t> reached);
