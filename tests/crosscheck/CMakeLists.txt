@@ -9,6 +9,8 @@ weft_add_test(normals_crosscheck_test LABEL crosscheck SOURCES normals_crosschec
   LIBRARIES weft_kernels weft_harness)
 weft_add_test(finddd_crosscheck_test LABEL crosscheck SOURCES finddd_crosscheck_test.cpp
   LIBRARIES weft_kernels weft_harness)
+weft_add_test(arf_crosscheck_test LABEL crosscheck SOURCES arf_crosscheck_test.cpp
+  LIBRARIES weft_kernels weft_engine weft_harness)
 
 # The CLI's own cross-check over every hot path, as a user runs it (more cases run in `make check`).
 add_test(NAME weft_check_all COMMAND weft check all --backend all --cases 40 --seed 7)

@@ -5,3 +5,5 @@ weft_add_test(normals_pcl_test LABEL peer SOURCES normals_pcl_test.cpp
   LIBRARIES weft_kernels weft_reference weft_harness weft_io pcl_features)
 weft_add_test(zhang_suen_peer_test LABEL peer SOURCES zhang_suen_peer_test.cpp
   LIBRARIES weft_kernels weft_harness weft_io ${OpenCV_LIBS} ${WEFT_OPENCV_XIMGPROC})
+weft_add_test(arf_rtrees_peer_test LABEL peer SOURCES arf_rtrees_peer_test.cpp
+  LIBRARIES weft_kernels weft_harness ${OpenCV_LIBS} ${WEFT_OPENCV_ML})

@@ -1,0 +1,90 @@
+// ARF traversal: each fast backend bit-exact against the reference on random forests and views, on a
+// forest as deep as the benchmark's at several thread counts, and on trained forests over every viewpoint.
+// An unusable backend is skipped visibly.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "weft/engine/arf_training.hpp"
+#include "weft/harness/arf_cases.hpp"
+#include "weft/harness/arf_dataset.hpp"
+#include "weft/harness/check.hpp"
+#include "weft/kernels/arf.hpp"
+#include "weft/kernels/registry.hpp"
+
+namespace weft {
+namespace {
+
+class ArfCrosscheck : public testing::TestWithParam<Backend> {
+ protected:
+  void SetUp() override {
+    const BackendStatus s = backend_status(HotPath::arf, GetParam());
+    if (!s.usable) GTEST_SKIP() << to_string(GetParam()) << " unusable here: " << s.detail;
+  }
+  ExecutionContext context(Backend backend, int threads) const {
+    ExecutionContext ctx;
+    ctx.backend = backend;
+    ctx.threads = threads;
+    return ctx;
+  }
+};
+
+TEST_P(ArfCrosscheck, RandomCasesAreBitExact) {
+  harness::CheckOptions options;
+  options.cases = 60;
+  options.seed = 2026;
+  const harness::CheckResult r = harness::check_arf(GetParam(), options);
+  EXPECT_EQ(r.cases, 60);
+  EXPECT_TRUE(r.passed) << r.failure;
+}
+
+// Depth-20 trees over a garment view of odd size: vector tails, lanes finishing at different depths and
+// rows shared among threads.
+TEST_P(ArfCrosscheck, DeepForestAgreesAtEveryThreadCount) {
+  harness::CaseRandom random(77);
+  harness::RandomForestShape shape;
+  shape.trees = 12;
+  shape.max_depth = 20;
+  shape.split_chance = 0.9;
+  shape.dense = true;
+  const arf::ValidForest forest(harness::random_forest(random, shape));
+  arf::GarmentBox box;
+  const Image<float> view = harness::random_view(random, 97, 61, box);
+  const Image<std::int32_t> expected = arf::traverse_dense(forest, view.view(), context(Backend::reference, 1));
+  for (int threads : {1, 2, 3, 7}) {
+    EXPECT_EQ(arf::traverse_dense(forest, view.view(), context(GetParam(), threads)), expected) << threads << " threads";
+  }
+}
+
+// A trained forest's tests read every viewpoint; every subset of seen views must stop each tree at the same node.
+TEST_P(ArfCrosscheck, TrainedForestAgreesOnEverySeenSet) {
+  harness::ArfDatasetOptions o;
+  o.instances_per_class = 1;
+  o.viewpoints = 4;
+  o.width = o.height = 32;
+  o.focal_px = 30.0f;
+  const harness::ArfDataset data = harness::synthetic_hanging_garments(o);
+  engine::ArfTrainingParameters p;
+  p.trees = 8;
+  p.tests_per_node = 15;
+  p.divergence_threshold = 0.05;
+  const engine::ArfModel model = engine::train_arf(data.garments, data.samples, data.classes, p);
+  const arf::ValidForest forest(model.forest);
+  const engine::ArfGarmentViews& g = data.garments.front();
+  for (int mask = 1; mask < 16; ++mask) {
+    std::vector<arf::ViewInput> views(4);
+    for (int v = 0; v < 4; ++v) {
+      if (mask & (1 << v)) views[v] = {g.views[v].view(), g.boxes[v]};
+    }
+    EXPECT_EQ(arf::traverse_views(forest, views, context(GetParam(), 2)),
+              arf::traverse_views(forest, views, context(Backend::reference, 1)))
+        << "seen mask " << mask;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(FastBackends, ArfCrosscheck, testing::Values(Backend::simd, Backend::opencl),
+                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+
+}  // namespace
+}  // namespace weft
