@@ -44,8 +44,9 @@ struct ArfTrainingParameters {
   int thresholds_per_test = 6;    // thresholds per test, each a random sample's response
   float class_purity = 0.9f;      // t_c of eq. (2)
   // t_Δ: a node whose training and validation posteriors diverge more becomes an action-selection node.
-  // Infinity trains a plain Random Forest on the first view (no action-selection nodes).
-  double divergence_threshold = 0.5;
+  // Infinity trains a plain Random Forest on the first view (no action-selection nodes). 0.3 gives about the
+  // paper's 5 views a garment on weft's procedural garments (bench_results/arf_table1.md).
+  double divergence_threshold = 0.3;
   double rho = 1.0;               // ρ of eq. (5)
   bool uniform_viewpoints = false;  // P(v) uniform over V (Table I's equal-cost setting)
   float offset_reach = 0.15f;     // offsets are box fractions in [−reach, 1 + reach]
