@@ -4,7 +4,8 @@ add_library(weft_reference
   src/normals.cpp
   src/finddd.cpp
   src/descriptor_pca.cpp
-  src/zhang_suen.cpp)
+  src/zhang_suen.cpp
+  src/arf.cpp)
 add_library(weft::reference ALIAS weft_reference)
 target_include_directories(weft_reference PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

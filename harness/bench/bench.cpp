@@ -24,6 +24,7 @@ void register_benchmarks() {
   register_ridge_benchmarks();
   register_pile_pickup_benchmarks();
   register_finddd_benchmarks();
+  register_arf_benchmarks();
   register_hw_emul_benchmarks();
 }
 

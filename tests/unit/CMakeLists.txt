@@ -30,3 +30,6 @@ weft_add_test(kinematic_arm_test LABEL unit SOURCES kinematic_arm_test.cpp LIBRA
 weft_add_test(fault_injector_test LABEL unit SOURCES fault_injector_test.cpp LIBRARIES weft_hw_emul)
 weft_add_test(workcell_test LABEL unit SOURCES workcell_test.cpp LIBRARIES weft_hw_emul)
 weft_add_test(workcell_scenario_test LABEL unit SOURCES workcell_scenario_test.cpp LIBRARIES weft_hw_emul)
+
+# Active Random Forests: layout, traversal definition, model file, training and inference.
+weft_add_test(arf_test LABEL unit SOURCES arf_test.cpp LIBRARIES weft_kernels weft_engine weft_harness)

@@ -37,5 +37,6 @@ CheckResult check_finddd(Backend backend, const CheckOptions& options);
 CheckResult check_normals(Backend backend, const CheckOptions& options);
 CheckResult check_zhang_suen(Backend backend, const CheckOptions& options);
 CheckResult check_ridge(Backend backend, const CheckOptions& options);
+CheckResult check_arf(Backend backend, const CheckOptions& options);
 
 }  // namespace weft::harness
