@@ -15,11 +15,13 @@ configure: setup
 build: configure
 	cmake --build --preset $(PRESET)
 
-# The main job: every perception stage that exists, timed against the papers' latency budgets, on frames
-# of an emulated pile of garments and on recorded Kinect frames (tables, JSON, charts and a Chrome trace in
+# The main job: the simulated robot loop for one garment from an emulated pile (seed 002 §VII) with its
+# latency report, then every perception stage that exists timed against the papers' latency budgets on
+# frames of the pile and on recorded Kinect frames (tables, JSON, charts and Chrome traces in
 # build/$(PRESET)/), after the table of which backends this machine can run.
 run: build
 	$(WEFT) backends
+	$(WEFT) robot --scene pile-3 --json build/$(PRESET)/robot-pile-3.json --trace build/$(PRESET)/robot-pile-3.trace.json
 	$(WEFT) loop --scene pile-3 --json build/$(PRESET)/loop-pile-3.json --trace build/$(PRESET)/loop-pile-3.trace.json
 	$(WEFT) loop --scene clopema --json build/$(PRESET)/loop-clopema.json
 

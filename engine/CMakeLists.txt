@@ -14,7 +14,9 @@ add_library(weft_engine
   src/arf_inference.cpp
   src/arf_model.cpp
   src/arf_training.cpp
-  src/mean_curvature.cpp)
+  src/mean_curvature.cpp
+  src/garment_robot.cpp
+  src/robot_loop.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -29,6 +29,7 @@ add_library(weft_harness
   loop/loop_chart.cpp
   loop/perception_loop.cpp
   loop/perception_stages.cpp
+  robot/robot_run.cpp
   report/comparison_chart.cpp
   report/gnuplot.cpp
   report/speedup_chart.cpp
@@ -79,7 +80,8 @@ add_executable(weft
   cli/finddd_command.cpp
   cli/profile_command.cpp
   cli/trace_option.cpp
-  cli/arf_command.cpp)
+  cli/arf_command.cpp
+  cli/robot_command.cpp)
 target_link_libraries(weft PRIVATE weft_harness weft_hw_emul CLI11::CLI11 nlohmann_json::nlohmann_json)
 weft_set_warnings(weft)
 

@@ -10,11 +10,13 @@ namespace {
 
 // The reachable grasps, in order; the 3D point of each comes from the organized cloud.
 std::vector<RankedGrasp> reachable_only(const std::vector<RankedGrasp>& ranked, const OrganizedCloud& cloud,
-                                        const WorkspaceBox& box, int& unreachable) {
+                                        const PileGraspParams& params, int& unreachable) {
   std::vector<RankedGrasp> kept;
   for (const RankedGrasp& g : ranked) {
     const int u = g.candidate.point.x, v = g.candidate.point.y;
-    if (reachable(box, cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v))) kept.push_back(g);
+    const Eigen::Vector3f p(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v));
+    const bool ok = params.reachable ? p.allFinite() && params.reachable(p) : reachable(params.workspace, p.x(), p.y(), p.z());
+    if (ok) kept.push_back(g);
     else ++unreachable;
   }
   return kept;
@@ -45,7 +47,7 @@ PileGraspSelection select_pile_grasps(const DepthFrame& frame, ConstImageView<fl
     s.segments = segment_texture(texture, params.texture);
   }
   const std::vector<RankedGrasp> ranked = order_by_region(candidates, s.segments.labels.view(), params.region_border_px);
-  s.grasps = reachable_only(ranked, cloud, params.workspace, s.unreachable);
+  s.grasps = reachable_only(ranked, cloud, params, s.unreachable);
   return s;
 }
 

@@ -27,5 +27,6 @@ Command add_profile_command(CLI::App& weft);
 Command add_loop_command(CLI::App& weft);
 Command add_finddd_command(CLI::App& weft);
 Command add_arf_command(CLI::App& weft);
+Command add_robot_command(CLI::App& weft);
 
 }  // namespace weft::cli

@@ -103,7 +103,23 @@ SceneFrames load_scene(const std::string& scene, std::uint64_t seed) {
   return frames;
 }
 
-double LoopRow::ratio() const { return implemented && budget.paper_ms ? median_ms / *budget.paper_ms : 0; }
+double LoopRow::ratio() const {
+  if (!budget.paper_ms) return 0;
+  if (simulated_robot_s && robot_actions > 0) return *simulated_robot_s * 1000 / robot_actions / *budget.paper_ms;
+  return implemented ? median_ms / *budget.paper_ms : 0;
+}
+
+namespace {
+
+std::string robot_time_text(const LoopRow& row, const LoopReport& report) {
+  if (!row.simulated_robot_s) return report.simulated_robot_time;
+  char text[64];
+  std::snprintf(text, sizeof text, row.robot_actions > 1 ? "%.1f s (%d×)" : "%.1f s", *row.simulated_robot_s,
+                row.robot_actions);
+  return text;
+}
+
+}  // namespace
 
 LoopReport run_loop(const LoopOptions& options) {
   require(options.repeats > 0, ErrorCode::invalid_argument, "--repeats must be positive");
@@ -118,7 +134,8 @@ LoopReport run_loop(const LoopOptions& options) {
   Progress progress("weft loop", budgets.size());
   for (std::size_t i = 0; i < budgets.size(); ++i) {
     progress.update(i, budgets[i].stage);
-    LoopRow row{budgets[i]};
+    LoopRow row;
+    row.budget = budgets[i];
     const auto stage = stages.find(row.budget.stage);
     if (stage != stages.end()) {
       const std::vector<double> ms = time_stage(stage->second, scene, options.repeats);
@@ -145,15 +162,17 @@ std::string format_loop_table(const LoopReport& report) {
   out += line;
   for (const auto& row : report.rows) {
     const bool robot = row.budget.kind == "robot";
-    const std::string wall = robot ? "robot motion" : row.implemented ? ms_text(row.median_ms) : "not implemented";
+    const std::string wall = robot ? "robot motion" : row.implemented ? ms_text(row.median_ms) : row.absent;
     char ratio[32] = "-";
     if (row.ratio() > 0) std::snprintf(ratio, sizeof ratio, "%.2g", row.ratio());
     std::snprintf(line, sizeof line, "%-24s %-11s %12s %12s %12s %10s  %s\n", row.budget.stage.c_str(),
                   row.budget.kind.c_str(), wall.c_str(), ms_text(row.budget.paper_ms).c_str(),
-                  ms_text(row.budget.goal_ms).c_str(), ratio, report.simulated_robot_time.c_str());
+                  ms_text(row.budget.goal_ms).c_str(), ratio, robot_time_text(row, report).c_str());
     out += line;
   }
-  out += "wall ms: median over frames × repeats; ratio: wall / paper; sources in bench_results/latency_budgets.json\n";
+  for (const auto& note : report.notes) out += note + "\n";
+  out += "wall ms: median over calls; ratio: wall / paper (robot: simulated time per action / paper); sources in "
+         "bench_results/latency_budgets.json\n";
   return out;
 }
 
@@ -171,9 +190,12 @@ std::string loop_json(const LoopReport& report) {
                     {"source", row.budget.source},
                     {"goal_ms", optional_json(row.budget.goal_ms)},
                     {"ratio_to_paper", row.ratio() > 0 ? nlohmann::json(row.ratio()) : nlohmann::json()},
-                    {"simulated_robot_time", report.simulated_robot_time}});
+                    {"simulated_robot_s", row.simulated_robot_s ? nlohmann::json(*row.simulated_robot_s) : nlohmann::json()},
+                    {"robot_actions", row.robot_actions},
+                    {"simulated_robot_time", robot_time_text(row, report)}});
   }
-  return nlohmann::json{{"scene", report.scene}, {"frames", report.frames}, {"stages", rows}}.dump(2) + "\n";
+  return nlohmann::json{{"scene", report.scene}, {"frames", report.frames}, {"stages", rows}, {"notes", report.notes}}
+             .dump(2) + "\n";
 }
 
 }  // namespace weft::harness

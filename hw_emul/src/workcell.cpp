@@ -61,11 +61,7 @@ EmulatedRangeSensor& Workcell::range_sensor(int i) { return *range_sensors_[inde
 WorkcellCamera& Workcell::wrist_camera(int i) { return *wrist_cameras_[index(i)]; }
 
 Eigen::Isometry3d Workcell::pointing_down(const Eigen::Vector3d& point, double jaw_yaw_rad) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = point;
-  pose.linear() = (Eigen::AngleAxisd(jaw_yaw_rad, Eigen::Vector3d::UnitZ()) *
-                   Eigen::AngleAxisd(pi, Eigen::Vector3d::UnitX())).toRotationMatrix();  // tool z = world −z
-  return pose;
+  return engine::pointing_down(point, jaw_yaw_rad);
 }
 
 void Workcell::move_arms(const std::vector<int>& arms, const std::vector<Eigen::Isometry3d>& targets, double duration_s) {

@@ -27,3 +27,7 @@ endif()
 weft_add_test(pickup_cli_test LABEL pipeline SOURCES pickup_cli_test.cpp LIBRARIES weft_io)
 target_compile_definitions(pickup_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(pickup_cli_test weft)
+# weft robot end to end: the simulated robot loop on a one-garment pile (two runs, ≈ 15 s each on 2 idle cores).
+weft_add_test(robot_cli_test LABEL pipeline SOURCES robot_cli_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
+target_compile_definitions(robot_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
+add_dependencies(robot_cli_test weft)

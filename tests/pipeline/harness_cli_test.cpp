@@ -284,7 +284,7 @@ TEST(LoopCli, PrintsTheBudgetTableWritesJsonChartAndAValidTrace) {
   const CliRun r = run("loop --scene clopema --repeats 2 --json " + json_path.string() + " --trace " + trace.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("not implemented"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("no simulated robot yet"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no simulated robot (weft robot)"), std::string::npos) << r.output;
 
   const auto json = read_json(json_path);
   int implemented = 0;

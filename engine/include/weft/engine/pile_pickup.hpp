@@ -3,6 +3,8 @@
 // ranked grasps that the robot tries (with grasp_attempts.hpp's check) top to bottom.
 #pragma once
 
+#include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "weft/engine/depth_frame.hpp"
@@ -26,6 +28,9 @@ struct PileGraspParams {
   TextureSegmentationParams texture;
   int region_border_px = 6;
   WorkspaceBox workspace;
+  // When set, decides reachability instead of the workspace box: the robot loop asks its arm's inverse
+  // kinematics (seed 002 §III-B) whether it can grasp at this camera-frame point.
+  std::function<bool(const Eigen::Vector3f& camera_point)> reachable;
 };
 
 struct PileGraspSelection {
@@ -36,7 +41,7 @@ struct PileGraspSelection {
   std::vector<ridge::RidgePoint> points;   // pruned candidates
   Segmentation segments;
   std::vector<RankedGrasp> grasps;         // reachable, in the order to try them
-  int unreachable = 0;                     // ranked candidates outside the workspace box
+  int unreachable = 0;                     // ranked candidates outside the workspace box (or not reachable)
 };
 
 // The whole selection on one frame. `texture` is the image to segment (grey levels of the RGB image, same

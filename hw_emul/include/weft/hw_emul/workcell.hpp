@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "weft/engine/garment_robot.hpp"
 #include "weft/engine/robot_clock.hpp"
 #include "weft/hw_emul/action_durations.hpp"
 #include "weft/hw_emul/cloth_world.hpp"
@@ -27,40 +28,42 @@ struct WorkcellOptions {
   ClothParameters cloth;
 };
 
-class Workcell {
+class Workcell final : public engine::GarmentRobot {
  public:
   // `garments` are in the world frame (e.g. from drop_and_crumple).
   Workcell(std::vector<Garment> garments, const WorkcellOptions& options = {});
 
-  engine::SimulatedClock& clock() { return clock_; }
+  engine::SimulatedClock& clock() override { return clock_; }
   ClothWorld& world() { return world_; }
   FaultInjector& faults() { return faults_; }
   const ActionDurations& durations() const { return options_.durations; }
-  int arm_count() const { return static_cast<int>(arms_.size()); }
-  KinematicArm& arm(int i);
-  JawGripper& gripper(int i);
+  int arm_count() const override { return static_cast<int>(arms_.size()); }
+  KinematicArm& arm(int i) override;
+  JawGripper& gripper(int i) override;
   EmulatedRangeSensor& range_sensor(int i);
   WorkcellCamera& wrist_camera(int i);
   WorkcellCamera& base_camera() { return *base_camera_; }
+  engine::RgbdCamera& table_camera() override { return *base_camera_; }
+  Eigen::Isometry3d table_camera_pose() override { return base_camera_->pose().cast<double>(); }
 
   // A tool pose with the fingers pointing straight down at `point` and the jaws closing along the
   // table direction at `jaw_yaw_rad` from x.
   static Eigen::Isometry3d pointing_down(const Eigen::Vector3d& point, double jaw_yaw_rad);
 
   // Seed 002 §III: approach above `point`, descend, close, lift by `lift_m`. Returns whether cloth is held.
-  bool grasp_from_pile(int arm, const Eigen::Vector3d& point, double jaw_yaw_rad, double lift_m = 0.6);
+  bool grasp_from_pile(int arm, const Eigen::Vector3d& point, double jaw_yaw_rad, double lift_m = 0.6) override;
   // Seed 002 §IV: a regrasp of a hanging garment with the open gripper at `pose`.
-  bool regrasp(int arm, const Eigen::Isometry3d& pose);
+  bool regrasp(int arm, const Eigen::Isometry3d& pose) override;
   // Turns the held garment about the gripper axis to show the cameras another side.
-  void rotate_for_viewpoint(int arm, double angle_rad);
+  void rotate_for_viewpoint(int arm, double angle_rad) override;
   // Seed 003 §V / seed 002 Fig. 1e–f: with both arms holding, lift the grippers to `height_m` `width_m`
   // apart so the garment hangs stretched between them, then lay it flat on the table along +y and let go.
-  void stretch_and_lay_flat(double width_m, double height_m = 0.6);
+  void stretch_and_lay_flat(double width_m, double height_m = 0.6) override;
   // Seed 002 §V: sweep a brush (a capsule lying on the table) from `from` to `to`.
-  void spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to);
+  void spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to) override;
   // Seed 002 §VI: a g-fold. Every holding arm moves its grasped point along a triangle to its mirror image
   // across the fold line (a point and a direction on the table) and holds it there; open the grippers next.
-  void fold(const Eigen::Vector2d& line_point, const Eigen::Vector2d& line_direction);
+  void fold(const Eigen::Vector2d& line_point, const Eigen::Vector2d& line_direction) override;
 
  private:
   std::size_t index(int arm) const;  // throws weft::Error for an arm that does not exist

@@ -1,0 +1,168 @@
+// Building the emulated workcell and the forest, running the engine's robot loop, and reporting it
+// (robot_run.hpp).
+#include "weft/harness/robot_run.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "weft/core/error.hpp"
+#include "weft/engine/robot_loop.hpp"
+#include "weft/harness/arf_dataset.hpp"
+#include "weft/harness/profile.hpp"
+#include "weft/hw_emul/cloth_scenarios.hpp"
+#include "weft/hw_emul/workcell.hpp"
+
+namespace weft::harness {
+namespace {
+
+// pile-N with the garment types of hw_emul's pile-3 scene, dropped and crumpled from the seed.
+std::vector<hw_emul::Garment> pile(const std::string& scene, std::uint64_t seed, float spacing_m) {
+  const bool named = scene.size() == 6 && scene.rfind("pile-", 0) == 0 && scene[5] >= '1' && scene[5] <= '5';
+  require(named, ErrorCode::invalid_argument, "unknown robot scene '" + scene + "' (expected pile-1 … pile-5)");
+  const hw_emul::GarmentType types[] = {hw_emul::GarmentType::tshirt, hw_emul::GarmentType::towel,
+                                        hw_emul::GarmentType::shorts, hw_emul::GarmentType::sweater};
+  hw_emul::GarmentOptions options;
+  options.vertex_spacing_m = spacing_m;
+  std::vector<hw_emul::Garment> garments;
+  for (int i = 0; i < scene[5] - '0'; ++i) garments.push_back(hw_emul::make_garment(types[(seed + i) % 4], seed * 7 + i, options));
+  return hw_emul::drop_and_crumple(garments, seed);
+}
+
+// A small forest on procedural hanging garments (as weft loop's arf_unfolding_view stage trains one), with
+// action-selection nodes so the loop asks for views.
+struct Knowledge {
+  engine::ArfModel model;
+  arf::ValidForest forest;
+  std::vector<std::string> names;
+};
+
+Knowledge train_knowledge(std::uint64_t seed) {
+  ArfDatasetOptions data;
+  data.instances_per_class = 3;
+  data.seed = seed;
+  const ArfDataset garments = synthetic_hanging_garments(data);
+  engine::ArfTrainingParameters p;
+  p.trees = 20;
+  p.tests_per_node = 40;
+  p.seed = seed;
+  engine::ArfModel model = engine::train_arf(garments.garments, garments.samples, garments.classes, p);
+  arf::ValidForest forest(model.forest);
+  return {std::move(model), std::move(forest), arf_class_names()};
+}
+
+LoopRow report_row(const LatencyBudget& budget, const engine::RobotLoopResult& r, const engine::SimulatedClock& clock) {
+  LoopRow row;
+  row.budget = budget;
+  static const std::set<std::string> elsewhere = [] {
+    std::set<std::string> names;
+    for (const auto& s : perception_stages()) names.insert(s.name);
+    return names;
+  }();
+  if (budget.kind == "robot") {
+    row.robot_actions = budget.stage == "robot_whole_garment" ? 1 : r.actions(budget.stage);
+    if (row.robot_actions > 0) {
+      row.simulated_robot_s = budget.stage == "robot_whole_garment" ? clock.now_s() : r.robot_s(budget.stage, clock);
+    }
+    return row;
+  }
+  const auto ms = r.perception_ms.find(budget.stage);
+  if (ms != r.perception_ms.end()) {
+    row.implemented = true;
+    row.samples = static_cast<int>(ms->second.size());
+    row.median_ms = percentile(ms->second, 0.5);
+  } else if (elsewhere.count(budget.stage)) {
+    row.absent = "not in loop";  // exists (weft loop times it) but seed 002's pipeline does not use it
+  }
+  return row;
+}
+
+std::string median_note(const engine::RobotLoopResult& r, const std::string& stage, const char* what) {
+  const auto ms = r.perception_ms.find(stage);
+  if (ms == r.perception_ms.end()) return {};
+  char text[256];
+  std::snprintf(text, sizeof text, "also timed (no budget): %s %.3f ms median over %zu calls", what,
+                percentile(ms->second, 0.5), ms->second.size());
+  return text;
+}
+
+std::vector<std::string> notes(const engine::RobotLoopResult& r, hw_emul::Workcell& cell) {
+  std::vector<std::string> out;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "robot loop %s%s: garment class %s, %d pick attempts, %d candidates rejected by IK, %d views, "
+                "%d spreading steps, %d folds",
+                r.completed ? "completed" : "stopped: ", r.completed ? "" : r.stopped.c_str(),
+                r.garment_class.empty() ? "-" : r.garment_class.c_str(), r.pick_attempts, r.unreachable, r.views,
+                r.spreading_steps, r.folds);
+  out.push_back(line);
+  hw_emul::FaultInjector& f = cell.faults();
+  std::snprintf(line, sizeof line,
+                "faults injected: %d dropped frames, %d grasp slips, %d IK failures; handled: %d frames captured "
+                "again, %d motions interrupted (candidate skipped or retried), garment lost %d times",
+                f.injected(hw_emul::Fault::dropped_frame), f.injected(hw_emul::Fault::grasp_slip),
+                f.injected(hw_emul::Fault::ik_failure), r.frames_dropped, r.ik_interruptions, r.lost_garment);
+  out.push_back(line);
+  for (const auto& n : {median_note(r, "grasp_check", "grasp check (depth difference)"),
+                        median_note(r, "garment_extent", "laid garment's extent (stand-in for pose estimation)")}) {
+    if (!n.empty()) out.push_back(n);
+  }
+  out.push_back("not implemented: spreading contour analysis (the stroke is fixed), folding pose estimation (folds "
+                "about the extent's middle), the search for a second desired grasp point (the pick point is kept)");
+  for (const auto& e : r.events) {
+    std::snprintf(line, sizeof line, "  [robot %7.1f s] %s", e.robot_time_s, e.what.c_str());
+    out.push_back(line);
+  }
+  return out;
+}
+
+nlohmann::json robot_json(const engine::RobotLoopResult& r, hw_emul::Workcell& cell) {
+  std::vector<std::string> stage_of(cell.clock().log().size());
+  for (const auto& span : r.spans) std::fill(stage_of.begin() + span.first, stage_of.begin() + span.end, span.stage);
+  nlohmann::json log = nlohmann::json::array();
+  for (std::size_t i = 0; i < cell.clock().log().size(); ++i) {
+    const auto& e = cell.clock().log()[i];
+    log.push_back({{"action", e.action}, {"start_s", e.start_s}, {"duration_s", e.duration_s}, {"stage", stage_of[i]}});
+  }
+  nlohmann::json events = nlohmann::json::array();
+  for (const auto& e : r.events) events.push_back({{"robot_time_s", e.robot_time_s}, {"what", e.what}});
+  hw_emul::FaultInjector& f = cell.faults();
+  return {{"completed", r.completed}, {"stopped", r.stopped}, {"garment_class", r.garment_class},
+          {"pick_attempts", r.pick_attempts}, {"unreachable", r.unreachable}, {"frames_dropped", r.frames_dropped},
+          {"motions_interrupted", r.ik_interruptions}, {"garment_lost", r.lost_garment}, {"views", r.views},
+          {"spreading_steps", r.spreading_steps}, {"folds", r.folds}, {"robot_total_s", cell.clock().now_s()},
+          {"faults_injected", {{"dropped_frame", f.injected(hw_emul::Fault::dropped_frame)},
+                               {"grasp_slip", f.injected(hw_emul::Fault::grasp_slip)},
+                               {"ik_failure", f.injected(hw_emul::Fault::ik_failure)}}},
+          {"events", events}, {"clock_log", log}};
+}
+
+}  // namespace
+
+RobotRun run_robot(const RobotOptions& options) {
+  require(options.fault_rate >= 0 && options.fault_rate <= 1, ErrorCode::invalid_argument, "--faults must be in [0, 1]");
+  hw_emul::WorkcellOptions cell_options;
+  cell_options.seed = options.seed;
+  cell_options.faults.dropped_frame = options.fault_rate;
+  cell_options.faults.grasp_slip = options.fault_rate;
+  cell_options.faults.ik_failure = options.fault_rate;
+  hw_emul::Workcell cell(pile(options.scene, options.seed, options.vertex_spacing_m), cell_options);
+  const Knowledge knowledge = train_knowledge(options.seed);
+  const engine::RobotLoopResult result = engine::run_garment_loop(
+      cell, {&knowledge.model, &knowledge.forest, knowledge.names}, {}, ExecutionContext::from_environment());
+
+  RobotRun run;
+  run.report.scene = options.scene;
+  run.report.frames = {"hw_emul workcell, seed " + std::to_string(options.seed) + ", fault rate " +
+                       std::to_string(options.fault_rate).substr(0, 5)};
+  run.report.simulated_robot_time = "-";
+  for (const LatencyBudget& budget : latency_budgets()) run.report.rows.push_back(report_row(budget, result, cell.clock()));
+  run.report.notes = notes(result, cell);
+  nlohmann::json json = nlohmann::json::parse(loop_json(run.report));
+  json["robot"] = robot_json(result, cell);
+  run.json = json.dump(2) + "\n";
+  return run;
+}
+
+}  // namespace weft::harness
