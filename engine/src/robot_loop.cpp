@@ -30,7 +30,14 @@ double wall_ms_since(std::chrono::steady_clock::time_point start) {
 // The laid garment's extent on the table, in world x and y.
 struct Extent {
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  std::vector<Eigen::Vector2d> cloth;  // every cloth point seen on the table
   bool empty() const { return !(x1 > x0 && y1 > y0); }
+  // The seen cloth point nearest to `target`: a box corner may lie beside the garment.
+  Eigen::Vector2d nearest_cloth(const Eigen::Vector2d& target) const {
+    return *std::min_element(cloth.begin(), cloth.end(), [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return (a - target).squaredNorm() < (b - target).squaredNorm();
+    });
+  }
   Eigen::Vector2d centre() const { return {(x0 + x1) / 2, (y0 + y1) / 2}; }
 };
 
@@ -286,6 +293,7 @@ Extent LoopRun::laid_extent() {
     for (int x = 0; x < cloud.width(); ++x) {
       if (!(height.at(x, y) > params_.cloth_min_height_m)) continue;
       const Eigen::Vector3d w = camera * Eigen::Vector3d(cloud.x.at(x, y), cloud.y.at(x, y), cloud.z.at(x, y));
+      e.cloth.push_back(w.head<2>());
       e.x0 = std::min(e.x0, w.x()), e.x1 = std::max(e.x1, w.x()), e.y0 = std::min(e.y0, w.y()), e.y1 = std::max(e.y1, w.y());
     }
   }
@@ -305,13 +313,14 @@ void LoopRun::spread(const Extent& extent) {
 }
 
 // A g-fold about the extent's middle (seed 002 §VI places it from the matched polygonal model, which weft
-// does not have): even folds take the near edge's corners across a line along x, odd ones the left edge's
+// does not have): even folds take the cloth nearest the near edge's corners across a line along x, odd ones the left edge's
 // across a line along y.
 void LoopRun::fold(int index, const Extent& e) {
   const bool near_edge = index % 2 == 0;
   const double in = corner_inset_m;
-  const Eigen::Vector3d a(e.x0 + in, e.y0 + in, 0.01);
-  const Eigen::Vector3d b = near_edge ? Eigen::Vector3d(e.x1 - in, e.y0 + in, 0.01) : Eigen::Vector3d(e.x0 + in, e.y1 - in, 0.01);
+  const Eigen::Vector2d a2 = e.nearest_cloth({e.x0 + in, e.y0 + in});
+  const Eigen::Vector2d b2 = e.nearest_cloth(near_edge ? Eigen::Vector2d(e.x1 - in, e.y0 + in) : Eigen::Vector2d(e.x0 + in, e.y1 - in));
+  const Eigen::Vector3d a(a2.x(), a2.y(), 0.01), b(b2.x(), b2.y(), 0.01);
   robot_stage("robot_fold", [&] {
     try {
       const bool held_a = robot_.grasp_from_pile(0, a, 0.0, 0.03);

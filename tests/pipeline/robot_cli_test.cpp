@@ -47,7 +47,8 @@ const RobotRun& clean_run() {
   return r;
 }
 
-TEST(RobotCli, CompletesTheLoopAndPrintsTheLatencyTable) {
+// One test for the clean run: ctest runs every TEST in its own process, and the loop is the costly part.
+TEST(RobotCli, CompletesTheLoopChargesEachStageItsDurationsAndTraces) {
   const RobotRun& r = clean_run();
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
   EXPECT_TRUE(r.json["robot"]["completed"].get<bool>()) << r.cli.output;
@@ -58,11 +59,8 @@ TEST(RobotCli, CompletesTheLoopAndPrintsTheLatencyTable) {
   EXPECT_GE(r.json["robot"]["pick_attempts"].get<int>(), 1);
   EXPECT_GE(r.json["robot"]["views"].get<int>(), 1);
   EXPECT_EQ(r.json["robot"]["spreading_steps"].get<int>(), 1);
-}
 
-TEST(RobotCli, EachRobotStageTakesExactlyTheDurationsItCharged) {
-  const RobotRun& r = clean_run();
-  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
+  // Each robot stage's simulated time is exactly what its clock entries charged.
   std::map<std::string, double> charged;
   double total = 0;
   for (const auto& e : r.json["robot"]["clock_log"]) {
@@ -87,11 +85,8 @@ TEST(RobotCli, EachRobotStageTakesExactlyTheDurationsItCharged) {
       }
     }
   }
-}
 
-TEST(RobotCli, TheTraceHasEveryRobotStage) {
-  const RobotRun& r = clean_run();
-  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
+  // The trace validates and has every robot stage the loop went through.
   const nlohmann::json trace = read_json(scratch("robot-trace.json"));
   ASSERT_TRUE(trace.contains("traceEvents") && trace["traceEvents"].is_array());
   std::map<std::string, int> names;
@@ -115,8 +110,12 @@ TEST(RobotCli, AFaultRunReportsItsRetries) {
   // Every dropped frame was captured again, and the report says so.
   EXPECT_EQ(robot["frames_dropped"].get<int>(), injected["dropped_frame"].get<int>());
   EXPECT_NE(first.output.find("faults injected:"), std::string::npos) << first.output;
-  if (injected["dropped_frame"].get<int>() > 0) EXPECT_NE(first.output.find("captured again"), std::string::npos);
-  if (injected["ik_failure"].get<int>() > 0) EXPECT_GT(robot["motions_interrupted"].get<int>(), 0) << first.output;
+  if (injected["dropped_frame"].get<int>() > 0) {
+    EXPECT_NE(first.output.find("captured again"), std::string::npos);
+  }
+  if (injected["ik_failure"].get<int>() > 0) {
+    EXPECT_GT(robot["motions_interrupted"].get<int>(), 0) << first.output;
+  }
 }
 
 TEST(RobotCli, BadInputExitsTwo) {
