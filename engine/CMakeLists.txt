@@ -26,11 +26,18 @@ add_library(weft_engine
   src/registration.cpp
   src/regrasp_objective.cpp
   src/regrasp_point.cpp
-  src/ir_scan_refinement.cpp)
+  src/ir_scan_refinement.cpp
+  src/robot_clock.cpp
+  src/arf_inference.cpp
+  src/arf_model.cpp
+  src/arf_training.cpp
+  src/mean_curvature.cpp
+  src/garment_robot.cpp
+  src/robot_loop.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(weft_engine PUBLIC weft_kernels)
+target_link_libraries(weft_engine PUBLIC weft_kernels PRIVATE weft_reference OpenMP::OpenMP_CXX)
 # cv::kmeans clusters dense descriptors (descriptor_clusters.cpp).
 target_link_libraries(weft_engine PRIVATE ${OpenCV_LIBS})
 # Embree answers the exact closest-point queries of distance-field registration (exact_closest_points.cpp).

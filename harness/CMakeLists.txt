@@ -14,6 +14,10 @@ add_library(weft_harness
   check/normal_edges_check.cpp
   check/icp_cases.cpp
   check/icp_check.cpp
+  check/arf_cases.cpp
+  check/arf_check.cpp
+  arf/arf_dataset.cpp
+  arf/arf_evaluation.cpp
   check/random_cases.cpp
   bench/bench.cpp
   bench/bench_results.cpp
@@ -29,6 +33,7 @@ add_library(weft_harness
   loop/loop_chart.cpp
   loop/perception_loop.cpp
   loop/perception_stages.cpp
+  robot/robot_run.cpp
   report/comparison_chart.cpp
   report/gnuplot.cpp
   report/speedup_chart.cpp
@@ -50,6 +55,8 @@ add_library(weft_harness
   bench/finddd_bench.cpp
   bench/finddd_peers_bench.cpp
   bench/finddd_pca_bench.cpp
+  bench/arf_bench.cpp
+  bench/arf_rtrees.cpp
   bench/hw_emul_bench.cpp
   bench/icp_workload.cpp
   bench/icp_bench.cpp)
@@ -84,7 +91,9 @@ add_executable(weft
   cli/register_command.cpp
   cli/regrasp_command.cpp
   cli/read_surface.cpp
-  cli/trace_option.cpp)
+  cli/trace_option.cpp
+  cli/arf_command.cpp
+  cli/robot_command.cpp)
 target_link_libraries(weft PRIVATE weft_harness weft_hw_emul CLI11::CLI11 nlohmann_json::nlohmann_json)
 weft_set_warnings(weft)
 
@@ -95,5 +104,7 @@ weft_set_warnings(weft_benchmarks)
 target_link_libraries(weft_harness PRIVATE ${WEFT_OPENCV_XIMGPROC})
 # pcl::IterativeClosestPoint, the peer of the ICP benchmarks (icp_bench.cpp, icp_workload.cpp).
 target_link_libraries(weft_harness PRIVATE pcl_registration)
+# cv::ml::RTrees, the peer of the ARF benchmarks (arf_bench.cpp, arf_rtrees.cpp).
+target_link_libraries(weft_harness PUBLIC ${WEFT_OPENCV_ML})
 # `weft thin` reads and writes PNGs (thin_command.cpp).
 target_link_libraries(weft PRIVATE weft_io)

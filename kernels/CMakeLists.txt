@@ -1,5 +1,6 @@
 # kernels/: core types (weft_core), file I/O (weft_io) and the dispatched hot paths (weft_kernels).
 add_library(weft_core
+  core/src/arf_forest.cpp
   core/src/camera.cpp
   core/src/error.cpp
   core/src/gaussian_kernel.cpp
@@ -30,6 +31,7 @@ add_library(weft_kernels
   src/ridge_points.cpp
   src/normal_edges.cpp
   src/icp.cpp
+  src/arf.cpp
   src/registry.cpp
   simd/simd_target.cpp
   simd/integral_simd.cpp
@@ -39,6 +41,7 @@ add_library(weft_kernels
   simd/ridge_simd.cpp
   simd/normal_edges_simd.cpp
   simd/icp_simd.cpp
+  simd/arf_simd.cpp
   opencl/opencl_runtime.cpp
   opencl/integral_opencl.cpp
   opencl/normals_opencl.cpp
@@ -46,7 +49,8 @@ add_library(weft_kernels
   opencl/zhang_suen_opencl.cpp
   opencl/ridge_opencl.cpp
   opencl/normal_edges_opencl.cpp
-  opencl/icp_opencl.cpp)
+  opencl/icp_opencl.cpp
+  opencl/arf_opencl.cpp)
 add_library(weft::kernels ALIAS weft_kernels)
 target_include_directories(weft_kernels
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
@@ -83,5 +87,11 @@ foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
     APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
 endforeach()
 weft_embed_opencl(weft_kernels opencl/integral.cl opencl/normals.cl opencl/finddd.cl opencl/zhang_suen.cl
-  opencl/ridge.cl opencl/normal_edges.cl opencl/icp.cl)
+  opencl/ridge.cl opencl/normal_edges.cl opencl/icp.cl opencl/arf.cl)
+weft_add_simd_kernels(weft_kernels arf)
+# ARF leaves are decided by float compares after separate divides, floors and adds: no FMA contraction.
+foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
+  set_property(SOURCE ${CMAKE_CURRENT_BINARY_DIR}/simd/arf_simd_${simd_target}.cpp
+    APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
+endforeach()
 weft_set_warnings(weft_kernels)

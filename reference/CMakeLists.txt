@@ -6,7 +6,8 @@ add_library(weft_reference
   src/descriptor_pca.cpp
   src/zhang_suen.cpp
   src/normal_edges.cpp
-  src/icp.cpp)
+  src/icp.cpp
+  src/arf.cpp)
 # ICP correspondences are defined by separate IEEE multiplies and adds (kernels/.../icp.hpp).
 set_property(SOURCE src/icp.cpp APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
 add_library(weft::reference ALIAS weft_reference)

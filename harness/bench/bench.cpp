@@ -26,6 +26,7 @@ void register_benchmarks() {
   register_normal_edges_benchmarks();
   register_boundary_benchmarks();
   register_finddd_benchmarks();
+  register_arf_benchmarks();
   register_hw_emul_benchmarks();
   register_icp_benchmarks();
 }

@@ -29,5 +29,7 @@ Command add_loop_command(CLI::App& weft);
 Command add_finddd_command(CLI::App& weft);
 Command add_register_command(CLI::App& weft);
 Command add_regrasp_command(CLI::App& weft);
+Command add_arf_command(CLI::App& weft);
+Command add_robot_command(CLI::App& weft);
 
 }  // namespace weft::cli

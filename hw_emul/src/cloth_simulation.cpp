@@ -5,9 +5,9 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
-#include <unordered_map>
 
 #include "weft/core/error.hpp"
 
@@ -72,6 +72,25 @@ void ClothSimulation::release(int vertex) {
   if (vertex >= 0 && vertex < static_cast<int>(x_.size())) inverse_mass_[vertex] = free_inverse_mass_[vertex];
 }
 
+bool ClothSimulation::attached(int vertex) const {
+  return std::any_of(attachments_.begin(), attachments_.end(), [&](const auto& a) { return a.first == vertex; });
+}
+
+int ClothSimulation::add_collider(const Capsule& capsule) {
+  require(capsule.a.allFinite() && capsule.b.allFinite() && capsule.radius_m > 0, ErrorCode::invalid_argument,
+          "collider: a capsule needs finite ends and a positive radius");
+  colliders_.push_back(capsule);
+  return static_cast<int>(colliders_.size()) - 1;
+}
+
+void ClothSimulation::move_collider(int index, const Capsule& capsule) {
+  require(index >= 0 && index < static_cast<int>(colliders_.size()), ErrorCode::invalid_argument,
+          "move_collider: no collider " + std::to_string(index));
+  require(capsule.a.allFinite() && capsule.b.allFinite() && capsule.radius_m > 0, ErrorCode::invalid_argument,
+          "collider: a capsule needs finite ends and a positive radius");
+  colliders_[static_cast<std::size_t>(index)] = capsule;
+}
+
 void ClothSimulation::set_positions(const std::vector<Eigen::Vector3f>& positions) {
   require(positions.size() == x_.size(), ErrorCode::size_mismatch, "set_positions: wrong number of positions");
   x_ = positions;
@@ -99,46 +118,99 @@ void ClothSimulation::collide_table(int i) {
   if (std::isnan(p_.table_height_m) || inverse_mass_[i] == 0) return;
   const float floor = p_.table_height_m + 0.5f * p_.thickness_m;
   if (x_[i].z() >= floor) return;
+  const float depth = floor - x_[i].z();
   x_[i].z() = floor;
-  // Friction: remove part of this substep's sliding along the table.
+  apply_friction(i, Eigen::Vector3f::UnitZ(), depth);
+}
+
+// Friction of a contact that pushed particle i out by `depth` along `normal`. Sliding within friction·depth
+// sticks (the static part of position-based Coulomb friction, Macklin et al. 2014, eq. 24): without it a
+// steady pull — a stretched edge, gravity on a flap over a rail — makes cloth creep forever. Faster sliding
+// loses the share `friction` of this substep's slip.
+void ClothSimulation::apply_friction(int i, const Eigen::Vector3f& normal, float depth) {
   Eigen::Vector3f slip = x_[i] - previous_[i];
-  slip.z() = 0;
-  x_[i] -= p_.friction * slip;
+  slip -= slip.dot(normal) * normal;
+  x_[i] -= slip.norm() <= p_.friction * depth ? slip : Eigen::Vector3f(p_.friction * slip);
+}
+
+// A particle inside a capsule (grown by half the cloth's thickness) goes to its surface along the shortest
+// way out, with the table's friction along the surface.
+void ClothSimulation::collide_capsules(int i) {
+  if (inverse_mass_[i] == 0) return;
+  for (const Capsule& c : colliders_) {
+    const Eigen::Vector3f axis = c.b - c.a;
+    const float length2 = axis.squaredNorm();
+    const float s = length2 > 0 ? std::clamp((x_[i] - c.a).dot(axis) / length2, 0.0f, 1.0f) : 0.0f;
+    const Eigen::Vector3f closest = c.a + s * axis;
+    const Eigen::Vector3f out = x_[i] - closest;
+    const float distance = out.norm();
+    const float surface = c.radius_m + 0.5f * p_.thickness_m;
+    if (distance >= surface) continue;
+    const Eigen::Vector3f normal = distance > 1e-9f ? Eigen::Vector3f(out / distance) : Eigen::Vector3f::UnitZ();
+    const float depth = surface - distance;
+    x_[i] = closest + surface * normal;
+    apply_friction(i, normal, depth);
+  }
 }
 
 // Particles closer than the cloth's thickness and not joined by an edge are pushed apart. A spatial hash
-// with cells of one thickness finds the candidates. (Particle-level only: with a vertex spacing larger
-// than the thickness, a triangle can still pass between two particles of another layer.)
+// with cells of one thickness finds the candidates: particles are counting-sorted by bucket into flat
+// arrays (rebuilt every frame, no per-frame allocation once sized), and each particle visits the distinct
+// buckets of its 27 neighbour cells in a fixed order, so the pushes are deterministic. (Particle-level only:
+// with a vertex spacing larger than the thickness, a triangle can still pass between two particles of
+// another layer.)
 void ClothSimulation::collide_self() {
   const float d = p_.thickness_m;
-  const auto key = [&](const Eigen::Vector3f& q) {
+  const int n = static_cast<int>(x_.size());
+  std::size_t buckets = 1;
+  while (buckets < 2 * x_.size()) buckets <<= 1;
+  const std::uint64_t mask = buckets - 1;
+  const auto bucket = [&](const Eigen::Vector3f& q, int dx, int dy, int dz) {
     const auto c = (q / d).array().floor().cast<std::int64_t>();
-    return (c.x() * 73856093) ^ (c.y() * 19349663) ^ (c.z() * 83492791);
+    const auto h = static_cast<std::uint64_t>(((c.x() + dx) * 73856093) ^ ((c.y() + dy) * 19349663) ^ ((c.z() + dz) * 83492791));
+    return static_cast<int>(h & mask);
   };
-  std::unordered_multimap<std::int64_t, int> grid;
-  grid.reserve(x_.size());
-  for (int i = 0; i < static_cast<int>(x_.size()); ++i) grid.emplace(key(x_[i]), i);
-  for (int i = 0; i < static_cast<int>(x_.size()); ++i) {
+  cell_key_.resize(x_.size());
+  cell_order_.resize(x_.size());
+  cell_start_.assign(buckets + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    cell_key_[static_cast<std::size_t>(i)] = bucket(x_[static_cast<std::size_t>(i)], 0, 0, 0);
+    ++cell_start_[static_cast<std::size_t>(cell_key_[static_cast<std::size_t>(i)]) + 1];
+  }
+  for (std::size_t b = 0; b < buckets; ++b) cell_start_[b + 1] += cell_start_[b];
+  cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (int i = 0; i < n; ++i) {  // in particle order within each bucket: a stable counting sort
+    cell_order_[static_cast<std::size_t>(cell_fill_[static_cast<std::size_t>(cell_key_[static_cast<std::size_t>(i)])]++)] = i;
+  }
+  std::array<int, 27> visited{};
+  for (int i = 0; i < n; ++i) {
+    int seen = 0;
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dz = -1; dz <= 1; ++dz) {
-          const auto range = grid.equal_range(key(x_[i] + d * Eigen::Vector3f(dx, dy, dz)));
-          for (auto it = range.first; it != range.second; ++it) {
-            const int j = it->second;
-            if (j <= i) continue;
-            const Eigen::Vector3f delta = x_[i] - x_[j];
-            const float dist = delta.norm();
-            const float w = inverse_mass_[i] + inverse_mass_[j];
-            if (dist >= d || dist < 1e-9f || w == 0) continue;
-            if (std::find(neighbours_[i].begin(), neighbours_[i].end(), j) != neighbours_[i].end()) continue;
-            const Eigen::Vector3f push = ((d - dist) / (dist * w)) * delta;
-            x_[i] += inverse_mass_[i] * push;
-            x_[j] -= inverse_mass_[j] * push;
+          const int b = bucket(x_[i], dx, dy, dz);
+          if (std::find(visited.begin(), visited.begin() + seen, b) != visited.begin() + seen) continue;  // a collision
+          visited[static_cast<std::size_t>(seen++)] = b;
+          for (int k = cell_start_[static_cast<std::size_t>(b)]; k < cell_start_[static_cast<std::size_t>(b) + 1]; ++k) {
+            push_apart(i, cell_order_[static_cast<std::size_t>(k)]);
           }
         }
       }
     }
   }
+}
+
+void ClothSimulation::push_apart(int i, int j) {
+  if (j <= i) return;
+  const float d = p_.thickness_m;
+  const Eigen::Vector3f delta = x_[i] - x_[j];
+  const float dist = delta.norm();
+  const float w = inverse_mass_[i] + inverse_mass_[j];
+  if (dist >= d || dist < 1e-9f || w == 0) return;
+  if (std::find(neighbours_[i].begin(), neighbours_[i].end(), j) != neighbours_[i].end()) return;
+  const Eigen::Vector3f push = ((d - dist) / (dist * w)) * delta;
+  x_[i] += inverse_mass_[i] * push;
+  x_[j] -= inverse_mass_[j] * push;
 }
 
 void ClothSimulation::substep(float h) {
@@ -150,7 +222,10 @@ void ClothSimulation::substep(float h) {
   }
   for (const auto& [vertex, target] : attachments_) x_[vertex] = target;
   for (const Distance& c : constraints_) solve_distance(c, h);
-  for (int i = 0; i < static_cast<int>(x_.size()); ++i) collide_table(i);
+  for (int i = 0; i < static_cast<int>(x_.size()); ++i) {
+    collide_table(i);
+    collide_capsules(i);
+  }
   const float keep = std::max(0.0f, 1.0f - p_.damping_per_s * h);
   for (std::size_t i = 0; i < x_.size(); ++i) v_[i] = keep * (x_[i] - previous_[i]) / h;
 }

@@ -28,6 +28,7 @@ std::string_view to_string(HotPath hot_path) {
     case HotPath::ridge: return "ridge";
     case HotPath::normal_edges: return "normal_edges";
     case HotPath::icp: return "icp";
+    case HotPath::arf: return "arf";
   }
   return "?";
 }

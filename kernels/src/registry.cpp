@@ -8,6 +8,7 @@
 #include <set>
 #include <utility>
 
+#include "../opencl/arf_opencl.hpp"
 #include "../opencl/finddd_opencl.hpp"
 #include "../opencl/icp_opencl.hpp"
 #include "../opencl/integral_opencl.hpp"
@@ -43,6 +44,7 @@ BackendStatus opencl_status(HotPath hot_path) {
     case HotPath::ridge: usable = opencl::ridge_supported(detail); break;
     case HotPath::normal_edges: usable = opencl::normal_edges_supported(detail); break;
     case HotPath::icp: usable = opencl::icp_supported(detail); break;
+    case HotPath::arf: usable = opencl::arf_supported(detail); break;
   }
   return {hot_path, Backend::opencl, usable, detail};
 }

@@ -40,3 +40,7 @@ weft_add_test(regrasp_cli_test LABEL pipeline SOURCES regrasp_cli_test.cpp
   LIBRARIES weft_engine weft_hw_emul weft_io nlohmann_json::nlohmann_json)
 target_compile_definitions(regrasp_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(regrasp_cli_test weft)
+# weft robot end to end: the simulated robot loop on a one-garment pile (two runs, ≈ 15 s each on 2 idle cores).
+weft_add_test(robot_cli_test LABEL pipeline SOURCES robot_cli_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
+target_compile_definitions(robot_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
+add_dependencies(robot_cli_test weft)

@@ -34,3 +34,10 @@ weft_add_test(pile_pickup_test LABEL unit SOURCES pile_pickup_test.cpp LIBRARIES
 weft_add_test(icp_test LABEL unit SOURCES icp_test.cpp LIBRARIES weft_engine weft_harness)
 weft_add_test(regrasp_test LABEL unit SOURCES regrasp_test.cpp LIBRARIES weft_engine weft_hw_emul)
 weft_add_test(ir_scan_test LABEL unit SOURCES ir_scan_test.cpp LIBRARIES weft_engine)
+weft_add_test(kinematic_arm_test LABEL unit SOURCES kinematic_arm_test.cpp LIBRARIES weft_hw_emul)
+weft_add_test(fault_injector_test LABEL unit SOURCES fault_injector_test.cpp LIBRARIES weft_hw_emul)
+weft_add_test(workcell_test LABEL unit SOURCES workcell_test.cpp LIBRARIES weft_hw_emul)
+weft_add_test(workcell_scenario_test LABEL unit SOURCES workcell_scenario_test.cpp LIBRARIES weft_hw_emul)
+
+# Active Random Forests: layout, traversal definition, model file, training and inference.
+weft_add_test(arf_test LABEL unit SOURCES arf_test.cpp LIBRARIES weft_kernels weft_engine weft_harness)

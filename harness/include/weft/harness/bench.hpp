@@ -19,6 +19,7 @@ void register_ridge_benchmarks();
 void register_pile_pickup_benchmarks();
 void register_normal_edges_benchmarks();
 void register_boundary_benchmarks();
+void register_arf_benchmarks();
 void register_hw_emul_benchmarks();
 void register_icp_benchmarks();
 

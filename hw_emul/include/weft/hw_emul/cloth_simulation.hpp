@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "weft/core/mesh.hpp"
+#include "weft/hw_emul/capsule.hpp"
 
 namespace weft::hw_emul {
 
@@ -19,10 +20,11 @@ struct ClothParameters {
   float bend_compliance = 2e-4f;       // inverse stiffness against folding: larger = limper
   float damping_per_s = 2.5f;          // fraction of velocity lost per second (air drag and internal friction)
   float table_height_m = 0.0f;         // the table's top; NaN for no table
-  float friction = 0.6f;               // table friction: share of the tangential slip removed while in contact
+  float friction = 0.6f;  // table and props: slip below friction × contact depth sticks, faster slip loses this share
   float thickness_m = 0.003f;          // particles keep at least this distance from the table and each other
   Eigen::Vector3f gravity{0, 0, -9.81f};
 };
+
 
 class ClothSimulation {
  public:
@@ -32,6 +34,12 @@ class ClothSimulation {
   // Holds `vertex` at `position` (a gripper's grasp), until released. Moving the target moves the cloth.
   void attach(int vertex, const Eigen::Vector3f& position);
   void release(int vertex);
+  bool attached(int vertex) const;
+
+  // Rigid obstacles, in the order added; a collider can be moved (a brush sweeping the table).
+  int add_collider(const Capsule& capsule);
+  void move_collider(int index, const Capsule& capsule);
+  const std::vector<Capsule>& colliders() const { return colliders_; }
 
   void step();                                  // advances one frame
   void step_until_settled(float speed_m_s, int max_frames);  // stops once every particle is slower
@@ -51,7 +59,10 @@ class ClothSimulation {
   void substep(float h);
   void solve_distance(const Distance& c, float h);
   void collide_table(int i);
+  void collide_capsules(int i);
+  void apply_friction(int i, const Eigen::Vector3f& normal, float depth);
   void collide_self();
+  void push_apart(int i, int j);
 
   TriangleMesh topology_;
   ClothParameters p_;
@@ -59,7 +70,9 @@ class ClothSimulation {
   std::vector<float> inverse_mass_, free_inverse_mass_;
   std::vector<Distance> constraints_;
   std::vector<std::pair<int, Eigen::Vector3f>> attachments_;
+  std::vector<Capsule> colliders_;
   std::vector<std::vector<int>> neighbours_;  // particles joined by an edge: never pushed apart
+  std::vector<int> cell_key_, cell_order_, cell_start_, cell_fill_;  // collide_self's spatial hash, kept to reuse memory
 };
 
 }  // namespace weft::hw_emul
