@@ -1,10 +1,9 @@
-// The simd Active Random Forest schedule: dense mode shares rows among threads, each row walks every tree
-// a vector of pixels at a time; view mode is the reference walk.
+// The simd Active Random Forest schedule: dense mode shares tiles of rows among threads, each tile walks
+// one tree after another a vector of pixels at a time; view mode is the reference walk.
 #include "arf_simd.hpp"
 
 #include <algorithm>
 #include <string>
-#include <vector>
 
 #include "weft/core/error.hpp"
 
@@ -23,10 +22,10 @@ ArfKernels kernels_for_this_cpu() {
   throw Error(ErrorCode::backend_unavailable, "unknown SIMD target");
 }
 
-// Trees walked per pass over a row. One: a 100-tree, depth-20 forest is ≈ 9 MB, a tree ≈ 90 kB, so one
-// tree and the 600 kB view can stay in L2 while a row's vectors walk it.
-// Rows are the unit of work between threads; a 320×240 view has 240 of them for 2 threads.
-constexpr int trees_per_block = 1;
+// Rows per tile, the unit of work between threads. Within a tile every tree is walked by all its pixels
+// before the next (tree-major, arf_simd_kernels.hpp); 8 rows of a 320-wide view are 2560 pixels, enough
+// walks to amortize loading a ≈ 90-kB tree into L2, and 240 rows make 30 tiles for 2 threads.
+constexpr int tile_rows = 8;
 
 }  // namespace
 
@@ -35,18 +34,13 @@ void arf_traverse_dense(const arf::Forest& forest, ConstImageView<float> view, I
   const ArfKernels k = kernels_for_this_cpu();
   const ArfDenseRow row{view.data, view.width, view.height, static_cast<std::int32_t>(view.row_stride),
                         static_cast<std::int32_t>(view.plane_stride)};
-  const int trees = forest.trees();
-  const int used = std::max(1, std::min(threads, view.height));
-#pragma omp parallel num_threads(used) if (used > 1)
-  {
-    std::vector<std::int32_t*> rows(static_cast<std::size_t>(trees));
-#pragma omp for schedule(dynamic, 4)
-    for (int y = 0; y < view.height; ++y) {
-      for (int t = 0; t < trees; ++t) rows[t] = leaves.row(y, t);
-      for (int first = 0; first < trees; first += trees_per_block) {
-        k.dense_row(forest.nodes.data(), forest.tree_first.data(), first, std::min(trees, first + trees_per_block),
-                    row, y, rows.data());
-      }
+  const int tiles = (view.height + tile_rows - 1) / tile_rows;
+  const int used = std::max(1, std::min(threads, tiles));
+#pragma omp parallel for num_threads(used) if (used > 1) schedule(dynamic, 1)
+  for (int tile = 0; tile < tiles; ++tile) {
+    const int y0 = tile * tile_rows, y1 = std::min(view.height, y0 + tile_rows);
+    for (int t = 0; t < forest.trees(); ++t) {
+      k.dense_tile(forest.nodes.data(), forest.tree_first[t], row, y0, y1, leaves.row(0, t), leaves.row_stride);
     }
   }
 }

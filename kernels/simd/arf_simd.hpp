@@ -1,5 +1,5 @@
-// simd backend of Active Random Forest traversal: dense mode a vector of pixels per tree step (node
-// fields and probes fetched with gathers), view mode the scalar walk compiled per target.
+// simd backend of Active Random Forest traversal: dense mode tree-major over tiles of rows, a vector of
+// pixels per tree step (node fields and probes fetched with gathers), view mode the scalar walk.
 #pragma once
 
 #include <cstddef>
@@ -24,9 +24,9 @@ struct ArfDenseRow {
 };
 
 struct ArfKernels {
-  // Row y of every tree in [first_tree, last_tree): leaves[t] points at plane t's row y.
-  void (*dense_row)(const arf::Node* nodes, const std::int32_t* roots, int first_tree, int last_tree,
-                    const ArfDenseRow& view, int y, std::int32_t* const* leaves);
+  // Rows [y0, y1) of the tree rooted at `root`: row y of its leaf plane at leaves + y · leaves_row_stride.
+  void (*dense_tile)(const arf::Node* nodes, std::int32_t root, const ArfDenseRow& view, int y0, int y1,
+                     std::int32_t* leaves, std::ptrdiff_t leaves_row_stride);
 };
 
 namespace sse4_2 {
@@ -39,8 +39,8 @@ namespace avx512 {
 ArfKernels arf_kernels();
 }
 
-// The backend entries: the function of weft/kernels/arf.hpp; rows shared among up to `threads` threads
-// (each pixel's result is computed alone, so how rows are shared cannot change it).
+// The backend entries: the function of weft/kernels/arf.hpp; tiles of rows shared among up to `threads`
+// threads (each pixel's result is computed alone, so how tiles are shared cannot change it).
 void arf_traverse_dense(const arf::Forest& forest, ConstImageView<float> view, ImageView<std::int32_t> leaves,
                         int threads);
 // View mode is about trees × depth ≈ 2000 node steps: one thread, the reference walk (vectors of trees

@@ -75,6 +75,33 @@ struct NodeFields {
   Int meta;
 };
 
+#if defined(__AVX512F__)
+// Fields k and k + 1 of every lane's node from 64-bit gathers (element index `base` + k, 4-byte units; x86
+// gathers need no alignment): half the elements of two 32-bit gathers, and AMD's gathers cost per element.
+// Each qword holds field k in its low and field k + 1 in its high half; the shuffles sort them apart.
+void gather_pair(const std::int32_t* words, __m512i base, int k, __m512i& first, __m512i& second) {
+  const __m512i index = _mm512_add_epi32(base, _mm512_set1_epi32(k));
+  const __m512i low = _mm512_i32gather_epi64(_mm512_castsi512_si256(index), words, 4);
+  const __m512i high = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(index, 1), words, 4);
+  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
+  const __m512i odd = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
+  first = _mm512_permutex2var_epi32(low, even, high);
+  second = _mm512_permutex2var_epi32(low, odd, high);
+}
+
+NodeFields gather_node(const arf::Node* nodes, Int node) {
+  const std::int32_t* words = reinterpret_cast<const std::int32_t*>(nodes);
+  const __m512i base = node * Int(arf::node_fields);
+  __m512i field[arf::node_fields - 1];
+  for (int k = 0; k + 1 < arf::node_fields; k += 2) gather_pair(words, base, k, field[k], field[k + 1]);
+  NodeFields n;
+  for (int k = 0; k < 6; ++k) n.u[k] = Float(_mm512_castsi512_ps(field[k]));
+  n.threshold = Float(_mm512_castsi512_ps(field[6]));
+  n.left = Int(field[arf::node_field_left]);
+  n.meta = gather(words, Int(base) + Int(arf::node_field_meta));
+  return n;
+}
+#else
 NodeFields gather_node(const arf::Node* nodes, Int node) {
   const float* f = reinterpret_cast<const float*>(nodes);
   const std::int32_t* i = reinterpret_cast<const std::int32_t*>(nodes);
@@ -86,6 +113,7 @@ NodeFields gather_node(const arf::Node* nodes, Int node) {
   n.meta = gather(i, base + Int(arf::node_field_meta));
   return n;
 }
+#endif
 
 // I_c(qx, qy) per lane, or the channel's background outside the view or on a NaN (reference::probe).
 Float probe(const ArfDenseRow& view, Int channel_offset, Float background, Float qx, Float qy) {
@@ -155,37 +183,47 @@ void traverse(const arf::Node* nodes, std::int32_t root, const ArfDenseRow& view
   for (int v = 0; v < vectors_in_flight; ++v) node[v] = xsimd::select(g.valid[v], node[v], Int(-1));
 }
 
-void dense_row(const arf::Node* nodes, const std::int32_t* roots, int first_tree, int last_tree,
-               const ArfDenseRow& view, int y, std::int32_t* const* leaves) {
+// The pixels x0 … x0 + group − 1 of row y: position, 1/d (one division per pixel) and validity.
+PixelGroup pixel_group(const ArfDenseRow& view, int x0, int y) {
   const Int lane = iota();
   const float* depth_row = view.data + static_cast<std::ptrdiff_t>(y) * view.row_stride;
-  const Float yf(static_cast<float>(y));
+  PixelGroup g;
+  for (int v = 0; v < vectors_in_flight; ++v) {
+    const Int xs = lane + Int(x0 + v * lanes);
+    const IntMask in_row = xs < Int(view.width);
+    const Float depth = gather(depth_row, xsimd::min(xs, Int(view.width - 1)));
+    const FloatMask depth_ok = (depth > Float(0.0f)) & (depth < Float(std::numeric_limits<float>::infinity()));
+    g.valid[v] = in_row & as_int_mask(depth_ok);
+    g.inverse_depth[v] = Float(1.0f) / depth;
+    g.x[v] = xsimd::to_float(xs);
+  }
+  return g;
+}
+
+// Tree-major: every pixel of rows [y0, y1) walks this one tree before the caller moves to the next, so the
+// tree's nodes (≈ 90 kB at depth 20) stay in L1/L2 and the rows' probes stay in cache, instead of the whole
+// 9-MB forest streaming past every group of pixels.
+void dense_tile(const arf::Node* nodes, std::int32_t root, const ArfDenseRow& view, int y0, int y1,
+                std::int32_t* leaves, std::ptrdiff_t leaves_row_stride) {
   constexpr int group_pixels = lanes * vectors_in_flight;
-  for (int x0 = 0; x0 < view.width; x0 += group_pixels) {
-    PixelGroup g;
-    for (int v = 0; v < vectors_in_flight; ++v) {
-      const Int xs = lane + Int(x0 + v * lanes);
-      const IntMask in_row = xs < Int(view.width);
-      const Float depth = gather(depth_row, xsimd::min(xs, Int(view.width - 1)));
-      const FloatMask depth_ok = (depth > Float(0.0f)) & (depth < Float(std::numeric_limits<float>::infinity()));
-      g.valid[v] = in_row & as_int_mask(depth_ok);
-      g.inverse_depth[v] = Float(1.0f) / depth;
-      g.x[v] = xsimd::to_float(xs);
-    }
-    const int count = std::min(group_pixels, view.width - x0);
-    for (int t = first_tree; t < last_tree; ++t) {
+  for (int y = y0; y < y1; ++y) {
+    const Float yf(static_cast<float>(y));
+    std::int32_t* out_row = leaves + static_cast<std::ptrdiff_t>(y) * leaves_row_stride;
+    for (int x0 = 0; x0 < view.width; x0 += group_pixels) {
+      const PixelGroup g = pixel_group(view, x0, y);
       Int node[vectors_in_flight];
-      traverse(nodes, roots[t], view, g, yf, node);
+      traverse(nodes, root, view, g, yf, node);
       alignas(64) std::int32_t out[group_pixels];
       for (int v = 0; v < vectors_in_flight; ++v) node[v].store_aligned(out + v * lanes);
-      std::memcpy(leaves[t] + x0, out, sizeof(std::int32_t) * static_cast<std::size_t>(count));
+      const int count = std::min(group_pixels, view.width - x0);
+      std::memcpy(out_row + x0, out, sizeof(std::int32_t) * static_cast<std::size_t>(count));
     }
   }
 }
 
 }  // namespace
 
-ArfKernels arf_kernels() { return {dense_row}; }
+ArfKernels arf_kernels() { return {dense_tile}; }
 
 }  // namespace weft::simd::WEFT_SIMD_NAMESPACE
 
