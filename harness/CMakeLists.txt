@@ -27,6 +27,7 @@ add_library(weft_harness
   loop/perception_stages.cpp
   profile/bandwidth.cpp
   profile/integral_workload.cpp
+  profile/arf_workload.cpp
   profile/profile.cpp
   bench/mann_whitney.cpp
   bench/integral_bench.cpp

@@ -16,7 +16,7 @@
 namespace weft::harness {
 namespace {
 
-constexpr std::array<ProfiledHotPath, 1> hot_paths{{{"integral", integral_workload}}};
+constexpr std::array<ProfiledHotPath, 2> hot_paths{{{"integral", integral_workload}, {"arf", arf_workload}}};
 
 const ProfiledHotPath& find_hot_path(const std::string& name) {
   std::string known;

@@ -174,6 +174,7 @@ void traverse(const arf::Node* nodes, std::int32_t root, const ArfDenseRow& view
   while (any) {
     any = false;
     for (int v = 0; v < vectors_in_flight; ++v) {
+      if (!xsimd::any(active[v])) continue;  // every lane at its leaf: no gathers for it while others go on
       node[v] = xsimd::select(active[v], step(n[v], view, g.x[v], y, g.inverse_depth[v]), node[v]);
       n[v] = gather_node(nodes, node[v]);
       active[v] = active[v] & (n[v].left >= Int(0));

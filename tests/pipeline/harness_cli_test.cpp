@@ -196,6 +196,15 @@ TEST(ProfileCli, IntegralReportsThroughputAndBandwidthShareAndTraces) {
   EXPECT_TRUE(trace_has(trace, "weft profile"));
 }
 
+// A small frame: a 100-tree dense traversal of 320×240 takes about a second on a contended 2-core machine.
+TEST(ProfileCli, ArfRunsTheDenseTraversalOnTheChosenBackend) {
+  const CliRun r = run("profile arf --backend simd --seconds 0.1 --size 64x48 --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* text : {"arf (simd backend)", "64x48", "median", "Mpixel/s"}) {
+    EXPECT_NE(r.output.find(text), std::string::npos) << text << " in\n" << r.output;
+  }
+}
+
 TEST(ProfileCli, BadInputExitsTwo) {
   EXPECT_EQ(run("profile nothing --seconds 0.1").exit_code, 2);
   EXPECT_EQ(run("profile integral --size 0x5").exit_code, 2);

@@ -30,6 +30,7 @@ struct ProfiledHotPath {
 };
 std::span<const ProfiledHotPath> profiled_hot_paths();
 Workload integral_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
+Workload arf_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
 
 struct ProfileOptions {
   std::string hot_path = "integral";
