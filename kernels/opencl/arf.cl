@@ -35,28 +35,28 @@ int next_node(__global const float* nodes, const int i, __global const float* da
   return left + (test_value(meta & 0xFF, a, b, c) > n[6] ? 1 : 0);
 }
 
-// One work-item per pixel, every tree in turn; leaves plane t follows plane t − 1.
-__kernel void arf_dense(__global const float* nodes, __global const int* roots, const int trees,
-                        __global const float* view, const int width, const int height, __global int* leaves) {
+// One work-item per pixel, one tree per launch (tree-major: POCL runs a work-group's items one after
+// another, so a loop over trees inside an item would stream the whole forest past every pixel); the leaves
+// of tree t are plane t.
+__kernel void arf_dense(__global const float* nodes, const int root, const int tree, __global const float* view,
+                        const int width, const int height, __global int* leaves) {
   const int x = get_global_id(0);
   const int y = get_global_id(1);
   if (x >= width || y >= height) return;
   const float depth = view[y * width + x];
   const int valid = isfinite(depth) && depth > 0.0f;
   const float inverse_depth = 1.0f / depth;
-  for (int t = 0; t < trees; ++t) {
-    int i = roots[t];
-    while (valid && as_int(nodes[i * NODE_FIELDS + 7]) >= 0) {
-      __global const float* n = nodes + i * NODE_FIELDS;
-      float qx[3], qy[3];
-      for (int k = 0; k < 3; ++k) {
-        qx[k] = (float)x + floor(n[2 * k] * inverse_depth);
-        qy[k] = (float)y + floor(n[2 * k + 1] * inverse_depth);
-      }
-      i = next_node(nodes, i, view, width, height, qx, qy);
+  int i = root;
+  while (valid && as_int(nodes[i * NODE_FIELDS + 7]) >= 0) {
+    __global const float* n = nodes + i * NODE_FIELDS;
+    float qx[3], qy[3];
+    for (int k = 0; k < 3; ++k) {
+      qx[k] = (float)x + floor(n[2 * k] * inverse_depth);
+      qy[k] = (float)y + floor(n[2 * k + 1] * inverse_depth);
     }
-    leaves[((long)t * height + y) * width + x] = valid ? i : -1;
+    i = next_node(nodes, i, view, width, height, qx, qy);
   }
+  leaves[((long)tree * height + y) * width + x] = valid ? i : -1;
 }
 
 // One work-item per tree. views: viewpoint v's planes at views + offset[v] (offset −1: not seen), its size

@@ -1,5 +1,5 @@
 // Host side of OpenCL Active Random Forest traversal: upload the flat forest and the views, run arf_dense
-// (a work-item per pixel) or arf_views (a work-item per tree), read the node indices back.
+// (a work-item per pixel, a launch per tree) or arf_views (a work-item per tree), read the node indices back.
 #include "arf_opencl.hpp"
 
 #include <algorithm>
@@ -70,15 +70,18 @@ void arf_traverse_dense(const arf::Forest& forest, ConstImageView<float> view, I
     const cl::Buffer result(rt.context(), CL_MEM_WRITE_ONLY, out.size() * sizeof(std::int32_t));
     cl::Kernel kernel(arf_program(), "arf_dense");
     kernel.setArg(0, f.nodes);
-    kernel.setArg(1, f.roots);
-    kernel.setArg(2, trees);
     kernel.setArg(3, image);
     kernel.setArg(4, view.width);
     kernel.setArg(5, view.height);
     kernel.setArg(6, result);
-    rt.queue().enqueueNDRangeKernel(kernel, cl::NullRange,
-                                    cl::NDRange(round_up(view.width, group_width), round_up(view.height, group_height)),
-                                    cl::NDRange(group_width, group_height));
+    // One launch per tree (tree-major, arf.cl); each writes its own plane, so their order cannot matter.
+    for (int t = 0; t < trees; ++t) {
+      kernel.setArg(1, forest.tree_first[t]);
+      kernel.setArg(2, t);
+      rt.queue().enqueueNDRangeKernel(
+          kernel, cl::NullRange, cl::NDRange(round_up(view.width, group_width), round_up(view.height, group_height)),
+          cl::NDRange(group_width, group_height));
+    }
     rt.queue().enqueueReadBuffer(result, CL_TRUE, 0, out.size() * sizeof(std::int32_t), out.data());
   } catch (const cl::Error& e) {
     rethrow_as_weft_error(e, "running OpenCL ARF dense traversal");
