@@ -41,17 +41,12 @@ cl::Buffer read_only(const std::vector<T>& host) {
   return buffer;
 }
 
-struct ForestBuffers {
-  cl::Buffer nodes;
-  cl::Buffer roots;
-};
-
-ForestBuffers upload(const arf::Forest& forest) {
+cl::Buffer upload_nodes(const arf::Forest& forest) {
   Runtime& rt = Runtime::instance();
   const std::size_t bytes = forest.nodes.size() * sizeof(arf::Node);
-  ForestBuffers b{cl::Buffer(rt.context(), CL_MEM_READ_ONLY, bytes), read_only(forest.tree_first)};
-  rt.queue().enqueueWriteBuffer(b.nodes, CL_FALSE, 0, bytes, forest.nodes.data());
-  return b;
+  cl::Buffer nodes(rt.context(), CL_MEM_READ_ONLY, bytes);
+  rt.queue().enqueueWriteBuffer(nodes, CL_FALSE, 0, bytes, forest.nodes.data());
+  return nodes;
 }
 
 }  // namespace
@@ -65,11 +60,11 @@ void arf_traverse_dense(const arf::Forest& forest, ConstImageView<float> view, I
   append_planes(view, pixels);
   std::vector<std::int32_t> out(view.pixel_count() * static_cast<std::size_t>(trees));
   try {
-    const ForestBuffers f = upload(forest);
+    const cl::Buffer nodes = upload_nodes(forest);
     const cl::Buffer image = read_only(pixels);
     const cl::Buffer result(rt.context(), CL_MEM_WRITE_ONLY, out.size() * sizeof(std::int32_t));
     cl::Kernel kernel(arf_program(), "arf_dense");
-    kernel.setArg(0, f.nodes);
+    kernel.setArg(0, nodes);
     kernel.setArg(3, image);
     kernel.setArg(4, view.width);
     kernel.setArg(5, view.height);
@@ -105,13 +100,13 @@ void arf_traverse_views(const arf::Forest& forest, std::span<const reference::Ar
     if (!v.image.empty()) append_planes(v.image, pixels);
   }
   try {
-    const ForestBuffers f = upload(forest);
+    const cl::Buffer nodes = upload_nodes(forest), roots = read_only(forest.tree_first);
     const cl::Buffer images = read_only(pixels), offsets = read_only(offset), sizes = read_only(size),
                      boxes = read_only(box);
     const cl::Buffer result(rt.context(), CL_MEM_WRITE_ONLY, static_cast<std::size_t>(trees) * sizeof(std::int32_t));
     cl::Kernel kernel(arf_program(), "arf_views");
-    kernel.setArg(0, f.nodes);
-    kernel.setArg(1, f.roots);
+    kernel.setArg(0, nodes);
+    kernel.setArg(1, roots);
     kernel.setArg(2, trees);
     kernel.setArg(3, images);
     kernel.setArg(4, offsets);
