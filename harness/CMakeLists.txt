@@ -43,6 +43,7 @@ add_library(weft_harness
   profile/integral_workload.cpp
   profile/normals_workload.cpp
   profile/zhang_suen_workload.cpp
+  profile/arf_workload.cpp
   profile/profile.cpp
   bench/mann_whitney.cpp
   bench/integral_bench.cpp

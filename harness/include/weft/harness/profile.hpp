@@ -33,6 +33,7 @@ Workload integral_workload(ConstImageView<std::uint16_t> depth, const ExecutionC
 Workload normals_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
 Workload finddd_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
 Workload zhang_suen_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
+Workload arf_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
 
 struct ProfileOptions {
   std::string hot_path = "integral";
