@@ -1,5 +1,6 @@
 // FINDDD benchmarks (seed 000 Table 2's setting: a dense 640×480 frame, s = 43, 4×4 sub-regions, o = 13 and
 // 41), every backend in the same run, dense and inside a 160×120 box (the collar box of the lapel search),
+// each also with the compact uint8 output (…/out:u8/…, 4× fewer bytes to write than the float image),
 // then PCL's FPFH and SHOT on the same frame (finddd_peers_bench.cpp). The input is the Table 2 frame's
 // normals (finddd_frame.hpp); normals are timed in normals_bench.cpp, not here.
 #include <benchmark/benchmark.h>
@@ -20,6 +21,7 @@ struct Variant {
   int bins;
   finddd::PixelBox box;  // the whole frame for dense
   bool dense;
+  bool compact;  // uint8 output (finddd.hpp, "Compact output") instead of float
 };
 
 std::size_t valid_count(const Image<std::uint8_t>& valid) {
@@ -33,14 +35,16 @@ std::size_t valid_count(const Image<std::uint8_t>& valid) {
 std::string name(const std::string& backend, const Variant& v, int threads) {
   std::string n = "finddd/" + backend + "/" + std::to_string(frame_width) + "x" + std::to_string(frame_height);
   if (!v.dense) n += "/box:" + std::to_string(v.box.width()) + "x" + std::to_string(v.box.height());
-  return n + "/o:" + std::to_string(v.bins) + "/s:43/threads:" + std::to_string(threads);
+  return n + "/o:" + std::to_string(v.bins) + "/s:43" + (v.compact ? "/out:u8" : "") + "/threads:" +
+         std::to_string(threads);
 }
 
+template <class T>
 void run(benchmark::State& state, Backend backend, Variant v, int threads) {
   const Image<float>& normals = table2_frame().normals;
   finddd::Params params;
   params.orientation_bins = v.bins;
-  Image<float> descriptors(v.box.width(), v.box.height(), params.descriptor_length());
+  Image<T> descriptors(v.box.width(), v.box.height(), params.descriptor_length());
   Image<std::uint8_t> valid(v.box.width(), v.box.height());
   ExecutionContext ctx;
   ctx.backend = backend;
@@ -63,12 +67,13 @@ void run(benchmark::State& state, Backend backend, Variant v, int threads) {
   state.counters["frame_s"] = C(1.0, C::kIsIterationInvariantRate | C::kInvert);
   // The floor: the descriptor image written once.
   state.counters["bytes_per_second"] =
-      benchmark::Counter(pixels * params.descriptor_length() * sizeof(float),
+      benchmark::Counter(pixels * params.descriptor_length() * sizeof(T),
                          benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::OneK::kIs1024);
 }
 
 void add(const std::string& backend_name, Backend backend, const Variant& v, int threads) {
-  benchmark::RegisterBenchmark(name(backend_name, v, threads).c_str(), run, backend, v, threads)
+  benchmark::RegisterBenchmark(name(backend_name, v, threads).c_str(), v.compact ? run<std::uint8_t> : run<float>,
+                               backend, v, threads)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime();
 }
@@ -81,7 +86,8 @@ void register_finddd_benchmarks() {
   const finddd::PixelBox frame{0, 0, frame_width, frame_height};
   const finddd::PixelBox collar{240, 180, 400, 300};  // 160×120 in the middle of the frame
   for (int bins : {13, 41}) {
-    for (const Variant v : {Variant{bins, frame, true}, Variant{bins, collar, false}}) {
+    for (const Variant v : {Variant{bins, frame, true, false}, Variant{bins, frame, true, true},
+                            Variant{bins, collar, false, false}, Variant{bins, collar, false, true}}) {
       add("reference", Backend::reference, v, 1);
       for (int threads : {1, 2}) add("simd", Backend::simd, v, threads);
       // POCL's CPU device runs on every core; its thread count is fixed when the device starts.

@@ -1,6 +1,8 @@
 // Cross-check of FINDDD: bit-exact against the reference (values and validity mask, NaN = NaN) for dense
-// frames, boxes and point lists, at two thread counts. Exact because votes are quantized integers, sums are
+// frames, boxes and point lists, at two thread counts, and the compact (uint8) output of the dense frames
+// and boxes likewise. Exact because votes are quantized integers, sums are
 // integer integral images and the final float operations are the same IEEE operations in every backend.
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <optional>
@@ -22,10 +24,12 @@ struct Query {
   std::vector<finddd::PixelPoint> points;
 };
 
-// The values of one call, flattened: descriptors pixel by pixel (or point by point), then the mask.
+// The values of one call, flattened: descriptors pixel by pixel (or point by point), then the mask, then
+// (dense and box) the compact output's values and mask.
 struct Outcome {
   std::vector<float> values;
   std::vector<std::uint8_t> valid;
+  std::vector<std::uint8_t> compact;
   std::optional<ErrorCode> error;
 };
 
@@ -53,17 +57,34 @@ Outcome flatten(const finddd::DescriptorImage& d) {
   return o;
 }
 
+void append_compact(const finddd::CompactDescriptorImage& d, Outcome& o) {
+  for (int y = 0; y < d.valid.height(); ++y) {
+    for (int x = 0; x < d.valid.width(); ++x) {
+      for (int p = 0; p < d.descriptors.planes(); ++p) o.compact.push_back(d.descriptors.at(x, y, p));
+      o.compact.push_back(d.valid.at(x, y));
+    }
+  }
+}
+
 Outcome run(const FindddCase& c, const Query& q, Backend backend, int threads) {
   ExecutionContext ctx;
   ctx.backend = backend;
   ctx.threads = threads;
   try {
     switch (q.mode) {
-      case Mode::dense: return flatten(finddd::compute_dense(c.normals.view(), c.params, ctx));
-      case Mode::box: return flatten(finddd::compute_in_box(c.normals.view(), q.box, c.params, ctx));
+      case Mode::dense: {
+        Outcome o = flatten(finddd::compute_dense(c.normals.view(), c.params, ctx));
+        append_compact(finddd::compute_dense_compact(c.normals.view(), c.params, ctx), o);
+        return o;
+      }
+      case Mode::box: {
+        Outcome o = flatten(finddd::compute_in_box(c.normals.view(), q.box, c.params, ctx));
+        append_compact(finddd::compute_in_box_compact(c.normals.view(), q.box, c.params, ctx), o);
+        return o;
+      }
       case Mode::points: {
         finddd::PointDescriptors p = finddd::compute_at_points(c.normals.view(), q.points, c.params, ctx);
-        return {std::move(p.values), std::move(p.valid), std::nullopt};
+        return {std::move(p.values), std::move(p.valid), {}, std::nullopt};
       }
     }
   } catch (const Error& e) {
@@ -88,6 +109,15 @@ void compare(const Outcome& expected, const Outcome& actual, int length, CheckRe
   if (expected.values.size() != actual.values.size() || expected.valid != actual.valid) {
     return fail("validity mask differs from the reference");
   }
+  if (expected.compact != actual.compact) {
+    const auto [e, a] = std::mismatch(expected.compact.begin(), expected.compact.end(), actual.compact.begin(),
+                                      actual.compact.end());
+    const std::size_t at = static_cast<std::size_t>(e - expected.compact.begin());
+    return fail("compact output differs from the reference at pixel " + std::to_string(at / (length + 1)) +
+                " entry " + std::to_string(at % (length + 1)) + " (entry " + std::to_string(length) + " is the mask)" +
+                (a == actual.compact.end() || e == expected.compact.end() ? std::string(", sizes differ")
+                                           : ": " + std::to_string(*a) + " vs " + std::to_string(*e)));
+  }
   for (std::size_t i = 0; i < expected.values.size(); ++i) {
     const float e = expected.values[i], a = actual.values[i];
     if (same_value(e, a)) continue;
@@ -105,7 +135,7 @@ CheckResult check_finddd(Backend backend, const CheckOptions& options) {
   CheckResult result;
   result.hot_path = HotPath::finddd;
   result.backend = backend;
-  result.tolerance = "bit-exact";
+  result.tolerance = "bit-exact (float and compact uint8)";
   for (int index = 0; index < options.cases; ++index) {
     CaseRandom random(options.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(index) + 0xF1DDDULL);
     const FindddCase c = random_finddd_case(random, index);

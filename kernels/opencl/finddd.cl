@@ -51,12 +51,13 @@ int box_sum(__global const int* t, const long row_stride, const int x0, const in
   return t[y1 * row_stride + x1] - t[y1 * row_stride + x0] - t[y0 * row_stride + x1] + t[y0 * row_stride + x0];
 }
 
-// Pass 1, one work-item per output pixel (i, j) = region pixel (origin_x + i, origin_y + j): 1/T where the
-// pixel is valid (support square fits, centre normal finite, T > 0), NaN elsewhere; and the validity mask.
+// Pass 1, one work-item per output pixel (i, j) = region pixel (origin_x + i, origin_y + j): numerator/T
+// where the pixel is valid (support square fits, centre normal finite, T > 0), `invalid` elsewhere; and the
+// validity mask. The float output passes 1 and NaN, the compact one S and 0.
 __kernel void finddd_totals(__global const int* table, __global const float* normals, const int width,
                             const int height, const int bins, const int s, const int origin_x, const int origin_y,
-                            const int out_width, const int out_height, __global float* inverse_total,
-                            __global uchar* valid) {
+                            const int out_width, const int out_height, const float numerator,
+                            const float invalid, __global float* inverse_total, __global uchar* valid) {
   const int i = get_global_id(0);
   const int j = get_global_id(1);
   if (i >= out_width || j >= out_height) return;
@@ -73,7 +74,7 @@ __kernel void finddd_totals(__global const int* table, __global const float* nor
   const bool finite = fits && isfinite(normals[at]) && isfinite(normals[plane + at]) && isfinite(normals[2 * plane + at]);
   const bool ok = finite && total > 0;
   valid[out_at] = ok ? 1 : 0;
-  inverse_total[out_at] = ok ? 1.0f / (float)total : NAN;
+  inverse_total[out_at] = ok ? numerator / (float)total : invalid;
 }
 
 // Pass 2, one work-item per (cell, bin, output row), that is one row of plane c·bins + b: the cell's sums
@@ -104,4 +105,35 @@ __kernel void finddd_cells(__global const int* table, const int width, const int
   const int w = edges[cx + 1] - edges[cx];
   __global const float* inverse = inverse_total + (long)j * out_width;
   for (int i = first; i < last; ++i) out[i] = (float)(r1[i + w] - r1[i] - r0[i + w] + r0[i]) * inverse[i];
+}
+
+// Pass 2 of the compact output, as finddd_cells with uchar values: finddd::compact_value of the cell sum times
+// S/T (0 at invalid pixels, where S/T is 0, and in the columns and rows whose squares do not fit).
+__kernel void finddd_cells_compact(__global const int* table, const int width, const int height, const int bins,
+                                   __global const int* edges, const int cells, const int origin_x,
+                                   const int origin_y, const int first, const int last, const int out_width,
+                                   const int out_height, __global const float* inverse_total,
+                                   __global uchar* descriptors) {
+  const int cell = get_global_id(0);
+  const int b = get_global_id(1);
+  const int j = get_global_id(2);
+  const int s = edges[cells];
+  const int top = origin_y + j - s / 2;
+  __global uchar* out = descriptors + (cell * bins + b) * (long)out_width * out_height + (long)j * out_width;
+  const bool row_fits = top >= 0 && top + s <= height;
+  const int zero_before = row_fits ? first : out_width;
+  for (int i = 0; i < zero_before; ++i) out[i] = 0;
+  if (!row_fits) return;
+  for (int i = last; i < out_width; ++i) out[i] = 0;
+  const int cy = cell / cells, cx = cell % cells;
+  const long table_row = width + 1;
+  __global const int* t = table + b * table_row * (height + 1) + (origin_x - s / 2 + edges[cx]);
+  __global const int* r0 = t + (top + edges[cy]) * table_row;
+  __global const int* r1 = t + (top + edges[cy + 1]) * table_row;
+  const int w = edges[cx + 1] - edges[cx];
+  __global const float* inverse = inverse_total + (long)j * out_width;
+  for (int i = first; i < last; ++i) {
+    const float rounded = (float)(r1[i + w] - r1[i] - r0[i + w] + r0[i]) * inverse[i] + 0.5f;
+    out[i] = (uchar)(int)(rounded < 255.0f ? rounded : 255.0f);
+  }
 }

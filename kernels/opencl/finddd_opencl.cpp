@@ -3,10 +3,14 @@
 #include "finddd_opencl.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 #include "integral_opencl.hpp"
 #include "opencl_runtime.hpp"
+#include "weft/core/compact_descriptor.hpp"
 #include "weft/core/error.hpp"
 
 namespace weft::opencl {
@@ -86,9 +90,26 @@ void finddd_votes(ConstImageView<float> normals, const finddd::OrientationBins& 
   unpack(output, votes);
 }
 
-void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
-                     const finddd::SupportGrid& grid, int origin_x, int origin_y, ImageView<float> descriptors,
-                     ImageView<std::uint8_t> valid) {
+namespace {
+
+// Pass 1's numerator and invalid value, pass 2's kernel, per output type (finddd.cl).
+struct FloatOutput {
+  static constexpr const char* cells_kernel = "finddd_cells";
+  static float numerator(const finddd::SupportGrid&) { return 1.0f; }
+  static float invalid() { return NAN; }
+};
+struct CompactOutput {
+  static constexpr const char* cells_kernel = "finddd_cells_compact";
+  static float numerator(const finddd::SupportGrid& grid) { return finddd::compact_scale(grid.cells_per_side); }
+  static float invalid() { return 0.0f; }
+};
+template <class T>
+using OutputOf = std::conditional_t<std::is_same_v<T, float>, FloatOutput, CompactOutput>;
+
+template <class T>
+void describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals, const finddd::SupportGrid& grid,
+              int origin_x, int origin_y, ImageView<T> descriptors, ImageView<std::uint8_t> valid) {
+  using Output = OutputOf<T>;
   Runtime& rt = Runtime::instance();
   std::vector<std::int32_t> sums = packed(table);
   std::vector<float> input = packed(normals);
@@ -100,7 +121,7 @@ void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> n
   const std::size_t value_count = descriptors.pixel_count() * descriptors.planes;
   const bool packed_output = descriptors.row_stride == descriptors.width &&
                              descriptors.plane_stride == descriptors.row_stride * descriptors.height;
-  std::vector<float> values(packed_output ? 0 : value_count);
+  std::vector<T> values(packed_output ? 0 : value_count);
   std::vector<std::uint8_t> flags(descriptors.pixel_count());
   try {
     cl::Buffer table_buffer = input_buffer(sums);
@@ -109,8 +130,8 @@ void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> n
     cl::Buffer inverse_buffer(rt.context(), CL_MEM_READ_WRITE, flags.size() * sizeof(float));
     cl::Buffer valid_buffer(rt.context(), CL_MEM_WRITE_ONLY, flags.size());
     cl::Buffer value_buffer = packed_output ? cl::Buffer(rt.context(), CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR,
-                                                         value_count * sizeof(float), descriptors.data)
-                                            : cl::Buffer(rt.context(), CL_MEM_READ_WRITE, value_count * sizeof(float));
+                                                         value_count * sizeof(T), descriptors.data)
+                                            : cl::Buffer(rt.context(), CL_MEM_READ_WRITE, value_count * sizeof(T));
     const cl::NDRange pixels(rounded_up(descriptors.width), descriptors.height);
 
     cl::Kernel totals(finddd_program(), "finddd_totals");
@@ -125,6 +146,8 @@ void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> n
     totals.setArg(arg++, origin_y);
     totals.setArg(arg++, descriptors.width);
     totals.setArg(arg++, descriptors.height);
+    totals.setArg(arg++, Output::numerator(grid));
+    totals.setArg(arg++, Output::invalid());
     totals.setArg(arg++, inverse_buffer);
     totals.setArg(arg++, valid_buffer);
     rt.queue().enqueueNDRangeKernel(totals, cl::NullRange, pixels, cl::NDRange(group_width, 1));
@@ -132,7 +155,7 @@ void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> n
     // The output columns whose squares fit the region horizontally (pass 2 covers only those).
     const int first = std::clamp(grid.half() - origin_x, 0, descriptors.width);
     const int last = std::clamp(normals.width - grid.support_side + grid.half() - origin_x + 1, first, descriptors.width);
-    cl::Kernel cells(finddd_program(), "finddd_cells");
+    cl::Kernel cells(finddd_program(), Output::cells_kernel);
     arg = 0;
     cells.setArg(arg++, table_buffer);
     cells.setArg(arg++, normals.width);
@@ -151,7 +174,7 @@ void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> n
     rt.queue().enqueueNDRangeKernel(cells, cl::NullRange,
                                     cl::NDRange(grid.cells(), table.planes, descriptors.height));
     if (packed_output) {
-      void* mapped = rt.queue().enqueueMapBuffer(value_buffer, CL_TRUE, CL_MAP_READ, 0, value_count * sizeof(float));
+      void* mapped = rt.queue().enqueueMapBuffer(value_buffer, CL_TRUE, CL_MAP_READ, 0, value_count * sizeof(T));
       rt.queue().enqueueUnmapMemObject(value_buffer, mapped);
       rt.queue().finish();
     } else {
@@ -159,10 +182,24 @@ void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> n
     }
     read_back(valid_buffer, flags);
   } catch (const cl::Error& e) {
-    rethrow_as_weft_error(e, "running OpenCL kernels finddd_totals/finddd_cells");
+    rethrow_as_weft_error(e, std::string("running OpenCL kernels finddd_totals/") + Output::cells_kernel);
   }
   if (!packed_output) unpack(values, descriptors);
   unpack(flags, valid);
+}
+
+}  // namespace
+
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
+                     const finddd::SupportGrid& grid, int origin_x, int origin_y, ImageView<float> descriptors,
+                     ImageView<std::uint8_t> valid) {
+  describe(table, normals, grid, origin_x, origin_y, descriptors, valid);
+}
+
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
+                     const finddd::SupportGrid& grid, int origin_x, int origin_y,
+                     ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid) {
+  describe(table, normals, grid, origin_x, origin_y, descriptors, valid);
 }
 
 }  // namespace weft::opencl

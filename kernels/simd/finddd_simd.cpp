@@ -29,11 +29,16 @@ std::vector<float> packed_centres(const finddd::OrientationBins& bins) {
   return xyz;
 }
 
-// Pixels [begin, end) of output row j get NaN in every plane and are marked invalid.
-void mark_invalid(ImageView<float> descriptors, ImageView<std::uint8_t> valid, int j, int begin, int end) {
+// What an invalid pixel holds: NaN in the float output, 0 in the compact one.
+float invalid_value(float) { return std::numeric_limits<float>::quiet_NaN(); }
+std::uint8_t invalid_value(std::uint8_t) { return 0; }
+
+// Pixels [begin, end) of output row j get the invalid value in every plane and are marked invalid.
+template <class T>
+void mark_invalid(ImageView<T> descriptors, ImageView<std::uint8_t> valid, int j, int begin, int end) {
   if (begin >= end) return;
   for (int p = 0; p < descriptors.planes; ++p) {
-    std::fill(descriptors.row(j, p) + begin, descriptors.row(j, p) + end, std::numeric_limits<float>::quiet_NaN());
+    std::fill(descriptors.row(j, p) + begin, descriptors.row(j, p) + end, invalid_value(T{}));
   }
   std::fill(valid.row(j) + begin, valid.row(j) + end, std::uint8_t{0});
 }
@@ -47,6 +52,12 @@ FittingColumns fitting_columns(int region_width, const finddd::SupportGrid& grid
   const int last = std::clamp(region_width - grid.support_side + grid.half() - origin_x + 1, first, out_width);
   return {first, last};
 }
+
+// Row j's first output pixel from `column` on, for the output type that is set (DescribeRow's two pointers).
+float* float_row(ImageView<float> d, int j, int column) { return d.row(j, 0) + column; }
+float* float_row(ImageView<std::uint8_t>, int, int) { return nullptr; }
+std::uint8_t* compact_row(ImageView<float>, int, int) { return nullptr; }
+std::uint8_t* compact_row(ImageView<std::uint8_t> d, int j, int column) { return d.row(j, 0) + column; }
 
 }  // namespace
 
@@ -67,9 +78,11 @@ void finddd_votes(ConstImageView<float> normals, const finddd::OrientationBins& 
   }
 }
 
-void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
-                     const finddd::SupportGrid& grid, int origin_x, int origin_y, ImageView<float> descriptors,
-                     ImageView<std::uint8_t> valid, int threads) {
+namespace {
+
+template <class T>
+void describe_rows(ConstImageView<std::int32_t> table, ConstImageView<float> normals, const finddd::SupportGrid& grid,
+                   int origin_x, int origin_y, ImageView<T> descriptors, ImageView<std::uint8_t> valid, int threads) {
   const FindddRowKernels k = kernels_for_this_cpu();
   std::vector<int> edges;
   for (int i = 0; i <= grid.cells_per_side; ++i) edges.push_back(grid.edge(i));
@@ -92,11 +105,26 @@ void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> n
       const DescribeRow row{table.data, table.row_stride, table.plane_stride, table.planes, edges.data(),
                             grid.cells_per_side, top, x - grid.half(), count, normals.row(y, 0) + x,
                             normals.row(y, 1) + x, normals.row(y, 2) + x, totals.data(), inverse.data(),
-                            descriptors.row(j, 0) + columns.first, descriptors.plane_stride,
+                            float_row(descriptors, j, columns.first), compact_row(descriptors, j, columns.first),
+                            descriptors.plane_stride,
                             valid.row(j) + columns.first};
       k.describe(row);
     }
   }
+}
+
+}  // namespace
+
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
+                     const finddd::SupportGrid& grid, int origin_x, int origin_y, ImageView<float> descriptors,
+                     ImageView<std::uint8_t> valid, int threads) {
+  describe_rows(table, normals, grid, origin_x, origin_y, descriptors, valid, threads);
+}
+
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
+                     const finddd::SupportGrid& grid, int origin_x, int origin_y,
+                     ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid, int threads) {
+  describe_rows(table, normals, grid, origin_x, origin_y, descriptors, valid, threads);
 }
 
 }  // namespace weft::simd

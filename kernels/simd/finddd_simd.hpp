@@ -44,7 +44,8 @@ struct DescribeRow {
   const float* nz;
   std::int32_t* scratch_total;  // count values each, owned by the caller
   float* scratch_inverse;
-  float* descriptors;  // first pixel of plane 0
+  float* descriptors;                 // first pixel of plane 0 of the float output, or null
+  std::uint8_t* compact_descriptors;  // the same for the compact output (exactly one of the two is set)
   std::ptrdiff_t descriptor_plane_stride;
   std::uint8_t* valid;
 };
@@ -71,5 +72,8 @@ void finddd_votes(ConstImageView<float> normals, const finddd::OrientationBins& 
 void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
                      const finddd::SupportGrid& grid, int origin_x, int origin_y, ImageView<float> descriptors,
                      ImageView<std::uint8_t> valid, int threads);
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
+                     const finddd::SupportGrid& grid, int origin_x, int origin_y,
+                     ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid, int threads);
 
 }  // namespace weft::simd

@@ -9,6 +9,7 @@
 #endif
 
 #include "finddd_simd.hpp"
+#include "weft/core/compact_descriptor.hpp"
 
 namespace weft::simd::WEFT_SIMD_NAMESPACE {
 namespace {
@@ -88,13 +89,13 @@ void support_totals(const DescribeRow& r) {
   }
 }
 
-// 1/T where the pixel is valid (finite centre normal, T > 0), NaN elsewhere, so invalid pixels come out NaN.
-void inverse_totals(const DescribeRow& r) {
-  const float nan = __builtin_nanf("");
+// numerator/T where the pixel is valid (finite centre normal, T > 0), `invalid` elsewhere: 1/T and NaN for
+// the float output (invalid pixels come out NaN), S/T and 0 for the compact one (they come out 0).
+void inverse_totals(const DescribeRow& r, float numerator, float invalid) {
   for (int i = 0; i < r.count; ++i) {
     const bool finite = (r.nx[i] - r.nx[i] == 0.0f) && (r.ny[i] - r.ny[i] == 0.0f) && (r.nz[i] - r.nz[i] == 0.0f);
     const bool ok = finite && r.scratch_total[i] > 0;
-    r.scratch_inverse[i] = ok ? 1.0f / static_cast<float>(r.scratch_total[i]) : nan;
+    r.scratch_inverse[i] = ok ? numerator / static_cast<float>(r.scratch_total[i]) : invalid;
     r.valid[i] = ok ? 1 : 0;
   }
 }
@@ -106,9 +107,19 @@ void cell_plane(const std::int32_t* __restrict r0, const std::int32_t* __restric
   }
 }
 
+// The compact value (finddd::compact_value's operations, spelled out so they vectorize).
+void compact_cell_plane(const std::int32_t* __restrict r0, const std::int32_t* __restrict r1, int width,
+                        const float* __restrict inverse, std::uint8_t* __restrict out, int count) {
+  for (int i = 0; i < count; ++i) {
+    const float rounded = static_cast<float>(r1[i + width] - r1[i] - r0[i + width] + r0[i]) * inverse[i] + 0.5f;
+    out[i] = static_cast<std::uint8_t>(static_cast<int>(rounded < 255.0f ? rounded : 255.0f));
+  }
+}
+
 void describe(const DescribeRow& r) {
   support_totals(r);
-  inverse_totals(r);
+  const bool compact = r.compact_descriptors != nullptr;
+  inverse_totals(r, compact ? finddd::compact_scale(r.cells_per_side) : 1.0f, compact ? 0.0f : __builtin_nanf(""));
   const int g = r.cells_per_side;
   // Bin by bin: the g + 1 table rows of one bin stay in L1 while its g² cells are written (cell by cell
   // for all bins kept 41 bins' rows, 0.5 MB, in flight and measured slower).
@@ -117,9 +128,11 @@ void describe(const DescribeRow& r) {
       for (int cx = 0; cx < g; ++cx) {
         const int width = r.edges[cx + 1] - r.edges[cx];
         const std::int32_t* t = r.table + b * r.table_plane_stride + r.left + r.edges[cx];
-        float* out = r.descriptors + ((cy * g + cx) * r.bins + b) * r.descriptor_plane_stride;
-        cell_plane(t + (r.top + r.edges[cy]) * r.table_row_stride, t + (r.top + r.edges[cy + 1]) * r.table_row_stride,
-                   width, r.scratch_inverse, out, r.count);
+        const std::ptrdiff_t plane = ((cy * g + cx) * r.bins + b) * r.descriptor_plane_stride;
+        const std::int32_t* r0 = t + (r.top + r.edges[cy]) * r.table_row_stride;
+        const std::int32_t* r1 = t + (r.top + r.edges[cy + 1]) * r.table_row_stride;
+        if (compact) compact_cell_plane(r0, r1, width, r.scratch_inverse, r.compact_descriptors + plane, r.count);
+        else cell_plane(r0, r1, width, r.scratch_inverse, r.descriptors + plane, r.count);
       }
     }
   }

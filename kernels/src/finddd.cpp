@@ -51,8 +51,8 @@ void validate_box(ConstImageView<float> normals, const PixelBox& box) {
               "x" + std::to_string(normals.height) + " frame");
 }
 
-void validate_outputs(const PixelBox& box, const Params& p, ImageView<float> descriptors,
-                      ImageView<std::uint8_t> valid) {
+template <class T>
+void validate_outputs(const PixelBox& box, const Params& p, ImageView<T> descriptors, ImageView<std::uint8_t> valid) {
   const bool ok = !descriptors.empty() && descriptors.width == box.width() && descriptors.height == box.height() &&
                   descriptors.planes == p.descriptor_length() && !valid.empty() && valid.width == box.width() &&
                   valid.height == box.height() && valid.planes == 1;
@@ -96,10 +96,10 @@ Image<std::int32_t> vote_table(ConstImageView<float> region, const OrientationBi
   return table;
 }
 
-}  // namespace
-
-void compute_in_box(ConstImageView<float> normals, const PixelBox& box, const Params& params,
-                    ImageView<float> descriptors, ImageView<std::uint8_t> valid, const ExecutionContext& ctx) {
+// compute_in_box for either output type (float, or the compact uint8).
+template <class T>
+void describe_in_box(ConstImageView<float> normals, const PixelBox& box, const Params& params,
+                     ImageView<T> descriptors, ImageView<std::uint8_t> valid, const ExecutionContext& ctx) {
   validate_params(params);
   validate_normals(normals, params);
   validate_box(normals, box);
@@ -125,6 +125,18 @@ void compute_in_box(ConstImageView<float> normals, const PixelBox& box, const Pa
   }
 }
 
+}  // namespace
+
+void compute_in_box(ConstImageView<float> normals, const PixelBox& box, const Params& params,
+                    ImageView<float> descriptors, ImageView<std::uint8_t> valid, const ExecutionContext& ctx) {
+  describe_in_box(normals, box, params, descriptors, valid, ctx);
+}
+
+void compute_in_box(ConstImageView<float> normals, const PixelBox& box, const Params& params,
+                    ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid, const ExecutionContext& ctx) {
+  describe_in_box(normals, box, params, descriptors, valid, ctx);
+}
+
 DescriptorImage compute_in_box(ConstImageView<float> normals, const PixelBox& box, const Params& params,
                                const ExecutionContext& ctx) {
   validate_params(params);
@@ -137,6 +149,21 @@ DescriptorImage compute_in_box(ConstImageView<float> normals, const PixelBox& bo
 
 DescriptorImage compute_dense(ConstImageView<float> normals, const Params& params, const ExecutionContext& ctx) {
   return compute_in_box(normals, PixelBox{0, 0, normals.width, normals.height}, params, ctx);
+}
+
+CompactDescriptorImage compute_in_box_compact(ConstImageView<float> normals, const PixelBox& box,
+                                              const Params& params, const ExecutionContext& ctx) {
+  validate_params(params);
+  validate_box(normals, box);
+  CompactDescriptorImage out{Image<std::uint8_t>(box.width(), box.height(), params.descriptor_length()),
+                             Image<std::uint8_t>(box.width(), box.height())};
+  compute_in_box(normals, box, params, out.descriptors.view(), out.valid.view(), ctx);
+  return out;
+}
+
+CompactDescriptorImage compute_dense_compact(ConstImageView<float> normals, const Params& params,
+                                             const ExecutionContext& ctx) {
+  return compute_in_box_compact(normals, PixelBox{0, 0, normals.width, normals.height}, params, ctx);
 }
 
 PointDescriptors compute_at_points(ConstImageView<float> normals, const std::vector<PixelPoint>& points,

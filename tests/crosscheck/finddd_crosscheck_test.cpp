@@ -56,6 +56,27 @@ TEST_P(FindddCrosscheck, WrinkledFrameIsBitExact) {
   EXPECT_EQ(differing, 0u);
 }
 
+// The compact (uint8) output of the same frame, a box of it included: identical bytes and mask.
+TEST_P(FindddCrosscheck, WrinkledFrameCompactIsBitExact) {
+  harness::CaseRandom random(19);
+  Image<float> normals = harness::wrinkled_normals(157, 101, 4.0, 19.0, 1.1);
+  harness::punch_nan_holes(normals, random, 6, 9);
+  finddd::Params p;
+  ExecutionContext ctx;
+  ctx.backend = Backend::reference;
+  const finddd::CompactDescriptorImage expected = finddd::compute_dense_compact(normals.view(), p, ctx);
+  const finddd::PixelBox box{13, 7, 120, 88};
+  const finddd::CompactDescriptorImage expected_box = finddd::compute_in_box_compact(normals.view(), box, p, ctx);
+  ctx.backend = GetParam();
+  ctx.threads = 2;
+  const finddd::CompactDescriptorImage actual = finddd::compute_dense_compact(normals.view(), p, ctx);
+  EXPECT_TRUE(actual.valid == expected.valid);
+  EXPECT_TRUE(actual.descriptors == expected.descriptors);
+  const finddd::CompactDescriptorImage actual_box = finddd::compute_in_box_compact(normals.view(), box, p, ctx);
+  EXPECT_TRUE(actual_box.valid == expected_box.valid);
+  EXPECT_TRUE(actual_box.descriptors == expected_box.descriptors);
+}
+
 INSTANTIATE_TEST_SUITE_P(FastBackends, FindddCrosscheck, testing::Values(Backend::simd, Backend::opencl),
                          [](const auto& param_info) { return std::string(to_string(param_info.param)); });
 

@@ -253,6 +253,74 @@ TEST(FindddDescriptor, BoxAndPointsEqualTheDenseImage) {
   }
 }
 
+// The compact output against the float one (weft/kernels/finddd.hpp, "Compact output"): the same mask, 0 at
+// invalid pixels, |u/S − v| ≤ 0.5/S below saturation, v ≥ 254.5/S where u = 255, for several grids, bin
+// counts, both votings and NaN holes.
+TEST(FindddCompact, IsWithinItsBoundOfTheFloatDescriptor) {
+  struct Setting {
+    int bins, side, cells;
+    bool soft;
+  };
+  harness::CaseRandom random(11);
+  for (const Setting& setting : {Setting{13, 21, 4, true}, Setting{41, 43, 4, true}, Setting{13, 15, 1, false},
+                                 Setting{13, 17, 3, true}, Setting{41, 21, 2, false}}) {
+    Image<float> normals = harness::wrinkled_normals(71, 53, 3.0, 11.0, 0.3);
+    harness::punch_nan_holes(normals, random, 5, 7);
+    finddd::Params p = params(setting.bins, setting.side, setting.soft);
+    p.cells_per_side = setting.cells;
+    const auto exact = finddd::compute_dense(normals.view(), p, reference_ctx());
+    const auto compact = finddd::compute_dense_compact(normals.view(), p, reference_ctx());
+    ASSERT_TRUE(compact.valid == exact.valid);
+    const double scale = finddd::compact_scale(setting.cells);
+    double worst = 0;
+    std::size_t nonzero = 0;
+    for (int y = 0; y < normals.height(); ++y) {
+      for (int x = 0; x < normals.width(); ++x) {
+        for (int q = 0; q < p.descriptor_length(); ++q) {
+          const int u = compact.descriptors.at(x, y, q);
+          if (!exact.valid.at(x, y)) {
+            ASSERT_EQ(u, 0);
+            continue;
+          }
+          const double v = exact.descriptors.at(x, y, q);
+          nonzero += u > 0;
+          if (u == 255) {
+            EXPECT_GE(v, 254.5 / scale - 1e-6);
+          } else {
+            worst = std::max(worst, std::abs(u / scale - v));
+          }
+        }
+      }
+    }
+    EXPECT_LE(worst, 0.5 / scale + 1e-6) << "o " << setting.bins << " g " << setting.cells;
+    EXPECT_GT(worst, 0.0);  // the bound is met by rounding, not by the values being exact
+    EXPECT_GT(nonzero, 0u);
+  }
+}
+
+// A descriptor whose whole mass sits in one cell (the rest of its square NaN) saturates at 255; a uniform
+// plane stays below (one bin per cell at about 1/g² is u ≈ S/g², far from 255).
+TEST(FindddCompact, SaturatesOnlyWhereOneCellHoldsTheMass) {
+  const OrientationBins bins = finddd::orientation_bins(13);
+  const auto& c = bins.centres[4];
+  Image<float> normals = harness::constant_normals(43, 43, c[0], c[1], c[2]);
+  const finddd::Params p = params(13, 43, false);
+  const auto plane = finddd::compute_dense_compact(normals.view(), p, reference_ctx());
+  ASSERT_EQ(plane.valid.at(21, 21), 1);
+  for (int q = 0; q < p.descriptor_length(); ++q) EXPECT_LT(plane.descriptors.at(21, 21, q), 255);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int y = 0; y < 43; ++y) {
+    for (int x = 0; x < 43; ++x) {
+      const bool centre_cell = x >= 21 && x < 32 && y >= 21 && y < 32;  // cell (2, 2): edges 21 … 32
+      for (int k = 0; !centre_cell && k < 3; ++k) normals.at(x, y, k) = nan;
+    }
+  }
+  const auto lone = finddd::compute_dense_compact(normals.view(), p, reference_ctx());
+  ASSERT_EQ(lone.valid.at(21, 21), 1);
+  EXPECT_EQ(lone.descriptors.at(21, 21, (2 * 4 + 2) * 13 + 4), 255);
+  EXPECT_EQ(lone.descriptors.at(21, 21, (2 * 4 + 2) * 13 + 5), 0);
+}
+
 ErrorCode error_of(const std::function<void()>& call) {
   try {
     call();
@@ -279,6 +347,14 @@ TEST(FindddDescriptor, BadInputIsAClearError) {
   EXPECT_EQ(error_of([&] { (void)finddd::compute_in_box(normals.view(), {10, 10, 31, 20}, params(13, 21, true), ctx); }),
             ErrorCode::invalid_argument);
   EXPECT_EQ(error_of([&] { (void)finddd::compute_at_points(normals.view(), {{30, 2}}, params(13, 21, true), ctx); }),
+            ErrorCode::invalid_argument);
+  Image<std::uint8_t> wrong_compact(10, 10, 208), compact_valid(10, 10);
+  EXPECT_EQ(error_of([&] {
+              finddd::compute_in_box(normals.view(), {0, 0, 10, 10}, params(41, 21, true), wrong_compact.view(),
+                                     compact_valid.view(), ctx);
+            }),
+            ErrorCode::size_mismatch);
+  EXPECT_EQ(error_of([&] { (void)finddd::compute_dense_compact(all_nan.view(), params(13, 21, true), ctx); }),
             ErrorCode::invalid_argument);
   finddd::Params tiny_support = params(13, 3, true);
   EXPECT_EQ(error_of([&] { (void)finddd::compute_dense(normals.view(), tiny_support, ctx); }),

@@ -15,6 +15,17 @@
 // Every backend performs exactly these operations, so results are bit-identical across backends, SIMD
 // targets and thread counts. The L1 norm of a valid descriptor is 1 within a few float roundings.
 //
+// Compact output (the _compact entry points): the same descriptors as uint8, 4× less memory to write (the
+// o = 13 float image of a 640×480 frame is 255 MB and its write is memory-bound, bench_results/README.md).
+// Value (c, b) of a valid pixel is, in IEEE single precision, q = (float)H[c][b] · (S / (float)T) with
+// S = compact_scale(g) (weft/core/compact_descriptor.hpp), then u = (uint8)(int)min(q + 0.5f, 255.0f): round half up, saturating at 255. An
+// invalid pixel is all 0 (the mask tells). S = 255·max(1, g²/2) spends the 8 bits on the range a value
+// really takes: a uniform cell holds 1/g² of the descriptor, so u saturates only where one bin of one cell
+// holds more than twice that (in practice only next to NaN holes or for tiny cells); for g = 1 a value never
+// exceeds 1 and never saturates. Bound, checked in tests/unit/finddd_test.cpp: where u < 255,
+// |u / S − v| ≤ 0.5 / S + 1e-6 against the float value v (1/4080 ≈ 2.5e-4 for g = 4, 8× finer than
+// round(255·v)); where u = 255, v ≥ 254.5 / S − 1e-6.
+//
 // Layout: the descriptor image has g²·o planes; plane c·o + b holds bin b of cell c = cy·g + cx (cells row by
 // row from the top-left). The validity mask holds 1 for a valid pixel and 0 otherwise.
 #pragma once
@@ -22,6 +33,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "weft/core/compact_descriptor.hpp"
 #include "weft/core/image.hpp"
 #include "weft/core/orientation_bins.hpp"
 #include "weft/core/support_grid.hpp"
@@ -55,6 +67,11 @@ struct DescriptorImage {
   Image<std::uint8_t> valid;  // width × height, 1 = valid
 };
 
+struct CompactDescriptorImage {
+  Image<std::uint8_t> descriptors;  // width × height × descriptor_length planes, u as above
+  Image<std::uint8_t> valid;        // width × height, 1 = valid
+};
+
 // Errors (weft::Error): a normal image with fewer than 3 planes or smaller than the support square, unsupported
 // Params, a box not inside the image, outputs of the wrong size, and a region whose normals cast no vote at
 // all (an all-NaN frame).
@@ -71,6 +88,16 @@ DescriptorImage compute_in_box(ConstImageView<float> normals, const PixelBox& bo
 // The same into caller-owned outputs (box-sized; descriptors with descriptor_length planes).
 void compute_in_box(ConstImageView<float> normals, const PixelBox& box, const Params& params,
                     ImageView<float> descriptors, ImageView<std::uint8_t> valid, const ExecutionContext& ctx = {});
+
+// The compact (uint8) output of the same pixels: compute_dense / compute_in_box with values as the header's
+// "Compact output" states; same errors.
+CompactDescriptorImage compute_dense_compact(ConstImageView<float> normals, const Params& params,
+                                             const ExecutionContext& ctx = {});
+CompactDescriptorImage compute_in_box_compact(ConstImageView<float> normals, const PixelBox& box,
+                                              const Params& params, const ExecutionContext& ctx = {});
+void compute_in_box(ConstImageView<float> normals, const PixelBox& box, const Params& params,
+                    ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid,
+                    const ExecutionContext& ctx = {});
 
 struct PixelPoint {
   int x = 0, y = 0;

@@ -21,5 +21,9 @@ void finddd_votes(ConstImageView<float> normals, const finddd::OrientationBins& 
 void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
                      const finddd::SupportGrid& grid, int origin_x, int origin_y, ImageView<float> descriptors,
                      ImageView<std::uint8_t> valid);
+// The compact (uint8) values of the same pixels, as weft/kernels/finddd.hpp's "Compact output" states.
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
+                     const finddd::SupportGrid& grid, int origin_x, int origin_y,
+                     ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid);
 
 }  // namespace weft::reference
