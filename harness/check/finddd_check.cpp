@@ -135,7 +135,7 @@ CheckResult check_finddd(Backend backend, const CheckOptions& options) {
   CheckResult result;
   result.hot_path = HotPath::finddd;
   result.backend = backend;
-  result.tolerance = "bit-exact (float and compact uint8)";
+  result.tolerance = "bit-exact, f32 + u8";
   for (int index = 0; index < options.cases; ++index) {
     CaseRandom random(options.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(index) + 0xF1DDDULL);
     const FindddCase c = random_finddd_case(random, index);
