@@ -59,27 +59,6 @@ float* float_row(ImageView<std::uint8_t>, int, int) { return nullptr; }
 std::uint8_t* compact_row(ImageView<float>, int, int) { return nullptr; }
 std::uint8_t* compact_row(ImageView<std::uint8_t> d, int j, int column) { return d.row(j, 0) + column; }
 
-}  // namespace
-
-void finddd_votes(ConstImageView<float> normals, const finddd::OrientationBins& bins, bool soft_voting,
-                  ImageView<std::uint8_t> votes, int threads) {
-  const FindddRowKernels k = kernels_for_this_cpu();
-  const std::vector<float> centres = packed_centres(bins);
-#pragma omp parallel num_threads(std::max(1, threads))
-  {
-    std::vector<float> scratch(3 * static_cast<std::size_t>(normals.width));
-#pragma omp for schedule(static)
-    for (int y = 0; y < normals.height; ++y) {
-      const VoteRow row{normals.row(y, 0), normals.row(y, 1), normals.row(y, 2), normals.width, centres.data(),
-                        bins.spacing, bins.count(), soft_voting, votes.row(y), votes.plane_stride, scratch.data(),
-                        scratch.data() + normals.width};
-      k.votes(row);
-    }
-  }
-}
-
-namespace {
-
 template <class T>
 void describe_rows(ConstImageView<std::int32_t> table, ConstImageView<float> normals, const finddd::SupportGrid& grid,
                    int origin_x, int origin_y, ImageView<T> descriptors, ImageView<std::uint8_t> valid, int threads) {
@@ -106,14 +85,31 @@ void describe_rows(ConstImageView<std::int32_t> table, ConstImageView<float> nor
                             grid.cells_per_side, top, x - grid.half(), count, normals.row(y, 0) + x,
                             normals.row(y, 1) + x, normals.row(y, 2) + x, totals.data(), inverse.data(),
                             float_row(descriptors, j, columns.first), compact_row(descriptors, j, columns.first),
-                            descriptors.plane_stride,
-                            valid.row(j) + columns.first};
+                            descriptors.plane_stride, valid.row(j) + columns.first};
       k.describe(row);
     }
   }
 }
 
 }  // namespace
+
+void finddd_votes(ConstImageView<float> normals, const finddd::OrientationBins& bins, bool soft_voting,
+                  ImageView<std::uint8_t> votes, int threads) {
+  const FindddRowKernels k = kernels_for_this_cpu();
+  const std::vector<float> centres = packed_centres(bins);
+#pragma omp parallel num_threads(std::max(1, threads))
+  {
+    std::vector<float> scratch(3 * static_cast<std::size_t>(normals.width));
+#pragma omp for schedule(static)
+    for (int y = 0; y < normals.height; ++y) {
+      const VoteRow row{normals.row(y, 0), normals.row(y, 1), normals.row(y, 2), normals.width, centres.data(),
+                        bins.spacing, bins.count(), soft_voting, votes.row(y), votes.plane_stride, scratch.data(),
+                        scratch.data() + normals.width};
+      k.votes(row);
+    }
+  }
+}
+
 
 void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
                      const finddd::SupportGrid& grid, int origin_x, int origin_y, ImageView<float> descriptors,
