@@ -21,7 +21,7 @@ build: configure
 # build/$(PRESET)/), after the table of which backends this machine can run.
 run: build
 	$(WEFT) backends
-	$(WEFT) robot --scene pile-3 --json build/$(PRESET)/robot-pile-3.json --trace build/$(PRESET)/robot-pile-3.trace.json
+	$(WEFT) robot --scene pile-3 --seed 2 --json build/$(PRESET)/robot-pile-3.json --trace build/$(PRESET)/robot-pile-3.trace.json
 	$(WEFT) loop --scene pile-3 --json build/$(PRESET)/loop-pile-3.json --trace build/$(PRESET)/loop-pile-3.trace.json
 	$(WEFT) loop --scene clopema --json build/$(PRESET)/loop-clopema.json
 
