@@ -18,6 +18,7 @@ add_library(weft_harness
   check/arf_check.cpp
   arf/arf_dataset.cpp
   arf/arf_evaluation.cpp
+  arf/arf_hw_emul_dataset.cpp
   check/random_cases.cpp
   bench/bench.cpp
   bench/bench_results.cpp

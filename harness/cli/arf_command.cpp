@@ -1,9 +1,12 @@
-// `weft arf evaluate [...]`: trains an Active Random Forest and a plain Random Forest on procedural hanging
-// garments, infers on held-out ones and prints (and with --out writes) Table I of seed 002 beside the
-// paper's. Fixed seeds give the same table on any machine and thread count.
+// `weft arf evaluate [...]`: trains an Active Random Forest and a plain Random Forest on hanging garments
+// (procedural, or hw_emul's rendered cloth with --data hw_emul), infers on held-out ones and prints (and
+// with --out writes its section of) Table I of seed 002 beside the paper's. Fixed seeds give the same
+// accuracies on any machine and thread count.
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "commands.hpp"
@@ -19,6 +22,8 @@ struct ArfArgs {
   int test_instances = 4;
   int viewpoints = 8;
   int size = 64;
+  int width = 320;  // hw_emul views: the Kinect's 4:3 at this width
+  harness::ArfDataSource data = harness::ArfDataSource::synthetic;
   std::uint64_t seed = 1;
   std::string out;
 };
@@ -32,12 +37,25 @@ int run_evaluate(ArfArgs& a) {
   o.train.seed = a.seed;
   o.test.seed = a.seed + 1000;  // other garments
   o.arf.seed = a.seed;
+  o.data = a.data;
+  for (harness::HwEmulArfOptions* h : {&o.hw_emul_train, &o.hw_emul_test}) {
+    h->viewpoints = a.viewpoints;
+    const double scale = a.width / 640.0;  // Kinect v1 intrinsics scaled to the width
+    h->camera = {525 * scale, 525 * scale, (a.width - 1) / 2.0, (a.width * 3 / 4 - 1) / 2.0, a.width, a.width * 3 / 4};
+    h->threads = o.arf.threads;
+  }
+  o.hw_emul_train.instances_per_class = a.train_instances;
+  o.hw_emul_test.instances_per_class = a.test_instances;
+  o.hw_emul_train.seed = a.seed;
+  o.hw_emul_test.seed = a.seed + 1000;  // other garment instances
   const harness::ArfEvaluation e = harness::evaluate_arf(o);
   const std::string table = harness::arf_table1_markdown(e, o);
   std::fputs(table.c_str(), stdout);
   if (!a.out.empty()) {
+    std::ostringstream existing;
+    if (std::ifstream in(a.out); in) existing << in.rdbuf();
     std::ofstream file(a.out);
-    file << table;
+    file << harness::with_arf_table1_section(existing.str(), table);
     require(static_cast<bool>(file), ErrorCode::bad_file, a.out + ": cannot write");
   }
   return exit_ok;
@@ -56,7 +74,13 @@ Command add_arf_command(CLI::App& weft) {
       ->capture_default_str()->check(CLI::PositiveNumber);
   evaluate->add_option("--viewpoints", a->viewpoints, "rotations about the gripper axis")
       ->capture_default_str()->check(CLI::Range(2, 64));
-  evaluate->add_option("--size", a->size, "views are SIZE×SIZE pixels")->capture_default_str()->check(CLI::Range(16, 640));
+  evaluate->add_option("--data", a->data, "hanging garments: procedural (synthetic) or hw_emul's rendered cloth")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, harness::ArfDataSource>{
+          {"synthetic", harness::ArfDataSource::synthetic}, {"hw_emul", harness::ArfDataSource::hw_emul}}))
+      ->capture_default_str();
+  evaluate->add_option("--size", a->size, "synthetic views are SIZE×SIZE pixels")->capture_default_str()->check(CLI::Range(16, 640));
+  evaluate->add_option("--width", a->width, "hw_emul views are WIDTH×(3/4 WIDTH) pixels")
+      ->capture_default_str()->check(CLI::Range(32, 640));
   evaluate->add_option("--trees", a->options.arf.trees, "trees per forest")->capture_default_str()->check(CLI::PositiveNumber);
   evaluate->add_option("--depth", a->options.arf.max_depth, "maximum tree depth")->capture_default_str()->check(CLI::Range(1, 30));
   evaluate->add_option("--tests", a->options.arf.tests_per_node, "random tests per node")
@@ -66,7 +90,7 @@ Command add_arf_command(CLI::App& weft) {
   evaluate->add_option("--threads", a->options.arf.threads, "training threads (0: every core)")
       ->check(CLI::NonNegativeNumber);
   evaluate->add_option("--save-model", a->options.save_model, "write the trained ARF here");
-  evaluate->add_option("--out", a->out, "also write the table here (e.g. bench_results/arf_table1.md)");
+  evaluate->add_option("--out", a->out, "also write the table's section into this file (e.g. bench_results/arf_table1.md)");
   return {app, [a] { return run_evaluate(*a); }};
 }
 

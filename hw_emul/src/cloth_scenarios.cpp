@@ -79,9 +79,10 @@ std::vector<Garment> drop_and_crumple(const std::vector<Garment>& garments, std:
 }
 
 Garment hang(const Garment& garment, const std::vector<std::string>& grasped, const std::vector<Eigen::Vector3f>& grippers,
-             const ClothParameters& parameters) {
+             const ClothParameters& parameters, float crumple_m, std::uint64_t crumple_seed) {
   require(!grasped.empty() && grasped.size() == grippers.size(), ErrorCode::invalid_argument,
           "hang needs one gripper position per grasped landmark");
+  require(crumple_m >= 0 && crumple_m < 0.2f, ErrorCode::invalid_argument, "hang: crumple_m must be in [0, 0.2) m");
   for (const std::string& name : grasped) {
     require(garment.landmarks.count(name) == 1, ErrorCode::invalid_argument,
             "hang: the " + std::string(to_string(garment.type)) + " has no landmark '" + name + "'");
@@ -97,10 +98,15 @@ Garment hang(const Garment& garment, const std::vector<std::string>& grasped, co
   const Eigen::Vector2f down = (centre - anchor).head<2>();
   const Eigen::Matrix2f turn =
       Eigen::Rotation2Df(-1.5707963f - std::atan2(down.y(), down.x())).toRotationMatrix();
+  std::mt19937_64 random(crumple_seed);
+  float phase[3], kx[3], ky[3];
+  for (int k = 0; k < 3; ++k) phase[k] = uniform(random, 0, 6.28f), kx[k] = uniform(random, -12, 12), ky[k] = uniform(random, -12, 12);
   std::vector<Eigen::Vector3f> start;
   for (const auto& v : garment.mesh.vertices) {
     const Eigen::Vector2f planar = turn * (v - anchor).head<2>();
-    start.emplace_back(planar.x() + grippers[0].x(), v.z() + grippers[0].y(), planar.y() + grippers[0].z());
+    float bump = 0;  // moves the anchor too; attach() pins it to the gripper
+    for (int k = 0; k < 3; ++k) bump += crumple_m * std::sin(kx[k] * v.x() + ky[k] * v.y() + phase[k]);
+    start.emplace_back(planar.x() + grippers[0].x(), v.z() + bump + grippers[0].y(), planar.y() + grippers[0].z());
   }
   ClothSimulation sim(garment.mesh, p);
   sim.set_positions(start);

@@ -7,12 +7,20 @@
 
 #include "weft/engine/arf_training.hpp"
 #include "weft/harness/arf_dataset.hpp"
+#include "weft/harness/arf_hw_emul_dataset.hpp"
 
 namespace weft::harness {
 
+// Where the hanging garments come from: procedural surfaces (arf_dataset.hpp) or hw_emul's cloth
+// (arf_hw_emul_dataset.hpp).
+enum class ArfDataSource { synthetic, hw_emul };
+
 struct ArfEvaluationOptions {
+  ArfDataSource data = ArfDataSource::synthetic;
   ArfDatasetOptions train{};
   ArfDatasetOptions test{};            // other garments: another seed
+  HwEmulArfOptions hw_emul_train{};
+  HwEmulArfOptions hw_emul_test{};     // other garment instances: another seed
   engine::ArfTrainingParameters arf{};  // the plain forest is the same with t_Δ = ∞
   std::string save_model;               // where to save the trained ARF (empty: nowhere)
   bool progress = true;                 // a progress line on a terminal
@@ -29,9 +37,12 @@ struct ArfMethodScore {
 
 struct ArfEvaluation {
   std::vector<ArfMethodScore> methods;  // Single RF, Random RF, ARF
+  std::vector<ArfMethodScore> arf_per_class;  // ARF's scores on each class's test samples (named by class)
   int train_samples = 0;
   int test_samples = 0;
+  double data_seconds = 0;     // generating both data sets
   double train_seconds = 0;
+  double grasp_visible = 0;    // share of the test samples whose start view shows the desired grasp point
 };
 
 inline constexpr float grasp_tolerance_m = 0.10f;
@@ -39,7 +50,14 @@ inline constexpr float pose_tolerance_deg = 18.0f;
 
 ArfEvaluation evaluate_arf(const ArfEvaluationOptions& options);
 
-// The table beside the paper's Table I, with the sizes and seeds that produced it.
+ArfDataset arf_dataset(const ArfEvaluationOptions& options, bool test);
+
+// One data source's section of bench_results/arf_table1.md: the table beside the paper's Table I, ARF per
+// class, and the sizes and seeds that produced it.
 std::string arf_table1_markdown(const ArfEvaluation& evaluation, const ArfEvaluationOptions& options);
+
+// The file `existing` (empty: a new one) with `section` in place of the section with the same heading, or
+// appended: each data source rewrites its own section and keeps the others.
+std::string with_arf_table1_section(const std::string& existing, const std::string& section);
 
 }  // namespace weft::harness

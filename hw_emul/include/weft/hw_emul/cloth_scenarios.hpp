@@ -19,8 +19,11 @@ std::vector<Garment> drop_and_crumple(const std::vector<Garment>& garments, std:
                                       const ClothParameters& parameters = {});
 
 // A garment held at the named landmarks by grippers at the given world positions, hanging under gravity
-// until it settles. The garment's mesh comes back in its hanging, world-frame shape.
+// until it settles. The garment's mesh comes back in its hanging, world-frame shape. A `crumple_m` > 0
+// bends the flat start out of its plane by seeded smooth bumps of that amplitude, so the garment settles
+// with folds and twists (as one lifted from a pile does) rather than as a flat sheet.
 Garment hang(const Garment& garment, const std::vector<std::string>& grasped_landmarks,
-             const std::vector<Eigen::Vector3f>& gripper_positions, const ClothParameters& parameters = {});
+             const std::vector<Eigen::Vector3f>& gripper_positions, const ClothParameters& parameters = {},
+             float crumple_m = 0, std::uint64_t crumple_seed = 0);
 
 }  // namespace weft::hw_emul
