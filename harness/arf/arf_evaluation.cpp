@@ -90,12 +90,17 @@ ArfEvaluation evaluate_arf(const ArfEvaluationOptions& options) {
   const ArfDataset train_data = arf_dataset(options, false);
   const ArfDataset test_data = arf_dataset(options, true);
   const double data_seconds = seconds_since(data_start);
+  ArfEvaluation out = evaluate_arf(train_data, test_data, options);
+  out.data_seconds = data_seconds;
+  return out;
+}
+
+ArfEvaluation evaluate_arf(const ArfDataset& train_data, const ArfDataset& test_data, const ArfEvaluationOptions& options) {
   require(train_data.viewpoints == test_data.viewpoints, ErrorCode::invalid_argument,
           "training and test data need the same viewpoints");
   ArfEvaluation out;
   out.train_samples = static_cast<int>(train_data.samples.size());
   out.test_samples = static_cast<int>(test_data.samples.size());
-  out.data_seconds = data_seconds;
   out.grasp_visible = grasp_visible_share(test_data);
 
   const Clock::time_point start = Clock::now();

@@ -44,3 +44,5 @@ add_dependencies(regrasp_cli_test weft)
 weft_add_test(robot_cli_test LABEL pipeline SOURCES robot_cli_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
 target_compile_definitions(robot_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(robot_cli_test weft)
+# ARF on hw_emul's rendered hanging garments: data, determinism, training and scoring (issue 8 part 4).
+weft_add_test(arf_hw_emul_test LABEL pipeline SOURCES arf_hw_emul_test.cpp LIBRARIES weft_harness)

@@ -49,6 +49,9 @@ inline constexpr float grasp_tolerance_m = 0.10f;
 inline constexpr float pose_tolerance_deg = 18.0f;
 
 ArfEvaluation evaluate_arf(const ArfEvaluationOptions& options);
+// The same on data made already (of the data options only the test seed is used: it seeds the random
+// strategy).
+ArfEvaluation evaluate_arf(const ArfDataset& train, const ArfDataset& test, const ArfEvaluationOptions& options);
 
 ArfDataset arf_dataset(const ArfEvaluationOptions& options, bool test);
 

@@ -1,0 +1,159 @@
+// ARF on hw_emul's rendered hanging garments end to end: a tiny seeded data set (coarse cloth, small
+// views) whose labels agree with its views and the gripper's turns, that is the same at any thread count,
+// and on which a trained ARF beats chance and a constant guess, with the same numbers for the same seed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "weft/harness/arf_evaluation.hpp"
+#include "weft/harness/arf_hw_emul_dataset.hpp"
+
+namespace {
+
+using namespace weft;
+
+harness::HwEmulArfOptions tiny(std::uint64_t seed, int instances, int threads) {
+  harness::HwEmulArfOptions o;
+  o.instances_per_class = instances;
+  o.viewpoints = 6;
+  o.camera = {65.625, 65.625, 39.5, 29.5, 80, 60};  // the Kinect's intrinsics scaled to 80×60
+  o.vertex_spacing_m = 0.05f;
+  o.seed = seed;
+  o.threads = threads;
+  return o;
+}
+
+// Made once: settles are the expensive part.
+const harness::ArfDataset& train_data() {
+  static const harness::ArfDataset d = harness::hw_emul_hanging_garments(tiny(1, 2, 0));
+  return d;
+}
+const harness::ArfDataset& test_data() {
+  static const harness::ArfDataset d = harness::hw_emul_hanging_garments(tiny(1001, 1, 1));
+  return d;
+}
+
+TEST(ArfHwEmulData, ClassesAreFigure3cLowestPoints) {
+  const std::vector<std::string> names = harness::arf_class_names();
+  ASSERT_EQ(harness::hw_emul_arf_classes().size(), names.size());
+  std::map<std::string, int> per_type;
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    const harness::HwEmulArfClass& k = harness::hw_emul_arf_classes()[c];
+    EXPECT_EQ(k.name, names[c]);
+    EXPECT_EQ(k.held_landmarks.size(), k.grasp_landmarks.size()) << k.name;
+    ++per_type[k.garment_type];
+  }
+  // §IV: two lowest points for shorts and T-shirts, one for shirts, trousers and towels.
+  EXPECT_EQ(per_type, (std::map<std::string, int>{{"shirt", 1}, {"shorts", 2}, {"towel", 1}, {"trousers", 1}, {"tshirt", 2}}));
+}
+
+TEST(ArfHwEmulData, LabelsAgreeWithViewsAndTurns) {
+  const harness::ArfDataset& d = test_data();
+  const harness::HwEmulArfOptions o = tiny(1001, 1, 1);
+  ASSERT_EQ(d.classes, 7);
+  ASSERT_EQ(d.garments.size(), 7u);
+  ASSERT_EQ(d.samples.size(), 7u * 6);
+  int visible = 0;
+  for (const engine::ArfGarmentViews& g : d.garments) {
+    ASSERT_EQ(g.views.size(), 6u);
+    for (int v = 0; v < 6; ++v) {
+      const arf::GarmentBox& b = g.boxes[v];
+      EXPECT_TRUE(b.x >= 0 && b.y >= 0 && b.width > 2 && b.height > 4 && b.x + b.width <= 80 && b.y + b.height <= 60);
+      // p(v) is a unit vector parallel to the ground: the level camera's y is the world's vertical.
+      EXPECT_NEAR(g.pose[v].norm(), 1.0f, 1e-5f);
+      EXPECT_NEAR(g.pose[v].y(), 0.0f, 1e-5f);
+      // A visible grasp point projects into the garment's box (a pixel of slack for rounding).
+      const Eigen::Vector3f& p = g.grasp[v];
+      if (g.grasp_visible[v]) {
+        ++visible;
+        const double u = o.camera.fx * p.x() / p.z() + o.camera.cx, w = o.camera.fy * p.y() / p.z() + o.camera.cy;
+        EXPECT_TRUE(u >= b.x - 1.5 && u <= b.x + b.width + 0.5 && w >= b.y - 1.5 && w <= b.y + b.height + 0.5);
+      }
+      // View v + k is the garment turned k steps further: to_start_frame undoes it exactly.
+      for (int k = 1; k < 6; ++k) {
+        const int a = (v + k) % 6;
+        EXPECT_LT((harness::to_start_frame(d, g.grasp[a], k, false) - p).norm(), 1e-4f);
+        EXPECT_LT((harness::to_start_frame(d, g.pose[a], k, true) - g.pose[v]).norm(), 1e-4f);
+      }
+    }
+  }
+  // Most views show the desired point, not all (the garment hides it from some sides).
+  EXPECT_GT(visible, 7 * 6 / 3);
+  EXPECT_LT(visible, 7 * 6);
+}
+
+TEST(ArfHwEmulData, SameSeedSameBitsAtAnyThreadCount) {
+  const harness::ArfDataset& one = test_data();
+  const harness::ArfDataset two = harness::hw_emul_hanging_garments(tiny(1001, 1, 2));
+  ASSERT_EQ(one.garments.size(), two.garments.size());
+  for (std::size_t g = 0; g < one.garments.size(); ++g) {
+    for (std::size_t v = 0; v < one.garments[g].views.size(); ++v) {
+      const Image<float>& a = one.garments[g].views[v];
+      const Image<float>& b = two.garments[g].views[v];
+      ASSERT_TRUE(a.width() == b.width() && a.height() == b.height() && a.planes() == b.planes());
+      const std::size_t bytes = sizeof(float) * static_cast<std::size_t>(a.width()) * a.height() * a.planes();
+      EXPECT_EQ(0, std::memcmp(a.data(), b.data(), bytes)) << "garment " << g << " view " << v;
+      EXPECT_EQ(one.garments[g].grasp[v], two.garments[g].grasp[v]);
+    }
+  }
+  // Another seed: other garments.
+  const harness::ArfDataset other = harness::hw_emul_hanging_garments(tiny(1002, 1, 0));
+  EXPECT_NE(one.garments[0].grasp[0], other.garments[0].grasp[0]);
+}
+
+// The share of test samples a constant guess gets right: each class's mean training g and p (start view),
+// given the true class. ARF has to see the garment to beat it.
+std::pair<double, double> constant_guess(const harness::ArfDataset& train, const harness::ArfDataset& test) {
+  std::vector<Eigen::Vector3f> g(7, Eigen::Vector3f::Zero()), p(7, Eigen::Vector3f::Zero());
+  for (const engine::ArfSample& s : train.samples) {
+    const engine::ArfGarmentViews& x = train.garments[s.garment];
+    g[x.garment_class] += x.grasp[s.start];
+    p[x.garment_class] += x.pose[s.start];
+  }
+  int grasp = 0, pose = 0;
+  for (const engine::ArfSample& s : test.samples) {
+    const engine::ArfGarmentViews& x = test.garments[s.garment];
+    const Eigen::Vector3f mean_g = g[x.garment_class] / static_cast<float>(train.samples.size() / 7);
+    grasp += (mean_g - x.grasp[s.start]).norm() <= harness::grasp_tolerance_m ? 1 : 0;
+    const double cosine = p[x.garment_class].normalized().dot(x.pose[s.start]);
+    pose += std::acos(std::clamp(cosine, -1.0, 1.0)) * 180 / 3.14159265358979 <= harness::pose_tolerance_deg ? 1 : 0;
+  }
+  const double n = static_cast<double>(test.samples.size());
+  return {grasp / n, pose / n};
+}
+
+TEST(ArfHwEmulPipeline, TrainedForestBeatsChanceWithTheSameNumbersForTheSameSeed) {
+  harness::ArfEvaluationOptions o;
+  o.arf.trees = 20;
+  o.arf.tests_per_node = 40;
+  o.arf.min_samples = 2;
+  o.arf.seed = 3;
+  o.arf.threads = 2;
+  o.progress = false;
+  o.hw_emul_test.seed = 1001;
+  const harness::ArfEvaluation e = harness::evaluate_arf(train_data(), test_data(), o);
+  o.arf.threads = 1;
+  const harness::ArfEvaluation again = harness::evaluate_arf(train_data(), test_data(), o);
+  ASSERT_EQ(e.methods.size(), 3u);
+  ASSERT_EQ(again.methods.size(), 3u);
+  const auto [grasp_guess, pose_guess] = constant_guess(train_data(), test_data());
+  for (std::size_t m = 0; m < e.methods.size(); ++m) {
+    const harness::ArfMethodScore& s = e.methods[m];
+    SCOPED_TRACE(s.name);
+    EXPECT_EQ(s.classification, again.methods[m].classification);
+    EXPECT_EQ(s.grasp, again.methods[m].grasp);
+    EXPECT_EQ(s.pose, again.methods[m].pose);
+    EXPECT_EQ(s.mean_views, again.methods[m].mean_views);
+    EXPECT_GT(s.classification, 2.0 / 7);  // chance is 1/7
+  }
+  const harness::ArfMethodScore& arf = e.methods.back();
+  ASSERT_EQ(arf.name, "ARF");
+  EXPECT_GT(arf.mean_views, 1.0);  // it asked the gripper to turn
+  EXPECT_GT(arf.grasp, grasp_guess);
+  EXPECT_GE(arf.pose, pose_guess);
+  EXPECT_EQ(e.test_samples, 7 * 6);
+}
+
+}  // namespace
