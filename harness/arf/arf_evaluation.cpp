@@ -206,9 +206,10 @@ std::string with_arf_table1_section(const std::string& existing, const std::stri
   if (existing.rfind(table1_title, 0) != 0 || first == std::string::npos) {
     // A new file, or one written before the sections: start over with the title and the criteria.
     std::ostringstream intro;
-    intro << table1_title << "\nWritten by `weft arf evaluate [--data synthetic|hw_emul]` (harness/arf/arf_evaluation.cpp). "
-          << "Accuracies in percent on held-out\ngarments; grasp point correct within " << grasp_tolerance_m * 100
-          << " cm, pose within " << pose_tolerance_deg << "° (§VII-B).\n";
+    intro << table1_title << "\nEach section is written by `weft arf evaluate --data <source> --out` (harness/arf/arf_evaluation.cpp),\n"
+          << "which keeps the others. Accuracies in percent on held-out garments; grasp point correct within "
+          << grasp_tolerance_m * 100 << " cm,\npose within " << pose_tolerance_deg
+          << "° (§VII-B). ms per view: one view's traversal and voting, one thread, on the machine that wrote it.\n";
     return intro.str() + "\n" + section;
   }
   // Sections start at "## "; keep every one but this section's.

@@ -1,6 +1,7 @@
 // ARF on hw_emul's rendered hanging garments end to end: a tiny seeded data set (coarse cloth, small
 // views) whose labels agree with its views and the gripper's turns, that is the same at any thread count,
-// and on which a trained ARF beats chance and a constant guess, with the same numbers for the same seed.
+// and on which a trained ARF beats chance and a constant guess, with the same numbers for the same seed;
+// and the table file's sections.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -154,6 +155,21 @@ TEST(ArfHwEmulPipeline, TrainedForestBeatsChanceWithTheSameNumbersForTheSameSeed
   EXPECT_GT(arf.grasp, grasp_guess);
   EXPECT_GE(arf.pose, pose_guess);
   EXPECT_EQ(e.test_samples, 7 * 6);
+}
+
+// bench_results/arf_table1.md holds one section per data source; writing one keeps the others.
+TEST(ArfTable1File, EachDataSourceRewritesItsOwnSection) {
+  const std::string synthetic = "## Synthetic data: procedural hanging garments\n\n| a |\n";
+  const std::string hw_emul = "## hw_emul data: rendered hanging garments\n\n| b |\n";
+  const std::string first = harness::with_arf_table1_section("", synthetic);
+  EXPECT_EQ(first.rfind("# Active Random Forests", 0), 0u);
+  EXPECT_NE(first.find("within 10 cm"), std::string::npos);
+  const std::string both = harness::with_arf_table1_section(first, hw_emul);
+  EXPECT_EQ(both, first + "\n" + hw_emul);
+  const std::string new_synthetic = "## Synthetic data: procedural hanging garments\n\n| c |\n";
+  const std::string replaced = harness::with_arf_table1_section(both, new_synthetic);
+  EXPECT_EQ(replaced, harness::with_arf_table1_section("", new_synthetic) + "\n" + hw_emul);
+  EXPECT_EQ(harness::with_arf_table1_section(replaced, hw_emul), replaced);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // possible lowest points, seen from equally spaced rotations of the gripper, with the desired grasp point,
 // its visibility and the pose vector in every view's camera frame.
 //
-// Until hw_emul's cloth scenes feed this, the garments are procedural: each class (a garment type held by
+// These garments are procedural (hw_emul's simulated cloth is arf_hw_emul_dataset.hpp): each class (a garment type held by
 // one of its lowest points, Fig. 3c) is a hanging surface of class-specific length and width profile with
 // a class-specific protrusion (a sleeve or leg hanging beside the body) and a class-specific desired grasp
 // point; an instance varies size (±8 %), how it turned on the gripper (any angle) and its sag, and the
