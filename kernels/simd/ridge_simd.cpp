@@ -1,12 +1,15 @@
-// The simd ridge-filter schedule: whole-plane passes (smooth rows, smooth columns, Sobel, smooth the three
-// products, response), each pass's rows shared among the threads of one parallel region.
+// The simd ridge-filter schedule: the image is cut into one horizontal strip per thread, and each strip is
+// streamed row by row through every step of every scale (rows of heights smoothed, columns smoothed,
+// Sobel, products smoothed along rows, then down columns, response), each step keeping only the rows its
+// successor still reads in a small ring. Nothing waits for another thread: a strip recomputes the rows
+// of its neighbours that its own rows depend on (the halo, 2r + 1 rows of the cheap first steps and r of
+// the rest), and the intermediate planes stay in the core's cache instead of streaming through memory.
 //
-// Every output pixel is computed by the same operations whichever thread takes its row, so the result does
-// not depend on the thread count.
+// Every output pixel is computed by the same operations whichever strip holds it, so the result does not
+// depend on the thread count.
 #include "ridge_simd.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <string>
 
@@ -28,98 +31,151 @@ RidgeKernels kernels_for_this_cpu() {
   throw Error(ErrorCode::backend_unavailable, "unknown SIMD target");
 }
 
-// Fewer rows than this per thread and waking a thread costs more than it saves.
-constexpr int min_rows_per_thread = 16;
+// Fewer rows than this per strip and its halo costs more than the thread saves.
+constexpr int min_rows_per_strip = 16;
 
-// The planes one call works in, kept per thread of the caller so that repeated calls (a camera stream)
-// neither allocate nor fault in fresh pages.
-struct Workspace {
-  std::vector<float> height;    // NaN replaced by 0
-  std::vector<float> rows;      // step 1's row pass, up to three planes
-  std::vector<float> smoothed;  // S
-  std::vector<float> gx, gy;
-  std::vector<float> products;  // gx·gx, gx·gy, gy·gy
-  std::vector<float> structure; // J: the smoothed products
+// The last `size` rows of one plane produced in order; row y lives in slot y mod size.
+struct Ring {
+  std::vector<float> values;
+  int width = 0;
+  int size = 0;
 
-  void resize(std::size_t pixels) {
-    for (std::vector<float>* p : {&height, &smoothed, &gx, &gy}) p->resize(pixels);
-    for (std::vector<float>* p : {&rows, &products, &structure}) p->resize(3 * pixels);
+  void reset(int w, int rows) {
+    width = w;
+    size = rows;
+    values.resize(static_cast<std::size_t>(w) * rows);
   }
+  float* row(int y) { return values.data() + static_cast<std::size_t>(y % size) * width; }
+};
+
+// One thread's buffers, kept per thread so that repeated calls (a camera stream) neither allocate nor fault
+// in fresh pages.
+struct StripWorkspace {
+  std::vector<float> padded;       // one row with `radius` replicated pixels on each side, 3 of them
+  Ring height_rows;                // step 1's row pass over the heights: 2r + 1 rows
+  Ring smoothed;                   // S: the 3 rows Sobel reads
+  Ring product_rows[3];            // step 3's row pass over gx·gx, gx·gy, gy·gy: 2r + 1 rows each
+  std::vector<float> pairs;        // (gx, gy) of the strip's rows and its halo, for step 5
+  std::vector<float> gx, gy;       // one row each
+  std::vector<float> structure;    // J of the current row: jxx, jxy, jyy
+  std::vector<const float*> taps;  // the rows one column pass reads
 };
 
 struct Geometry {
   int width;
   int height;
-  std::size_t pixels() const { return static_cast<std::size_t>(width) * height; }
+  int clamp_row(int y) const { return std::clamp(y, 0, height - 1); }
 };
 
-// Step 1 along the rows of `planes` stacked planes (rows are independent, so planes need no distinction).
-void smooth_rows(const RidgeKernels& k, const float* in, float* out, Geometry g, int planes, const std::vector<float>& w) {
-  const int radius = static_cast<int>(w.size()) - 1;
-  thread_local std::vector<float> padded;
-  padded.resize(static_cast<std::size_t>(g.width) + 2 * radius);
-#pragma omp for schedule(static)
-  for (int y = 0; y < g.height * planes; ++y) {
-    const float* row = in + static_cast<std::size_t>(y) * g.width;
-    std::fill_n(padded.begin(), radius, row[0]);
-    std::copy_n(row, g.width, padded.begin() + radius);
-    std::fill_n(padded.begin() + radius + g.width, radius, row[g.width - 1]);
-    k.smooth_row(padded.data(), out + static_cast<std::size_t>(y) * g.width, g.width, w.data(), radius);
+// One scale over the rows [y0, y1) of the output. Each produce_*_to(y) makes its step's rows up to y,
+// asking the step before it for exactly the rows it reads.
+class StripScale {
+ public:
+  StripScale(const RidgeKernels& k, ConstImageView<float> height, const std::vector<float>& w, float sigma, int y0,
+             int y1, StripWorkspace& ws)
+      : k_(k), in_(height), g_{height.width, height.height}, w_(w), radius_(static_cast<int>(w.size()) - 1),
+        sigma_(sigma), y0_(y0), y1_(y1), ws_(ws) {
+    const int r = radius_, width = g_.width;
+    first_gradient_row_ = std::max(0, y0 - r);
+    next_gradient_ = first_gradient_row_;
+    next_smoothed_ = std::max(0, next_gradient_ - 1);
+    next_height_row_ = std::max(0, next_smoothed_ - r);
+    const int gradient_rows = std::min(g_.height, y1 + r) - first_gradient_row_ + 1;  // + the repeated last row
+    pair_stride_ = 2 * (width + 1);
+    ws_.pairs.resize(static_cast<std::size_t>(pair_stride_) * gradient_rows);
+    ws_.padded.resize(3 * (static_cast<std::size_t>(width) + 2 * r));
+    ws_.height_rows.reset(width, 2 * r + 1);
+    ws_.smoothed.reset(width, 3);
+    for (Ring& ring : ws_.product_rows) ring.reset(width, 2 * r + 1);
+    ws_.gx.resize(width);
+    ws_.gy.resize(width);
+    ws_.structure.resize(3 * static_cast<std::size_t>(width));
+    ws_.taps.resize(2 * static_cast<std::size_t>(r) + 1);
   }
-}
 
-// Step 1 down the columns of each plane, rows outside a plane clamped to its first or last.
-void smooth_columns(const RidgeKernels& k, const float* in, float* out, Geometry g, int planes,
-                    const std::vector<float>& w) {
-  const int radius = static_cast<int>(w.size()) - 1;
-  thread_local std::vector<const float*> rows;
-  rows.resize(2 * static_cast<std::size_t>(radius) + 1);
-#pragma omp for schedule(static)
-  for (int py = 0; py < g.height * planes; ++py) {
-    const int plane = py / g.height, y = py % g.height;
-    const float* base = in + plane * g.pixels();
-    for (int j = -radius; j <= radius; ++j) {
-      rows[j + radius] = base + static_cast<std::size_t>(std::clamp(y + j, 0, g.height - 1)) * g.width;
+  void run(ImageView<float> maps) {
+    const std::size_t width = static_cast<std::size_t>(g_.width);
+    for (int y = y0_; y < y1_; ++y) {
+      produce_gradients_to(std::min(g_.height - 1, y + radius_));
+      for (int p = 0; p < 3; ++p) column_pass(ws_.product_rows[p], y, ws_.structure.data() + p * width);
+      k_.response_row({ws_.pairs.data(), pair_stride_, first_gradient_row_, ws_.structure.data(),
+                       ws_.structure.data() + width, ws_.structure.data() + 2 * width, maps.row(y, 0), maps.row(y, 1),
+                       maps.row(y, 2), maps.row(y, 3), g_.width, g_.height, y, sigma_});
     }
-    k.smooth_column(rows.data(), out + static_cast<std::size_t>(py) * g.width, g.width, w.data(), radius);
+  }
+
+ private:
+  // Replicates the `radius_` pixels beyond each end of the row that starts at `padded` + radius_.
+  void replicate_ends(float* padded) const {
+    std::fill_n(padded, radius_, padded[radius_]);
+    std::fill_n(padded + radius_ + g_.width, radius_, padded[radius_ + g_.width - 1]);
+  }
+
+  // Step 0 and step 1's row pass over the heights.
+  void produce_height_rows_to(int y) {
+    for (; next_height_row_ <= y; ++next_height_row_) {
+      const float* in = in_.row(next_height_row_);
+      float* padded = ws_.padded.data();
+      for (int x = 0; x < g_.width; ++x) padded[radius_ + x] = std::isnan(in[x]) ? 0.0f : in[x];
+      replicate_ends(padded);
+      k_.smooth_row(padded, ws_.height_rows.row(next_height_row_), g_.width, w_.data(), radius_);
+    }
+  }
+
+  // Step 1's column pass over `rows` at row y into `out`.
+  void column_pass(Ring& rows, int y, float* out) {
+    for (int j = -radius_; j <= radius_; ++j) ws_.taps[j + radius_] = rows.row(g_.clamp_row(y + j));
+    k_.smooth_column(ws_.taps.data(), out, g_.width, w_.data(), radius_);
+  }
+
+  void produce_smoothed_to(int y) {
+    for (; next_smoothed_ <= y; ++next_smoothed_) {
+      produce_height_rows_to(std::min(g_.height - 1, next_smoothed_ + radius_));
+      column_pass(ws_.height_rows, next_smoothed_, ws_.smoothed.row(next_smoothed_));
+    }
+  }
+
+  // Steps 2–3 up to the column pass: Sobel, the (gx, gy) pairs and the products smoothed along the row.
+  void produce_gradients_to(int y) {
+    const std::size_t padded_width = static_cast<std::size_t>(g_.width) + 2 * radius_;
+    for (; next_gradient_ <= y; ++next_gradient_) {
+      const int row = next_gradient_;
+      produce_smoothed_to(std::min(g_.height - 1, row + 1));
+      float* pairs = ws_.pairs.data() + static_cast<std::size_t>(row - first_gradient_row_) * pair_stride_;
+      float* products[3];
+      for (int p = 0; p < 3; ++p) products[p] = ws_.padded.data() + p * padded_width;
+      k_.sobel_row(ws_.smoothed.row(g_.clamp_row(row - 1)), ws_.smoothed.row(row), ws_.smoothed.row(g_.clamp_row(row + 1)),
+                   g_.width, {ws_.gx.data(), ws_.gy.data(), products[0] + radius_, products[1] + radius_,
+                              products[2] + radius_, pairs});
+      if (row == g_.height - 1) std::copy_n(pairs, pair_stride_, pairs + pair_stride_);
+      for (int p = 0; p < 3; ++p) {
+        replicate_ends(products[p]);
+        k_.smooth_row(products[p], ws_.product_rows[p].row(row), g_.width, w_.data(), radius_);
+      }
+    }
+  }
+
+  const RidgeKernels& k_;
+  ConstImageView<float> in_;
+  Geometry g_;
+  const std::vector<float>& w_;
+  int radius_;
+  float sigma_;
+  int y0_, y1_;
+  StripWorkspace& ws_;
+  int first_gradient_row_ = 0;
+  int pair_stride_ = 0;
+  int next_height_row_ = 0, next_smoothed_ = 0, next_gradient_ = 0;
+};
+
+void clear_rows(ImageView<float> maps, int y0, int y1) {
+  for (int p = 0; p < 4; ++p) {
+    for (int y = y0; y < y1; ++y) std::fill_n(maps.row(y, p), maps.width, 0.0f);
   }
 }
 
-void sobel(const RidgeKernels& k, Workspace& ws, Geometry g) {
-  const std::size_t n = g.pixels();
-#pragma omp for schedule(static)
-  for (int y = 0; y < g.height; ++y) {
-    const auto row = [&](int r) { return ws.smoothed.data() + static_cast<std::size_t>(std::clamp(r, 0, g.height - 1)) * g.width; };
-    const std::size_t at = static_cast<std::size_t>(y) * g.width;
-    k.sobel_row(row(y - 1), row(y), row(y + 1), g.width, ws.gx.data() + at, ws.gy.data() + at,
-                ws.products.data() + at, ws.products.data() + n + at, ws.products.data() + 2 * n + at);
-  }
-}
-
-void responses(const RidgeKernels& k, const Workspace& ws, Geometry g, float sigma, ImageView<float> maps) {
-  const std::size_t n = g.pixels();
-#pragma omp for schedule(static)
-  for (int y = 0; y < g.height; ++y) {
-    const std::size_t at = static_cast<std::size_t>(y) * g.width;
-    k.response_row({ws.gx.data(), ws.gy.data(), ws.structure.data() + at, ws.structure.data() + n + at,
-                    ws.structure.data() + 2 * n + at, maps.row(y, 0), maps.row(y, 1), maps.row(y, 2), maps.row(y, 3),
-                    g.width, g.height, y, sigma});
-  }
-}
-
-void prepare(ConstImageView<float> height, ImageView<float> maps, Workspace& ws) {
-#pragma omp for schedule(static)
-  for (int y = 0; y < height.height; ++y) {
-    const float* in = height.row(y);
-    float* out = ws.height.data() + static_cast<std::size_t>(y) * height.width;
-    for (int x = 0; x < height.width; ++x) out[x] = std::isnan(in[x]) ? 0.0f : in[x];
-    for (int p = 0; p < 4; ++p) std::fill_n(maps.row(y, p), height.width, 0.0f);
-  }
-}
-
-void clear_holes(ConstImageView<float> height, ImageView<float> maps) {
-#pragma omp for schedule(static)
-  for (int y = 0; y < height.height; ++y) {
+void clear_holes(ConstImageView<float> height, ImageView<float> maps, int y0, int y1) {
+  for (int y = y0; y < y1; ++y) {
     const float* in = height.row(y);
     for (int x = 0; x < height.width; ++x) {
       if (!std::isnan(in[x])) continue;
@@ -132,25 +188,17 @@ void clear_holes(ConstImageView<float> height, ImageView<float> maps) {
 
 void ridge(ConstImageView<float> height, ImageView<float> maps, const std::vector<float>& sigmas, int threads) {
   const RidgeKernels k = kernels_for_this_cpu();
-  const Geometry g{height.width, height.height};
-  thread_local Workspace ws;
-  ws.resize(g.pixels());
   std::vector<std::vector<float>> weights;
   for (float sigma : sigmas) weights.push_back(gaussian_half_kernel(sigma));
-  const int used = std::max(1, std::min(threads, g.height / min_rows_per_thread));
-  Workspace& shared = ws;  // thread_local names the caller's; the team works in it
-#pragma omp parallel num_threads(used) if (used > 1)
-  {
-    prepare(height, maps, shared);
-    for (std::size_t s = 0; s < sigmas.size(); ++s) {
-      smooth_rows(k, shared.height.data(), shared.rows.data(), g, 1, weights[s]);
-      smooth_columns(k, shared.rows.data(), shared.smoothed.data(), g, 1, weights[s]);
-      sobel(k, shared, g);
-      smooth_rows(k, shared.products.data(), shared.rows.data(), g, 3, weights[s]);
-      smooth_columns(k, shared.rows.data(), shared.structure.data(), g, 3, weights[s]);
-      responses(k, shared, g, sigmas[s], maps);
-    }
-    clear_holes(height, maps);
+  const int strips = std::max(1, std::min(threads, height.height / min_rows_per_strip));
+#pragma omp parallel for num_threads(strips) schedule(static, 1) if (strips > 1)
+  for (int s = 0; s < strips; ++s) {
+    thread_local StripWorkspace ws;
+    const int y0 = static_cast<int>(static_cast<long long>(height.height) * s / strips);
+    const int y1 = static_cast<int>(static_cast<long long>(height.height) * (s + 1) / strips);
+    clear_rows(maps, y0, y1);
+    for (std::size_t i = 0; i < sigmas.size(); ++i) StripScale(k, height, weights[i], sigmas[i], y0, y1, ws).run(maps);
+    clear_holes(height, maps, y0, y1);
   }
 }
 

@@ -1,5 +1,5 @@
 // simd backend of the multiscale ridge filter: each step of the spec as a row kernel vectorized across x,
-// compiled per ISA, and a schedule that shares rows among threads.
+// compiled per ISA, and a schedule that streams horizontal strips of the image through all steps.
 #pragma once
 
 #include <vector>
@@ -9,14 +9,28 @@
 
 namespace weft::simd {
 
-// The gradient planes and one row of the structure matrix that step 5 of the spec reads.
+// Where one row's Sobel step writes: the slopes, their products (step 3's input) and the slopes again as
+// interleaved (gx, gy) pairs for step 5, 2·(width + 1) floats with the last pixel repeated.
+struct RidgeSobelRow {
+  float* gx;
+  float* gy;
+  float* gxx;
+  float* gxy;
+  float* gyy;
+  float* pairs;
+};
+
+// The gradients and one row of the structure matrix that step 5 of the spec reads.
 struct RidgeResponseRow {
-  const float* gx;   // whole W×H planes, rows packed
-  const float* gy;
-  const float* jxx;  // row y of the smoothed products
+  const float* pairs;   // (gx, gy) pairs, row i holding image row first_pair_row + i, pair_stride floats a
+                        // row; the rows the samples of row y can reach are present, and below the image's
+                        // last row one more repeating it (the spec's clamped y1 = min(y0 + 1, H − 1))
+  int pair_stride;
+  int first_pair_row;
+  const float* jxx;     // row y of the smoothed products
   const float* jxy;
   const float* jyy;
-  float* response;   // row y of the four output planes, updated where this scale is better (step 6)
+  float* response;      // row y of the four output planes, updated where this scale is better (step 6)
   float* normal_x;
   float* normal_y;
   float* sigma_out;
@@ -33,8 +47,7 @@ struct RidgeKernels {
   // Step 1 down the columns: rows[j] is row y − r + j (already clamped), out the same sum over rows.
   void (*smooth_column)(const float* const* rows, float* out, int width, const float* w, int radius);
   // Steps 2–3 for one row: Sobel slopes and their products, from the smoothed rows above, at and below.
-  void (*sobel_row)(const float* above, const float* row, const float* below, int width, float* gx, float* gy,
-                    float* gxx, float* gxy, float* gyy);
+  void (*sobel_row)(const float* above, const float* row, const float* below, int width, const RidgeSobelRow& out);
   // Steps 4–6 for one row.
   void (*response_row)(const RidgeResponseRow& row);
 };

@@ -27,6 +27,7 @@ namespace {
 using Batch = xsimd::batch<float, WEFT_SIMD_ARCH>;
 using IntBatch = xsimd::batch<std::int32_t, WEFT_SIMD_ARCH>;
 constexpr int lanes = static_cast<int>(Batch::size);
+static_assert(lanes % 4 == 0, "the bilinear loads fill whole 128-bit lanes");
 
 // Loads of a scalar or of a vector of consecutive pixels, and the spec's comparisons (as the reference
 // writes them: v > 0 ? v : 0 and b < a ? b : a).
@@ -42,9 +43,28 @@ V tap_sum_row(const float* centre, const float* w, int radius) {
   return sum;
 }
 
+// Vectors smoothed together: each tap's sums are independent, so `block` of them hide the add latency that
+// a single sum's chain of r dependent adds would wait on (the lanes' operations are unchanged).
+constexpr int block = 4;
+
+// tap_sum_row for `block` consecutive vectors starting at `centre`.
+void tap_sum_row_block(const float* centre, float* out, const float* w, int radius) {
+  Batch sum[block];
+  for (int b = 0; b < block; ++b) sum[b] = Batch(w[0]) * load(centre + b * lanes, Batch{});
+  for (int k = 1; k <= radius; ++k) {
+    const Batch wk(w[k]);
+    for (int b = 0; b < block; ++b) {
+      const float* c = centre + b * lanes;
+      sum[b] = sum[b] + wk * (load(c - k, Batch{}) + load(c + k, Batch{}));
+    }
+  }
+  for (int b = 0; b < block; ++b) sum[b].store_unaligned(out + b * lanes);
+}
+
 void smooth_row(const float* padded, float* out, int width, const float* w, int radius) {
   const float* in = padded + radius;
   int x = 0;
+  for (; x + block * lanes <= width; x += block * lanes) tap_sum_row_block(in + x, out + x, w, radius);
   for (; x + lanes <= width; x += lanes) tap_sum_row<Batch>(in + x, w, radius).store_unaligned(out + x);
   for (; x < width; ++x) out[x] = tap_sum_row<float>(in + x, w, radius);
 }
@@ -58,16 +78,32 @@ V tap_sum_column(const float* const* rows, int x, const float* w, int radius) {
   return sum;
 }
 
+// tap_sum_column for `block` consecutive vectors starting at x.
+void tap_sum_column_block(const float* const* rows, int x, float* out, const float* w, int radius) {
+  Batch sum[block];
+  for (int b = 0; b < block; ++b) sum[b] = Batch(w[0]) * load(rows[radius] + x + b * lanes, Batch{});
+  for (int k = 1; k <= radius; ++k) {
+    const Batch wk(w[k]);
+    const float* above = rows[radius - k] + x;
+    const float* below = rows[radius + k] + x;
+    for (int b = 0; b < block; ++b) {
+      sum[b] = sum[b] + wk * (load(above + b * lanes, Batch{}) + load(below + b * lanes, Batch{}));
+    }
+  }
+  for (int b = 0; b < block; ++b) sum[b].store_unaligned(out + x + b * lanes);
+}
+
 void smooth_column(const float* const* rows, float* out, int width, const float* w, int radius) {
   int x = 0;
+  for (; x + block * lanes <= width; x += block * lanes) tap_sum_column_block(rows, x, out, w, radius);
   for (; x + lanes <= width; x += lanes) tap_sum_column<Batch>(rows, x, w, radius).store_unaligned(out + x);
   for (; x < width; ++x) out[x] = tap_sum_column<float>(rows, x, w, radius);
 }
 
 // Steps 2–3 at pixels whose x − 1 and x + 1 are `west` and `east` (clamped by the caller at the borders).
 template <class V>
-void sobel_at(const float* above, const float* row, const float* below, int west, int x, int east, float* gx,
-              float* gy, float* gxx, float* gxy, float* gyy) {
+void sobel_at(const float* above, const float* row, const float* below, int west, int x, int east,
+              const RidgeSobelRow& out) {
   const V aw = load(above + west, V{}), ac = load(above + x, V{}), ae = load(above + east, V{});
   const V rw = load(row + west, V{}), re = load(row + east, V{});
   const V bw = load(below + west, V{}), bc = load(below + x, V{}), be = load(below + east, V{});
@@ -78,55 +114,92 @@ void sobel_at(const float* above, const float* row, const float* below, int west
     if constexpr (std::is_same_v<V, float>) p[x] = v;
     else v.store_unaligned(p + x);
   };
-  store(gx, dx);
-  store(gy, dy);
-  store(gxx, dx * dx);
-  store(gxy, dx * dy);
-  store(gyy, dy * dy);
+  store(out.gx, dx);
+  store(out.gy, dy);
+  store(out.gxx, dx * dx);
+  store(out.gxy, dx * dy);
+  store(out.gyy, dy * dy);
 }
 
-void sobel_row(const float* above, const float* row, const float* below, int width, float* gx, float* gy,
-               float* gxx, float* gxy, float* gyy) {
-  sobel_at<float>(above, row, below, 0, 0, std::min(1, width - 1), gx, gy, gxx, gxy, gyy);
+void sobel_row(const float* above, const float* row, const float* below, int width, const RidgeSobelRow& out) {
+  sobel_at<float>(above, row, below, 0, 0, std::min(1, width - 1), out);
   int x = 1;
-  for (; x + lanes <= width - 1; x += lanes) sobel_at<Batch>(above, row, below, x - 1, x, x + 1, gx, gy, gxx, gxy, gyy);
-  for (; x < width; ++x) {
-    sobel_at<float>(above, row, below, x - 1, x, std::min(x + 1, width - 1), gx, gy, gxx, gxy, gyy);
+  for (; x + lanes <= width - 1; x += lanes) sobel_at<Batch>(above, row, below, x - 1, x, x + 1, out);
+  for (; x < width; ++x) sobel_at<float>(above, row, below, x - 1, x, std::min(x + 1, width - 1), out);
+  // (gx, gy) pairs for step 5's loads, the last pixel repeated once (the spec's clamped x1 = min(x0 + 1, W − 1)).
+  for (x = 0; x < width; ++x) {
+    out.pairs[2 * x] = out.gx[x];
+    out.pairs[2 * x + 1] = out.gy[x];
   }
+  out.pairs[2 * width] = out.gx[width - 1];
+  out.pairs[2 * width + 1] = out.gy[width - 1];
 }
 
-// Lanes of `plane` at `index`: the ISA's gather instruction where it has one (xsimd 8 emulates AVX-512's
-// with scalar loads, which profiled as the filter's largest cost).
-Batch gather(const float* plane, IntBatch index) {
+// Lanes 4j + k of the result's four vectors come from the four floats at base + offsets[4j + k], for the
+// `lanes` offsets: a 4×4 transpose per 128-bit lane, so that each pixel costs one unaligned 16-byte load
+// per row instead of four gathered elements (gathers profiled as the filter's largest cost).
 #if defined(__AVX512F__)
-  return _mm512_i32gather_ps(index, plane, 4);
-#elif defined(__AVX2__)
-  return _mm256_i32gather_ps(plane, index, 4);
+__m512 chunks(const float* base, const std::int32_t* offsets, int k) {
+  __m512 v = _mm512_castps128_ps512(_mm_loadu_ps(base + offsets[k]));
+  v = _mm512_insertf32x4(v, _mm_loadu_ps(base + offsets[4 + k]), 1);
+  v = _mm512_insertf32x4(v, _mm_loadu_ps(base + offsets[8 + k]), 2);
+  return _mm512_insertf32x4(v, _mm_loadu_ps(base + offsets[12 + k]), 3);
+}
+__m512 unpack_low(__m512 a, __m512 b) { return _mm512_unpacklo_ps(a, b); }
+__m512 unpack_high(__m512 a, __m512 b) { return _mm512_unpackhi_ps(a, b); }
+__m512 low_halves(__m512 a, __m512 b) { return _mm512_shuffle_ps(a, b, _MM_SHUFFLE(1, 0, 1, 0)); }
+__m512 high_halves(__m512 a, __m512 b) { return _mm512_shuffle_ps(a, b, _MM_SHUFFLE(3, 2, 3, 2)); }
+#elif defined(__AVX__)
+__m256 chunks(const float* base, const std::int32_t* offsets, int k) {
+  const __m256 v = _mm256_castps128_ps256(_mm_loadu_ps(base + offsets[k]));
+  return _mm256_insertf128_ps(v, _mm_loadu_ps(base + offsets[4 + k]), 1);
+}
+__m256 unpack_low(__m256 a, __m256 b) { return _mm256_unpacklo_ps(a, b); }
+__m256 unpack_high(__m256 a, __m256 b) { return _mm256_unpackhi_ps(a, b); }
+__m256 low_halves(__m256 a, __m256 b) { return _mm256_shuffle_ps(a, b, _MM_SHUFFLE(1, 0, 1, 0)); }
+__m256 high_halves(__m256 a, __m256 b) { return _mm256_shuffle_ps(a, b, _MM_SHUFFLE(3, 2, 3, 2)); }
 #else
-  return Batch::gather(plane, index);
+__m128 chunks(const float* base, const std::int32_t* offsets, int k) { return _mm_loadu_ps(base + offsets[k]); }
+__m128 unpack_low(__m128 a, __m128 b) { return _mm_unpacklo_ps(a, b); }
+__m128 unpack_high(__m128 a, __m128 b) { return _mm_unpackhi_ps(a, b); }
+__m128 low_halves(__m128 a, __m128 b) { return _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 0, 1, 0)); }
+__m128 high_halves(__m128 a, __m128 b) { return _mm_shuffle_ps(a, b, _MM_SHUFFLE(3, 2, 3, 2)); }
 #endif
+
+// One image row of a sample's four corners: (gx, gy) at x0 and at x0 + 1.
+struct RowCorners {
+  Batch gx0, gy0, gx1, gy1;
+};
+
+RowCorners row_corners(const float* base, const std::int32_t* offsets) {
+  const auto r0 = chunks(base, offsets, 0), r1 = chunks(base, offsets, 1);
+  const auto r2 = chunks(base, offsets, 2), r3 = chunks(base, offsets, 3);
+  const auto t0 = unpack_low(r0, r1), t1 = unpack_high(r0, r1), t2 = unpack_low(r2, r3), t3 = unpack_high(r2, r3);
+  return {Batch(low_halves(t0, t2)), Batch(high_halves(t0, t2)), Batch(low_halves(t1, t3)), Batch(high_halves(t1, t3))};
 }
 
 struct Slopes {
   Batch gx, gy;
 };
 
-// Step 5's bilinear samples of both gradient planes at positions already clamped into the image.
-Slopes bilinear(const float* gx, const float* gy, Batch px, Batch py, int width, int height) {
+Batch interpolate(Batch v00, Batch v10, Batch v01, Batch v11, Batch tx, Batch ty) {
+  const Batch a = v00 + tx * (v10 - v00);
+  const Batch b = v01 + tx * (v11 - v01);
+  return a + ty * (b - a);
+}
+
+// Step 5's bilinear samples of both gradients at positions already clamped into the image. Reading x0 + 1
+// and y0 + 1 from the pairs' repeated last column and row gives the spec's clamped x1 and y1 to the bit.
+Slopes bilinear(const RidgeResponseRow& r, Batch px, Batch py) {
   const Batch fx = xsimd::floor(px), fy = xsimd::floor(py);
   const IntBatch x0 = xsimd::batch_cast<std::int32_t>(fx), y0 = xsimd::batch_cast<std::int32_t>(fy);
-  const IntBatch x1 = xsimd::min(x0 + IntBatch(1), IntBatch(width - 1));
-  const IntBatch y1 = xsimd::min(y0 + IntBatch(1), IntBatch(height - 1));
+  alignas(64) std::int32_t offsets[lanes];
+  ((y0 - IntBatch(r.first_pair_row)) * IntBatch(r.pair_stride) + IntBatch(2) * x0).store_aligned(offsets);
+  const RowCorners top = row_corners(r.pairs, offsets);
+  const RowCorners bottom = row_corners(r.pairs + r.pair_stride, offsets);
   const Batch tx = px - fx, ty = py - fy;
-  const IntBatch r0 = y0 * IntBatch(width), r1 = y1 * IntBatch(width);
-  const IntBatch i00 = r0 + x0, i10 = r0 + x1, i01 = r1 + x0, i11 = r1 + x1;
-  const auto sample = [&](const float* plane) {
-    const Batch v00 = gather(plane, i00), v10 = gather(plane, i10), v01 = gather(plane, i01), v11 = gather(plane, i11);
-    const Batch a = v00 + tx * (v10 - v00);
-    const Batch b = v01 + tx * (v11 - v01);
-    return a + ty * (b - a);
-  };
-  return {sample(gx), sample(gy)};
+  return {interpolate(top.gx0, top.gx1, bottom.gx0, bottom.gx1, tx, ty),
+          interpolate(top.gy0, top.gy1, bottom.gy0, bottom.gy1, tx, ty)};
 }
 
 // Steps 4–6 for the `lanes` pixels starting at x; `j*` and the map pointers address those pixels.
@@ -150,8 +223,8 @@ void response_lanes(const RidgeResponseRow& r, int x, const float* jxx, const fl
   const Batch max_x(static_cast<float>(r.width - 1)), max_y(static_cast<float>(r.height - 1));
   const Batch xl = smaller(pos(xs - ox), max_x), yl = smaller(pos(ys - oy), max_y);
   const Batch xr = smaller(pos(xs + ox), max_x), yr = smaller(pos(ys + oy), max_y);
-  const Slopes left = bilinear(r.gx, r.gy, xl, yl, r.width, r.height);
-  const Slopes right = bilinear(r.gx, r.gy, xr, yr, r.width, r.height);
+  const Slopes left = bilinear(r, xl, yl);
+  const Slopes right = bilinear(r, xr, yr);
   const Batch sl = left.gx * nx + left.gy * ny;
   const Batch sr = right.gx * nx + right.gy * ny;
   const Batch value = sigma * smaller(pos(sl), pos(Batch(-1.0f) * sr));
