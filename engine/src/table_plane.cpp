@@ -22,22 +22,29 @@ struct SplitMix {
   std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
 };
 
-struct Points {
-  std::vector<Eigen::Vector3f> all;     // every valid point
-  std::vector<Eigen::Vector3f> sparse;  // the subsampled grid that scores hypotheses
-};
-
-Points valid_points(const OrganizedCloud& cloud, int stride) {
-  Points p;
-  for (int v = 0; v < cloud.height(); ++v) {
-    for (int u = 0; u < cloud.width(); ++u) {
-      if (!cloud.valid(u, v)) continue;
-      const Eigen::Vector3f point(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v));
-      p.all.push_back(point);
-      if (u % stride == 0 && v % stride == 0) p.sparse.push_back(point);
+// The subsampled grid that scores hypotheses (valid points only).
+std::vector<Eigen::Vector3f> sparse_points(const OrganizedCloud& cloud, int stride) {
+  std::vector<Eigen::Vector3f> sparse;
+  for (int v = 0; v < cloud.height(); v += stride) {
+    for (int u = 0; u < cloud.width(); u += stride) {
+      if (cloud.valid(u, v)) sparse.emplace_back(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v));
     }
   }
-  return p;
+  return sparse;
+}
+
+// Calls visit(point) for every valid point of the cloud in raster order. The refinement walks the cloud
+// itself: a copy of every point (3.7 MB for 640×480, page-faulted afresh per frame) cost more than RANSAC.
+template <class Visit>
+void for_each_valid(const OrganizedCloud& cloud, Visit visit) {
+  for (int v = 0; v < cloud.height(); ++v) {
+    const float* xs = cloud.x.view().row(v);
+    const float* ys = cloud.y.view().row(v);
+    const float* zs = cloud.z.view().row(v);
+    for (int u = 0; u < cloud.width(); ++u) {
+      if (std::isfinite(zs[u])) visit(Eigen::Vector3f(xs[u], ys[u], zs[u]));
+    }
+  }
 }
 
 // The plane through three points, oriented towards the camera; false when they are (nearly) collinear.
@@ -61,23 +68,23 @@ int count_inliers(const std::vector<Eigen::Vector3f>& points, const TablePlane& 
   return count;
 }
 
-// Least squares over the inliers: the normal is the covariance's smallest eigenvector.
-TablePlane refine(const std::vector<Eigen::Vector3f>& points, const TablePlane& guess, float threshold) {
+// Least squares over the inliers of the whole cloud: the normal is the covariance's smallest eigenvector.
+TablePlane refine(const OrganizedCloud& cloud, const TablePlane& guess, float threshold) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   int count = 0;
-  for (const Eigen::Vector3f& p : points) {
-    if (std::fabs(guess.distance(p.x(), p.y(), p.z())) > threshold) continue;
+  for_each_valid(cloud, [&](const Eigen::Vector3f& p) {
+    if (std::fabs(guess.distance(p.x(), p.y(), p.z())) > threshold) return;
     mean += p.cast<double>();
     ++count;
-  }
+  });
   if (count < 3) return guess;
   mean /= count;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3f& p : points) {
-    if (std::fabs(guess.distance(p.x(), p.y(), p.z())) > threshold) continue;
+  for_each_valid(cloud, [&](const Eigen::Vector3f& p) {
+    if (std::fabs(guess.distance(p.x(), p.y(), p.z())) > threshold) return;
     const Eigen::Vector3d q = p.cast<double>() - mean;
     covariance += q * q.transpose();
-  }
+  });
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
   Eigen::Vector3d n = solver.eigenvectors().col(0);
   double d = -n.dot(mean);
@@ -87,7 +94,9 @@ TablePlane refine(const std::vector<Eigen::Vector3f>& points, const TablePlane& 
   }
   TablePlane plane{static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z()),
                    static_cast<float>(d), 0};
-  plane.inliers = count_inliers(points, plane, threshold);
+  for_each_valid(cloud, [&](const Eigen::Vector3f& p) {
+    plane.inliers += std::fabs(plane.distance(p.x(), p.y(), p.z())) <= threshold ? 1 : 0;
+  });
   return plane;
 }
 
@@ -96,28 +105,27 @@ TablePlane refine(const std::vector<Eigen::Vector3f>& points, const TablePlane& 
 TablePlane fit_table_plane(const OrganizedCloud& cloud, const TablePlaneParams& params) {
   require(params.inlier_distance_m > 0 && params.iterations > 0 && params.sample_stride > 0,
           ErrorCode::invalid_argument, "table plane RANSAC needs a positive threshold, iterations and stride");
-  const Points points = valid_points(cloud, params.sample_stride);
-  require(points.sparse.size() >= 3, ErrorCode::invalid_argument,
-          "table plane RANSAC needs at least 3 valid points, the cloud has " + std::to_string(points.sparse.size()) +
+  const std::vector<Eigen::Vector3f> sparse = sparse_points(cloud, params.sample_stride);
+  require(sparse.size() >= 3, ErrorCode::invalid_argument,
+          "table plane RANSAC needs at least 3 valid points, the cloud has " + std::to_string(sparse.size()) +
               " on its sampling grid");
   SplitMix random{params.seed};
   TablePlane best;
   int best_count = -1;
   for (int i = 0; i < params.iterations; ++i) {
-    const std::size_t n = points.sparse.size();
+    const std::size_t n = sparse.size();
     TablePlane hypothesis;
-    if (!plane_through(points.sparse[random.below(n)], points.sparse[random.below(n)], points.sparse[random.below(n)],
-                       hypothesis)) {
+    if (!plane_through(sparse[random.below(n)], sparse[random.below(n)], sparse[random.below(n)], hypothesis)) {
       continue;
     }
-    const int count = count_inliers(points.sparse, hypothesis, params.inlier_distance_m);
+    const int count = count_inliers(sparse, hypothesis, params.inlier_distance_m);
     if (count > best_count) {
       best = hypothesis;
       best_count = count;
     }
   }
   require(best_count >= 0, ErrorCode::invalid_argument, "table plane RANSAC found only collinear samples");
-  return refine(points.all, best, params.inlier_distance_m);
+  return refine(cloud, best, params.inlier_distance_m);
 }
 
 Image<float> height_map(const OrganizedCloud& cloud, const TablePlane& plane) {
