@@ -40,11 +40,11 @@ PileGraspSelection select_pile_grasps(const DepthFrame& frame, ConstImageView<fl
   const std::vector<GraspCandidate> candidates = rank_by_graspability(s.height.view(), s.points, graspability);
 
   if (texture.empty()) {
-    s.segments = segment_texture(s.height.view(), params.texture);
+    s.segments = segment_texture(s.height.view(), params.texture, ctx);
   } else {
     require(texture.width == s.height.width() && texture.height == s.height.height(), ErrorCode::size_mismatch,
             "texture image " + describe_size(texture) + " does not match the depth frame");
-    s.segments = segment_texture(texture, params.texture);
+    s.segments = segment_texture(texture, params.texture, ctx);
   }
   const std::vector<RankedGrasp> ranked = order_by_region(candidates, s.segments.labels.view(), params.region_border_px);
   s.grasps = reachable_only(ranked, cloud, params, s.unreachable);

@@ -27,23 +27,43 @@ cv::Mat normalized(ConstImageView<float> intensity) {
   return mat;
 }
 
-// The magnitude of the complex Gabor response, sqrt(even² + odd²), one channel per (wavelength, orientation).
-cv::Mat gabor_features(const cv::Mat& image, const TextureSegmentationParams& p) {
-  std::vector<cv::Mat> channels;
+struct GaborFilter {
+  double wavelength_px;
+  double theta;
+};
+
+// The bank in channel order: wavelengths as given, orientations within each.
+std::vector<GaborFilter> gabor_bank(const TextureSegmentationParams& p) {
+  std::vector<GaborFilter> bank;
   for (double wavelength : p.wavelengths_px) {
-    const double sigma = 0.56 * wavelength;  // a one-octave bandwidth
-    const int half = static_cast<int>(std::ceil(2.5 * sigma));
-    const cv::Size size(2 * half + 1, 2 * half + 1);
-    for (int o = 0; o < p.orientations; ++o) {
-      const double theta = pi * o / p.orientations;
-      cv::Mat even, odd;
-      cv::filter2D(image, even, CV_32F, cv::getGaborKernel(size, sigma, theta, wavelength, 0.5, 0, CV_32F));
-      cv::filter2D(image, odd, CV_32F, cv::getGaborKernel(size, sigma, theta, wavelength, 0.5, pi / 2, CV_32F));
-      cv::Mat magnitude;
-      cv::magnitude(even, odd, magnitude);
-      channels.push_back(magnitude);
-    }
+    for (int o = 0; o < p.orientations; ++o) bank.push_back({wavelength, pi * o / p.orientations});
   }
+  return bank;
+}
+
+// The magnitude of the complex Gabor response, sqrt(even² + odd²).
+cv::Mat gabor_magnitude(const cv::Mat& image, const GaborFilter& f) {
+  const double sigma = 0.56 * f.wavelength_px;  // a one-octave bandwidth
+  const int half = static_cast<int>(std::ceil(2.5 * sigma));
+  const cv::Size size(2 * half + 1, 2 * half + 1);
+  cv::Mat even, odd;
+  cv::filter2D(image, even, CV_32F, cv::getGaborKernel(size, sigma, f.theta, f.wavelength_px, 0.5, 0, CV_32F));
+  cv::filter2D(image, odd, CV_32F, cv::getGaborKernel(size, sigma, f.theta, f.wavelength_px, 0.5, pi / 2, CV_32F));
+  cv::Mat magnitude;
+  cv::magnitude(even, odd, magnitude);
+  return magnitude;
+}
+
+// One channel per (wavelength, orientation). The filters are independent and were most of the
+// segmentation's time, so they run on `threads` threads; each channel is the same whichever thread made it.
+// They are handed out last first: the default wavelengths ascend, so the largest kernels start first and
+// the threads finish together.
+cv::Mat gabor_features(const cv::Mat& image, const TextureSegmentationParams& p, int threads) {
+  const std::vector<GaborFilter> bank = gabor_bank(p);
+  std::vector<cv::Mat> channels(bank.size());
+  const int count = static_cast<int>(bank.size());
+#pragma omp parallel for num_threads(std::max(1, std::min(threads, count))) schedule(dynamic, 1) if (threads > 1)
+  for (int i = count - 1; i >= 0; --i) channels[i] = gabor_magnitude(image, bank[i]);
   cv::Mat features;
   cv::merge(channels, features);
   return features;
@@ -51,7 +71,8 @@ cv::Mat gabor_features(const cv::Mat& image, const TextureSegmentationParams& p)
 
 }  // namespace
 
-Segmentation segment_texture(ConstImageView<float> intensity, const TextureSegmentationParams& params) {
+Segmentation segment_texture(ConstImageView<float> intensity, const TextureSegmentationParams& params,
+                             const ExecutionContext& ctx) {
   require(!intensity.empty() && intensity.planes == 1, ErrorCode::invalid_argument,
           "texture segmentation of an empty or multi-plane " + describe_size(intensity) + " image");
   require(!params.wavelengths_px.empty() && params.orientations > 0 && params.working_scale > 0 &&
@@ -64,7 +85,7 @@ Segmentation segment_texture(ConstImageView<float> intensity, const TextureSegme
   cv::Mat small;
   cv::resize(image, small, cv::Size(), params.working_scale, params.working_scale, cv::INTER_AREA);
   if (small.empty()) small = image;
-  const cv::Mat features = gabor_features(small, params);
+  const cv::Mat features = gabor_features(small, params, resolved_threads(ctx));
   const cv::Ptr<cv::ximgproc::segmentation::GraphSegmentation> graph =
       cv::ximgproc::segmentation::createGraphSegmentation(params.graph_sigma, params.graph_k, params.min_region_px);
   cv::Mat small_labels;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "weft/core/image.hpp"
+#include "weft/kernels/backend.hpp"
 
 namespace weft::engine {
 
@@ -28,7 +29,9 @@ struct Segmentation {
 
 // Segments `intensity` (one plane; NaN counts as 0). The intensity is rescaled to [0, 255] first so the
 // FH scale does not depend on its unit (grey levels or metres of height). Throws weft::Error for an empty
-// input or parameters out of range.
-Segmentation segment_texture(ConstImageView<float> intensity, const TextureSegmentationParams& params = {});
+// input or parameters out of range. The Gabor bank runs on resolved_threads(ctx) threads (the labels do not
+// depend on how many).
+Segmentation segment_texture(ConstImageView<float> intensity, const TextureSegmentationParams& params = {},
+                             const ExecutionContext& ctx = {});
 
 }  // namespace weft::engine
