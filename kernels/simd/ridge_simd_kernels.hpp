@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "ridge_simd.hpp"
 
@@ -98,6 +99,48 @@ void smooth_column(const float* const* rows, float* out, int width, const float*
   for (; x + block * lanes <= width; x += block * lanes) tap_sum_column_block(rows, x, out, w, radius);
   for (; x + lanes <= width; x += lanes) tap_sum_column<Batch>(rows, x, w, radius).store_unaligned(out + x);
   for (; x < width; ++x) out[x] = tap_sum_column<float>(rows, x, w, radius);
+}
+
+// tap_sum_column for two consecutive output rows a (centre rows[r]) and b (centre rows[r + 1]) from 2r + 2
+// rows: b's tap k pairs a's tap k − 1 upper row with a new lower one, so each row is loaded once for both
+// (the column passes read from the ring in L2, and were its slowest step).
+template <class V, int count>
+void tap_sum_column_pair(const float* const* rows, int x, float* out_a, float* out_b, const float* w, int radius) {
+  V a[count], b[count], last_up[count], last_down[count];
+  for (int i = 0; i < count; ++i) {
+    last_up[i] = load(rows[radius] + x + i * lanes, V{});
+    last_down[i] = load(rows[radius + 1] + x + i * lanes, V{});
+    a[i] = V(w[0]) * last_up[i];
+    b[i] = V(w[0]) * last_down[i];
+  }
+  for (int k = 1; k <= radius; ++k) {
+    const V wk(w[k]);
+    const float* upper = rows[radius - k] + x;
+    const float* lower = rows[radius + 1 + k] + x;
+    for (int i = 0; i < count; ++i) {
+      const V up = load(upper + i * lanes, V{}), down = load(lower + i * lanes, V{});
+      a[i] = a[i] + wk * (up + last_down[i]);
+      b[i] = b[i] + wk * (last_up[i] + down);
+      last_up[i] = up;
+      last_down[i] = down;
+    }
+  }
+  for (int i = 0; i < count; ++i) {
+    if constexpr (std::is_same_v<V, float>) {
+      out_a[x + i] = a[i];
+      out_b[x + i] = b[i];
+    } else {
+      a[i].store_unaligned(out_a + x + i * lanes);
+      b[i].store_unaligned(out_b + x + i * lanes);
+    }
+  }
+}
+
+void smooth_column_pair(const float* const* rows, float* out_a, float* out_b, int width, const float* w, int radius) {
+  int x = 0;
+  for (; x + block * lanes <= width; x += block * lanes) tap_sum_column_pair<Batch, block>(rows, x, out_a, out_b, w, radius);
+  for (; x + lanes <= width; x += lanes) tap_sum_column_pair<Batch, 1>(rows, x, out_a, out_b, w, radius);
+  for (; x < width; ++x) tap_sum_column_pair<float, 1>(rows, x, out_a, out_b, w, radius);
 }
 
 // Steps 2–3 at pixels whose x − 1 and x + 1 are `west` and `east` (clamped by the caller at the borders).
@@ -258,7 +301,7 @@ void response_row(const RidgeResponseRow& r) {
 
 }  // namespace
 
-RidgeKernels ridge_kernels() { return {&smooth_row, &smooth_column, &sobel_row, &response_row}; }
+RidgeKernels ridge_kernels() { return {&smooth_row, &smooth_column, &smooth_column_pair, &sobel_row, &response_row}; }
 
 }  // namespace weft::simd::WEFT_SIMD_NAMESPACE
 
