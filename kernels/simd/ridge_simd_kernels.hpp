@@ -267,12 +267,15 @@ void response_lanes(const RidgeResponseRow& r, int x, const float* jxx, const fl
   const Batch xl = smaller(pos(xs - ox), max_x), yl = smaller(pos(ys - oy), max_y);
   const Batch xr = smaller(pos(xs + ox), max_x), yr = smaller(pos(ys + oy), max_y);
   const Slopes left = bilinear(r, xl, yl);
-  const Slopes right = bilinear(r, xr, yr);
   const Batch sl = left.gx * nx + left.gy * ny;
+  const Batch best = Batch::load_unaligned(response);
+  // σ·min(Pos(sl), ·) ≤ σ·Pos(sl) (a positive factor keeps the order through rounding): where that does not
+  // beat the best scale so far in any lane, nothing changes and the right flank need not be sampled.
+  if (xsimd::none(sigma * pos(sl) > best)) return;
+  const Slopes right = bilinear(r, xr, yr);
   const Batch sr = right.gx * nx + right.gy * ny;
   const Batch value = sigma * smaller(pos(sl), pos(Batch(-1.0f) * sr));
 
-  const Batch best = Batch::load_unaligned(response);
   const auto better = value > best;
   xsimd::select(better, value, best).store_unaligned(response);
   xsimd::select(better, nx, Batch::load_unaligned(normal_x)).store_unaligned(normal_x);
