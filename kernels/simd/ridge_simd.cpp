@@ -56,7 +56,6 @@ struct StripWorkspace {
   Ring smoothed;                   // S: the 3 rows Sobel reads and the one made with the last of them
   Ring product_rows[3];            // step 3's row pass over gx·gx, gx·gy, gy·gy: 2r + 2 rows each
   std::vector<float> pairs;        // (gx, gy) of the strip's rows and its halo, for step 5
-  std::vector<float> gx, gy;       // one row each
   std::vector<float> structure;    // J of the current two rows: jxx, jxy, jyy of row y, then of y + 1
   std::vector<const float*> taps;  // the rows one column pass reads
 };
@@ -88,8 +87,6 @@ class StripScale {
     ws_.height_rows.reset(width, 2 * r + 2);
     ws_.smoothed.reset(width, 4);
     for (Ring& ring : ws_.product_rows) ring.reset(width, 2 * r + 2);
-    ws_.gx.resize(width);
-    ws_.gy.resize(width);
     ws_.structure.resize(6 * static_cast<std::size_t>(width));
     ws_.taps.resize(2 * static_cast<std::size_t>(r) + 2);
   }
@@ -166,8 +163,7 @@ class StripScale {
       float* products[3];
       for (int p = 0; p < 3; ++p) products[p] = ws_.padded.data() + p * padded_width;
       k_.sobel_row(ws_.smoothed.row(g_.clamp_row(row - 1)), ws_.smoothed.row(row), ws_.smoothed.row(g_.clamp_row(row + 1)),
-                   g_.width, {ws_.gx.data(), ws_.gy.data(), products[0] + radius_, products[1] + radius_,
-                              products[2] + radius_, pairs});
+                   g_.width, {products[0] + radius_, products[1] + radius_, products[2] + radius_, pairs});
       if (row == g_.height - 1) std::copy_n(pairs, pair_stride_, pairs + pair_stride_);
       for (int p = 0; p < 3; ++p) {
         replicate_ends(products[p]);

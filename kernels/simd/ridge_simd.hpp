@@ -9,11 +9,9 @@
 
 namespace weft::simd {
 
-// Where one row's Sobel step writes: the slopes, their products (step 3's input) and the slopes again as
-// interleaved (gx, gy) pairs for step 5, 2·(width + 1) floats with the last pixel repeated.
+// Where one row's Sobel step writes: the slopes' products (step 3's input) and the slopes as interleaved
+// (gx, gy) pairs for step 5, 2·(width + 1) floats with the last pixel repeated.
 struct RidgeSobelRow {
-  float* gx;
-  float* gy;
   float* gxx;
   float* gxy;
   float* gyy;

@@ -143,6 +143,31 @@ void smooth_column_pair(const float* const* rows, float* out_a, float* out_b, in
   for (; x < width; ++x) tap_sum_column_pair<float, 1>(rows, x, out_a, out_b, w, radius);
 }
 
+// (gx, gy) interleaved into 2·lanes floats at p.
+#if defined(__AVX512F__)
+void store_pairs(float* p, Batch gx, Batch gy) {
+  const __m512i low = _mm512_setr_epi32(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
+  const __m512i high = _mm512_setr_epi32(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31);
+  _mm512_storeu_ps(p, _mm512_permutex2var_ps(gx, low, gy));
+  _mm512_storeu_ps(p + 16, _mm512_permutex2var_ps(gx, high, gy));
+}
+#elif defined(__AVX__)
+void store_pairs(float* p, Batch gx, Batch gy) {
+  const __m256 t0 = _mm256_unpacklo_ps(gx, gy), t1 = _mm256_unpackhi_ps(gx, gy);  // per 128-bit lane
+  _mm256_storeu_ps(p, _mm256_permute2f128_ps(t0, t1, 0x20));
+  _mm256_storeu_ps(p + 8, _mm256_permute2f128_ps(t0, t1, 0x31));
+}
+#else
+void store_pairs(float* p, Batch gx, Batch gy) {
+  _mm_storeu_ps(p, _mm_unpacklo_ps(gx, gy));
+  _mm_storeu_ps(p + 4, _mm_unpackhi_ps(gx, gy));
+}
+#endif
+void store_pairs(float* p, float gx, float gy) {
+  p[0] = gx;
+  p[1] = gy;
+}
+
 // Steps 2–3 at pixels whose x − 1 and x + 1 are `west` and `east` (clamped by the caller at the borders).
 template <class V>
 void sobel_at(const float* above, const float* row, const float* below, int west, int x, int east,
@@ -157,8 +182,7 @@ void sobel_at(const float* above, const float* row, const float* below, int west
     if constexpr (std::is_same_v<V, float>) p[x] = v;
     else v.store_unaligned(p + x);
   };
-  store(out.gx, dx);
-  store(out.gy, dy);
+  store_pairs(out.pairs + 2 * x, dx, dy);
   store(out.gxx, dx * dx);
   store(out.gxy, dx * dy);
   store(out.gyy, dy * dy);
@@ -169,13 +193,9 @@ void sobel_row(const float* above, const float* row, const float* below, int wid
   int x = 1;
   for (; x + lanes <= width - 1; x += lanes) sobel_at<Batch>(above, row, below, x - 1, x, x + 1, out);
   for (; x < width; ++x) sobel_at<float>(above, row, below, x - 1, x, std::min(x + 1, width - 1), out);
-  // (gx, gy) pairs for step 5's loads, the last pixel repeated once (the spec's clamped x1 = min(x0 + 1, W − 1)).
-  for (x = 0; x < width; ++x) {
-    out.pairs[2 * x] = out.gx[x];
-    out.pairs[2 * x + 1] = out.gy[x];
-  }
-  out.pairs[2 * width] = out.gx[width - 1];
-  out.pairs[2 * width + 1] = out.gy[width - 1];
+  // The last pixel's pair repeated once: the spec's clamped x1 = min(x0 + 1, W − 1).
+  out.pairs[2 * width] = out.pairs[2 * width - 2];
+  out.pairs[2 * width + 1] = out.pairs[2 * width - 1];
 }
 
 // Lanes 4j + k of the result's four vectors come from the four floats at base + offsets[4j + k], for the
