@@ -93,6 +93,30 @@ void set_counters(benchmark::State& state, double samples, const arf::Forest& fo
   state.counters["max_depth"] = arf::max_depth(forest);
 }
 
+// The mean depth of the leaves the dense walks reached: node steps per (pixel, tree), the kernels' work.
+double mean_leaf_depth(const arf::Forest& forest, const Image<std::int32_t>& leaves) {
+  std::vector<int> depth(forest.nodes.size(), 0);
+  for (std::size_t i = 0; i < forest.nodes.size(); ++i) {
+    const arf::Node& n = forest.nodes[i];
+    if (n.is_leaf()) continue;
+    depth[static_cast<std::size_t>(n.left)] = depth[static_cast<std::size_t>(n.left) + 1] = depth[i] + 1;
+  }
+  double sum = 0.0;
+  long long walks = 0;
+  const ConstImageView<std::int32_t> v = leaves.view();
+  for (int t = 0; t < v.planes; ++t) {
+    for (int y = 0; y < v.height; ++y) {
+      for (int x = 0; x < v.width; ++x) {
+        const std::int32_t leaf = v.at(x, y, t);
+        if (leaf < 0) continue;
+        sum += depth[static_cast<std::size_t>(leaf)];
+        ++walks;
+      }
+    }
+  }
+  return walks > 0 ? sum / static_cast<double>(walks) : 0.0;
+}
+
 void weft_dense(benchmark::State& state, Backend backend, int threads) {
   const Workload& w = workload();
   const arf::ValidForest forest(w.forest);
@@ -107,6 +131,7 @@ void weft_dense(benchmark::State& state, Backend backend, int threads) {
     benchmark::ClobberMemory();
   }
   set_counters(state, w.features.rows, w.forest);
+  state.counters["mean_leaf_depth"] = mean_leaf_depth(w.forest, leaves);
 }
 
 // View mode: the forest's tests read as box fractions of the garment (the same trees, another frame).

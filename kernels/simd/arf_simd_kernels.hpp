@@ -1,11 +1,13 @@
 // Dense Active Random Forest traversal kernels, written once and compiled per SIMD target (see
 // cmake/WeftSimd.cmake), each into its own namespace (weft::simd::sse4_2, ::avx2, ::avx512).
 //
-// A vector holds consecutive pixels of a row; all lanes walk the same tree, each down its own path. Node
-// fields are gathered from the flat node array (9 floats a node), the three probes from the view. A lane
-// that reached a leaf keeps its node while the others go on. Each lane performs the reference's IEEE
-// operations in its order (1/d once; multiply, floor, add; the differences of f2 left to right), and this file is
-// compiled with -ffp-contract=off, so the leaves are the reference's bit for bit.
+// A vector's lanes walk one tree, each with its own pixel down its own path. A lane whose step reaches a
+// leaf (known from the parent's word, so leaves are never fetched) writes its result and takes the next
+// pixel of the plan at the root: no lane idles while the deepest path of a vector finishes, and invalid
+// pixels never occupy one. Node fields are gathered from the packed tree, the three probes from the padded
+// view at clamped positions (no bounds or NaN tests, ArfDensePlan). Each lane performs the reference's IEEE
+// operations in its order (1/d once; multiply, floor, add; the differences of f2 left to right), and this
+// file is compiled with -ffp-contract=off, so the leaves are the reference's bit for bit.
 #pragma once
 
 #if !defined(WEFT_SIMD_ARCH) || !defined(WEFT_SIMD_NAMESPACE)
@@ -16,12 +18,13 @@
 // self-initialisation (as zhang_suen_simd_kernels.hpp explains); silenced for this translation unit only.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #include <immintrin.h>
 #include <xsimd/xsimd.hpp>
 
 #include <algorithm>
-#include <cstring>
-#include <limits>
+#include <bit>
+#include <cstdint>
 
 #include "arf_simd.hpp"
 
@@ -33,112 +36,148 @@ using Int = xsimd::batch<std::int32_t, WEFT_SIMD_ARCH>;
 using FloatMask = xsimd::batch_bool<float, WEFT_SIMD_ARCH>;
 using IntMask = xsimd::batch_bool<std::int32_t, WEFT_SIMD_ARCH>;
 constexpr int lanes = static_cast<int>(Float::size);
+static_assert(lanes <= 32, "lane masks are 32-bit words");
 
-IntMask as_int_mask(FloatMask m) {
-  return xsimd::bitwise_cast<Int>(xsimd::bitwise_cast(m)) != Int(0);
-}
+IntMask as_int_mask(FloatMask m) { return xsimd::bitwise_cast<Int>(xsimd::bitwise_cast(m)) != Int(0); }
 FloatMask as_float_mask(IntMask m) { return xsimd::to_float(xsimd::bitwise_cast(m)) != Float(0.0f); }
 
-// Hardware gathers: xsimd 8.1 falls back to a scalar loop for every gather on these targets (its AVX-512
-// integer overloads never match, and its float ones were not selected either: perf showed
-// detail::gather taking 30 % of the dense traversal), so the intrinsics are called directly.
-Float gather(const float* base, Int index) {
+// Bit l of the result is lane l of m.
+std::uint32_t bits(IntMask m) {
 #if defined(__AVX512F__)
-  return _mm512_i32gather_ps(index, base, 4);
+  return static_cast<__mmask16>(m);
 #elif defined(__AVX2__)
-  return _mm256_i32gather_ps(base, index, 4);
+  return static_cast<std::uint32_t>(_mm256_movemask_ps(_mm256_castsi256_ps(m)));
 #else
-  return Float::gather(base, index);
-#endif
-}
-Int gather(const std::int32_t* base, Int index) {
-#if defined(__AVX512F__)
-  return _mm512_i32gather_epi32(index, base, 4);
-#elif defined(__AVX2__)
-  return _mm256_i32gather_epi32(base, index, 4);
-#else
-  return Int::gather(base, index);
+  return static_cast<std::uint32_t>(_mm_movemask_ps(_mm_castsi128_ps(m)));
 #endif
 }
 
-Int iota() {
-  alignas(64) std::int32_t v[lanes];
-  for (int i = 0; i < lanes; ++i) v[i] = i;
-  return Int::load_aligned(v);
+// Hardware gathers: xsimd 8.1 falls back to a scalar loop for every gather on these targets (a profile
+// showed its detail::gather taking 30 % of the dense traversal), so the intrinsics are called directly.
+// base[index] in the lanes of m, 0 in the others, whose loads are skipped.
+Float gather_where(const float* base, Int index, IntMask m) {
+#if defined(__AVX512F__)
+  return _mm512_mask_i32gather_ps(_mm512_setzero_ps(), static_cast<__mmask16>(m), index, base, 4);
+#elif defined(__AVX2__)
+  return _mm256_mask_i32gather_ps(_mm256_setzero_ps(), base, index, _mm256_castsi256_ps(m), 4);
+#else
+  return xsimd::select(as_float_mask(m), Float::gather(base, index), Float(0.0f));
+#endif
 }
 
-// The fields of the nodes at `node` (one per lane).
+// The packed fields of each lane's node.
 struct NodeFields {
   Float u[6];
   Float threshold;
-  Int left;
-  Int meta;
+  Int word;
 };
 
+#if defined(__AVX512F__) || defined(__AVX2__)
+// Each lane's node by one 32-byte load (a node is 8 fields), then an 8 × 8 transpose of fields against
+// nodes: 16 loads and 24 shuffles where gathering the fields took 8 gathers of 8 qwords, about 4× the time
+// on the AMD EPYC that gave seed 002's targets their figures here (its gathers cost per element).
 #if defined(__AVX512F__)
-// Fields k and k + 1 of every lane's node from 64-bit gathers (element index `base` + k, 4-byte units; x86
-// gathers need no alignment): half the elements of two 32-bit gathers, and AMD's gathers cost per element.
-// Each qword holds field k in its low and field k + 1 in its high half; the shuffles sort them apart.
-void gather_pair(const std::int32_t* words, __m512i base, int k, __m512i& first, __m512i& second) {
-  const __m512i index = _mm512_add_epi32(base, _mm512_set1_epi32(k));
-  const __m512i low = _mm512_i32gather_epi64(_mm512_castsi512_si256(index), words, 4);
-  const __m512i high = _mm512_i32gather_epi64(_mm512_extracti64x4_epi64(index, 1), words, 4);
-  const __m512i even = _mm512_setr_epi32(0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22, 24, 26, 28, 30);
-  const __m512i odd = _mm512_setr_epi32(1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31);
-  first = _mm512_permutex2var_epi32(low, even, high);
-  second = _mm512_permutex2var_epi32(low, odd, high);
+using Row = __m512;
+// Row k holds node k in its low and node k + 8 in its high 256 bits; both halves transpose at once.
+Row load_rows(const ArfPackedNode* nodes, const std::int32_t* index, int k) {
+  const __m256 low = _mm256_loadu_ps(nodes[index[k]].u), high = _mm256_loadu_ps(nodes[index[k + 8]].u);
+  return _mm512_insertf32x8(_mm512_castps256_ps512(low), high, 1);
 }
+Row unpack_low(Row a, Row b) { return _mm512_unpacklo_ps(a, b); }
+Row unpack_high(Row a, Row b) { return _mm512_unpackhi_ps(a, b); }
+template <int imm>
+Row shuffle(Row a, Row b) { return _mm512_shuffle_ps(a, b, imm); }
+// The low (high) 128 bits of a and b in each 256-bit half: _mm256_permute2f128_ps per half.
+Row halves_low(Row a, Row b) {
+  return _mm512_permutex2var_ps(a, _mm512_setr_epi32(0, 1, 2, 3, 16, 17, 18, 19, 8, 9, 10, 11, 24, 25, 26, 27), b);
+}
+Row halves_high(Row a, Row b) {
+  return _mm512_permutex2var_ps(a, _mm512_setr_epi32(4, 5, 6, 7, 20, 21, 22, 23, 12, 13, 14, 15, 28, 29, 30, 31), b);
+}
+#else
+using Row = __m256;
+Row load_rows(const ArfPackedNode* nodes, const std::int32_t* index, int k) { return _mm256_loadu_ps(nodes[index[k]].u); }
+Row unpack_low(Row a, Row b) { return _mm256_unpacklo_ps(a, b); }
+Row unpack_high(Row a, Row b) { return _mm256_unpackhi_ps(a, b); }
+template <int imm>
+Row shuffle(Row a, Row b) { return _mm256_shuffle_ps(a, b, imm); }
+Row halves_low(Row a, Row b) { return _mm256_permute2f128_ps(a, b, 0x20); }
+Row halves_high(Row a, Row b) { return _mm256_permute2f128_ps(a, b, 0x31); }
+#endif
 
-NodeFields gather_node(const arf::Node* nodes, Int node) {
-  const std::int32_t* words = reinterpret_cast<const std::int32_t*>(nodes);
-  const __m512i base = node * Int(arf::node_fields);
-  __m512i field[arf::node_fields - 1];
-  for (int k = 0; k + 1 < arf::node_fields; k += 2) gather_pair(words, base, k, field[k], field[k + 1]);
+NodeFields fetch(const ArfPackedNode* nodes, Int node) {
+  alignas(64) std::int32_t index[lanes];
+  node.store_aligned(index);
+  Row r[8], t[8], s[8];
+  for (int k = 0; k < 8; ++k) r[k] = load_rows(nodes, index, k);
+  for (int k = 0; k < 8; k += 2) {
+    t[k] = unpack_low(r[k], r[k + 1]);
+    t[k + 1] = unpack_high(r[k], r[k + 1]);
+  }
+  for (int k = 0; k < 8; k += 4) {
+    s[k] = shuffle<0x44>(t[k], t[k + 2]);
+    s[k + 1] = shuffle<0xEE>(t[k], t[k + 2]);
+    s[k + 2] = shuffle<0x44>(t[k + 1], t[k + 3]);
+    s[k + 3] = shuffle<0xEE>(t[k + 1], t[k + 3]);
+  }
+  Row field[8];
+  for (int k = 0; k < 4; ++k) {
+    field[k] = halves_low(s[k], s[k + 4]);
+    field[k + 4] = halves_high(s[k], s[k + 4]);
+  }
   NodeFields n;
-  for (int k = 0; k < 6; ++k) n.u[k] = Float(_mm512_castsi512_ps(field[k]));
-  n.threshold = Float(_mm512_castsi512_ps(field[6]));
-  n.left = Int(field[arf::node_field_left]);
-  n.meta = gather(words, Int(base) + Int(arf::node_field_meta));
+  for (int k = 0; k < 6; ++k) n.u[k] = Float(field[k]);
+  n.threshold = Float(field[6]);
+  n.word = xsimd::bitwise_cast<Int>(Float(field[7]));
   return n;
 }
 #else
-NodeFields gather_node(const arf::Node* nodes, Int node) {
+NodeFields fetch(const ArfPackedNode* nodes, Int node) {
   const float* f = reinterpret_cast<const float*>(nodes);
-  const std::int32_t* i = reinterpret_cast<const std::int32_t*>(nodes);
-  const Int base = node * Int(arf::node_fields);
+  const Int base = node << 3;
   NodeFields n;
-  for (int k = 0; k < 6; ++k) n.u[k] = gather(f, base + Int(k));
-  n.threshold = gather(f, base + Int(6));
-  n.left = gather(i, base + Int(arf::node_field_left));
-  n.meta = gather(i, base + Int(arf::node_field_meta));
+  for (int k = 0; k < 6; ++k) n.u[k] = Float::gather(f, base + Int(k));
+  n.threshold = Float::gather(f, base + Int(6));
+  n.word = xsimd::bitwise_cast<Int>(Float::gather(f, base + Int(7)));
   return n;
 }
 #endif
 
-// I_c(qx, qy) per lane, or the channel's background outside the view or on a NaN (reference::probe).
-Float probe(const ArfDenseRow& view, Int channel_offset, Float background, Float qx, Float qy) {
-  const FloatMask inside = (qx >= Float(0.0f)) & (qx < Float(static_cast<float>(view.width))) &
-                           (qy >= Float(0.0f)) & (qy < Float(static_cast<float>(view.height)));
-  const Int ix = xsimd::to_int(xsimd::select(inside, qx, Float(0.0f)));
-  const Int iy = xsimd::to_int(xsimd::select(inside, qy, Float(0.0f)));
-  const Int index = xsimd::select(as_int_mask(inside), channel_offset + iy * Int(view.row_stride) + ix, Int(0));
-  const Float v = gather(view.data, index);
-  return xsimd::select(inside & !xsimd::isnan(v), v, background);
+// A vector of lanes, each walking its own pixel: the split node it is at (index within the tree) and its
+// fields, the pixel's position, 1 / depth and result offset. Inactive lanes (no pixel left) step along
+// harmlessly at valid nodes and are never written out.
+struct Lanes {
+  Int node;
+  NodeFields n;
+  Float x, y, inverse_depth;
+  Int out;
+  IntMask active;
+};
+
+// Position q + floor(u · r) clamped into [−1, limit]: NaN and everything below 0 to −1, everything at or
+// past the limit to it, so the padded view's border holds the background for all of them.
+Int clamped(Float q, Float u, Float inverse_depth, Float limit) {
+  const Float p = q + xsimd::floor(u * inverse_depth);
+  return xsimd::to_int(xsimd::select(p >= Float(0.0f), xsimd::min(p, limit), Float(-1.0f)));
 }
 
-// One step of every active lane: the test at the lane's node, then left or left + 1.
-Int step(const NodeFields& n, const ArfDenseRow& view, Float x, Float y, Float inverse_depth) {
-  const Int channel = (n.meta >> 8) & Int(0xFF);
-  const Int test = n.meta & Int(0xFF);
-  const IntMask on_depth = channel == Int(static_cast<int>(arf::Channel::depth));
-  const Float background = xsimd::select(as_float_mask(on_depth), Float(arf::background_depth_m),
-                                         Float(arf::background_curvature));
-  const Int channel_offset = channel * Int(view.plane_stride);
+// One step of every lane: the test at its node (seed 002 §IV-B), then the child f > threshold picks;
+// `leaf` tells the lanes whose child is a leaf.
+Int step(const Lanes& l, const ArfDensePlan& plan, IntMask& leaf) {
+  const NodeFields& n = l.n;
+  const Int test = n.word & Int(3);
+  const Int channel = (n.word >> arf_word_channel_shift) & Int(1);
+  // (x + 1, y + 1) of the padded plane is view pixel (x, y): origin = one row and one column in.
+  const Int origin = channel * Int(plan.padded_plane) + Int(plan.padded_row + 1);
+  const Float width(static_cast<float>(plan.width)), height(static_cast<float>(plan.height));
+  // Probes a test does not use cannot change its f: their loads are skipped (f3 reads u1, f1 u1 and u2).
+  const IntMask needed[3] = {Int(0) == Int(0), test != Int(static_cast<int>(arf::PixelTest::one_pixel)),
+                             test == Int(static_cast<int>(arf::PixelTest::three_pixel))};
   Float value[3];
   for (int k = 0; k < 3; ++k) {
-    const Float qx = x + xsimd::floor(n.u[2 * k] * inverse_depth);
-    const Float qy = y + xsimd::floor(n.u[2 * k + 1] * inverse_depth);
-    value[k] = probe(view, channel_offset, background, qx, qy);
+    const Int qx = clamped(l.x, n.u[2 * k], l.inverse_depth, width);
+    const Int qy = clamped(l.y, n.u[2 * k + 1], l.inverse_depth, height);
+    value[k] = gather_where(plan.padded, origin + qy * Int(plan.padded_row) + qx, needed[k] & l.active);
   }
   const Float f1 = value[0] - value[1];
   const Float f2 = (value[0] - value[2]) - (value[2] - value[1]);
@@ -146,85 +185,106 @@ Int step(const NodeFields& n, const ArfDenseRow& view, Float x, Float y, Float i
   const FloatMask is_two = as_float_mask(test == Int(static_cast<int>(arf::PixelTest::two_pixel)));
   const FloatMask is_three = as_float_mask(test == Int(static_cast<int>(arf::PixelTest::three_pixel)));
   const Float f = xsimd::select(is_two, f1, xsimd::select(is_three, f2, f3));
-  return n.left + xsimd::select(as_int_mask(f > n.threshold), Int(1), Int(0));
+  const IntMask right = as_int_mask(f > n.threshold);
+  const Int leaf_bit = xsimd::select(right, n.word >> arf_word_right_leaf_shift, n.word >> arf_word_left_leaf_shift);
+  leaf = (leaf_bit & Int(1)) != Int(0);
+  return (n.word >> arf_word_left_shift) + xsimd::select(right, Int(1), Int(0));
 }
 
-// Vectors of pixels walked together: a step's gathers wait on memory (the node gather's latency dominated
-// a profile of one vector at a time), and independent vectors let the core overlap them.
-constexpr int vectors_in_flight = 4;
-
-// The pixels of `vectors_in_flight` vectors, each lane with its own position, 1/d and validity.
-struct PixelGroup {
-  Float x[vectors_in_flight];
-  Float inverse_depth[vectors_in_flight];
-  IntMask valid[vectors_in_flight];
-};
-
-void traverse(const arf::Node* nodes, std::int32_t root, const ArfDenseRow& view, const PixelGroup& g, Float y,
-              Int (&node)[vectors_in_flight]) {
-  NodeFields n[vectors_in_flight];
-  IntMask active[vectors_in_flight];
-  bool any = false;
-  for (int v = 0; v < vectors_in_flight; ++v) {
-    node[v] = Int(root);
-    n[v] = gather_node(nodes, node[v]);
-    active[v] = g.valid[v] & (n[v].left >= Int(0));
-    any |= xsimd::any(active[v]);
+// The lanes in `done` write their leaf (global index) to their pixel's result.
+void write_leaves(std::uint32_t done, Int child, Int out, std::int32_t tree_first, std::int32_t* leaves) {
+  alignas(64) std::int32_t c[lanes], o[lanes];
+  child.store_aligned(c);
+  out.store_aligned(o);
+  for (; done != 0; done &= done - 1) {
+    const int l = std::countr_zero(done);
+    leaves[o[l]] = tree_first + c[l];
   }
-  while (any) {
-    any = false;
-    for (int v = 0; v < vectors_in_flight; ++v) {
-      if (!xsimd::any(active[v])) continue;  // every lane at its leaf: no gathers for it while others go on
-      node[v] = xsimd::select(active[v], step(n[v], view, g.x[v], y, g.inverse_depth[v]), node[v]);
-      n[v] = gather_node(nodes, node[v]);
-      active[v] = active[v] & (n[v].left >= Int(0));
-      any |= xsimd::any(active[v]);
+}
+
+// The lanes in `done` take the plan's next pixels at the root (node 0), in lane order; those left without
+// one become inactive.
+void refill(Lanes& l, std::uint32_t done, const ArfDensePlan& plan, int& next, int end) {
+  const int take = std::min(std::popcount(done), end - next);
+#if defined(__AVX512F__)
+  const auto fill = static_cast<__mmask16>(_pdep_u32((1u << take) - 1u, done));
+  l.x = _mm512_mask_expand_ps(l.x, fill, _mm512_loadu_ps(plan.x + next));
+  l.y = _mm512_mask_expand_ps(l.y, fill, _mm512_loadu_ps(plan.y + next));
+  l.inverse_depth = _mm512_mask_expand_ps(l.inverse_depth, fill, _mm512_loadu_ps(plan.inverse_depth + next));
+  l.out = _mm512_mask_expand_epi32(l.out, fill, _mm512_loadu_si512(plan.out_offset + next));
+  l.node = _mm512_mask_mov_epi32(l.node, done, _mm512_setzero_si512());
+  l.active = static_cast<__mmask16>((bits(l.active) & ~done) | fill);
+#else
+  alignas(64) float x[lanes], y[lanes], r[lanes];
+  alignas(64) std::int32_t out[lanes], node[lanes], active[lanes];
+  l.x.store_aligned(x);
+  l.y.store_aligned(y);
+  l.inverse_depth.store_aligned(r);
+  l.out.store_aligned(out);
+  l.node.store_aligned(node);
+  const std::uint32_t was_active = bits(l.active);
+  for (int lane = 0; lane < lanes; ++lane) active[lane] = (was_active >> lane & 1u) ? -1 : 0;
+  int taken = 0;
+  for (; done != 0; done &= done - 1) {
+    const int lane = std::countr_zero(done);
+    node[lane] = 0;
+    active[lane] = taken < take ? -1 : 0;
+    if (taken < take) {
+      x[lane] = plan.x[next + taken];
+      y[lane] = plan.y[next + taken];
+      r[lane] = plan.inverse_depth[next + taken];
+      out[lane] = plan.out_offset[next + taken];
     }
+    ++taken;
   }
-  for (int v = 0; v < vectors_in_flight; ++v) node[v] = xsimd::select(g.valid[v], node[v], Int(-1));
+  l.x = Float::load_aligned(x);
+  l.y = Float::load_aligned(y);
+  l.inverse_depth = Float::load_aligned(r);
+  l.out = Int::load_aligned(out);
+  l.node = Int::load_aligned(node);
+  l.active = Int::load_aligned(active) != Int(0);
+#endif
+  next += take;
 }
 
-// The pixels x0 … x0 + group − 1 of row y: position, 1/d (one division per pixel) and validity.
-PixelGroup pixel_group(const ArfDenseRow& view, int x0, int y) {
-  const Int lane = iota();
-  const float* depth_row = view.data + static_cast<std::ptrdiff_t>(y) * view.row_stride;
-  PixelGroup g;
-  for (int v = 0; v < vectors_in_flight; ++v) {
-    const Int xs = lane + Int(x0 + v * lanes);
-    const IntMask in_row = xs < Int(view.width);
-    const Float depth = gather(depth_row, xsimd::min(xs, Int(view.width - 1)));
-    const FloatMask depth_ok = (depth > Float(0.0f)) & (depth < Float(std::numeric_limits<float>::infinity()));
-    g.valid[v] = in_row & as_int_mask(depth_ok);
-    g.inverse_depth[v] = Float(1.0f) / depth;
-    g.x[v] = xsimd::to_float(xs);
-  }
-  return g;
-}
+// Vectors of lanes walked together: a step's gathers wait on memory, and independent vectors let the core
+// overlap them.
+constexpr int vectors_in_flight = 2;
 
-// Tree-major: every pixel of rows [y0, y1) walks this one tree before the caller moves to the next, so the
-// tree's nodes (≈ 90 kB at depth 20) stay in L1/L2 and the rows' probes stay in cache, instead of the whole
-// 9-MB forest streaming past every group of pixels.
-void dense_tile(const arf::Node* nodes, std::int32_t root, const ArfDenseRow& view, int y0, int y1,
-                std::int32_t* leaves, std::ptrdiff_t leaves_row_stride) {
-  constexpr int group_pixels = lanes * vectors_in_flight;
-  for (int y = y0; y < y1; ++y) {
-    const Float yf(static_cast<float>(y));
-    std::int32_t* out_row = leaves + static_cast<std::ptrdiff_t>(y) * leaves_row_stride;
-    for (int x0 = 0; x0 < view.width; x0 += group_pixels) {
-      const PixelGroup g = pixel_group(view, x0, y);
-      Int node[vectors_in_flight];
-      traverse(nodes, root, view, g, yf, node);
-      alignas(64) std::int32_t out[group_pixels];
-      for (int v = 0; v < vectors_in_flight; ++v) node[v].store_aligned(out + v * lanes);
-      const int count = std::min(group_pixels, view.width - x0);
-      std::memcpy(out_row + x0, out, sizeof(std::int32_t) * static_cast<std::size_t>(count));
+void dense_tree(const ArfPackedNode* nodes, std::int32_t tree_first, const ArfDensePlan& plan, int begin, int end,
+                std::int32_t* leaves) {
+  constexpr std::uint32_t all = lanes == 32 ? ~0u : (1u << lanes) - 1u;
+  Lanes group[vectors_in_flight];
+  int next = begin;
+  for (Lanes& l : group) {
+    l.node = Int(0);
+    l.x = l.y = l.inverse_depth = Float(0.0f);
+    l.out = Int(0);
+    l.active = Int(0) != Int(0);
+    refill(l, all, plan, next, end);
+    l.n = fetch(nodes, l.node);
+  }
+  for (bool any = true; any;) {
+    any = false;
+    for (Lanes& l : group) {
+      const std::uint32_t active = bits(l.active);
+      if (active == 0) continue;
+      any = true;
+      IntMask leaf;
+      l.node = step(l, plan, leaf);
+      const std::uint32_t done = bits(leaf) & active;
+      if (done != 0) {
+        write_leaves(done, l.node, l.out, tree_first, leaves);
+        refill(l, done, plan, next, end);
+      }
+      l.n = fetch(nodes, l.node);
     }
   }
 }
 
 }  // namespace
 
-ArfKernels arf_kernels() { return {dense_tile}; }
+ArfKernels arf_kernels() { return {dense_tree}; }
 
 }  // namespace weft::simd::WEFT_SIMD_NAMESPACE
 

@@ -1,6 +1,7 @@
 // Active Random Forest traversal, dispatched: validate once, then run the chosen backend.
 #include "weft/kernels/arf.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <string>
 
@@ -21,8 +22,9 @@ void validate_view(ConstImageView<float> view, const std::string& what) {
               std::to_string(view.planes));
   require(view.row_stride >= view.width && view.plane_stride >= view.row_stride * view.height,
           ErrorCode::invalid_argument, what + " rows or planes overlap");
-  // The simd and opencl kernels index a view with 32-bit integers.
-  require(view.plane_stride * channel_count <= std::numeric_limits<std::int32_t>::max(),
+  // The simd and opencl kernels index a view, and simd its copy with a one-pixel border, with 32-bit integers.
+  const auto padded_plane = static_cast<std::ptrdiff_t>(view.width + 2) * (view.height + 2);
+  require(std::max(view.plane_stride, padded_plane) * channel_count <= std::numeric_limits<std::int32_t>::max(),
           ErrorCode::invalid_argument, what + " " + describe_size(view) + " is too large to index with 32 bits");
 }
 
@@ -81,6 +83,9 @@ void traverse_dense(const ValidForest& forest, ConstImageView<float> view, Image
           "leaves are " + describe_size(leaves) + " but the " + describe_size(view) + " view and " +
               std::to_string(forest.trees()) + " trees need " + std::to_string(view.width) + "x" +
               std::to_string(view.height) + "x" + std::to_string(forest.trees()));
+  // The simd kernel addresses a pixel's result in a leaf plane with a 32-bit offset.
+  require(leaves.row_stride * leaves.height <= std::numeric_limits<std::int32_t>::max(), ErrorCode::invalid_argument,
+          "leaf planes of " + describe_size(leaves) + " are too large to index with 32 bits");
   const Backend backend = select_backend(HotPath::arf, ctx);
   const trace::Scope scope("arf_dense", "kernel", to_string(backend));
   switch (backend) {

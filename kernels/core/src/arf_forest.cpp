@@ -49,6 +49,9 @@ void validate(const Forest& forest) {
   for (int t = 0; t < forest.trees(); ++t) {
     const std::int32_t first = forest.tree_first[t], end = forest.tree_first[t + 1];
     require(first < end, ErrorCode::invalid_argument, "forest tree " + std::to_string(t) + " has no nodes");
+    require(end - first <= max_tree_nodes, ErrorCode::invalid_argument,
+            "forest tree " + std::to_string(t) + " has " + std::to_string(end - first) + " nodes (at most " +
+                std::to_string(max_tree_nodes) + ")");
     for (std::int32_t i = first; i < end; ++i) validate_node(forest, t, static_cast<std::size_t>(i), end);
   }
 }

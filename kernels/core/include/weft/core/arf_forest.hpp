@@ -56,7 +56,12 @@ struct Forest {
   int trees() const { return tree_first.empty() ? 0 : static_cast<int>(tree_first.size()) - 1; }
 };
 
-// Throws weft::Error(invalid_argument) naming the first thing wrong: no trees, a tree without nodes,
+// The most nodes one tree may have: the simd backend packs a child's index within its tree into 27 bits
+// of a node word (a depth-20 tree has at most 2^21 − 1 nodes).
+inline constexpr std::int32_t max_tree_nodes = 1 << 27;
+
+// Throws weft::Error(invalid_argument) naming the first thing wrong: no trees, a tree without nodes or
+// with more than max_tree_nodes,
 // children outside their tree or not after their parent, an unknown test or channel, a viewpoint ≥
 // viewpoints, a non-finite offset or threshold. Every backend relies on a valid forest never to read out
 // of bounds or loop.
