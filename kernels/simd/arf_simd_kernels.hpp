@@ -105,7 +105,7 @@ Row halves_low(Row a, Row b) { return _mm256_permute2f128_ps(a, b, 0x20); }
 Row halves_high(Row a, Row b) { return _mm256_permute2f128_ps(a, b, 0x31); }
 #endif
 
-NodeFields fetch(const ArfPackedNode* nodes, Int node) {
+[[gnu::always_inline]] inline NodeFields fetch(const ArfPackedNode* nodes, Int node) {
   alignas(64) std::int32_t index[lanes];
   node.store_aligned(index);
   Row r[8], t[8], s[8];
@@ -132,7 +132,7 @@ NodeFields fetch(const ArfPackedNode* nodes, Int node) {
   return n;
 }
 #else
-NodeFields fetch(const ArfPackedNode* nodes, Int node) {
+[[gnu::always_inline]] inline NodeFields fetch(const ArfPackedNode* nodes, Int node) {
   const float* f = reinterpret_cast<const float*>(nodes);
   const Int base = node << 3;
   NodeFields n;
@@ -163,7 +163,7 @@ Int clamped(Float q, Float u, Float inverse_depth, Float limit) {
 
 // One step of every lane: the test at its node (seed 002 §IV-B), then the child f > threshold picks;
 // `leaf` tells the lanes whose child is a leaf.
-Int step(const Lanes& l, const ArfDensePlan& plan, IntMask& leaf) {
+[[gnu::always_inline]] inline Int step(const Lanes& l, const ArfDensePlan& plan, IntMask& leaf) {
   const NodeFields& n = l.n;
   const Int test = n.word & Int(3);
   const Int channel = (n.word >> arf_word_channel_shift) & Int(1);
@@ -192,7 +192,7 @@ Int step(const Lanes& l, const ArfDensePlan& plan, IntMask& leaf) {
 }
 
 // The lanes in `done` write their leaf (global index) to their pixel's result.
-void write_leaves(std::uint32_t done, Int child, Int out, std::int32_t tree_first, std::int32_t* leaves) {
+[[gnu::always_inline]] inline void write_leaves(std::uint32_t done, Int child, Int out, std::int32_t tree_first, std::int32_t* leaves) {
   alignas(64) std::int32_t c[lanes], o[lanes];
   child.store_aligned(c);
   out.store_aligned(o);
@@ -204,7 +204,7 @@ void write_leaves(std::uint32_t done, Int child, Int out, std::int32_t tree_firs
 
 // The lanes in `done` take the plan's next pixels at the root (node 0), in lane order; those left without
 // one become inactive.
-void refill(Lanes& l, std::uint32_t done, const ArfDensePlan& plan, int& next, int end) {
+[[gnu::always_inline]] inline void refill(Lanes& l, std::uint32_t done, const ArfDensePlan& plan, int& next, int end) {
   const int take = std::min(std::popcount(done), end - next);
 #if defined(__AVX512F__)
   const auto fill = static_cast<__mmask16>(_pdep_u32((1u << take) - 1u, done));
@@ -248,7 +248,8 @@ void refill(Lanes& l, std::uint32_t done, const ArfDensePlan& plan, int& next, i
 }
 
 // Vectors of lanes walked together: a step's gathers wait on memory, and independent vectors let the core
-// overlap them.
+// overlap them (2 measured as fast as 4 and faster than 1 on the contended 2-core EPYC; 4 interleaved
+// stage by stage, all probe gathers side by side, was no faster).
 constexpr int vectors_in_flight = 2;
 
 void dense_tree(const ArfPackedNode* nodes, std::int32_t tree_first, const ArfDensePlan& plan, int begin, int end,
