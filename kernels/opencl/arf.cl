@@ -29,10 +29,12 @@ int next_node(__global const float* nodes, const int i, __global const float* da
   const int left = as_int(n[7]);
   const int meta = as_int(n[8]);
   const int channel = (meta >> 8) & 0xFF;
+  const int test = meta & 0xFF;
+  // A probe the test does not use cannot change f (f3 reads p1, f1 p1 and p2): its load is skipped.
   const float a = probe(data, width, height, channel, qx[0], qy[0]);
-  const float b = probe(data, width, height, channel, qx[1], qy[1]);
-  const float c = probe(data, width, height, channel, qx[2], qy[2]);
-  return left + (test_value(meta & 0xFF, a, b, c) > n[6] ? 1 : 0);
+  const float b = test != 2 ? probe(data, width, height, channel, qx[1], qy[1]) : 0.0f;
+  const float c = test == 1 ? probe(data, width, height, channel, qx[2], qy[2]) : 0.0f;
+  return left + (test_value(test, a, b, c) > n[6] ? 1 : 0);
 }
 
 // One work-item per pixel, one tree per launch (tree-major: POCL runs a work-group's items one after

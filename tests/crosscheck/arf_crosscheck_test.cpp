@@ -57,6 +57,34 @@ TEST_P(ArfCrosscheck, DeepForestAgreesAtEveryThreadCount) {
   }
 }
 
+// Leaf planes inside a larger buffer (rows and planes further apart than the view's width and height),
+// with more threads than trees, so that trees are split into pixel chunks: every value the reference
+// writes, and nothing between the rows.
+TEST_P(ArfCrosscheck, StridedLeafPlanesAndSplitTreesAgree) {
+  harness::CaseRandom random(91);
+  harness::RandomForestShape shape;
+  shape.trees = 2;
+  shape.max_depth = 14;
+  shape.split_chance = 0.85;
+  shape.dense = true;
+  const arf::ValidForest forest(harness::random_forest(random, shape));
+  arf::GarmentBox box;
+  const Image<float> view = harness::random_view(random, 131, 53, box);
+  const Image<std::int32_t> expected = arf::traverse_dense(forest, view.view(), context(Backend::reference, 1));
+  const int row_stride = 131 + 7, plane_stride = row_stride * 53 + 5;
+  std::vector<std::int32_t> buffer(static_cast<std::size_t>(plane_stride) * 2, -7);
+  const ImageView<std::int32_t> leaves{buffer.data(), 131, 53, 2, row_stride, plane_stride};
+  arf::traverse_dense(forest, view.view(), leaves, context(GetParam(), 5));
+  for (int t = 0; t < 2; ++t) {
+    for (int y = 0; y < 53; ++y) {
+      for (int x = 0; x < 131; ++x) ASSERT_EQ(leaves.at(x, y, t), expected.at(x, y, t)) << x << "," << y << " tree " << t;
+      for (int x = 131; x < row_stride && y * row_stride + x < plane_stride; ++x) {
+        ASSERT_EQ(buffer[static_cast<std::size_t>(t * plane_stride + y * row_stride + x)], -7) << "row gap written";
+      }
+    }
+  }
+}
+
 // A trained forest's tests read every viewpoint; every subset of seen views must stop each tree at the same node.
 TEST_P(ArfCrosscheck, TrainedForestAgreesOnEverySeenSet) {
   harness::ArfDatasetOptions o;

@@ -142,6 +142,13 @@ TEST(ArfTraversal, BadInputIsAnError) {
   expect_error(ErrorCode::invalid_argument, [&] { arf::traverse_views(forest, views); });
   std::vector<arf::ViewInput> two(2);
   expect_error(ErrorCode::size_mismatch, [&] { arf::traverse_views(forest, two); });
+  // Leaf planes whose rows are too far apart for the simd kernel's 32-bit offsets: refused before any
+  // write, whichever backend runs (the view is never touched).
+  Image<std::int32_t> leaves(4, 4, 1);
+  ImageView<std::int32_t> far = leaves.view();
+  far.row_stride = std::ptrdiff_t{1} << 30;
+  far.plane_stride = far.row_stride * 4;
+  expect_error(ErrorCode::invalid_argument, [&] { arf::traverse_dense(forest, view.view(), far); });
 }
 
 TEST(ArfChannels, MeanCurvatureOfACylinder) {

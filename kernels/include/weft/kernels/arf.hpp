@@ -5,8 +5,9 @@
 // The function, exactly. A view is a two-plane float image: plane 0 depth in metres, plane 1 mean
 // curvature (Channel). A probe at (qx, qy) on channel c reads I_c(qx, qy) when 0 ≤ qx < width and
 // 0 ≤ qy < height and the value is not NaN, else background_depth_m or background_curvature. A node's test
-// f is PixelTest on its channel at probes p1, p2, p3 (all three computed, each test using the ones it
-// names), and traversal goes to left + 1 when f > threshold, else to left. Where the probes are:
+// f is PixelTest on its channel at probes p1, p2, p3 (each test using the ones it names; a backend may skip
+// reading the others, which cannot change f), and traversal goes to left + 1 when f > threshold, else to
+// left. Where the probes are:
 //
 //  - View mode: one sample per garment (the paper's unit of classification). Offsets are fractions of the
 //    garment's bounding box in the view the node names: qx = box.x + floor(ux · box.width), qy likewise.
@@ -53,8 +54,8 @@ std::vector<std::int32_t> traverse_views(const ValidForest& forest, std::span<co
 
 // Dense mode. leaves has the view's width and height and one plane per tree: plane t, pixel (x, y) is
 // the global index of the leaf tree t reaches from that pixel, or -1 where the pixel's depth is invalid.
-// Throws weft::Error: invalid_argument for an empty view or one without two planes, size_mismatch for
-// leaves of another shape.
+// Throws weft::Error: invalid_argument for an empty view or one without two planes, or a view or leaf
+// plane too large to index with 32 bits; size_mismatch for leaves of another shape.
 void traverse_dense(const ValidForest& forest, ConstImageView<float> view, ImageView<std::int32_t> leaves,
                     const ExecutionContext& ctx = {});
 Image<std::int32_t> traverse_dense(const ValidForest& forest, ConstImageView<float> view,
