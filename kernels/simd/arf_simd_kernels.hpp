@@ -52,9 +52,9 @@ std::uint32_t bits(IntMask m) {
 #endif
 }
 
-// Hardware gathers: xsimd 8.1 falls back to a scalar loop for every gather on these targets (a profile
-// showed its detail::gather taking 30 % of the dense traversal), so the intrinsics are called directly.
-// base[index] in the lanes of m, 0 in the others, whose loads are skipped.
+// base[index] in the lanes of m, 0 in the others, whose loads are skipped (measured faster than loading
+// every lane). xsimd 8.1 falls back to a scalar loop for every gather on these targets (a profile showed
+// its detail::gather taking 30 % of the dense traversal), so the intrinsics are called directly.
 Float gather_where(const float* base, Int index, IntMask m) {
 #if defined(__AVX512F__)
   return _mm512_mask_i32gather_ps(_mm512_setzero_ps(), static_cast<__mmask16>(m), index, base, 4);
@@ -96,7 +96,9 @@ Row halves_high(Row a, Row b) {
 }
 #else
 using Row = __m256;
-Row load_rows(const ArfPackedNode* nodes, const std::int32_t* index, int k) { return _mm256_loadu_ps(nodes[index[k]].u); }
+Row load_rows(const ArfPackedNode* nodes, const std::int32_t* index, int k) {
+  return _mm256_loadu_ps(nodes[index[k]].u);
+}
 Row unpack_low(Row a, Row b) { return _mm256_unpacklo_ps(a, b); }
 Row unpack_high(Row a, Row b) { return _mm256_unpackhi_ps(a, b); }
 template <int imm>
@@ -192,7 +194,8 @@ Int clamped(Float q, Float u, Float inverse_depth, Float limit) {
 }
 
 // The lanes in `done` write their leaf (global index) to their pixel's result.
-[[gnu::always_inline]] inline void write_leaves(std::uint32_t done, Int child, Int out, std::int32_t tree_first, std::int32_t* leaves) {
+[[gnu::always_inline]] inline void write_leaves(std::uint32_t done, Int child, Int out, std::int32_t tree_first,
+                                                std::int32_t* leaves) {
   alignas(64) std::int32_t c[lanes], o[lanes];
   child.store_aligned(c);
   out.store_aligned(o);

@@ -77,7 +77,9 @@ TEST_P(ArfCrosscheck, StridedLeafPlanesAndSplitTreesAgree) {
   arf::traverse_dense(forest, view.view(), leaves, context(GetParam(), 5));
   for (int t = 0; t < 2; ++t) {
     for (int y = 0; y < 53; ++y) {
-      for (int x = 0; x < 131; ++x) ASSERT_EQ(leaves.at(x, y, t), expected.at(x, y, t)) << x << "," << y << " tree " << t;
+      for (int x = 0; x < 131; ++x) {
+        ASSERT_EQ(leaves.at(x, y, t), expected.at(x, y, t)) << x << "," << y << " tree " << t;
+      }
       for (int x = 131; x < row_stride && y * row_stride + x < plane_stride; ++x) {
         ASSERT_EQ(buffer[static_cast<std::size_t>(t * plane_stride + y * row_stride + x)], -7) << "row gap written";
       }
