@@ -33,7 +33,15 @@ add_library(weft_engine
   src/arf_training.cpp
   src/mean_curvature.cpp
   src/garment_robot.cpp
-  src/robot_loop.cpp)
+  src/robot_loop.cpp
+  src/moore_contour.cpp
+  src/polyline_approximation.cpp
+  src/garment_segmentation.cpp
+  src/garment_outline.cpp
+  src/polygon_model.cpp
+  src/model_fit.cpp
+  src/fold_geometry.cpp
+  src/fold_plan.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
@@ -44,5 +52,7 @@ target_link_libraries(weft_engine PRIVATE ${OpenCV_LIBS})
 find_package(embree 3 REQUIRED)
 target_link_libraries(weft_engine PRIVATE embree OpenMP::OpenMP_CXX)
 weft_set_warnings(weft_engine)
+# Folding pose estimation: the table colour's Gaussian mixture by cv::ml::EM (garment_segmentation.cpp).
+target_link_libraries(weft_engine PRIVATE ${WEFT_OPENCV_ML})
 # Texture segmentation: Gabor filters (imgproc) and Felzenszwalb–Huttenlocher (ximgproc).
 target_link_libraries(weft_engine PRIVATE ${OpenCV_LIBS} ${WEFT_OPENCV_XIMGPROC})
