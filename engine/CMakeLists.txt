@@ -41,7 +41,8 @@ add_library(weft_engine
   src/polygon_model.cpp
   src/model_fit.cpp
   src/fold_geometry.cpp
-  src/fold_plan.cpp)
+  src/fold_plan.cpp
+  src/garment_folding.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

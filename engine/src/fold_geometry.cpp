@@ -103,4 +103,26 @@ std::vector<Eigen::Vector2d> fold_grasps(const std::vector<Eigen::Vector2d>& pol
   return grasps;
 }
 
+Eigen::Isometry2d rigid_alignment(const std::vector<Eigen::Vector2d>& from, const std::vector<Eigen::Vector2d>& to) {
+  require(from.size() == to.size() && from.size() >= 2, ErrorCode::invalid_argument,
+          "rigid alignment: needs at least 2 corresponding pairs");
+  Eigen::Vector2d a = Eigen::Vector2d::Zero(), b = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < from.size(); ++i) a += from[i], b += to[i];
+  a /= static_cast<double>(from.size()), b /= static_cast<double>(to.size());
+  double dot = 0, cross = 0;  // the best angle in closed form: atan2(Σ p × q, Σ p · q) over the centred pairs
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    const Eigen::Vector2d p = from[i] - a, q = to[i] - b;
+    dot += p.dot(q), cross += p.x() * q.y() - p.y() * q.x();
+  }
+  const Eigen::Rotation2Dd turn(std::atan2(cross, dot));
+  Eigen::Isometry2d motion = Eigen::Isometry2d::Identity();
+  motion.linear() = turn.toRotationMatrix();
+  motion.translation() = b - turn * a;
+  return motion;
+}
+
+FoldLine transformed(const FoldLine& line, const Eigen::Isometry2d& motion) {
+  return {motion * line.point, motion.linear() * line.direction, motion * line.flap};
+}
+
 }  // namespace weft::folding

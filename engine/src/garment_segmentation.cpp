@@ -122,9 +122,16 @@ Image<std::uint8_t> segment_garment(ConstImageView<std::uint8_t> rgb, ConstImage
   for (int y = 0; y < h; ++y) std::fill_n(&mask.at(0, y), w, std::uint8_t{0});
   if (!any_garment) return mask;
   if (any_background) {
-    cv::Mat bgd, fgd;
+    // GrabCut only where the trimap is not sure background, and a margin round it for its background model:
+    // the garment is a small part of the frame.
+    std::vector<cv::Point> open;
+    cv::findNonZero(trimap != cv::GC_BGD, open);
+    const cv::Rect box = (cv::boundingRect(open) + cv::Size(2 * params.margin_px, 2 * params.margin_px) -
+                          cv::Point(params.margin_px, params.margin_px)) & cv::Rect(0, 0, w, h);
+    cv::Mat part = trimap(box).clone(), bgd, fgd;
     cv::theRNG().state = 1;  // GrabCut's k-means initialization of its colour models
-    cv::grabCut(image, trimap, cv::Rect(), bgd, fgd, params.grabcut_iterations, cv::GC_INIT_WITH_MASK);
+    cv::grabCut(image(box).clone(), part, cv::Rect(), bgd, fgd, params.grabcut_iterations, cv::GC_INIT_WITH_MASK);
+    part.copyTo(trimap(box));
   }
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {

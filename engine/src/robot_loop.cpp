@@ -12,6 +12,7 @@
 #include "weft/core/error.hpp"
 #include "weft/core/trace.hpp"
 #include "weft/engine/arf_inference.hpp"
+#include "weft/engine/garment_folding.hpp"
 #include "weft/engine/mean_curvature.hpp"
 #include "weft/engine/table_plane.hpp"
 
@@ -20,7 +21,6 @@ namespace {
 
 constexpr double pi = 3.141592653589793;
 constexpr float held_above_table_m = 0.12f;  // a held garment is what stands this far above the table
-constexpr double corner_inset_m = 0.03;      // fold grasps are this far inside the laid garment's extent
 constexpr double jaws_across_sheet_rad = pi / 2;  // a regrasp closes the jaws across the hanging sheet
 
 double wall_ms_since(std::chrono::steady_clock::time_point start) {
@@ -32,12 +32,6 @@ struct Extent {
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   std::vector<Eigen::Vector2d> cloth;  // every cloth point seen on the table
   bool empty() const { return !(x1 > x0 && y1 > y0); }
-  // The seen cloth point nearest to `target`: a box corner may lie beside the garment.
-  Eigen::Vector2d nearest_cloth(const Eigen::Vector2d& target) const {
-    return *std::min_element(cloth.begin(), cloth.end(), [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-      return (a - target).squaredNorm() < (b - target).squaredNorm();
-    });
-  }
   Eigen::Vector2d centre() const { return {(x0 + x1) / 2, (y0 + y1) / 2}; }
 };
 
@@ -62,7 +56,7 @@ class LoopRun {
   bool lay_flat();
   Extent laid_extent();
   void spread(const Extent& extent);
-  void fold(int index, const Extent& extent);
+  void fold(const std::string& garment_type);
   bool holding_both() { return robot_.gripper(0).holding() && robot_.gripper(1).holding(); }
   void let_go();
 
@@ -72,6 +66,7 @@ class LoopRun {
   ExecutionContext ctx_;
   RobotLoopResult result_;
   TablePlane table_;
+  RgbdFrame before_laying_;  // the table without the laid garment: folding learns its colours from it
   int other_arm() const { return params_.pick_arm == 0 ? 1 : 0; }
 };
 
@@ -265,6 +260,7 @@ bool LoopRun::lay_flat() {
   const double apart = (robot_.arm(0).tool_pose().translation() - robot_.arm(1).tool_pose().translation()).norm();
   const double width = std::clamp(apart, 0.25, params_.max_stretch_width_m);
   bool laid = false;
+  before_laying_ = capture();
   robot_stage("robot_place_flat", [&] {
     for (int attempt = 0; attempt <= params_.max_motion_retries && !laid; ++attempt) {
       try {
@@ -312,32 +308,16 @@ void LoopRun::spread(const Extent& extent) {
   event("spreading step: a fixed stroke (contour analysis not implemented)");
 }
 
-// A g-fold about the extent's middle (seed 002 §VI places it from the matched polygonal model, which weft
-// does not have): even folds take the cloth nearest the near edge's corners across a line along x, odd ones the left edge's
-// across a line along y.
-void LoopRun::fold(int index, const Extent& e) {
-  const bool near_edge = index % 2 == 0;
-  const double in = corner_inset_m;
-  const Eigen::Vector2d a2 = e.nearest_cloth({e.x0 + in, e.y0 + in});
-  const Eigen::Vector2d b2 = e.nearest_cloth(near_edge ? Eigen::Vector2d(e.x1 - in, e.y0 + in) : Eigen::Vector2d(e.x0 + in, e.y1 - in));
-  const Eigen::Vector3d a(a2.x(), a2.y(), 0.01), b(b2.x(), b2.y(), 0.01);
-  robot_stage("robot_fold", [&] {
-    try {
-      const bool held_a = robot_.grasp_from_pile(0, a, 0.0, 0.03);
-      const bool held_b = robot_.grasp_from_pile(1, b, 0.0, 0.03);
-      if (held_a || held_b) {
-        robot_.fold(e.centre(), near_edge ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1));
-        ++result_.folds;
-        event("fold " + std::to_string(index + 1) + " done");
-      } else {
-        event("fold " + std::to_string(index + 1) + " skipped: neither corner grasp held cloth");
-      }
-    } catch (const Error& e2) {
-      ++result_.ik_interruptions;
-      event("fold " + std::to_string(index + 1) + " skipped (" + std::string(e2.what()) + ")");
-    }
-    let_go();
-  });
+// Seed 002 §VI: folding pose estimation, the type's folds, each checked by perception (garment_folding.hpp).
+void LoopRun::fold(const std::string& garment_type) {
+  FoldingHooks hooks;
+  hooks.capture = [&] { return capture(); };
+  hooks.event = [&](const std::string& what) { event(what); };
+  hooks.robot_stage = [&](const std::string& stage, const std::function<void()>& motions) { robot_stage(stage, motions); };
+  hooks.perception_ms = [&](const std::string& stage, double ms) { result_.perception_ms[stage].push_back(ms); };
+  const FoldingOutcome outcome = fold_laid_garment(robot_, garment_type, before_laying_, hooks);
+  result_.folds = outcome.succeeded;
+  event("folding: " + std::to_string(outcome.succeeded) + " of " + std::to_string(outcome.planned) + " folds confirmed");
 }
 
 RobotLoopResult LoopRun::run() {
@@ -372,11 +352,7 @@ RobotLoopResult LoopRun::stages() {
   }
   spread(laid);
   const std::string type = result_.garment_class.substr(0, result_.garment_class.find('/'));
-  for (int f = 0; f < folds_for(type); ++f) {
-    const Extent e = laid_extent();
-    if (e.empty()) break;
-    fold(f, e);
-  }
+  fold(type);
   result_.completed = true;
   return result_;
 }

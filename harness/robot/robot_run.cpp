@@ -105,11 +105,11 @@ std::vector<std::string> notes(const engine::RobotLoopResult& r, hw_emul::Workce
                 f.injected(hw_emul::Fault::ik_failure), r.frames_dropped, r.ik_interruptions, r.lost_garment);
   out.push_back(line);
   for (const auto& n : {median_note(r, "grasp_check", "grasp check (depth difference)"),
-                        median_note(r, "garment_extent", "laid garment's extent (stand-in for pose estimation)")}) {
+                        median_note(r, "garment_extent", "laid garment's extent (places the spreading stroke)")}) {
     if (!n.empty()) out.push_back(n);
   }
-  out.push_back("not implemented: spreading contour analysis (the stroke is fixed), folding pose estimation (folds "
-                "about the extent's middle), the search for a second desired grasp point (the pick point is kept)");
+  out.push_back("not implemented: spreading contour analysis (the stroke is fixed), the search for a second desired "
+                "grasp point (the pick point is kept)");
   for (const auto& e : r.events) {
     std::snprintf(line, sizeof line, "  [robot %7.1f s] %s", e.robot_time_s, e.what.c_str());
     out.push_back(line);

@@ -44,3 +44,5 @@ add_dependencies(regrasp_cli_test weft)
 weft_add_test(robot_cli_test LABEL pipeline SOURCES robot_cli_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
 target_compile_definitions(robot_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(robot_cli_test weft)
+# The folding stage on hw_emul: a towel laid flat, folded and checked by perception (≈ 10 s on an idle core).
+weft_add_test(garment_folding_test LABEL pipeline SOURCES garment_folding_test.cpp LIBRARIES weft_engine weft_hw_emul)

@@ -59,6 +59,11 @@ TEST(RobotCli, CompletesTheLoopChargesEachStageItsDurationsAndTraces) {
   EXPECT_GE(r.json["robot"]["pick_attempts"].get<int>(), 1);
   EXPECT_GE(r.json["robot"]["views"].get<int>(), 1);
   EXPECT_EQ(r.json["robot"]["spreading_steps"].get<int>(), 1);
+  // Folding pose estimation runs (seed 002 §VI) and every fold it counts was confirmed by perception.
+  EXPECT_NE(r.cli.output.find("folding pose: "), std::string::npos) << r.cli.output;
+  const std::string confirmed = std::to_string(r.json["robot"]["folds"].get<int>()) + " of ";
+  EXPECT_NE(r.cli.output.find("folding: " + confirmed), std::string::npos) << r.cli.output;
+  EXPECT_EQ(r.cli.output.find("folding pose estimation ("), std::string::npos);  // no longer "not implemented"
 
   // Each robot stage's simulated time is exactly what its clock entries charged.
   std::map<std::string, double> charged;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 namespace weft::folding {
@@ -31,5 +32,11 @@ std::vector<Eigen::Vector2d> fold_polygon(const std::vector<Eigen::Vector2d>& po
 // gravity). Empty when no vertex is on the flap's side.
 std::vector<Eigen::Vector2d> fold_grasps(const std::vector<Eigen::Vector2d>& polygon, const FoldLine& line,
                                          double min_share = 0.6);
+
+// The rotation and translation that best take `from` onto `to` (corresponding points, least squares: the 2D
+// Kabsch solution). Throws weft::Error for fewer than 2 pairs or different counts.
+Eigen::Isometry2d rigid_alignment(const std::vector<Eigen::Vector2d>& from, const std::vector<Eigen::Vector2d>& to);
+
+FoldLine transformed(const FoldLine& line, const Eigen::Isometry2d& motion);
 
 }  // namespace weft::folding

@@ -39,6 +39,7 @@ ColourMixture train_colour_mixture(ConstImageView<std::uint8_t> rgb, ConstImageV
 
 struct SegmentationParams {
   int grabcut_iterations = 4;
+  int margin_px = 24;  // GrabCut runs on the box round the pixels not sure background, this much wider
 };
 
 // The garment mask (0/255) of `rgb`: within `region` (non-zero pixels; the rest is background), pixels at

@@ -1,0 +1,69 @@
+// The folding stage on hw_emul's workcell (seed 002 §VI): a garment laid flat on the empty table is matched
+// by its polygonal model, folded by g-folds at the model's vertices, and each fold is confirmed by the
+// garment's new region overlapping the folded model (IoU ≥ 0.8). Fixed seeds.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "weft/engine/garment_folding.hpp"
+#include "weft/hw_emul/workcell.hpp"
+
+namespace weft {
+namespace {
+
+hw_emul::Garment laid_flat(hw_emul::GarmentType type, std::uint64_t seed, const Eigen::Vector3f& centre) {
+  hw_emul::Garment g = hw_emul::make_garment(type, seed);
+  Eigen::Vector3f lo = g.mesh.vertices[0], hi = lo;
+  for (const auto& v : g.mesh.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  // Front up (the garment frame's z out of the front is the world's up), its bottom lying lowest.
+  const Eigen::Vector3f shift = centre - Eigen::Vector3f((lo.x() + hi.x()) / 2, (lo.y() + hi.y()) / 2, lo.z() - 0.002f);
+  for (auto& v : g.mesh.vertices) v += shift;
+  return g;
+}
+
+struct Folded {
+  engine::FoldingOutcome outcome;
+  std::vector<std::string> events;
+  std::vector<double> pose_ms;
+};
+
+Folded fold(hw_emul::GarmentType type, const std::string& model, std::uint64_t seed) {
+  // The table without the garment: the same garment far off the camera's view.
+  hw_emul::Workcell empty({laid_flat(type, seed, {3.0f, 0, 0})});
+  const engine::RgbdFrame background = empty.table_camera().capture();
+  hw_emul::WorkcellOptions options;
+  options.seed = seed;
+  hw_emul::Workcell cell({laid_flat(type, seed, {0, 0.05f, 0})}, options);
+  cell.world().settle();
+  Folded out;
+  engine::FoldingHooks hooks;
+  hooks.capture = [&] { return cell.table_camera().capture(); };
+  hooks.event = [&](const std::string& e) { out.events.push_back(e); std::printf("  %s\n", e.c_str()); };
+  hooks.robot_stage = [](const std::string&, const std::function<void()>& motions) { motions(); };
+  hooks.perception_ms = [&](const std::string& stage, double ms) { if (stage == "folding_pose") out.pose_ms.push_back(ms); };
+  out.outcome = engine::fold_laid_garment(cell, model, background, hooks);
+  return out;
+}
+
+// The towel's first fold (far half over the near one) is confirmed; its second, across the folded half,
+// drags the four-layer stack in hw_emul's cloth (IoU ≈ 0.43 for this seed) and is reported as not folded.
+TEST(GarmentFolding, ATowelLaidFlatIsFoldedInHalfAndTheFoldConfirmed) {
+  const Folded f = fold(hw_emul::GarmentType::towel, "towel", 3);
+  EXPECT_EQ(f.outcome.planned, 2);
+  EXPECT_EQ(f.outcome.attempted, 2);
+  EXPECT_GE(f.outcome.succeeded, 1);
+  EXPECT_EQ(f.pose_ms.size(), 3u);  // before the first fold and after each
+  bool first_confirmed = false;
+  for (const std::string& e : f.events) first_confirmed |= e.rfind("fold 1: ", 0) == 0 && e.find(": folded") != std::string::npos;
+  EXPECT_TRUE(first_confirmed);
+}
+
+TEST(GarmentFolding, AnUnknownTypeEndsTheStageWithAnEvent) {
+  const Folded f = fold(hw_emul::GarmentType::towel, "cap", 3);
+  EXPECT_EQ(f.outcome.planned, 0);
+  ASSERT_FALSE(f.events.empty());
+  EXPECT_NE(f.events.back().find("no polygonal model"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace weft
