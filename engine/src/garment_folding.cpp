@@ -52,7 +52,7 @@ class FoldingRun {
     background_ = folding::train_colour_mixture(background.rgb.view(), table.view(), mixture);
   }
 
-  FoldingOutcome fold(const std::string& type);
+  void fold(const std::string& type, FoldingOutcome& outcome);  // outcome counts as it goes
 
  private:
   std::optional<PoseEstimate> estimate(const folding::PolygonModel& model);
@@ -135,13 +135,12 @@ bool FoldingRun::g_fold(const std::vector<Eigen::Vector2d>& grasps, const FoldLi
   return held;
 }
 
-FoldingOutcome FoldingRun::fold(const std::string& type) {
-  FoldingOutcome outcome;
+void FoldingRun::fold(const std::string& type, FoldingOutcome& outcome) {
   const folding::PolygonModel model = folding::polygon_model(type);
   std::optional<PoseEstimate> pose = estimate(model);
   if (!pose) {
     hooks_.event("folding: no garment contour on the table");
-    return outcome;
+    return;
   }
   std::vector<FoldLine> lines = folding::fold_lines(model, pose->fit);
   outcome.planned = static_cast<int>(lines.size());
@@ -184,7 +183,6 @@ FoldingOutcome FoldingRun::fold(const std::string& type) {
     shape = after->fit.vertices;
     pose = std::move(after);
   }
-  return outcome;
 }
 
 }  // namespace
@@ -201,8 +199,15 @@ FoldingOutcome fold_laid_garment(GarmentRobot& robot, const std::string& garment
     hooks.event("folding: no polygonal model of garment type '" + garment_type + "'");
     return {};
   }
-  FoldingRun run(robot, background, hooks, params);
-  return run.fold(garment_type);
+  FoldingOutcome outcome;
+  try {
+    FoldingRun run(robot, background, hooks, params);
+    run.fold(garment_type, outcome);
+  } catch (const Error& e) {
+    if (e.code() == ErrorCode::device_failure) throw;  // the camera, after the loop's retries: the loop's to handle
+    hooks.event(std::string("folding stopped: ") + e.what());  // e.g. no table in the background frame to learn from
+  }
+  return outcome;
 }
 
 }  // namespace weft::engine

@@ -42,8 +42,9 @@ struct FoldingOutcome {
 
 // Folds the garment of `garment_type` lying on the robot's table. `background` is a frame of the table
 // without the garment (before it was laid), which the table colour mixture is learned from. An unknown
-// type or a garment not found on the table ends the stage with an event, not an error; motions the robot
-// cannot make (weft::Error from it) skip that grasp or fold with an event.
+// type, a garment not found on the table or a perception step that cannot go on (weft::Error other than a
+// device failure) ends the stage with an event, not an error; motions the robot cannot make skip that grasp
+// or fold with an event. The camera's device failures propagate.
 FoldingOutcome fold_laid_garment(GarmentRobot& robot, const std::string& garment_type, const RgbdFrame& background,
                                  const FoldingHooks& hooks, const FoldingParams& params = {});
 
