@@ -159,7 +159,10 @@ void FoldingRun::fold(const std::string& type, FoldingOutcome& outcome) {
     hooks_.robot_stage("robot_fold", [&] { done = g_fold(grasps, lines[k], pose->frame); });
     outcome.attempted += done;
     std::vector<std::string> names;
-    for (std::size_t v = 0; v < predicted.size(); ++v) names.push_back("v" + std::to_string(v + 1));
+    for (std::size_t v = 0; v < predicted.size(); ++v) {
+      std::string vertex = "v";  // (appended, not "v" + …: GCC 12 warns falsely on that, -Wrestrict)
+      names.push_back(vertex += std::to_string(v + 1));
+    }
     const folding::PolygonModel folded = folding::model_from_shape(type + " folded " + std::to_string(k + 1), names, predicted,
                                                                    model.angle_sd_rad[0], model.length_sd[0] / model.length_mean[0]);
     std::optional<PoseEstimate> after = estimate(folded);

@@ -15,6 +15,7 @@
 #include "weft/engine/moore_contour.hpp"
 #include "weft/engine/polygon_model.hpp"
 #include "weft/engine/polyline_approximation.hpp"
+#include "weft/engine/robot_loop.hpp"
 
 namespace weft::folding {
 namespace {
@@ -195,6 +196,15 @@ TEST(FoldPlan, ATShirtsSidesThenBottomFoldToAQuarterOfItsWidth) {
   // over the left side, whose sleeve lies beneath).
   EXPECT_NEAR(hi.x() - lo.x(), 0.30, 0.01);
   EXPECT_NEAR(hi.y() - lo.y(), 0.36, 0.02);  // half its 0.72 m length
+}
+
+TEST(FoldPlan, EveryTypeHasTheFoldCountOfSectionVIIB) {
+  for (const char* type : {"towel", "tshirt", "shirt", "shorts", "trousers"}) {
+    const PolygonModel model = polygon_model(type);
+    ModelFit fit;
+    fit.vertices = model.shape;
+    EXPECT_EQ(static_cast<int>(fold_lines(model, fit).size()), engine::folds_for(type)) << type;
+  }
 }
 
 TEST(GarmentSegmentation, SeparatesAGarmentFromANoisyTable) {

@@ -43,9 +43,9 @@ Eigen::Vector2d table_pixel(const TableCamera& camera, const Eigen::Vector2d& po
 // The pixels of `frame` on the table (a finite height within the params' range), 0/255.
 Image<std::uint8_t> on_table(const engine::RgbdFrame& frame, const engine::TablePlane& plane, const OutlineParams& params = {});
 
-// Segments `frame` against the `background` colours and traces and simplifies the garment contour. A
-// polygon is empty when the region has fewer contour pixels than N. Throws weft::Error for mismatched
-// frame sizes.
+// Segments `frame` against the `background` colours and traces and simplifies the garment contour. The
+// polygon is empty when fewer than max(N, max_samples / 4) contour pixels meet the table (no garment, or a
+// speck). Throws weft::Error for mismatched frame sizes.
 GarmentOutline garment_outline(const engine::RgbdFrame& frame, const ColourMixture& background, const TableCamera& camera,
                                const OutlineParams& params = {});
 
