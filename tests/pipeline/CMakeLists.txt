@@ -46,3 +46,5 @@ target_compile_definitions(robot_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>"
 add_dependencies(robot_cli_test weft)
 # ARF on hw_emul's rendered hanging garments: data, determinism, training and scoring (issue 8 part 4).
 weft_add_test(arf_hw_emul_test LABEL pipeline SOURCES arf_hw_emul_test.cpp LIBRARIES weft_harness)
+# The folding stage on hw_emul: a towel laid flat, folded and checked by perception (≈ 10 s on an idle core).
+weft_add_test(garment_folding_test LABEL pipeline SOURCES garment_folding_test.cpp LIBRARIES weft_engine weft_hw_emul)
