@@ -1,6 +1,7 @@
 # harness/: cross-checks, benchmark suites and their reports (weft_harness), and the `weft` CLI.
 add_library(weft_harness
   check/check.cpp
+  check/check_support.cpp
   check/integral_check.cpp
   check/finddd_cases.cpp
   check/finddd_check.cpp

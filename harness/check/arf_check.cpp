@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "check_support.hpp"
 #include "weft/core/error.hpp"
 #include "weft/harness/arf_cases.hpp"
 #include "weft/harness/check.hpp"
@@ -25,50 +26,32 @@ struct Outcome {
   std::optional<ErrorCode> error;
 };
 
-ExecutionContext context(Backend backend, int threads) {
-  ExecutionContext ctx;
-  ctx.backend = backend;
-  ctx.threads = threads;
-  return ctx;
-}
-
 Outcome run_views(const arf::ValidForest& forest, const std::vector<arf::ViewInput>& views, Backend backend,
                   int threads) {
   Outcome o;
-  try {
-    o.nodes = arf::traverse_views(forest, views, context(backend, threads));
-  } catch (const Error& e) {
-    o.error = e.code();
-  }
+  o.error = error_of([&] { o.nodes = arf::traverse_views(forest, views, check_context(backend, threads)); });
   return o;
 }
 
 Outcome run_dense(const arf::ValidForest& forest, ConstImageView<float> view, Backend backend, int threads) {
   Outcome o;
-  try {
-    const Image<std::int32_t> leaves = arf::traverse_dense(forest, view, context(backend, threads));
+  o.error = error_of([&] {
+    const Image<std::int32_t> leaves = arf::traverse_dense(forest, view, check_context(backend, threads));
     o.nodes.assign(leaves.data(), leaves.data() + leaves.view().pixel_count() * leaves.planes());
-  } catch (const Error& e) {
-    o.error = e.code();
-  }
+  });
   return o;
 }
 
 void compare(const Outcome& expected, const Outcome& actual, CheckResult& result, const std::string& where) {
-  if (expected.error != actual.error || expected.nodes.size() != actual.nodes.size()) {
-    if (result.passed) result.failure = where + ": error outcome or result size differs from the reference";
-    result.passed = false;
-    return;
+  if (!compare_error_outcome(expected.error, actual.error, result, where)) return;
+  if (expected.nodes.size() != actual.nodes.size()) {
+    return fail(result, where + ": result size differs from the reference");
   }
   for (std::size_t i = 0; i < expected.nodes.size(); ++i) {
     if (expected.nodes[i] == actual.nodes[i]) continue;
     result.max_abs_error = std::max(result.max_abs_error, 1.0);
-    if (result.passed) {
-      result.failure = where + ": result " + std::to_string(i) + " is node " + std::to_string(actual.nodes[i]) +
-                       ", reference " + std::to_string(expected.nodes[i]);
-    }
-    result.passed = false;
-    return;
+    return fail(result, where + ": result " + std::to_string(i) + " is node " + std::to_string(actual.nodes[i]) +
+                            ", reference " + std::to_string(expected.nodes[i]));
   }
 }
 
@@ -80,7 +63,7 @@ CaseSize dense_size(CaseSize size) {
 }
 
 void check_case(Backend backend, const CheckOptions& options, int index, CheckResult& result) {
-  CaseRandom random(options.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(index));
+  CaseRandom random(case_seed(options, index));
   const CaseSize size = dense_size(case_size(random, index));
   RandomForestShape shape;
   shape.trees = static_cast<int>(random.integer(1, 12));
@@ -98,8 +81,8 @@ void check_case(Backend backend, const CheckOptions& options, int index, CheckRe
     arf::GarmentBox unused;
     const Image<float> view = random_view(random, size.width, size.height, unused);
     const Outcome expected = run_dense(forest, view.view(), Backend::reference, 1);
-    for (int threads : {options.threads, 1 + index % 3}) {
-      compare(expected, run_dense(forest, view.view(), backend, threads), result, where + " threads " + std::to_string(threads));
+    for (int threads : thread_counts(options, index)) {
+      compare(expected, run_dense(forest, view.view(), backend, threads), result, with_threads(where, threads));
     }
     return;
   }
@@ -114,23 +97,16 @@ void check_case(Backend backend, const CheckOptions& options, int index, CheckRe
     if (v == 0 || random.chance(0.6)) views[v] = {images.back().view(), box};
   }
   const Outcome expected = run_views(forest, views, Backend::reference, 1);
-  for (int threads : {options.threads, 1 + index % 3}) {
-    compare(expected, run_views(forest, views, backend, threads), result, where + " threads " + std::to_string(threads));
+  for (int threads : thread_counts(options, index)) {
+    compare(expected, run_views(forest, views, backend, threads), result, with_threads(where, threads));
   }
 }
 
 }  // namespace
 
 CheckResult check_arf(Backend backend, const CheckOptions& options) {
-  CheckResult result;
-  result.hot_path = HotPath::arf;
-  result.backend = backend;
-  result.tolerance = "bit-exact (node index per tree, per view set or per pixel)";
-  for (int index = 0; index < options.cases; ++index) {
-    check_case(backend, options, index, result);
-    ++result.cases;
-  }
-  return result;
+  return check_cases(HotPath::arf, backend, options, "bit-exact (node index per tree, per view set or per pixel)",
+                     check_case);
 }
 
 }  // namespace weft::harness

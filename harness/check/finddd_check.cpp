@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "check_support.hpp"
 #include "weft/core/error.hpp"
 #include "weft/harness/check.hpp"
 #include "weft/harness/finddd_cases.hpp"
@@ -66,33 +67,33 @@ void append_compact(const finddd::CompactDescriptorImage& d, Outcome& o) {
   }
 }
 
-Outcome run(const FindddCase& c, const Query& q, Backend backend, int threads) {
-  ExecutionContext ctx;
-  ctx.backend = backend;
-  ctx.threads = threads;
-  try {
-    switch (q.mode) {
-      case Mode::dense: {
-        Outcome o = flatten(finddd::compute_dense(c.normals.view(), c.params, ctx));
-        append_compact(finddd::compute_dense_compact(c.normals.view(), c.params, ctx), o);
-        return o;
-      }
-      case Mode::box: {
-        Outcome o = flatten(finddd::compute_in_box(c.normals.view(), q.box, c.params, ctx));
-        append_compact(finddd::compute_in_box_compact(c.normals.view(), q.box, c.params, ctx), o);
-        return o;
-      }
-      case Mode::points: {
-        finddd::PointDescriptors p = finddd::compute_at_points(c.normals.view(), q.points, c.params, ctx);
-        return {std::move(p.values), std::move(p.valid), {}, std::nullopt};
-      }
+// The outcome of a call that returns; a weft::Error propagates.
+Outcome outcome_of(const FindddCase& c, const Query& q, const ExecutionContext& ctx) {
+  switch (q.mode) {
+    case Mode::dense: {
+      Outcome o = flatten(finddd::compute_dense(c.normals.view(), c.params, ctx));
+      append_compact(finddd::compute_dense_compact(c.normals.view(), c.params, ctx), o);
+      return o;
     }
-  } catch (const Error& e) {
-    Outcome failed;
-    failed.error = e.code();
-    return failed;
+    case Mode::box: {
+      Outcome o = flatten(finddd::compute_in_box(c.normals.view(), q.box, c.params, ctx));
+      append_compact(finddd::compute_in_box_compact(c.normals.view(), q.box, c.params, ctx), o);
+      return o;
+    }
+    case Mode::points: {
+      finddd::PointDescriptors p = finddd::compute_at_points(c.normals.view(), q.points, c.params, ctx);
+      return {std::move(p.values), std::move(p.valid), {}, std::nullopt};
+    }
   }
   return {};
+}
+
+// A call that throws leaves no values, only its error.
+Outcome run(const FindddCase& c, const Query& q, Backend backend, int threads) {
+  Outcome o;
+  const std::optional<ErrorCode> error = error_of([&] { o = outcome_of(c, q, check_context(backend, threads)); });
+  if (error) o.error = error;
+  return o;
 }
 
 bool same_value(float a, float b) {
@@ -101,19 +102,16 @@ bool same_value(float a, float b) {
 
 void compare(const Outcome& expected, const Outcome& actual, int length, CheckResult& result,
              const std::string& where) {
-  const auto fail = [&](const std::string& why) {
-    if (result.passed) result.failure = where + ": " + why;
-    result.passed = false;
-  };
-  if (expected.error != actual.error) return fail("error outcome differs from the reference");
+  const auto fail_here = [&](const std::string& why) { fail(result, where + ": " + why); };
+  if (!compare_error_outcome(expected.error, actual.error, result, where)) return;
   if (expected.values.size() != actual.values.size() || expected.valid != actual.valid) {
-    return fail("validity mask differs from the reference");
+    return fail_here("validity mask differs from the reference");
   }
   if (expected.compact != actual.compact) {
     const auto [e, a] = std::mismatch(expected.compact.begin(), expected.compact.end(), actual.compact.begin(),
                                       actual.compact.end());
     const std::size_t at = static_cast<std::size_t>(e - expected.compact.begin());
-    return fail("compact output differs from the reference at pixel " + std::to_string(at / (length + 1)) +
+    return fail_here("compact output differs from the reference at pixel " + std::to_string(at / (length + 1)) +
                 " entry " + std::to_string(at % (length + 1)) + " (entry " + std::to_string(length) + " is the mask)" +
                 (a == actual.compact.end() || e == expected.compact.end() ? std::string(", sizes differ")
                                            : ": " + std::to_string(*a) + " vs " + std::to_string(*e)));
@@ -124,33 +122,27 @@ void compare(const Outcome& expected, const Outcome& actual, int length, CheckRe
     const double abs_error = std::isnan(e) || std::isnan(a) ? INFINITY : std::abs(double(a) - double(e));
     result.max_abs_error = std::max(result.max_abs_error, abs_error);
     if (e != 0) result.max_rel_error = std::max(result.max_rel_error, abs_error / std::abs(double(e)));
-    fail("pixel " + std::to_string(i / length) + " value " + std::to_string(i % length) + " = " +
+    fail_here("pixel " + std::to_string(i / length) + " value " + std::to_string(i % length) + " = " +
          std::to_string(a) + ", reference " + std::to_string(e));
+  }
+}
+
+void check_case(Backend backend, const CheckOptions& options, int index, CheckResult& result) {
+  CaseRandom random(case_seed(options, index) + 0xF1DDDULL);
+  const FindddCase c = random_finddd_case(random, index);
+  const Query q = random_query(random, index, c.normals);
+  const char* mode = q.mode == Mode::dense ? "dense" : q.mode == Mode::box ? "box" : "points";
+  const std::string where = case_where(index, c.description + ", " + mode);
+  const Outcome expected = run(c, q, Backend::reference, 1);
+  for (int threads : thread_counts(options, index)) {
+    compare(expected, run(c, q, backend, threads), c.params.descriptor_length(), result, with_threads(where, threads));
   }
 }
 
 }  // namespace
 
 CheckResult check_finddd(Backend backend, const CheckOptions& options) {
-  CheckResult result;
-  result.hot_path = HotPath::finddd;
-  result.backend = backend;
-  result.tolerance = "bit-exact, f32 + u8";
-  for (int index = 0; index < options.cases; ++index) {
-    CaseRandom random(options.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(index) + 0xF1DDDULL);
-    const FindddCase c = random_finddd_case(random, index);
-    const Query q = random_query(random, index, c.normals);
-    const char* mode = q.mode == Mode::dense ? "dense" : q.mode == Mode::box ? "box" : "points";
-    const std::string where = "case " + std::to_string(index) + " (" + c.description + ", " + mode + ")";
-    const Outcome expected = run(c, q, Backend::reference, 1);
-    // The same backend at two thread counts: sharing the rows differently must not change a bit.
-    for (int threads : {options.threads, 1 + index % 3}) {
-      compare(expected, run(c, q, backend, threads), c.params.descriptor_length(), result,
-              where + " threads " + std::to_string(threads));
-    }
-    ++result.cases;
-  }
-  return result;
+  return check_cases(HotPath::finddd, backend, options, "bit-exact, f32 + u8", check_case);
 }
 
 }  // namespace weft::harness

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "check_support.hpp"
 #include "weft/core/error.hpp"
 #include "weft/harness/check.hpp"
 #include "weft/harness/icp_cases.hpp"
@@ -22,27 +23,16 @@ struct Outcome {
 };
 
 Outcome run(const IcpCase& input, Backend backend, int threads) {
-  ExecutionContext ctx;
-  ctx.backend = backend;
-  ctx.threads = threads;
+  const ExecutionContext ctx = check_context(backend, threads);
   Outcome outcome;
-  try {
-    icp::correspond(input.field, input.source, input.transform, outcome.c, ctx);
-  } catch (const Error& e) {
-    outcome.error = e.code();
-  }
+  outcome.error = error_of([&] { icp::correspond(input.field, input.source, input.transform, outcome.c, ctx); });
   return outcome;
 }
 
 bool same_float(float a, float b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
-void fail(CheckResult& result, const std::string& message) {
-  if (result.passed) result.failure = message;
-  result.passed = false;
-}
-
 void compare(const Outcome& expected, const Outcome& actual, CheckResult& result, const std::string& where) {
-  if (expected.error != actual.error) return fail(result, where + ": error outcome differs from the reference");
+  if (!compare_error_outcome(expected.error, actual.error, result, where)) return;
   const icp::Correspondences& e = expected.c;
   const icp::Correspondences& a = actual.c;
   if (a.grid_point.size() != e.grid_point.size()) return fail(result, where + ": wrong number of correspondences");
@@ -65,24 +55,21 @@ void compare(const Outcome& expected, const Outcome& actual, CheckResult& result
   }
 }
 
+void check_case(Backend backend, const CheckOptions& options, int index, CheckResult& result) {
+  CaseRandom random(case_seed(options, index));
+  const IcpCase input = random_icp_case(random, index);
+  const std::string where = case_where(index, input.description);
+  const Outcome expected = run(input, Backend::reference, 1);
+  for (int threads : thread_counts(options, index)) {
+    compare(expected, run(input, backend, threads), result, with_threads(where, threads));
+  }
+}
+
 }  // namespace
 
 CheckResult check_icp(Backend backend, const CheckOptions& options) {
-  CheckResult result;
-  result.hot_path = HotPath::icp;
-  result.backend = backend;
-  result.tolerance = "grid point and closest point bit-exact, distance <= 2 ulp";
-  for (int index = 0; index < options.cases; ++index) {
-    CaseRandom random(options.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(index));
-    const IcpCase input = random_icp_case(random, index);
-    const std::string where = "case " + std::to_string(index) + " (" + input.description + ")";
-    const Outcome expected = run(input, Backend::reference, 1);
-    for (int threads : {options.threads, 1 + index % 3}) {
-      compare(expected, run(input, backend, threads), result, where + " threads " + std::to_string(threads));
-    }
-    ++result.cases;
-  }
-  return result;
+  return check_cases(HotPath::icp, backend, options, "grid point and closest point bit-exact, distance <= 2 ulp",
+                     check_case);
 }
 
 }  // namespace weft::harness

@@ -9,6 +9,7 @@
 #include <string>
 #include <type_traits>
 
+#include "check_support.hpp"
 #include "weft/core/error.hpp"
 #include "weft/harness/check.hpp"
 #include "weft/harness/random_cases.hpp"
@@ -82,15 +83,9 @@ bool same_bits(Sum a, Sum b) {
 // Runs one backend; an exception is part of the outcome (an overflow must be refused by every backend).
 template <class In, class Sum>
 std::optional<Image<Sum>> run(ConstImageView<In> src, Backend backend, int threads, std::optional<ErrorCode>& error) {
-  ExecutionContext ctx;
-  ctx.backend = backend;
-  ctx.threads = threads;
-  try {
-    return integral::compute<Sum>(src, ctx);
-  } catch (const Error& e) {
-    error = e.code();
-    return std::nullopt;
-  }
+  std::optional<Image<Sum>> table;
+  error = error_of([&] { table = integral::compute<Sum>(src, check_context(backend, threads)); });
+  return table;
 }
 
 template <class In, class Sum>
@@ -104,36 +99,26 @@ void compare(const Image<Sum>& expected, const Image<Sum>& actual, CheckResult& 
         const double abs_error = std::abs(static_cast<double>(a) - static_cast<double>(e));
         result.max_abs_error = std::max(result.max_abs_error, abs_error);
         if (e != Sum{0}) result.max_rel_error = std::max(result.max_rel_error, abs_error / std::abs(static_cast<double>(e)));
-        if (result.passed) {
-          result.passed = false;
-          result.failure = where + ": table(" + std::to_string(x) + "," + std::to_string(y) + "," +
-                           std::to_string(p) + ") = " + std::to_string(a) + ", reference " + std::to_string(e);
-        }
+        fail(result, where + ": table(" + std::to_string(x) + "," + std::to_string(y) + "," + std::to_string(p) +
+                         ") = " + std::to_string(a) + ", reference " + std::to_string(e));
       }
     }
   }
 }
 
 template <class In, class Sum>
-void check_case(Backend backend, const CheckOptions& options, int index, const char* types, CheckResult& result) {
-  CaseRandom random(options.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(index));
+void check_typed_case(Backend backend, const CheckOptions& options, int index, const char* types, CheckResult& result) {
+  CaseRandom random(case_seed(options, index));
   const CaseInput<In> input = make_input<In>(random, index);
-  const std::string where = "case " + std::to_string(index) + " (" + types + " " + input.description + ")";
+  const std::string where = case_where(index, std::string(types) + " " + input.description);
 
   std::optional<ErrorCode> reference_error;
   const auto expected = run<In, Sum>(input.view, Backend::reference, 1, reference_error);
-  // The same backend at two thread counts: the result must not depend on how the work was shared.
-  const int first_threads = options.threads;
-  const int second_threads = 1 + index % 3;
-  for (int threads : {first_threads, second_threads}) {
+  for (int threads : thread_counts(options, index)) {
     std::optional<ErrorCode> error;
     const auto actual = run<In, Sum>(input.view, backend, threads, error);
-    if (error != reference_error) {
-      result.passed = false;
-      if (result.failure.empty()) result.failure = where + ": error outcome differs from the reference";
-      return;
-    }
-    if (expected && actual) compare<In, Sum>(*expected, *actual, result, where + " threads " + std::to_string(threads));
+    if (!compare_error_outcome(reference_error, error, result, where)) return;
+    if (expected && actual) compare<In, Sum>(*expected, *actual, result, with_threads(where, threads));
   }
 }
 
@@ -142,24 +127,21 @@ struct TypePair {
   CaseFunction run;
   const char* name;
 };
-#define WEFT_TYPE_PAIR(In, Sum) TypePair{&check_case<In, Sum>, #In "->" #Sum},
+#define WEFT_TYPE_PAIR(In, Sum) TypePair{&check_typed_case<In, Sum>, #In "->" #Sum},
 constexpr TypePair type_pairs[] = {WEFT_INTEGRAL_TYPE_PAIRS(WEFT_TYPE_PAIR)};
 #undef WEFT_TYPE_PAIR
+
+// Case i checks type pair i mod the number of pairs.
+void check_case(Backend backend, const CheckOptions& options, int index, CheckResult& result) {
+  constexpr int pair_count = sizeof(type_pairs) / sizeof(type_pairs[0]);
+  const TypePair& pair = type_pairs[index % pair_count];
+  pair.run(backend, options, index, pair.name, result);
+}
 
 }  // namespace
 
 CheckResult check_integral(Backend backend, const CheckOptions& options) {
-  CheckResult result;
-  result.hot_path = HotPath::integral;
-  result.backend = backend;
-  result.tolerance = "bit-exact";
-  constexpr int pair_count = sizeof(type_pairs) / sizeof(type_pairs[0]);
-  for (int index = 0; index < options.cases; ++index) {
-    const TypePair& pair = type_pairs[index % pair_count];
-    pair.run(backend, options, index, pair.name, result);
-    ++result.cases;
-  }
-  return result;
+  return check_cases(HotPath::integral, backend, options, "bit-exact", check_case);
 }
 
 }  // namespace weft::harness

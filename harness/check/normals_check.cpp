@@ -16,11 +16,13 @@
 // the camera may go either way within those errors, so such normals are compared up to sign.
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
 #include <string>
 
+#include "check_support.hpp"
 #include "weft/core/error.hpp"
 #include "weft/harness/check.hpp"
 #include "weft/harness/normal_cases.hpp"
@@ -114,20 +116,9 @@ std::string describe(const Eigen::Vector3d& n) {
 }
 
 std::optional<Image<float>> run(const NormalCase& c, Backend backend, int threads, std::optional<ErrorCode>& error) {
-  ExecutionContext ctx;
-  ctx.backend = backend;
-  ctx.threads = threads;
-  try {
-    return normals::compute(c.cloud, c.params, ctx);
-  } catch (const Error& e) {
-    error = e.code();
-    return std::nullopt;
-  }
-}
-
-void fail(CheckResult& result, const std::string& message) {
-  if (result.passed) result.failure = message;
-  result.passed = false;
+  std::optional<Image<float>> normal_planes;
+  error = error_of([&] { normal_planes = normals::compute(c.cloud, c.params, check_context(backend, threads)); });
+  return normal_planes;
 }
 
 // Per-case tallies for the typical-error rule.
@@ -171,14 +162,17 @@ void compare_pixel(const NormalCase& c, const Image<float>& expected, const Imag
 }
 
 void check_case(Backend backend, const CheckOptions& options, int index, CheckResult& result) {
-  CaseRandom random(options.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(index) * 7919U);
+  // The index is spread by a prime rather than case_seed's unit step, as this checker always has, so that
+  // its cases stay the ones it has always checked.
+  CaseRandom random(case_seed(options, 0) + static_cast<std::uint64_t>(index) * 7919U);
   const NormalCase c = random_normal_case(random, index);
-  const std::string where = "case " + std::to_string(index) + " (" + c.description + ")";
+  const std::string where = case_where(index, c.description);
+  const std::array<int, 2> threads = thread_counts(options, index);
   std::optional<ErrorCode> reference_error;
   const auto expected = run(c, Backend::reference, 1, reference_error);
   std::optional<ErrorCode> error;
-  const auto actual = run(c, backend, options.threads, error);
-  if (error != reference_error) return fail(result, where + ": error outcome differs from the reference");
+  const auto actual = run(c, backend, threads[0], error);
+  if (!compare_error_outcome(reference_error, error, result, where)) return;
   if (!expected) return;
   const Image<std::int32_t> sides = reference::normal_window_sides(c.cloud, c.params);
   CaseTally tally;
@@ -194,7 +188,7 @@ void check_case(Backend backend, const CheckOptions& options, int index, CheckRe
   }
   // Another thread count must give the same bits: bands and schedules never depend on it.
   std::optional<ErrorCode> second_error;
-  const auto second = run(c, backend, 1 + index % 3, second_error);
+  const auto second = run(c, backend, threads[1], second_error);
   if (!second || !(*second == *actual)) {
     // NaN ≠ NaN, so compare bit patterns through the mask and values.
     for (std::size_t i = 0; second && i < actual->view().pixel_count() * normals::normal_planes; ++i) {
@@ -209,16 +203,10 @@ void check_case(Backend backend, const CheckOptions& options, int index, CheckRe
 }  // namespace
 
 CheckResult check_normals(Backend backend, const CheckOptions& options) {
-  CheckResult result;
-  result.hot_path = HotPath::normals;
-  result.backend = backend;
-  result.tolerance = "same mask; angle ≤ 0.01° + 2E/(λ1−λ0) (covariance) or 0.01° + 8ε·Σ|Δq|/|G|/sin "
-                     "(gradient), 99% ≤ 0.05°; max abs = worst angle (°), max rel = worst curvature |Δ|";
-  for (int index = 0; index < options.cases; ++index) {
-    check_case(backend, options, index, result);
-    ++result.cases;
-  }
-  return result;
+  return check_cases(HotPath::normals, backend, options,
+                     "same mask; angle ≤ 0.01° + 2E/(λ1−λ0) (covariance) or 0.01° + 8ε·Σ|Δq|/|G|/sin "
+                     "(gradient), 99% ≤ 0.05°; max abs = worst angle (°), max rel = worst curvature |Δ|",
+                     check_case);
 }
 
 }  // namespace weft::harness

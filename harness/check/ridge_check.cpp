@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "check_support.hpp"
 #include "weft/core/error.hpp"
 #include "weft/harness/check.hpp"
 #include "weft/harness/ridge_cases.hpp"
@@ -23,28 +24,19 @@ struct Outcome {
 };
 
 Outcome run(const HeightCase& input, Backend backend, int threads) {
-  ExecutionContext ctx;
-  ctx.backend = backend;
-  ctx.threads = threads;
+  const ExecutionContext ctx = check_context(backend, threads);
   Outcome outcome;
-  try {
+  outcome.error = error_of([&] {
     outcome.maps = ridge::filter(input.view, ridge::Params{input.sigmas}, ctx);
     outcome.ridges = ridge::suppress_non_maxima(outcome.maps.view());
     outcome.points = ridge::prune(outcome.maps.view(), outcome.ridges.view());
-  } catch (const Error& e) {
-    outcome.error = e.code();
-  }
+  });
   return outcome;
 }
 
 const char* plane_name(int plane) {
   static const char* names[] = {"response", "normal_x", "normal_y", "sigma"};
   return names[plane];
-}
-
-void fail(CheckResult& result, const std::string& why) {
-  if (result.passed) result.failure = why;
-  result.passed = false;
 }
 
 void compare_maps(const Image<float>& e, const Image<float>& a, CheckResult& result, const std::string& where) {
@@ -70,7 +62,7 @@ bool same_points(const std::vector<ridge::RidgePoint>& a, const std::vector<ridg
 }
 
 void compare(const Outcome& expected, const Outcome& actual, CheckResult& result, const std::string& where) {
-  if (expected.error != actual.error) return fail(result, where + ": error outcome differs from the reference");
+  if (!compare_error_outcome(expected.error, actual.error, result, where)) return;
   if (expected.error) return;
   compare_maps(expected.maps, actual.maps, result, where);
   if (!(expected.ridges == actual.ridges)) fail(result, where + ": non-maxima suppression differs from the reference");
@@ -81,28 +73,20 @@ void compare(const Outcome& expected, const Outcome& actual, CheckResult& result
 }
 
 void check_case(Backend backend, const CheckOptions& options, int index, CheckResult& result) {
-  CaseRandom random(options.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(index));
+  CaseRandom random(case_seed(options, index));
   const HeightCase input = random_height_case(random, case_size(random, index));
-  const std::string where = "case " + std::to_string(index) + " (" + input.description + ")";
+  const std::string where = case_where(index, input.description);
   const Outcome expected = run(input, Backend::reference, 1);
-  // The same backend at two thread counts: the result must not depend on how the rows were shared.
-  for (int threads : {options.threads, 1 + index % 3}) {
-    compare(expected, run(input, backend, threads), result, where + " threads " + std::to_string(threads));
+  for (int threads : thread_counts(options, index)) {
+    compare(expected, run(input, backend, threads), result, with_threads(where, threads));
   }
 }
 
 }  // namespace
 
 CheckResult check_ridge(Backend backend, const CheckOptions& options) {
-  CheckResult result;
-  result.hot_path = HotPath::ridge;
-  result.backend = backend;
-  result.tolerance = "bit-exact (response, normal, sigma planes; identical NMS and pruned points)";
-  for (int index = 0; index < options.cases; ++index) {
-    check_case(backend, options, index, result);
-    ++result.cases;
-  }
-  return result;
+  return check_cases(HotPath::ridge, backend, options,
+                     "bit-exact (response, normal, sigma planes; identical NMS and pruned points)", check_case);
 }
 
 }  // namespace weft::harness

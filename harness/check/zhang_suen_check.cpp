@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "check_support.hpp"
 #include "weft/core/error.hpp"
 #include "weft/harness/check.hpp"
 #include "weft/harness/random_cases.hpp"
@@ -22,29 +23,20 @@ struct Outcome {
 };
 
 Outcome run(ConstImageView<std::uint8_t> binary, Backend backend, int threads) {
-  ExecutionContext ctx;
-  ctx.backend = backend;
-  ctx.threads = threads;
+  const ExecutionContext ctx = check_context(backend, threads);
   Outcome outcome;
-  try {
+  outcome.error = error_of([&] {
     outcome.skeleton = Image<std::uint8_t>(binary.width, binary.height);
     outcome.iterations = zhang_suen::thin(binary, outcome.skeleton.view(), ctx);
-  } catch (const Error& e) {
-    outcome.error = e.code();
-  }
+  });
   return outcome;
 }
 
 void compare(const Outcome& expected, const Outcome& actual, CheckResult& result, const std::string& where) {
-  if (expected.error != actual.error) {
-    result.passed = false;
-    if (result.failure.empty()) result.failure = where + ": error outcome differs from the reference";
-    return;
-  }
-  if (expected.iterations != actual.iterations && result.passed) {
-    result.passed = false;
-    result.failure = where + ": " + std::to_string(actual.iterations) + " iterations, reference " +
-                     std::to_string(expected.iterations);
+  if (!compare_error_outcome(expected.error, actual.error, result, where)) return;
+  if (expected.iterations != actual.iterations) {
+    fail(result, where + ": " + std::to_string(actual.iterations) + " iterations, reference " +
+                     std::to_string(expected.iterations));
   }
   const Image<std::uint8_t>& e = expected.skeleton;
   for (int y = 0; y < e.height(); ++y) {
@@ -52,38 +44,26 @@ void compare(const Outcome& expected, const Outcome& actual, CheckResult& result
       const int a = actual.skeleton.at(x, y);
       if (a == e.at(x, y)) continue;
       result.max_abs_error = std::max(result.max_abs_error, std::abs(static_cast<double>(a - e.at(x, y))));
-      if (result.passed) {
-        result.passed = false;
-        result.failure = where + ": pixel (" + std::to_string(x) + "," + std::to_string(y) + ") = " +
-                         std::to_string(a) + ", reference " + std::to_string(e.at(x, y));
-      }
+      fail(result, where + ": pixel (" + std::to_string(x) + "," + std::to_string(y) + ") = " + std::to_string(a) +
+                       ", reference " + std::to_string(e.at(x, y)));
     }
   }
 }
 
 void check_case(Backend backend, const CheckOptions& options, int index, CheckResult& result) {
-  CaseRandom random(options.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(index));
+  CaseRandom random(case_seed(options, index));
   const BinaryCase input = random_binary_case(random, case_size(random, index));
-  const std::string where = "case " + std::to_string(index) + " (" + input.description + ")";
+  const std::string where = case_where(index, input.description);
   const Outcome expected = run(input.view, Backend::reference, 1);
-  // The same backend at two thread counts: the result must not depend on how the rows were shared.
-  for (int threads : {options.threads, 1 + index % 3}) {
-    compare(expected, run(input.view, backend, threads), result, where + " threads " + std::to_string(threads));
+  for (int threads : thread_counts(options, index)) {
+    compare(expected, run(input.view, backend, threads), result, with_threads(where, threads));
   }
 }
 
 }  // namespace
 
 CheckResult check_zhang_suen(Backend backend, const CheckOptions& options) {
-  CheckResult result;
-  result.hot_path = HotPath::zhang_suen;
-  result.backend = backend;
-  result.tolerance = "bit-exact (pixels and iteration count)";
-  for (int index = 0; index < options.cases; ++index) {
-    check_case(backend, options, index, result);
-    ++result.cases;
-  }
-  return result;
+  return check_cases(HotPath::zhang_suen, backend, options, "bit-exact (pixels and iteration count)", check_case);
 }
 
 }  // namespace weft::harness
