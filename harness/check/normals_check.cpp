@@ -111,8 +111,12 @@ Eigen::Vector3d normal_at(const Image<float>& n, int u, int v) {
   return {n.at(u, v, 0), n.at(u, v, 1), n.at(u, v, 2)};
 }
 
+// Appended to "(", not "(" + std::string: GCC 12 inlines that operator+ into basic_string::insert and warns
+// -Wrestrict about an overlap that cannot happen (a false positive inside libstdc++).
 std::string describe(const Eigen::Vector3d& n) {
-  return "(" + std::to_string(n.x()) + ", " + std::to_string(n.y()) + ", " + std::to_string(n.z()) + ")";
+  std::string text = "(";
+  text += std::to_string(n.x()) + ", " + std::to_string(n.y()) + ", " + std::to_string(n.z()) + ")";
+  return text;
 }
 
 std::optional<Image<float>> run(const NormalCase& c, Backend backend, int threads, std::optional<ErrorCode>& error) {

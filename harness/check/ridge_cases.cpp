@@ -139,7 +139,8 @@ HeightCase random_height_case(CaseRandom& random, CaseSize size) {
   c.sigmas = random_sigmas(random);
   c.description = std::to_string(size.width) + "x" + std::to_string(size.height) + " " + name(kind) +
                   (holes ? " holes" : "") + (infinite ? " inf" : "") + " sigmas";
-  for (float s : c.sigmas) c.description += " " + std::to_string(s);
+  // Appended, not " " + std::string: GCC 12 warns a false -Wrestrict inside that operator+.
+  for (float s : c.sigmas) c.description.append(" ").append(std::to_string(s));
   return c;
 }
 

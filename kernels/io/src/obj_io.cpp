@@ -48,8 +48,10 @@ class ObjParser {
     if (!token.empty() && token[0] == '+') token.remove_prefix(1);
     double value = 0;
     const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-    if (ec != std::errc() || ptr != token.data() + token.size())
-      fail("'" + std::string(token.substr(0, 32)) + "' is not a number");
+    if (ec != std::errc() || ptr != token.data() + token.size()) {
+      // Appended, not "'" + std::string: GCC 12 warns a false -Wrestrict inside that operator+.
+      fail(std::string("'").append(token.substr(0, 32)) + "' is not a number");
+    }
     return static_cast<float>(value);
   }
 
