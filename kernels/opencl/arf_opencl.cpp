@@ -22,10 +22,6 @@ constexpr int group_width = 16;
 constexpr int group_height = 4;
 constexpr int trees_per_group = 8;
 
-std::size_t round_up(int n, int multiple) {
-  return static_cast<std::size_t>((n + multiple - 1) / multiple) * static_cast<std::size_t>(multiple);
-}
-
 void append_planes(ConstImageView<float> view, std::vector<float>& out) {
   for (int c = 0; c < arf::channel_count; ++c) {
     for (int y = 0; y < view.height; ++y) out.insert(out.end(), view.row(y, c), view.row(y, c) + view.width);
@@ -105,14 +101,7 @@ void arf_traverse_views(const arf::Forest& forest, std::span<const reference::Ar
                      boxes = read_only(box);
     const cl::Buffer result(rt.context(), CL_MEM_WRITE_ONLY, static_cast<std::size_t>(trees) * sizeof(std::int32_t));
     cl::Kernel kernel(arf_program(), "arf_views");
-    kernel.setArg(0, nodes);
-    kernel.setArg(1, roots);
-    kernel.setArg(2, trees);
-    kernel.setArg(3, images);
-    kernel.setArg(4, offsets);
-    kernel.setArg(5, sizes);
-    kernel.setArg(6, boxes);
-    kernel.setArg(7, result);
+    set_args(kernel, nodes, roots, trees, images, offsets, sizes, boxes, result);
     rt.queue().enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(round_up(trees, trees_per_group)),
                                     cl::NDRange(trees_per_group));
     rt.queue().enqueueReadBuffer(result, CL_TRUE, 0, static_cast<std::size_t>(trees) * sizeof(std::int32_t),

@@ -26,7 +26,6 @@ const cl::Program& finddd_program() {
 // Work-groups of one row segment: POCL's own choice for these ranges measured slower than a 64-wide group
 // (its per-group overhead dominates tiny groups). Global sizes are rounded up; kernels skip the excess.
 constexpr int group_width = 64;
-int rounded_up(int n) { return (n + group_width - 1) / group_width * group_width; }
 
 template <class T>
 std::vector<T> packed(ConstImageView<T> view) {
@@ -73,15 +72,10 @@ void finddd_votes(ConstImageView<float> normals, const finddd::OrientationBins& 
     cl::Buffer centre_buffer = input_buffer(centres);
     cl::Buffer vote_buffer(rt.context(), CL_MEM_WRITE_ONLY, output.size());
     cl::Kernel kernel(finddd_program(), "finddd_votes");
-    kernel.setArg(0, normal_buffer);
-    kernel.setArg(1, normals.width);
-    kernel.setArg(2, normals.height);
-    kernel.setArg(3, centre_buffer);
-    kernel.setArg(4, bins.spacing);
-    kernel.setArg(5, bins.count());
-    kernel.setArg(6, soft_voting ? 1 : 0);
-    kernel.setArg(7, vote_buffer);
-    rt.queue().enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(rounded_up(normals.width), normals.height),
+    set_args(kernel, normal_buffer, normals.width, normals.height, centre_buffer, bins.spacing, bins.count(),
+             soft_voting ? 1 : 0, vote_buffer);
+    rt.queue().enqueueNDRangeKernel(kernel, cl::NullRange,
+                                    cl::NDRange(round_up(normals.width, group_width), normals.height),
                                     cl::NDRange(group_width, 1));
     read_back(vote_buffer, output);
   } catch (const cl::Error& e) {
@@ -132,45 +126,20 @@ void describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
     cl::Buffer value_buffer = packed_output ? cl::Buffer(rt.context(), CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR,
                                                          value_count * sizeof(T), descriptors.data)
                                             : cl::Buffer(rt.context(), CL_MEM_READ_WRITE, value_count * sizeof(T));
-    const cl::NDRange pixels(rounded_up(descriptors.width), descriptors.height);
+    const cl::NDRange pixels(round_up(descriptors.width, group_width), descriptors.height);
 
     cl::Kernel totals(finddd_program(), "finddd_totals");
-    int arg = 0;
-    totals.setArg(arg++, table_buffer);
-    totals.setArg(arg++, normal_buffer);
-    totals.setArg(arg++, normals.width);
-    totals.setArg(arg++, normals.height);
-    totals.setArg(arg++, table.planes);
-    totals.setArg(arg++, grid.support_side);
-    totals.setArg(arg++, origin_x);
-    totals.setArg(arg++, origin_y);
-    totals.setArg(arg++, descriptors.width);
-    totals.setArg(arg++, descriptors.height);
-    totals.setArg(arg++, Output::numerator(grid));
-    totals.setArg(arg++, Output::invalid());
-    totals.setArg(arg++, inverse_buffer);
-    totals.setArg(arg++, valid_buffer);
+    set_args(totals, table_buffer, normal_buffer, normals.width, normals.height, table.planes, grid.support_side,
+             origin_x, origin_y, descriptors.width, descriptors.height, Output::numerator(grid), Output::invalid(),
+             inverse_buffer, valid_buffer);
     rt.queue().enqueueNDRangeKernel(totals, cl::NullRange, pixels, cl::NDRange(group_width, 1));
 
     // The output columns whose squares fit the region horizontally (pass 2 covers only those).
     const int first = std::clamp(grid.half() - origin_x, 0, descriptors.width);
     const int last = std::clamp(normals.width - grid.support_side + grid.half() - origin_x + 1, first, descriptors.width);
     cl::Kernel cells(finddd_program(), Output::cells_kernel);
-    arg = 0;
-    cells.setArg(arg++, table_buffer);
-    cells.setArg(arg++, normals.width);
-    cells.setArg(arg++, normals.height);
-    cells.setArg(arg++, table.planes);
-    cells.setArg(arg++, edge_buffer);
-    cells.setArg(arg++, grid.cells_per_side);
-    cells.setArg(arg++, origin_x);
-    cells.setArg(arg++, origin_y);
-    cells.setArg(arg++, first);
-    cells.setArg(arg++, last);
-    cells.setArg(arg++, descriptors.width);
-    cells.setArg(arg++, descriptors.height);
-    cells.setArg(arg++, inverse_buffer);
-    cells.setArg(arg++, value_buffer);
+    set_args(cells, table_buffer, normals.width, normals.height, table.planes, edge_buffer, grid.cells_per_side,
+             origin_x, origin_y, first, last, descriptors.width, descriptors.height, inverse_buffer, value_buffer);
     rt.queue().enqueueNDRangeKernel(cells, cl::NullRange,
                                     cl::NDRange(grid.cells(), table.planes, descriptors.height));
     if (packed_output) {

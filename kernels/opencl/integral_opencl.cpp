@@ -72,16 +72,11 @@ void integral(ConstImageView<In> src, ImageView<Sum> table) {
     cl::Buffer table_buffer(rt.context(), CL_MEM_READ_WRITE, output.size() * sizeof(Sum));
 
     cl::Kernel rows(program, "integral_rows");
-    rows.setArg(0, src_buffer);
-    rows.setArg(1, src.width);
-    rows.setArg(2, src.height);
-    rows.setArg(3, table_buffer);
+    set_args(rows, src_buffer, src.width, src.height, table_buffer);
     rt.queue().enqueueNDRangeKernel(rows, cl::NullRange, cl::NDRange(src.height, src.planes));
 
     cl::Kernel columns(program, "integral_columns");
-    columns.setArg(0, table_buffer);
-    columns.setArg(1, src.width);
-    columns.setArg(2, src.height);
+    set_args(columns, table_buffer, src.width, src.height);
     rt.queue().enqueueNDRangeKernel(columns, cl::NullRange, cl::NDRange(src.width + 1, src.planes));
 
     rt.queue().enqueueReadBuffer(table_buffer, CL_TRUE, 0, output.size() * sizeof(Sum), output.data());

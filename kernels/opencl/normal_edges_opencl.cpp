@@ -16,10 +16,6 @@ namespace {
 constexpr int group_width = 32;
 constexpr int group_height = 4;
 
-std::size_t round_up(int n, int multiple) {
-  return static_cast<std::size_t>((n + multiple - 1) / multiple) * static_cast<std::size_t>(multiple);
-}
-
 std::vector<float> packed_frames(ConstImageView<float> frames) {
   std::vector<float> packed(frames.pixel_count() * static_cast<std::size_t>(frames.planes));
   float* out = packed.data();
@@ -28,7 +24,11 @@ std::vector<float> packed_frames(ConstImageView<float> frames) {
   return packed;
 }
 
-void run(cl::Kernel& kernel, int width, int height) {
+// Runs kernel `name` of `program` over the width × height pixels with `args`, in order.
+template <class... Args>
+void run(const cl::Program& program, const char* name, int width, int height, const Args&... args) {
+  cl::Kernel kernel(program, name);
+  set_args(kernel, args...);
   Runtime::instance().queue().enqueueNDRangeKernel(
       kernel, cl::NullRange, cl::NDRange(round_up(width, group_width), round_up(height, group_height)),
       cl::NDRange(group_width, group_height));
@@ -54,41 +54,11 @@ void normal_edges(ConstImageView<float> frames, const float (&camera)[4], int sp
         nz(c, CL_MEM_READ_WRITE, plane_bytes);
     cl::Buffer edge_buffer(c, CL_MEM_WRITE_ONLY, output.size());
 
-    cl::Kernel temporal(program, "ne_temporal");
-    temporal.setArg(0, frame_buffer);
-    temporal.setArg(1, width);
-    temporal.setArg(2, height);
-    temporal.setArg(3, frames.planes);
-    temporal.setArg(4, t);
-    run(temporal, width, height);
-
-    cl::Kernel spatial(program, "ne_spatial");
-    spatial.setArg(0, t);
-    spatial.setArg(1, width);
-    spatial.setArg(2, height);
-    spatial.setArg(3, spatial_radius);
-    spatial.setArg(4, s);
-    run(spatial, width, height);
-
-    cl::Kernel normals(program, "ne_normals");
-    normals.setArg(0, s);
-    normals.setArg(1, width);
-    normals.setArg(2, height);
-    normals.setArg(3, cl_float4{{camera[0], camera[1], camera[2], camera[3]}});
-    normals.setArg(4, nx);
-    normals.setArg(5, ny);
-    normals.setArg(6, nz);
-    run(normals, width, height);
-
-    cl::Kernel edge_kernel(program, "ne_edges");
-    edge_kernel.setArg(0, nx);
-    edge_kernel.setArg(1, ny);
-    edge_kernel.setArg(2, nz);
-    edge_kernel.setArg(3, width);
-    edge_kernel.setArg(4, height);
-    edge_kernel.setArg(5, threshold);
-    edge_kernel.setArg(6, edge_buffer);
-    run(edge_kernel, width, height);
+    run(program, "ne_temporal", width, height, frame_buffer, width, height, frames.planes, t);
+    run(program, "ne_spatial", width, height, t, width, height, spatial_radius, s);
+    const cl_float4 intrinsics{{camera[0], camera[1], camera[2], camera[3]}};
+    run(program, "ne_normals", width, height, s, width, height, intrinsics, nx, ny, nz);
+    run(program, "ne_edges", width, height, nx, ny, nz, width, height, threshold, edge_buffer);
     rt.queue().enqueueReadBuffer(edge_buffer, CL_TRUE, 0, output.size(), output.data());
   } catch (const cl::Error& e) {
     rethrow_as_weft_error(e, "running OpenCL normal-based edge detection");

@@ -27,22 +27,12 @@ cl::Buffer window_sides(const Runtime& rt, const cl::Program& program, const Org
   cl::Buffer row_distance(rt.context(), CL_MEM_READ_WRITE, cloud.size() * sizeof(int));
   cl::Buffer sides(rt.context(), CL_MEM_READ_WRITE, cloud.size() * sizeof(int));
   cl::Kernel edges(program, "normal_row_edges");
-  edges.setArg(0, z);
-  edges.setArg(1, w);
-  edges.setArg(2, h);
-  edges.setArg(3, params.max_depth_change_factor);
-  edges.setArg(4, row_distance);
+  set_args(edges, z, w, h, params.max_depth_change_factor, row_distance);
   rt.queue().enqueueNDRangeKernel(edges, cl::NullRange, cl::NDRange(h));
   cl::Kernel side(program, "normal_sides");
-  side.setArg(0, z);
-  side.setArg(1, row_distance);
-  side.setArg(2, w);
-  side.setArg(3, h);
-  side.setArg(4, normals::largest_cap_side(cloud, params) + 1);
-  side.setArg(5, params.normal_smoothing_size);
-  side.setArg(6, params.depth_dependent_smoothing ? 1 : 0);
-  side.setArg(7, params.method == normals::Method::average_3d_gradient ? 1 : 0);
-  side.setArg(8, sides);
+  set_args(side, z, row_distance, w, h, normals::largest_cap_side(cloud, params) + 1, params.normal_smoothing_size,
+           params.depth_dependent_smoothing ? 1 : 0, params.method == normals::Method::average_3d_gradient ? 1 : 0,
+           sides);
   rt.queue().enqueueNDRangeKernel(side, cl::NullRange, cl::NDRange(w, h));
   return sides;
 }
@@ -55,20 +45,11 @@ Image<float> planes(const Runtime& rt, const cl::Program& program, const Organiz
   Image<float> result(w, h, covariance ? normals::covariance_planes : 6);
   cl::Buffer buffer(rt.context(), CL_MEM_WRITE_ONLY, result.view().pixel_count() * result.planes() * sizeof(float));
   cl::Kernel kernel(program, covariance ? "normal_covariance_planes" : "normal_gradient_planes");
-  kernel.setArg(0, x);
-  kernel.setArg(1, y);
-  kernel.setArg(2, z);
-  kernel.setArg(3, w);
-  kernel.setArg(4, h);
   if (covariance) {
     const normals::PlaneFrame frame = normals::plane_frame(cloud, 0, h);
-    kernel.setArg(5, frame.reference[0]);
-    kernel.setArg(6, frame.reference[1]);
-    kernel.setArg(7, frame.reference[2]);
-    kernel.setArg(8, frame.scale);
-    kernel.setArg(9, buffer);
+    set_args(kernel, x, y, z, w, h, frame.reference[0], frame.reference[1], frame.reference[2], frame.scale, buffer);
   } else {
-    kernel.setArg(5, buffer);
+    set_args(kernel, x, y, z, w, h, buffer);
   }
   rt.queue().enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(w, h));
   rt.queue().enqueueReadBuffer(buffer, CL_TRUE, 0, result.view().pixel_count() * result.planes() * sizeof(float),
@@ -107,15 +88,7 @@ void normals(const OrganizedCloud& cloud, const normals::NormalParams& params, I
                             tables.view().pixel_count() * tables.planes() * sizeof(double), tables.data());
     cl::Buffer out_buffer(rt.context(), CL_MEM_WRITE_ONLY, result.size() * sizeof(float));
     cl::Kernel estimate(program, "normal_estimate");
-    estimate.setArg(0, table_buffer);
-    estimate.setArg(1, sides);
-    estimate.setArg(2, x);
-    estimate.setArg(3, y);
-    estimate.setArg(4, z);
-    estimate.setArg(5, w);
-    estimate.setArg(6, h);
-    estimate.setArg(7, covariance ? 1 : 0);
-    estimate.setArg(8, out_buffer);
+    set_args(estimate, table_buffer, sides, x, y, z, w, h, covariance ? 1 : 0, out_buffer);
     rt.queue().enqueueNDRangeKernel(estimate, cl::NullRange, cl::NDRange(w, h));
     rt.queue().enqueueReadBuffer(out_buffer, CL_TRUE, 0, result.size() * sizeof(float), result.data());
   } catch (const cl::Error& e) {

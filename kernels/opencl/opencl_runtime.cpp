@@ -129,4 +129,8 @@ void rethrow_as_weft_error(const cl::Error& error, const std::string& what) {
               what + ": " + error.what() + " returned OpenCL error " + std::to_string(error.err()));
 }
 
+std::size_t round_up(int n, int multiple) {
+  return static_cast<std::size_t>((n + multiple - 1) / multiple) * static_cast<std::size_t>(multiple);
+}
+
 }  // namespace weft::opencl

@@ -10,6 +10,7 @@
 #define CL_HPP_ENABLE_EXCEPTIONS
 #include <CL/opencl.hpp>
 
+#include <cstddef>
 #include <map>
 #include <mutex>
 #include <string>
@@ -50,5 +51,17 @@ class Runtime {
 
 // Turns a cl::Error raised while doing `what` (e.g. "running kernel integral_rows") into weft::Error.
 [[noreturn]] void rethrow_as_weft_error(const cl::Error& error, const std::string& what);
+
+// Sets `kernel`'s arguments 0, 1, 2, ... to `args` in order, each with its own type (a cl::Buffer, an int,
+// a float, a cl_float4): the argument list reads like the kernel's signature.
+template <class... Args>
+void set_args(cl::Kernel& kernel, const Args&... args) {
+  cl_uint index = 0;
+  (kernel.setArg(index++, args), ...);
+}
+
+// `n` rounded up to a multiple of `multiple`: a global size for a fixed work-group size (POCL compiles a
+// kernel once per work-group size); the kernels skip the excess work-items.
+std::size_t round_up(int n, int multiple);
 
 }  // namespace weft::opencl

@@ -15,7 +15,6 @@ namespace {
 // Work-groups of one row segment (POCL compiles once per group size; a fixed one avoids recompiling per
 // image size). Global sizes are rounded up; kernels skip the excess.
 constexpr int group_width = 64;
-std::size_t rounded_up(int n) { return static_cast<std::size_t>((n + group_width - 1) / group_width) * group_width; }
 
 // Correctly rounded √ and ÷ make the device's floats those of the reference.
 const cl::Program& ridge_program() {
@@ -65,13 +64,8 @@ class Passes {
   }
 
  private:
-  template <class... Args>
-  static void set_args(cl::Kernel& k, const Args&... args) {
-    cl_uint i = 0;
-    (k.setArg(i++, args), ...);
-  }
   void run(cl::Kernel& k, int rows) {
-    rt_.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(rounded_up(width_), static_cast<std::size_t>(rows)),
+    rt_.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(round_up(width_, group_width), static_cast<std::size_t>(rows)),
                                      cl::NDRange(group_width, 1));
   }
 

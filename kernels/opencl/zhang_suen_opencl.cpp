@@ -25,10 +25,6 @@ constexpr int subiterations_per_batch = 2 * iterations_per_batch;
 constexpr int rows_per_group = 8;
 constexpr int pixels_per_group = 64;
 
-std::size_t round_up(int n, int multiple) {
-  return static_cast<std::size_t>((n + multiple - 1) / multiple) * static_cast<std::size_t>(multiple);
-}
-
 std::vector<std::uint8_t> packed_pixels(ConstImageView<std::uint8_t> view) {
   std::vector<std::uint8_t> packed(view.pixel_count());
   for (int y = 0; y < view.height; ++y) std::copy_n(view.row(y), view.width, packed.data() + static_cast<std::size_t>(y) * view.width);
@@ -66,17 +62,9 @@ std::array<cl_int, subiterations_per_batch> run_batch(Runtime& rt, cl::Kernel& k
                                                       int& step) {
   rt.queue().enqueueFillBuffer(d.any_deleted, cl_int{0}, 0, sizeof(cl_int) * subiterations_per_batch);
   for (int s = 0; s < subiterations_per_batch; ++s, ++step) {
-    kernel.setArg(0, d.bits[step % 2]);
-    kernel.setArg(1, d.bits[(step + 1) % 2]);
-    kernel.setArg(2, d.words);
-    kernel.setArg(3, rows);
-    kernel.setArg(4, d.stride);
-    kernel.setArg(5, d.row_changed[(step + 2) % 3]);
-    kernel.setArg(6, d.row_changed[(step + 1) % 3]);
-    kernel.setArg(7, d.row_changed[step % 3]);
-    kernel.setArg(8, step % 2);
-    kernel.setArg(9, d.any_deleted);
-    kernel.setArg(10, s);  // each sub-iteration of the batch has its own flag
+    // The last argument, s: each sub-iteration of the batch has its own flag.
+    set_args(kernel, d.bits[step % 2], d.bits[(step + 1) % 2], d.words, rows, d.stride, d.row_changed[(step + 2) % 3],
+             d.row_changed[(step + 1) % 3], d.row_changed[step % 3], step % 2, d.any_deleted, s);
     rt.queue().enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(round_up(rows, rows_per_group)),
                                     cl::NDRange(rows_per_group));
   }
@@ -101,11 +89,7 @@ int zhang_suen(ConstImageView<std::uint8_t> binary, ImageView<std::uint8_t> skel
     cl::Buffer pixel_buffer(rt.context(), CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, pixels.size(), pixels.data());
 
     cl::Kernel pack(program, "zs_pack");
-    pack.setArg(0, pixel_buffer);
-    pack.setArg(1, width);
-    pack.setArg(2, rows);
-    pack.setArg(3, d.stride);
-    pack.setArg(4, d.bits[0]);
+    set_args(pack, pixel_buffer, width, rows, d.stride, d.bits[0]);
     rt.queue().enqueueNDRangeKernel(pack, cl::NullRange, cl::NDRange(d.words, round_up(rows, rows_per_group)),
                                     cl::NDRange(1, rows_per_group));
     rt.queue().enqueueCopyBuffer(d.bits[0], d.bits[1], 0, 0,
@@ -122,11 +106,7 @@ int zhang_suen(ConstImageView<std::uint8_t> binary, ImageView<std::uint8_t> skel
     }
 
     cl::Kernel unpack(program, "zs_unpack");
-    unpack.setArg(0, d.bits[step % 2]);
-    unpack.setArg(1, width);
-    unpack.setArg(2, rows);
-    unpack.setArg(3, d.stride);
-    unpack.setArg(4, pixel_buffer);
+    set_args(unpack, d.bits[step % 2], width, rows, d.stride, pixel_buffer);
     rt.queue().enqueueNDRangeKernel(unpack, cl::NullRange, cl::NDRange(round_up(width, pixels_per_group), rows),
                                     cl::NDRange(pixels_per_group, 1));
     rt.queue().enqueueReadBuffer(pixel_buffer, CL_TRUE, 0, pixels.size(), pixels.data());
