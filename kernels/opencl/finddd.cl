@@ -78,62 +78,46 @@ __kernel void finddd_totals(__global const int* table, __global const float* nor
 }
 
 // Pass 2, one work-item per (cell, bin, output row), that is one row of plane c·bins + b: the cell's sums
-// (eq. 9) times 1/T in the columns [first, last) whose squares fit, NaN in the others and in rows that do
-// not fit. 1/T is NaN at an invalid pixel, so its values come out NaN. Loops along the row, like the simd
-// kernel's, let the compiler vectorize them and keep the writes contiguous; one work-item per pixel
-// measured 20× slower.
-__kernel void finddd_cells(__global const int* table, const int width, const int height, const int bins,
-                           __global const int* edges, const int cells, const int origin_x, const int origin_y,
-                           const int first, const int last, const int out_width, const int out_height,
-                           __global const float* inverse_total, __global float* descriptors) {
-  const int cell = get_global_id(0);
-  const int b = get_global_id(1);
-  const int j = get_global_id(2);
-  const int s = edges[cells];
-  const int top = origin_y + j - s / 2;
-  __global float* out = descriptors + (cell * bins + b) * (long)out_width * out_height + (long)j * out_width;
-  const bool row_fits = top >= 0 && top + s <= height;
-  const int nan_before = row_fits ? first : out_width;
-  for (int i = 0; i < nan_before; ++i) out[i] = NAN;
-  if (!row_fits) return;
-  for (int i = last; i < out_width; ++i) out[i] = NAN;
-  const int cy = cell / cells, cx = cell % cells;
-  const long table_row = width + 1;
-  __global const int* t = table + b * table_row * (height + 1) + (origin_x - s / 2 + edges[cx]);
-  __global const int* r0 = t + (top + edges[cy]) * table_row;
-  __global const int* r1 = t + (top + edges[cy + 1]) * table_row;
-  const int w = edges[cx + 1] - edges[cx];
-  __global const float* inverse = inverse_total + (long)j * out_width;
-  for (int i = first; i < last; ++i) out[i] = (float)(r1[i + w] - r1[i] - r0[i + w] + r0[i]) * inverse[i];
-}
-
-// Pass 2 of the compact output, as finddd_cells with uchar values: finddd::compact_value of the cell sum times
-// S/T (0 at invalid pixels, where S/T is 0, and in the columns and rows whose squares do not fit).
-__kernel void finddd_cells_compact(__global const int* table, const int width, const int height, const int bins,
-                                   __global const int* edges, const int cells, const int origin_x,
-                                   const int origin_y, const int first, const int last, const int out_width,
-                                   const int out_height, __global const float* inverse_total,
-                                   __global uchar* descriptors) {
-  const int cell = get_global_id(0);
-  const int b = get_global_id(1);
-  const int j = get_global_id(2);
-  const int s = edges[cells];
-  const int top = origin_y + j - s / 2;
-  __global uchar* out = descriptors + (cell * bins + b) * (long)out_width * out_height + (long)j * out_width;
-  const bool row_fits = top >= 0 && top + s <= height;
-  const int zero_before = row_fits ? first : out_width;
-  for (int i = 0; i < zero_before; ++i) out[i] = 0;
-  if (!row_fits) return;
-  for (int i = last; i < out_width; ++i) out[i] = 0;
-  const int cy = cell / cells, cx = cell % cells;
-  const long table_row = width + 1;
-  __global const int* t = table + b * table_row * (height + 1) + (origin_x - s / 2 + edges[cx]);
-  __global const int* r0 = t + (top + edges[cy]) * table_row;
-  __global const int* r1 = t + (top + edges[cy + 1]) * table_row;
-  const int w = edges[cx + 1] - edges[cx];
-  __global const float* inverse = inverse_total + (long)j * out_width;
-  for (int i = first; i < last; ++i) {
-    const float rounded = (float)(r1[i + w] - r1[i] - r0[i + w] + r0[i]) * inverse[i] + 0.5f;
-    out[i] = (uchar)(int)(rounded < 255.0f ? rounded : 255.0f);
+// (eq. 9) times 1/T, made an element by ELEMENT, in the columns [first, last) whose squares fit; OUTSIDE in the
+// others and in rows that do not fit. Loops along the row, like the simd kernel's, let the compiler vectorize
+// them and keep the writes contiguous; one work-item per pixel measured 20× slower. OpenCL C has no
+// templates, so the body is a macro and each output below is one expansion of it.
+#define FINDDD_CELLS_KERNEL(NAME, T, OUTSIDE, ELEMENT)                                                             \
+  __kernel void NAME(__global const int* table, const int width, const int height, const int bins,                 \
+                     __global const int* edges, const int cells, const int origin_x, const int origin_y,           \
+                     const int first, const int last, const int out_width, const int out_height,                   \
+                     __global const float* inverse_total, __global T* descriptors) {                               \
+    const int cell = get_global_id(0);                                                                             \
+    const int b = get_global_id(1);                                                                                \
+    const int j = get_global_id(2);                                                                                \
+    const int s = edges[cells];                                                                                    \
+    const int top = origin_y + j - s / 2;                                                                          \
+    __global T* out = descriptors + (cell * bins + b) * (long)out_width * out_height + (long)j * out_width;        \
+    const bool row_fits = top >= 0 && top + s <= height;                                                           \
+    const int outside_before = row_fits ? first : out_width;                                                       \
+    for (int i = 0; i < outside_before; ++i) out[i] = OUTSIDE;                                                     \
+    if (!row_fits) return;                                                                                         \
+    for (int i = last; i < out_width; ++i) out[i] = OUTSIDE;                                                       \
+    const int cy = cell / cells, cx = cell % cells;                                                                \
+    const long table_row = width + 1;                                                                              \
+    __global const int* t = table + b * table_row * (height + 1) + (origin_x - s / 2 + edges[cx]);                 \
+    __global const int* r0 = t + (top + edges[cy]) * table_row;                                                    \
+    __global const int* r1 = t + (top + edges[cy + 1]) * table_row;                                                \
+    const int w = edges[cx + 1] - edges[cx];                                                                       \
+    __global const float* inverse = inverse_total + (long)j * out_width;                                           \
+    for (int i = first; i < last; ++i) {                                                                           \
+      out[i] = ELEMENT((float)(r1[i + w] - r1[i] - r0[i + w] + r0[i]) * inverse[i]);                               \
+    }                                                                                                              \
   }
+
+// The float output: the value itself; 1/T is NaN at an invalid pixel, so its values come out NaN.
+float float_element(const float value) { return value; }
+FINDDD_CELLS_KERNEL(finddd_cells, float, NAN, float_element)
+
+// The compact output: finddd::compact_value of the cell sum times S/T, rounded and saturated to a uchar (0 at
+// invalid pixels, where S/T is 0, and in the columns and rows whose squares do not fit).
+uchar compact_element(const float value) {
+  const float rounded = value + 0.5f;
+  return (uchar)(int)(rounded < 255.0f ? rounded : 255.0f);
 }
+FINDDD_CELLS_KERNEL(finddd_cells_compact, uchar, 0, compact_element)
