@@ -8,16 +8,8 @@
 // compiled with -ffp-contract=off, so the leaves are the reference's bit for bit.
 #pragma once
 
-#if !defined(WEFT_SIMD_ARCH) || !defined(WEFT_SIMD_NAMESPACE)
-#error "arf_simd_kernels.hpp is included only by the per-target translation units"
-#endif
-
-// GCC 12 reports -Wmaybe-uninitialized inside avx512fintrin.h for its deliberate _mm512_undefined_*()
-// self-initialisation (as zhang_suen_simd_kernels.hpp explains); silenced for this translation unit only.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#include "simd_kernels_prologue.hpp"
 #include <immintrin.h>
-#include <xsimd/xsimd.hpp>
 
 #include <algorithm>
 #include <cstring>
@@ -227,5 +219,3 @@ void dense_tile(const arf::Node* nodes, std::int32_t root, const ArfDenseRow& vi
 ArfKernels arf_kernels() { return {dense_tile}; }
 
 }  // namespace weft::simd::WEFT_SIMD_NAMESPACE
-
-#pragma GCC diagnostic pop

@@ -4,9 +4,7 @@
 // change its rounding.
 #pragma once
 
-#if !defined(WEFT_SIMD_ARCH) || !defined(WEFT_SIMD_NAMESPACE)
-#error "finddd_simd_kernels.hpp is included only by the per-target translation units"
-#endif
+#include "simd_kernels_prologue.hpp"
 
 #include "finddd_simd.hpp"
 #include "weft/core/compact_descriptor.hpp"

@@ -3,16 +3,10 @@
 // is defined by separate IEEE multiplies and adds (kernels/include/weft/kernels/icp.hpp).
 #pragma once
 
-#if !defined(WEFT_SIMD_ARCH) || !defined(WEFT_SIMD_NAMESPACE)
-#error "icp_simd_kernels.hpp is included only by the per-target translation units"
-#endif
-
-// GCC 12 reports -W(maybe-)uninitialized inside avx512fintrin.h for the gathers: its _mm512_undefined_*()
-// is the deliberate self-initialisation `__m512i __Y = __Y`. Silenced for this translation unit only.
-#pragma GCC diagnostic push
+// For the intrinsics of this file GCC 12 also reports the prologue's deliberate `__m512i __Y = __Y` as
+// -Wuninitialized; silenced, before the intrinsics' headers, for this translation unit only.
 #pragma GCC diagnostic ignored "-Wuninitialized"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <xsimd/xsimd.hpp>
+#include "simd_kernels_prologue.hpp"
 
 #include <cmath>
 #include <limits>
@@ -169,5 +163,3 @@ void correspond(const IcpFieldView& field, const float* source, const float* r, 
 IcpKernels icp_kernels() { return {&correspond}; }
 
 }  // namespace weft::simd::WEFT_SIMD_NAMESPACE
-
-#pragma GCC diagnostic pop

@@ -6,11 +6,7 @@
 // linker for everyone.
 #pragma once
 
-#if !defined(WEFT_SIMD_ARCH) || !defined(WEFT_SIMD_NAMESPACE)
-#error "integral_simd_kernels.hpp is included only by the per-target translation units"
-#endif
-
-#include <xsimd/xsimd.hpp>
+#include "simd_kernels_prologue.hpp"
 
 #include "integral_simd.hpp"
 

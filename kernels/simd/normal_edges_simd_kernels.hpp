@@ -4,15 +4,7 @@
 // +0 here, which leaves a sum unchanged since no sum of these steps is ever −0.
 #pragma once
 
-#if !defined(WEFT_SIMD_ARCH) || !defined(WEFT_SIMD_NAMESPACE)
-#error "normal_edges_simd_kernels.hpp is included only by the per-target translation units"
-#endif
-
-// GCC 12 reports -Wmaybe-uninitialized inside avx512fintrin.h for xsimd's AVX-512 helpers (the deliberate
-// `__m512i __Y = __Y` of _mm512_undefined_epi32()); silenced for this translation unit only, as in zhang_suen.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <xsimd/xsimd.hpp>
+#include "simd_kernels_prologue.hpp"
 
 #include <cmath>
 #include <limits>
@@ -135,5 +127,3 @@ void edge_row(const float* nx, const float* ny, const float* nz, std::ptrdiff_t 
 NormalEdgeKernels normal_edges_kernels() { return {&temporal_row, &spatial_row, &normal_row, &edge_row}; }
 
 }  // namespace weft::simd::WEFT_SIMD_NAMESPACE
-
-#pragma GCC diagnostic pop

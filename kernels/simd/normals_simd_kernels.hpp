@@ -3,15 +3,7 @@
 // one window side (the common case away from edges), else each lane's four corners are read one by one.
 #pragma once
 
-#if !defined(WEFT_SIMD_ARCH) || !defined(WEFT_SIMD_NAMESPACE)
-#error "normals_simd_kernels.hpp is included only by the per-target translation units"
-#endif
-
-// GCC 12 reports the deliberately undefined pass-through operand of AVX-512 intrinsics (_mm512_max_pd and kin
-// take _mm512_undefined_pd() under an all-ones mask) as maybe uninitialized; it is never read. The pragma
-// must precede the intrinsics' headers, whose lines the warning points at; this file is its own TU.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <xsimd/xsimd.hpp>
+#include "simd_kernels_prologue.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -4,16 +4,10 @@
 // reference's to the bit.
 #pragma once
 
-#if !defined(WEFT_SIMD_ARCH) || !defined(WEFT_SIMD_NAMESPACE)
-#error "ridge_simd_kernels.hpp is included only by the per-target translation units"
-#endif
-
-// GCC 12 reports the deliberate self-initialisation `__m512i __Y = __Y` inside avx512fintrin.h (its
-// _mm512_undefined_*); silenced for this translation unit only.
-#pragma GCC diagnostic push
+// For the intrinsics of this file GCC 12 also reports the prologue's deliberate `__m512i __Y = __Y` as
+// -Wuninitialized; silenced, before the intrinsics' headers, for this translation unit only.
 #pragma GCC diagnostic ignored "-Wuninitialized"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <xsimd/xsimd.hpp>
+#include "simd_kernels_prologue.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -188,5 +182,3 @@ void response_row(const RidgeResponseRow& r) {
 RidgeKernels ridge_kernels() { return {&smooth_row, &smooth_column, &sobel_row, &response_row}; }
 
 }  // namespace weft::simd::WEFT_SIMD_NAMESPACE
-
-#pragma GCC diagnostic pop

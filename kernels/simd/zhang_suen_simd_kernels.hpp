@@ -7,16 +7,7 @@
 // time per 64-bit lane and for as many lanes as the target's vectors hold.
 #pragma once
 
-#if !defined(WEFT_SIMD_ARCH) || !defined(WEFT_SIMD_NAMESPACE)
-#error "zhang_suen_simd_kernels.hpp is included only by the per-target translation units"
-#endif
-
-// GCC 12 reports -Wmaybe-uninitialized inside avx512fintrin.h for every 64-bit shift by an immediate: its
-// _mm512_undefined_epi32() is the deliberate self-initialisation `__m512i __Y = __Y`. Silenced for this
-// translation unit only; the shifts themselves are fully defined.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <xsimd/xsimd.hpp>
+#include "simd_kernels_prologue.hpp"
 
 #include "zhang_suen_simd.hpp"
 
@@ -120,5 +111,3 @@ bool subiteration_words(const std::uint64_t* above, const std::uint64_t* row, co
 ZhangSuenKernels zhang_suen_kernels() { return {&subiteration_words}; }
 
 }  // namespace weft::simd::WEFT_SIMD_NAMESPACE
-
-#pragma GCC diagnostic pop
