@@ -11,15 +11,7 @@ namespace weft::simd {
 namespace {
 
 ArfKernels kernels_for_this_cpu() {
-  SimdTarget target{};
-  std::string_view why;
-  require(active_target(target, &why), ErrorCode::backend_unavailable, std::string(why));
-  switch (target) {
-    case SimdTarget::sse4_2: return sse4_2::arf_kernels();
-    case SimdTarget::avx2: return avx2::arf_kernels();
-    case SimdTarget::avx512: return avx512::arf_kernels();
-  }
-  throw Error(ErrorCode::backend_unavailable, "unknown SIMD target");
+  return kernels_for_target(sse4_2::arf_kernels, avx2::arf_kernels, avx512::arf_kernels);
 }
 
 // Rows per tile, the unit of work between threads. Within a tile every tree is walked by all its pixels

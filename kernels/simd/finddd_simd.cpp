@@ -12,15 +12,7 @@ namespace weft::simd {
 namespace {
 
 FindddRowKernels kernels_for_this_cpu() {
-  SimdTarget target{};
-  std::string_view why;
-  require(active_target(target, &why), ErrorCode::backend_unavailable, std::string(why));
-  switch (target) {
-    case SimdTarget::sse4_2: return sse4_2::finddd_row_kernels();
-    case SimdTarget::avx2: return avx2::finddd_row_kernels();
-    case SimdTarget::avx512: return avx512::finddd_row_kernels();
-  }
-  throw Error(ErrorCode::backend_unavailable, "unknown SIMD target");
+  return kernels_for_target(sse4_2::finddd_row_kernels, avx2::finddd_row_kernels, avx512::finddd_row_kernels);
 }
 
 std::vector<float> packed_centres(const finddd::OrientationBins& bins) {

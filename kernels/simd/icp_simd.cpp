@@ -11,15 +11,7 @@ namespace weft::simd {
 namespace {
 
 IcpKernels kernels_for_this_cpu() {
-  SimdTarget target{};
-  std::string_view why;
-  require(active_target(target, &why), ErrorCode::backend_unavailable, std::string(why));
-  switch (target) {
-    case SimdTarget::sse4_2: return sse4_2::icp_kernels();
-    case SimdTarget::avx2: return avx2::icp_kernels();
-    case SimdTarget::avx512: return avx512::icp_kernels();
-  }
-  throw Error(ErrorCode::backend_unavailable, "unknown SIMD target");
+  return kernels_for_target(sse4_2::icp_kernels, avx2::icp_kernels, avx512::icp_kernels);
 }
 
 // Vertices a thread takes at a time, and fewer than this per thread is not worth waking it for: one

@@ -13,15 +13,8 @@ namespace {
 
 template <class In, class Sum>
 IntegralRowKernels<In, Sum> kernels_for_this_cpu() {
-  SimdTarget target{};
-  std::string_view why;
-  require(active_target(target, &why), ErrorCode::backend_unavailable, std::string(why));
-  switch (target) {
-    case SimdTarget::sse4_2: return sse4_2::integral_row_kernels<In, Sum>();
-    case SimdTarget::avx2: return avx2::integral_row_kernels<In, Sum>();
-    case SimdTarget::avx512: return avx512::integral_row_kernels<In, Sum>();
-  }
-  throw Error(ErrorCode::backend_unavailable, "unknown SIMD target");
+  return kernels_for_target(sse4_2::integral_row_kernels<In, Sum>, avx2::integral_row_kernels<In, Sum>,
+                            avx512::integral_row_kernels<In, Sum>);
 }
 
 // Rows per block: the block's row prefixes stay in L1/L2 while they are accumulated down the columns.

@@ -15,15 +15,7 @@ namespace weft::simd {
 namespace {
 
 NormalEdgeKernels kernels_for_this_cpu() {
-  SimdTarget target{};
-  std::string_view why;
-  require(active_target(target, &why), ErrorCode::backend_unavailable, std::string(why));
-  switch (target) {
-    case SimdTarget::sse4_2: return sse4_2::normal_edges_kernels();
-    case SimdTarget::avx2: return avx2::normal_edges_kernels();
-    case SimdTarget::avx512: return avx512::normal_edges_kernels();
-  }
-  throw Error(ErrorCode::backend_unavailable, "unknown SIMD target");
+  return kernels_for_target(sse4_2::normal_edges_kernels, avx2::normal_edges_kernels, avx512::normal_edges_kernels);
 }
 
 // Fewer rows than this per thread and waking a thread costs more than the rows (a 640-px row of the four

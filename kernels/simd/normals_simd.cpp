@@ -21,15 +21,7 @@ constexpr std::int32_t axis_step = normals::chamfer_axis_step;
 constexpr std::int32_t diagonal_extra = 4;
 
 NormalRowKernels kernels_for_this_cpu() {
-  SimdTarget target{};
-  std::string_view why;
-  require(active_target(target, &why), ErrorCode::backend_unavailable, std::string(why));
-  switch (target) {
-    case SimdTarget::sse4_2: return sse4_2::normal_row_kernels();
-    case SimdTarget::avx2: return avx2::normal_row_kernels();
-    case SimdTarget::avx512: return avx512::normal_row_kernels();
-  }
-  throw Error(ErrorCode::backend_unavailable, "unknown SIMD target");
+  return kernels_for_target(sse4_2::normal_row_kernels, avx2::normal_row_kernels, avx512::normal_row_kernels);
 }
 
 // PCL's jump test, in the reference's float order.

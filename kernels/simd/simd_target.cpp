@@ -59,4 +59,11 @@ bool active_target(SimdTarget& target, std::string_view* why) {
   return false;
 }
 
+SimdTarget required_target() {
+  SimdTarget target{};
+  std::string_view why;
+  require(active_target(target, &why), ErrorCode::backend_unavailable, std::string(why));
+  return target;
+}
+
 }  // namespace weft::simd

@@ -7,6 +7,8 @@
 
 #include <string_view>
 
+#include "weft/core/error.hpp"
+
 namespace weft::simd {
 
 enum class SimdTarget { sse4_2, avx2, avx512 };  // in increasing order of width
@@ -20,5 +22,21 @@ bool cpu_supports(SimdTarget target);
 // target on one machine). Returns false when the CPU lacks even SSE4.2; `why` then says so. An unknown or
 // unsupported WEFT_SIMD_TARGET throws weft::Error.
 bool active_target(SimdTarget& target, std::string_view* why = nullptr);
+
+// The target whose kernels run here (active_target's); throws weft::Error(backend_unavailable), saying why,
+// where there is none.
+SimdTarget required_target();
+
+// A hot path's kernel table for required_target(), chosen among its per-target copies: every
+// <hot_path>_simd.cpp passes its sse4_2::, avx2:: and avx512:: table functions.
+template <class Kernels>
+Kernels kernels_for_target(Kernels (*sse4_2_kernels)(), Kernels (*avx2_kernels)(), Kernels (*avx512_kernels)()) {
+  switch (required_target()) {
+    case SimdTarget::sse4_2: return sse4_2_kernels();
+    case SimdTarget::avx2: return avx2_kernels();
+    case SimdTarget::avx512: return avx512_kernels();
+  }
+  throw Error(ErrorCode::backend_unavailable, "unknown SIMD target");
+}
 
 }  // namespace weft::simd

@@ -17,15 +17,7 @@ namespace weft::simd {
 namespace {
 
 ZhangSuenKernels kernels_for_this_cpu() {
-  SimdTarget target{};
-  std::string_view why;
-  require(active_target(target, &why), ErrorCode::backend_unavailable, std::string(why));
-  switch (target) {
-    case SimdTarget::sse4_2: return sse4_2::zhang_suen_kernels();
-    case SimdTarget::avx2: return avx2::zhang_suen_kernels();
-    case SimdTarget::avx512: return avx512::zhang_suen_kernels();
-  }
-  throw Error(ErrorCode::backend_unavailable, "unknown SIMD target");
+  return kernels_for_target(sse4_2::zhang_suen_kernels, avx2::zhang_suen_kernels, avx512::zhang_suen_kernels);
 }
 
 // Rows a thread takes at a time. Work per row varies a lot (most rows are skipped once thinning is under
