@@ -1,6 +1,7 @@
-# weft_add_simd_kernels(target hot_path): compiles kernels/simd/<hot_path>_simd_kernels.hpp once per SIMD
-# target, each copy in its own translation unit with that target's flags and its own namespace
-# (weft::simd::sse4_2, ::avx2, ::avx512). The baseline code in <hot_path>_simd.cpp picks one at run time.
+# weft_add_simd_kernels(target hot_path [COMPILE_OPTIONS option...]): compiles
+# kernels/simd/<hot_path>_simd_kernels.hpp once per SIMD target, each copy in its own translation unit with
+# that target's flags and its own namespace (weft::simd::sse4_2, ::avx2, ::avx512). The baseline code in
+# <hot_path>_simd.cpp picks one at run time.
 set(WEFT_SIMD_TARGETS sse4_2 avx2 avx512)
 set(WEFT_SIMD_ARCH_sse4_2 xsimd::sse4_2)
 set(WEFT_SIMD_ARCH_avx2 xsimd::avx2)
@@ -9,7 +10,10 @@ set(WEFT_SIMD_FLAGS_sse4_2 -msse4.2 -mpopcnt)
 set(WEFT_SIMD_FLAGS_avx2 -mavx2 -mfma -mbmi2 -mpopcnt)
 set(WEFT_SIMD_FLAGS_avx512 -mavx512f -mavx512cd -mavx512dq -mavx512bw -mavx512vl -mfma -mbmi2 -mpopcnt)
 
+# COMPILE_OPTIONS follow the target's flags in every copy (e.g. -ffp-contract=off where the hot path is
+# defined by separate IEEE multiplies and adds).
 function(weft_add_simd_kernels target hot_path)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "COMPILE_OPTIONS")
   foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
     set(source ${CMAKE_CURRENT_BINARY_DIR}/simd/${hot_path}_simd_${simd_target}.cpp)
     file(CONFIGURE OUTPUT ${source} CONTENT
@@ -19,8 +23,9 @@ function(weft_add_simd_kernels target hot_path)
 #include \"${hot_path}_simd_kernels.hpp\"
 ")
     target_sources(${target} PRIVATE ${source})
+    set(options ${WEFT_SIMD_FLAGS_${simd_target}} ${arg_COMPILE_OPTIONS})
     set_source_files_properties(${source} PROPERTIES
-      COMPILE_OPTIONS "${WEFT_SIMD_FLAGS_${simd_target}}"
+      COMPILE_OPTIONS "${options}"
       INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR}/simd)
   endforeach()
 endfunction()

@@ -60,38 +60,18 @@ target_link_libraries(weft_kernels
   PRIVATE weft_reference OpenCL::OpenCL OpenMP::OpenMP_CXX)
 weft_add_simd_kernels(weft_kernels integral)
 weft_add_simd_kernels(weft_kernels normals)
-weft_add_simd_kernels(weft_kernels finddd)
 # FINDDD's votes are defined by separate IEEE multiplies and adds (orientation_bins.hpp): no FMA contraction.
-foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
-  set_property(SOURCE ${CMAKE_CURRENT_BINARY_DIR}/simd/finddd_simd_${simd_target}.cpp
-    APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off -fno-math-errno)
-endforeach()
+weft_add_simd_kernels(weft_kernels finddd COMPILE_OPTIONS -ffp-contract=off -fno-math-errno)
 set_property(SOURCE core/src/orientation_bins.cpp APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
 weft_add_simd_kernels(weft_kernels zhang_suen)
-weft_add_simd_kernels(weft_kernels ridge)
 # The ridge filter, like FINDDD, is defined by separate IEEE multiplies and adds (ridge.hpp).
-foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
-  set_property(SOURCE ${CMAKE_CURRENT_BINARY_DIR}/simd/ridge_simd_${simd_target}.cpp
-    APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off -fno-math-errno)
-endforeach()
-weft_add_simd_kernels(weft_kernels normal_edges)
+weft_add_simd_kernels(weft_kernels ridge COMPILE_OPTIONS -ffp-contract=off -fno-math-errno)
 # Normal-based edges are defined by separate IEEE products and sums (normal_edges.hpp): no FMA contraction.
-foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
-  set_property(SOURCE ${CMAKE_CURRENT_BINARY_DIR}/simd/normal_edges_simd_${simd_target}.cpp
-    APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
-endforeach()
-weft_add_simd_kernels(weft_kernels icp)
+weft_add_simd_kernels(weft_kernels normal_edges COMPILE_OPTIONS -ffp-contract=off)
 # ICP correspondences are defined by separate IEEE multiplies and adds (icp.hpp): no FMA contraction.
-foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
-  set_property(SOURCE ${CMAKE_CURRENT_BINARY_DIR}/simd/icp_simd_${simd_target}.cpp
-    APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
-endforeach()
+weft_add_simd_kernels(weft_kernels icp COMPILE_OPTIONS -ffp-contract=off)
 weft_embed_opencl(weft_kernels opencl/integral.cl opencl/normals.cl opencl/finddd.cl opencl/zhang_suen.cl
   opencl/ridge.cl opencl/normal_edges.cl opencl/icp.cl opencl/arf.cl)
-weft_add_simd_kernels(weft_kernels arf)
 # ARF leaves are decided by float compares after separate divides, floors and adds: no FMA contraction.
-foreach(simd_target IN LISTS WEFT_SIMD_TARGETS)
-  set_property(SOURCE ${CMAKE_CURRENT_BINARY_DIR}/simd/arf_simd_${simd_target}.cpp
-    APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
-endforeach()
+weft_add_simd_kernels(weft_kernels arf COMPILE_OPTIONS -ffp-contract=off)
 weft_set_warnings(weft_kernels)
