@@ -3,9 +3,6 @@
 // is defined by separate IEEE multiplies and adds (kernels/include/weft/kernels/icp.hpp).
 #pragma once
 
-// For the intrinsics of this file GCC 12 also reports the prologue's deliberate `__m512i __Y = __Y` as
-// -Wuninitialized; silenced, before the intrinsics' headers, for this translation unit only.
-#pragma GCC diagnostic ignored "-Wuninitialized"
 #include "simd_kernels_prologue.hpp"
 
 #include <cmath>

@@ -7,9 +7,11 @@
 #error "a *_simd_kernels.hpp is included only by the per-target translation units (cmake/WeftSimd.cmake)"
 #endif
 
-// GCC 12 reports -Wmaybe-uninitialized inside avx512fintrin.h wherever xsimd's AVX-512 code inlines an
-// intrinsic whose pass-through operand is _mm512_undefined_*(), the deliberate self-initialisation
-// `__m512i __Y = __Y`, which is never read. The warning points at the intrinsics' headers, so the pragma must
-// precede them; each translation unit is one kernels file, so it covers that file and nothing else.
+// GCC 12 reports -Wmaybe-uninitialized (and, for some gathers and shifts, -Wuninitialized) inside
+// avx512fintrin.h wherever an intrinsic's pass-through operand is _mm512_undefined_*(), the deliberate
+// self-initialisation `__m512i __Y = __Y`, which is never read. The warnings point at the intrinsics'
+// headers, so the pragmas must precede them; each translation unit is one kernels file, so they cover that
+// file and nothing else.
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <xsimd/xsimd.hpp>
