@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "../usable_backend_test.hpp"
 #include "weft/engine/arf_training.hpp"
 #include "weft/harness/arf_cases.hpp"
 #include "weft/harness/arf_dataset.hpp"
@@ -16,12 +17,8 @@
 namespace weft {
 namespace {
 
-class ArfCrosscheck : public testing::TestWithParam<Backend> {
+class ArfCrosscheck : public UsableBackendTest<HotPath::arf> {
  protected:
-  void SetUp() override {
-    const BackendStatus s = backend_status(HotPath::arf, GetParam());
-    if (!s.usable) GTEST_SKIP() << to_string(GetParam()) << " unusable here: " << s.detail;
-  }
   ExecutionContext context(Backend backend, int threads) const {
     ExecutionContext ctx;
     ctx.backend = backend;
@@ -83,8 +80,7 @@ TEST_P(ArfCrosscheck, TrainedForestAgreesOnEverySeenSet) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(FastBackends, ArfCrosscheck, testing::Values(Backend::simd, Backend::opencl),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+INSTANTIATE_TEST_SUITE_P(FastBackends, ArfCrosscheck, testing::Values(Backend::simd, Backend::opencl), backend_name);
 
 }  // namespace
 }  // namespace weft

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "../usable_backend_test.hpp"
 #include "weft/harness/check.hpp"
 #include "weft/harness/finddd_cases.hpp"
 #include "weft/kernels/finddd.hpp"
@@ -15,13 +16,7 @@
 namespace weft {
 namespace {
 
-class FindddCrosscheck : public testing::TestWithParam<Backend> {
- protected:
-  void SetUp() override {
-    const BackendStatus s = backend_status(HotPath::finddd, GetParam());
-    if (!s.usable) GTEST_SKIP() << to_string(GetParam()) << " unusable here: " << s.detail;
-  }
-};
+using FindddCrosscheck = UsableBackendTest<HotPath::finddd>;
 
 TEST_P(FindddCrosscheck, RandomCasesAreBitExact) {
   harness::CheckOptions options;
@@ -77,8 +72,7 @@ TEST_P(FindddCrosscheck, WrinkledFrameCompactIsBitExact) {
   EXPECT_TRUE(actual_box.descriptors == expected_box.descriptors);
 }
 
-INSTANTIATE_TEST_SUITE_P(FastBackends, FindddCrosscheck, testing::Values(Backend::simd, Backend::opencl),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+INSTANTIATE_TEST_SUITE_P(FastBackends, FindddCrosscheck, testing::Values(Backend::simd, Backend::opencl), backend_name);
 
 }  // namespace
 }  // namespace weft

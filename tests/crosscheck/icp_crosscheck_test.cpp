@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "../usable_backend_test.hpp"
 #include "weft/engine/fast_sweeping.hpp"
 #include "weft/harness/icp_cases.hpp"
 #include "weft/kernels/icp.hpp"
@@ -44,10 +45,9 @@ icp::Correspondences run(Backend backend, int threads) {
   return c;
 }
 
-class IcpBackends : public testing::TestWithParam<Backend> {};
+using IcpBackends = UsableBackendTest<HotPath::icp>;
 
 TEST_P(IcpBackends, SameAsReferenceAtEveryThreadCount) {
-  if (!backend_status(HotPath::icp, GetParam()).usable) GTEST_SKIP() << "backend unusable here";
   const icp::Correspondences expected = run(Backend::reference, 1);
   for (int threads : {1, 2, 7}) {
     const icp::Correspondences c = run(GetParam(), threads);
@@ -64,7 +64,6 @@ TEST_P(IcpBackends, SameAsReferenceAtEveryThreadCount) {
 }
 
 TEST_P(IcpBackends, PropertiesOfTheFunction) {
-  if (!backend_status(HotPath::icp, GetParam()).usable) GTEST_SKIP() << "backend unusable here";
   const icp::Correspondences c = run(GetParam(), 2);
   const DistanceField& f = scene().field;
   const GridSpec& g = f.grid;
@@ -86,7 +85,7 @@ TEST_P(IcpBackends, PropertiesOfTheFunction) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryBackend, IcpBackends, testing::Values(Backend::reference, Backend::simd, Backend::opencl),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+                         backend_name);
 
 }  // namespace
 }  // namespace weft

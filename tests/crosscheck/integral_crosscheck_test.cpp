@@ -6,6 +6,7 @@
 #include <cstring>
 #include <string>
 
+#include "../usable_backend_test.hpp"
 #include "weft/harness/check.hpp"
 #include "weft/harness/random_cases.hpp"
 #include "weft/kernels/integral.hpp"
@@ -14,13 +15,7 @@
 namespace weft {
 namespace {
 
-class IntegralCrosscheck : public testing::TestWithParam<Backend> {
- protected:
-  void SetUp() override {
-    const BackendStatus s = backend_status(HotPath::integral, GetParam());
-    if (!s.usable) GTEST_SKIP() << to_string(GetParam()) << " unusable here: " << s.detail;
-  }
-};
+using IntegralCrosscheck = UsableBackendTest<HotPath::integral>;
 
 TEST_P(IntegralCrosscheck, RandomCasesAreBitExact) {
   harness::CheckOptions options;
@@ -58,8 +53,7 @@ TEST_P(IntegralCrosscheck, ResultDoesNotDependOnThreadCount) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(FastBackends, IntegralCrosscheck, testing::Values(Backend::simd, Backend::opencl),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+INSTANTIATE_TEST_SUITE_P(FastBackends, IntegralCrosscheck, testing::Values(Backend::simd, Backend::opencl), backend_name);
 
 }  // namespace
 }  // namespace weft

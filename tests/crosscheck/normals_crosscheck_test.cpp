@@ -6,19 +6,14 @@
 #include <cstdlib>
 #include <string>
 
+#include "../usable_backend_test.hpp"
 #include "weft/harness/check.hpp"
 #include "weft/kernels/registry.hpp"
 
 namespace weft {
 namespace {
 
-class NormalsCrosscheck : public testing::TestWithParam<Backend> {
- protected:
-  void SetUp() override {
-    const BackendStatus s = backend_status(HotPath::normals, GetParam());
-    if (!s.usable) GTEST_SKIP() << to_string(GetParam()) << " unusable here: " << s.detail;
-  }
-};
+using NormalsCrosscheck = UsableBackendTest<HotPath::normals>;
 
 TEST_P(NormalsCrosscheck, RandomCloudsAgreeWithReference) {
   harness::CheckOptions options;
@@ -30,8 +25,7 @@ TEST_P(NormalsCrosscheck, RandomCloudsAgreeWithReference) {
   EXPECT_GT(r.max_abs_error, 0.0) << "float integral sums cannot match double window sums to the last bit";
 }
 
-INSTANTIATE_TEST_SUITE_P(FastBackends, NormalsCrosscheck, testing::Values(Backend::simd, Backend::opencl),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+INSTANTIATE_TEST_SUITE_P(FastBackends, NormalsCrosscheck, testing::Values(Backend::simd, Backend::opencl), backend_name);
 
 }  // namespace
 }  // namespace weft

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "../usable_backend_test.hpp"
 #include "weft/harness/check.hpp"
 #include "weft/harness/zhang_suen_cases.hpp"
 #include "weft/kernels/registry.hpp"
@@ -14,13 +15,7 @@
 namespace weft {
 namespace {
 
-class ZhangSuenCrosscheck : public testing::TestWithParam<Backend> {
- protected:
-  void SetUp() override {
-    const BackendStatus s = backend_status(HotPath::zhang_suen, GetParam());
-    if (!s.usable) GTEST_SKIP() << to_string(GetParam()) << " unusable here: " << s.detail;
-  }
-};
+using ZhangSuenCrosscheck = UsableBackendTest<HotPath::zhang_suen>;
 
 TEST_P(ZhangSuenCrosscheck, RandomCasesAreBitExact) {
   harness::CheckOptions options;
@@ -49,8 +44,7 @@ TEST_P(ZhangSuenCrosscheck, ThickShapesAgreeAtEveryThreadCount) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(FastBackends, ZhangSuenCrosscheck, testing::Values(Backend::simd, Backend::opencl),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+INSTANTIATE_TEST_SUITE_P(FastBackends, ZhangSuenCrosscheck, testing::Values(Backend::simd, Backend::opencl), backend_name);
 
 }  // namespace
 }  // namespace weft

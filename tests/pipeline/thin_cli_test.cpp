@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli_runner.hpp"
+#include "../usable_backend_test.hpp"
 #include "weft/io/image_io.hpp"
 #include "weft/kernels/registry.hpp"
 #include "weft/kernels/zhang_suen.hpp"
@@ -24,10 +25,9 @@ std::string temp_png(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("weft_thin_test_" + name + ".png")).string();
 }
 
-class ThinCli : public testing::TestWithParam<Backend> {};
+using ThinCli = UsableBackendTest<HotPath::zhang_suen>;
 
 TEST_P(ThinCli, InvertedBwTextGivesTheLibrarySkeleton) {
-  if (!backend_status(HotPath::zhang_suen, GetParam()).usable) GTEST_SKIP() << "backend unusable here";
   const std::string out = temp_png(std::string(to_string(GetParam())));
   const CliRun r = run("thin " + bw_text + " " + out + " --invert --backend " + std::string(to_string(GetParam())));
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -44,7 +44,7 @@ TEST_P(ThinCli, InvertedBwTextGivesTheLibrarySkeleton) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryBackend, ThinCli, testing::Values(Backend::reference, Backend::simd, Backend::opencl),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+                         backend_name);
 
 TEST(ThinCliErrors, BadInputExitsWithTwo) {
   EXPECT_EQ(run("thin /nonexistent.png " + temp_png("missing")).exit_code, 2);

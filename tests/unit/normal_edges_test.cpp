@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../usable_backend_test.hpp"
 #include "weft/core/error.hpp"
 #include "weft/kernels/normal_edges.hpp"
 #include "weft/kernels/registry.hpp"
@@ -28,16 +29,12 @@ int count_edges(const Image<std::uint8_t>& edges, int x0, int y0, int x1, int y1
   return n;
 }
 
-class NormalEdges : public testing::TestWithParam<Backend> {
+class NormalEdges : public UsableBackendTest<HotPath::normal_edges> {
  protected:
   ExecutionContext ctx() const {
     ExecutionContext c;
     c.backend = GetParam();
     return c;
-  }
-  void SetUp() override {
-    const BackendStatus s = backend_status(HotPath::normal_edges, GetParam());
-    if (!s.usable) GTEST_SKIP() << "unusable here: " << s.detail;
   }
 };
 
@@ -88,8 +85,7 @@ TEST_P(NormalEdges, BadInputIsAnError) {
   EXPECT_THROW(normal_edges::detect(ConstImageView<float>{}, camera(10, 10), {}, ctx()), Error);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, NormalEdges, testing::ValuesIn(all_backends),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+INSTANTIATE_TEST_SUITE_P(Backends, NormalEdges, testing::ValuesIn(all_backends), backend_name);
 
 }  // namespace
 }  // namespace weft

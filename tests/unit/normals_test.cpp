@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "../usable_backend_test.hpp"
 #include "weft/core/error.hpp"
 #include "weft/harness/normal_cases.hpp"
 #include "weft/kernels/normals.hpp"
@@ -17,11 +18,10 @@ namespace {
 
 constexpr float nan_f = std::numeric_limits<float>::quiet_NaN();
 
-class Normals : public testing::TestWithParam<Backend> {
+class Normals : public UsableBackendTest<HotPath::normals> {
  protected:
   void SetUp() override {
-    const BackendStatus s = backend_status(HotPath::normals, GetParam());
-    if (!s.usable) GTEST_SKIP() << to_string(GetParam()) << " unusable here: " << s.detail;
+    UsableBackendTest::SetUp();
     ctx.backend = GetParam();
   }
   ExecutionContext ctx;
@@ -148,7 +148,7 @@ TEST_P(Normals, BadInputIsAClearError) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllBackends, Normals, testing::Values(Backend::reference, Backend::simd, Backend::opencl),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+                         backend_name);
 
 }  // namespace
 }  // namespace weft

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "../usable_backend_test.hpp"
 #include "weft/core/error.hpp"
 #include "weft/harness/zhang_suen_cases.hpp"
 #include "weft/kernels/registry.hpp"
@@ -59,11 +60,10 @@ bool has_2x2_block(const Image<std::uint8_t>& image) {
   return false;
 }
 
-class ZhangSuenProperties : public testing::TestWithParam<Backend> {
+class ZhangSuenProperties : public UsableBackendTest<HotPath::zhang_suen> {
  protected:
   void SetUp() override {
-    const BackendStatus s = backend_status(HotPath::zhang_suen, GetParam());
-    if (!s.usable) GTEST_SKIP() << to_string(GetParam()) << " unusable here: " << s.detail;
+    UsableBackendTest::SetUp();
     ctx_.backend = GetParam();
   }
   Image<std::uint8_t> thin(const Image<std::uint8_t>& image, int* iterations = nullptr) {
@@ -192,8 +192,7 @@ TEST_P(ZhangSuenProperties, BadInputIsRefused) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryBackend, ZhangSuenProperties,
-                         testing::Values(Backend::reference, Backend::simd, Backend::opencl),
-                         [](const auto& param_info) { return std::string(to_string(param_info.param)); });
+                         testing::Values(Backend::reference, Backend::simd, Backend::opencl), backend_name);
 
 }  // namespace
 }  // namespace weft
