@@ -4,16 +4,7 @@
 // reference's to the bit.
 #pragma once
 
-#if !defined(WEFT_SIMD_ARCH) || !defined(WEFT_SIMD_NAMESPACE)
-#error "ridge_simd_kernels.hpp is included only by the per-target translation units"
-#endif
-
-// GCC 12 reports the deliberate self-initialisation `__m512i __Y = __Y` inside avx512fintrin.h (its
-// _mm512_undefined_*); silenced for this translation unit only.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <xsimd/xsimd.hpp>
+#include "simd_kernels_prologue.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -327,5 +318,3 @@ void response_row(const RidgeResponseRow& r) {
 RidgeKernels ridge_kernels() { return {&smooth_row, &smooth_column, &smooth_column_pair, &sobel_row, &response_row}; }
 
 }  // namespace weft::simd::WEFT_SIMD_NAMESPACE
-
-#pragma GCC diagnostic pop
