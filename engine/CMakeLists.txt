@@ -33,7 +33,15 @@ add_library(weft_engine
   src/arf_training.cpp
   src/mean_curvature.cpp
   src/garment_robot.cpp
-  src/robot_loop.cpp)
+  src/robot_loop.cpp
+  src/table_contour.cpp
+  src/inner_distance.cpp
+  src/idsc.cpp
+  src/contour_matching.cpp
+  src/contour_alignment.cpp
+  src/deformation_windows.cpp
+  src/spreading_stroke.cpp
+  src/spreading_plan.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

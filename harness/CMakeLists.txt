@@ -34,6 +34,7 @@ add_library(weft_harness
   loop/perception_loop.cpp
   loop/perception_stages.cpp
   robot/robot_run.cpp
+  robot/spread_templates.cpp
   report/comparison_chart.cpp
   report/gnuplot.cpp
   report/speedup_chart.cpp

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include "weft/core/error.hpp"
 #include "weft/core/trace.hpp"
@@ -22,6 +24,7 @@ constexpr double pi = 3.141592653589793;
 constexpr float held_above_table_m = 0.12f;  // a held garment is what stands this far above the table
 constexpr double corner_inset_m = 0.03;      // fold grasps are this far inside the laid garment's extent
 constexpr double jaws_across_sheet_rad = pi / 2;  // a regrasp closes the jaws across the hanging sheet
+constexpr double retry_spacing_m = 0.03;  // a retry grasps at least this far from every point already tried
 
 double wall_ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -55,13 +58,16 @@ class LoopRun {
   void robot_stage(const std::string& stage, const std::function<void()>& motions);
   RgbdFrame capture();
   bool pick_from_pile();
+  std::vector<RankedGrasp> pile_grasps(const DepthFrame& frame);
+  Eigen::Vector3d grasp_point(const RankedGrasp& grasp, const OrganizedCloud& cloud);
   bool try_pick(const RankedGrasp& grasp, const OrganizedCloud& cloud, const DepthFrame& before, int attempt);
   bool find_and_regrasp();
   void turn(int arm, double angle_rad);
   bool regrasp_near(const Eigen::Vector3f& estimate, const std::vector<Eigen::Vector3f>& cloth);
   bool lay_flat();
   Extent laid_extent();
-  void spread(const Extent& extent);
+  void spread();
+  std::optional<SpreadingStroke> spreading_analysis(const Contour2& templ, int step);
   void fold(int index, const Extent& extent);
   bool holding_both() { return robot_.gripper(0).holding() && robot_.gripper(1).holding(); }
   void let_go();
@@ -103,9 +109,7 @@ void LoopRun::let_go() {
 // Seed 002 §III-D: grasp, lift, and compare the depth image with the one before; a change under the
 // threshold (the garment did not come up, or slipped out) or an empty gripper means the next candidate.
 bool LoopRun::try_pick(const RankedGrasp& grasp, const OrganizedCloud& cloud, const DepthFrame& before, int attempt) {
-  const int u = grasp.candidate.point.x, v = grasp.candidate.point.y;
-  const Eigen::Vector3d camera_point(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v));
-  const Eigen::Vector3d world = robot_.table_camera_pose() * camera_point;
+  const Eigen::Vector3d world = grasp_point(grasp, cloud);
   // Jaws across the fold: along the ridge's normal, taken from the image (y down) to the table (y away
   // from the table camera, which looks down at it).
   const double yaw = std::atan2(-grasp.candidate.point.normal_y, grasp.candidate.point.normal_x);
@@ -130,8 +134,34 @@ bool LoopRun::try_pick(const RankedGrasp& grasp, const OrganizedCloud& cloud, co
   return picked;
 }
 
+// Each attempt looks at the pile afresh: a failed grasp and its lift disturb the pile, so grasps planned on
+// the first capture would close on cloth that has moved, and the depth check would compare against a scene
+// that no longer exists. Candidates near a point already tried are passed over.
 bool LoopRun::pick_from_pile() {
-  const RgbdFrame before = capture();
+  std::vector<Eigen::Vector3d> tried;
+  bool picked = false;
+  robot_stage("robot_grasp_from_pile", [&] {
+    for (int attempt = 1; attempt <= 1 + params_.grasp_check.max_retries && !picked; ++attempt) {
+      const RgbdFrame before = capture();
+      const std::vector<RankedGrasp> grasps = pile_grasps(before.depth);
+      const OrganizedCloud cloud = to_cloud(before.depth);
+      const auto fresh = std::find_if(grasps.begin(), grasps.end(), [&](const RankedGrasp& g) {
+        const Eigen::Vector3d w = grasp_point(g, cloud);
+        return std::none_of(tried.begin(), tried.end(), [&](const Eigen::Vector3d& t) { return (t - w).norm() < retry_spacing_m; });
+      });
+      if (fresh == grasps.end()) {
+        event("pick attempt " + std::to_string(attempt) + ": no untried grasp candidate left");
+        break;
+      }
+      tried.push_back(grasp_point(*fresh, cloud));
+      picked = try_pick(*fresh, cloud, before.depth, attempt);
+    }
+  });
+  return picked;
+}
+
+// Seed 002 §III's grasp candidates on the pile, reachable by the pick arm's inverse kinematics.
+std::vector<RankedGrasp> LoopRun::pile_grasps(const DepthFrame& frame) {
   const Eigen::Isometry3d camera = robot_.table_camera_pose();
   Arm& arm = robot_.arm(params_.pick_arm);
   PileGraspParams pickup = params_.pickup;
@@ -141,19 +171,18 @@ bool LoopRun::pick_from_pile() {
   };
   const auto start = std::chrono::steady_clock::now();
   const Image<float> grey;
-  const PileGraspSelection selection = select_pile_grasps(before.depth, grey.view(), pickup, ctx_);
+  const PileGraspSelection selection = select_pile_grasps(frame, grey.view(), pickup, ctx_);
   result_.perception_ms["pile_grasp_point"].push_back(wall_ms_since(start));
   table_ = selection.table;
   result_.unreachable += selection.unreachable;
   event("pile: " + std::to_string(selection.grasps.size()) + " reachable grasp candidates, " +
         std::to_string(selection.unreachable) + " rejected by inverse kinematics");
-  const OrganizedCloud cloud = to_cloud(before.depth);
-  bool picked = false;
-  robot_stage("robot_grasp_from_pile", [&] {
-    const int tries = std::min<int>(static_cast<int>(selection.grasps.size()), 1 + params_.grasp_check.max_retries);
-    for (int i = 0; i < tries && !picked; ++i) picked = try_pick(selection.grasps[i], cloud, before.depth, i + 1);
-  });
-  return picked;
+  return selection.grasps;
+}
+
+Eigen::Vector3d LoopRun::grasp_point(const RankedGrasp& grasp, const OrganizedCloud& cloud) {
+  const int u = grasp.candidate.point.x, v = grasp.candidate.point.y;
+  return robot_.table_camera_pose() * Eigen::Vector3d(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v));
 }
 
 // The garment's cloth points (camera frame) and its ARF view: depth and mean curvature where it stands
@@ -301,15 +330,63 @@ Extent LoopRun::laid_extent() {
   return e;
 }
 
-// One brush stroke from the garment's centre out past its +x edge. Which strokes the paper makes comes
-// from its contour analysis (seed 002 §V), which weft does not have: this stroke is fixed.
-void LoopRun::spread(const Extent& extent) {
-  robot_stage("robot_spreading_step", [&] {
-    const Eigen::Vector2d c = extent.centre();
-    robot_.spreading_step({c.x(), c.y(), 0}, {extent.x1 + 0.05, c.y(), 0});
-    ++result_.spreading_steps;
-  });
-  event("spreading step: a fixed stroke (contour analysis not implemented)");
+// Seed 002 §V: match the laid garment's contour to its type's template and brush out the largest
+// deformation (Algorithm 2), then look again, until nothing is deformed beyond d_thresh or after
+// max_spreading_steps strokes. The other arm's holding point p_h is reported, not pressed: the robot's
+// spreading step moves the brush only.
+void LoopRun::spread() {
+  const std::string type = result_.garment_class.substr(0, result_.garment_class.find('/'));
+  const auto templ = knowledge_.spread_templates.find(type);
+  if (templ == knowledge_.spread_templates.end()) {
+    event("spreading skipped: no spread-out template of a " + type);
+    return;
+  }
+  for (int step = 0;; ++step) {
+    const std::optional<SpreadingStroke> stroke = spreading_analysis(templ->second, step);
+    if (!stroke) return;
+    if (step == params_.max_spreading_steps) {
+      event("spreading stopped after " + std::to_string(step) + " strokes, still deformed");
+      return;
+    }
+    robot_stage("robot_spreading_step", [&] {
+      robot_.spreading_step({stroke->start.x(), stroke->start.y(), 0}, {stroke->end.x(), stroke->end.y(), 0});
+      ++result_.spreading_steps;
+    });
+  }
+}
+
+std::string centimetres(double m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", m * 100);
+  return text;
+}
+
+std::string table_point(const Eigen::Vector2d& p) { return "(" + centimetres(p.x()) + ", " + centimetres(p.y()) + ") cm"; }
+
+// One look at the table: C_g, Algorithm 2 against the template, each step timed; the stroke to make, or none
+// when the garment is spread enough or no contour is seen.
+std::optional<SpreadingStroke> LoopRun::spreading_analysis(const Contour2& templ, int step) {
+  const RgbdFrame frame = capture();
+  const auto start = std::chrono::steady_clock::now();
+  const OrganizedCloud cloud = to_cloud(frame.depth);
+  const Contour2 garment = table_contour(frame.depth, fit_table_plane(cloud), robot_.table_camera_pose(), params_.spreading_contour);
+  result_.perception_ms["spreading_table_contour"].push_back(wall_ms_since(start));
+  if (garment.empty()) {
+    event("spreading: no garment contour on the table");
+    return std::nullopt;
+  }
+  const SpreadingPlan plan = plan_spreading(garment, templ, params_.spreading);
+  result_.perception_ms["spreading_contour"].push_back(wall_ms_since(start));
+  for (const auto& [name, ms] : plan.stage_ms) result_.perception_ms["spreading_" + name].push_back(ms);
+  const std::string look = "spreading analysis " + std::to_string(step + 1) + ": largest deformation " +
+                           centimetres(plan.deformation.max_distance_m) + " cm";
+  if (!plan.stroke) {
+    event(look + ", within d_thresh " + centimetres(params_.spreading.deformation.threshold_m) + " cm: spread");
+    return std::nullopt;
+  }
+  event(look + " at " + table_point(plan.deformation.centroid) + ": brush " + table_point(plan.stroke->start) + " → " +
+        table_point(plan.stroke->end) + ", hold at " + table_point(plan.stroke->hold));
+  return plan.stroke;
 }
 
 // A g-fold about the extent's middle (seed 002 §VI places it from the matched polygonal model, which weft
@@ -370,7 +447,7 @@ RobotLoopResult LoopRun::stages() {
     result_.stopped = "spreading: no garment seen on the table";
     return result_;
   }
-  spread(laid);
+  spread();
   const std::string type = result_.garment_class.substr(0, result_.garment_class.find('/'));
   for (int f = 0; f < folds_for(type); ++f) {
     const Extent e = laid_extent();

@@ -11,6 +11,7 @@
 #include "weft/engine/robot_loop.hpp"
 #include "weft/harness/arf_dataset.hpp"
 #include "weft/harness/profile.hpp"
+#include "weft/harness/spread_templates.hpp"
 #include "weft/hw_emul/cloth_scenarios.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
@@ -105,11 +106,15 @@ std::vector<std::string> notes(const engine::RobotLoopResult& r, hw_emul::Workce
                 f.injected(hw_emul::Fault::ik_failure), r.frames_dropped, r.ik_interruptions, r.lost_garment);
   out.push_back(line);
   for (const auto& n : {median_note(r, "grasp_check", "grasp check (depth difference)"),
+                        median_note(r, "spreading_table_contour", "spreading: the laid garment's contour"),
+                        median_note(r, "spreading_idsc", "spreading: IDSC of garment and template"),
+                        median_note(r, "spreading_matching", "spreading: DP matching and similarity fit"),
+                        median_note(r, "spreading_deformation", "spreading: deformation windows and stroke"),
                         median_note(r, "garment_extent", "laid garment's extent (stand-in for pose estimation)")}) {
     if (!n.empty()) out.push_back(n);
   }
-  out.push_back("not implemented: spreading contour analysis (the stroke is fixed), folding pose estimation (folds "
-                "about the extent's middle), the search for a second desired grasp point (the pick point is kept)");
+  out.push_back("not implemented: folding pose estimation (folds about the extent's middle), the search for a second "
+                "desired grasp point (the pick point is kept), the holding arm of a spreading step (p_h is planned, not pressed)");
   for (const auto& e : r.events) {
     std::snprintf(line, sizeof line, "  [robot %7.1f s] %s", e.robot_time_s, e.what.c_str());
     out.push_back(line);
@@ -150,7 +155,8 @@ RobotRun run_robot(const RobotOptions& options) {
   hw_emul::Workcell cell(pile(options.scene, options.seed, options.vertex_spacing_m), cell_options);
   const Knowledge knowledge = train_knowledge(options.seed);
   const engine::RobotLoopResult result = engine::run_garment_loop(
-      cell, {&knowledge.model, &knowledge.forest, knowledge.names}, {}, ExecutionContext::from_environment());
+      cell, {&knowledge.model, &knowledge.forest, knowledge.names, spread_templates(knowledge.names, options.seed)}, {},
+      ExecutionContext::from_environment());
 
   RobotRun run;
   run.report.scene = options.scene;

@@ -127,6 +127,11 @@ Eigen::Isometry3d KinematicArm::forward_kinematics(const Eigen::VectorXd& q) con
 std::optional<Eigen::VectorXd> KinematicArm::inverse_kinematics(const Eigen::Isometry3d& pose) const {
   require(pose.matrix().allFinite(), ErrorCode::invalid_argument, "arm '" + model_.name + "': IK target is not finite");
   if (faults_ != nullptr && faults_->occurs(Fault::ik_failure)) return std::nullopt;
+  return solve_ik(pose);
+}
+
+std::optional<Eigen::VectorXd> KinematicArm::solve_ik(const Eigen::Isometry3d& pose) const {
+  require(pose.matrix().allFinite(), ErrorCode::invalid_argument, "arm '" + model_.name + "': IK target is not finite");
   const KDL::Frame target = to_kdl(model_.base.inverse() * pose);
   const auto n = static_cast<unsigned>(model_.joints.size());
   std::mt19937_64 random(0x1c0ffee);  // the same starts for every query: the same pose gives the same joints
@@ -165,6 +170,12 @@ void KinematicArm::go(const Eigen::VectorXd& q, double duration_s, const std::st
 
 void KinematicArm::move_to(const Eigen::Isometry3d& pose, double duration_s) {
   const std::optional<Eigen::VectorXd> q = inverse_kinematics(pose);
+  require(q.has_value(), ErrorCode::invalid_argument, "arm '" + model_.name + "': the pose is not reachable");
+  go(*q, duration_s, "move");
+}
+
+void KinematicArm::continue_to(const Eigen::Isometry3d& pose, double duration_s) {
+  const std::optional<Eigen::VectorXd> q = solve_ik(pose);
   require(q.has_value(), ErrorCode::invalid_argument, "arm '" + model_.name + "': the pose is not reachable");
   go(*q, duration_s, "move");
 }

@@ -13,6 +13,7 @@ namespace {
 constexpr double pi = 3.141592653589793;
 constexpr double joint_step_m = 0.05;  // arms moving together take turns every 5 cm
 constexpr float brush_radius_m = 0.015f, brush_half_length_m = 0.1f;
+constexpr int pile_rest_frames = 120;  // 2 s of physics: the garments' largest motion is over after 1 s
 
 Capsule parked_brush() {  // off the table's near-left corner, out of the cameras' way
   return {{-0.75f, -0.7f, 0.3f}, {-0.75f, -0.5f, 0.3f}, brush_radius_m};
@@ -49,6 +50,10 @@ Workcell::Workcell(std::vector<Garment> garments, const WorkcellOptions& options
   base_camera_ = std::make_unique<WorkcellCamera>(world_, kinect, look_at({0, -0.30f, 0.90f}, {0, 0, 0}, {0, 1, 0}),
                                                   options.seed, &faults_);
   brush_ = world_.add_prop("brush", parked_brush());
+  // A dropped pile (drop_and_crumple stops after 6 s of physics) still slumps by centimetres in its first
+  // second: let it come to rest before the robot looks at it, or each grasp is planned on a surface that
+  // has sunk below the fingertips by the time they close.
+  world_.settle(pile_rest_frames);
 }
 
 std::size_t Workcell::index(int i) const {
@@ -75,7 +80,11 @@ void Workcell::move_arms(const std::vector<int>& arms, const std::vector<Eigen::
   for (int s = 1; s <= steps; ++s) {
     for (std::size_t k = 0; k < arms.size(); ++k) {
       const double charge = k == 0 ? duration_s / steps : 0.0;  // the arms move at the same time
-      arm(arms[k]).move_to(lerp(starts[k], targets[k], static_cast<double>(s) / steps), charge);
+      // An injected IK failure is a motion that cannot be planned, drawn once per motion at its first
+      // waypoint, not at each 5 cm step (which would make a long motion almost never succeed).
+      const Eigen::Isometry3d waypoint = lerp(starts[k], targets[k], static_cast<double>(s) / steps);
+      if (s == 1) arm(arms[k]).move_to(waypoint, charge);
+      else arm(arms[k]).continue_to(waypoint, charge);
     }
   }
 }

@@ -1,5 +1,5 @@
-// `weft robot` end to end on a small pile: the loop completes, each robot stage's simulated time is exactly
-// the action durations its clock entries charged, a fault run reports what it injected and how the loop
+// `weft robot` end to end on a small pile: the loop completes and spreads by contour analysis, each robot
+// stage's simulated time is exactly the action durations its clock entries charged, a fault run reports what it injected and how the loop
 // handled it, and the JSON and trace validate.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -58,7 +58,18 @@ TEST(RobotCli, CompletesTheLoopChargesEachStageItsDurationsAndTraces) {
   }
   EXPECT_GE(r.json["robot"]["pick_attempts"].get<int>(), 1);
   EXPECT_GE(r.json["robot"]["views"].get<int>(), 1);
-  EXPECT_EQ(r.json["robot"]["spreading_steps"].get<int>(), 1);
+  // Seed 002 §V: the laid garment's contour is analysed before each stroke and once after the last; at most
+  // three strokes (§VII-B).
+  const int strokes = r.json["robot"]["spreading_steps"].get<int>();
+  EXPECT_GE(strokes, 0);
+  EXPECT_LE(strokes, 3);
+  EXPECT_NE(r.cli.output.find("spreading analysis 1: largest deformation"), std::string::npos) << r.cli.output;
+  for (const auto& row : r.json["stages"]) {
+    if (row["stage"] == "spreading_contour") {
+      EXPECT_TRUE(row["implemented"].get<bool>()) << row.dump();
+      EXPECT_EQ(row["samples"].get<int>(), strokes + 1) << row.dump();  // one look before each stroke, one after
+    }
+  }
 
   // Each robot stage's simulated time is exactly what its clock entries charged.
   std::map<std::string, double> charged;

@@ -13,6 +13,8 @@
 #include "weft/engine/garment_robot.hpp"
 #include "weft/engine/grasp_attempts.hpp"
 #include "weft/engine/pile_pickup.hpp"
+#include "weft/engine/spreading_plan.hpp"
+#include "weft/engine/table_contour.hpp"
 #include "weft/kernels/arf.hpp"
 
 namespace weft::engine {
@@ -28,6 +30,9 @@ struct RobotLoopParams {
   double lay_flat_height_m = 0.6;
   double max_stretch_width_m = 0.8;
   float cloth_min_height_m = 0.006f;  // the laid garment's extent: pixels this far above the table
+  TableContourParams spreading_contour;  // C_g of the laid garment (seed 002 §V)
+  SpreadingParams spreading;             // Algorithm 2
+  int max_spreading_steps = 3;           // seed 002 §VII-B: "the spreading process is executed at most three times"
 };
 
 // What the loop knows about garments: the trained forest and its class names, "type/lowest point".
@@ -35,6 +40,10 @@ struct GarmentKnowledge {
   const ArfModel* model = nullptr;
   const arf::ValidForest* forest = nullptr;
   std::vector<std::string> class_names;
+  // Seed 002 §V's templates: per garment type (the class name before '/'), the contour C_t of a spread-out
+  // garment of that type, closed and counter-clockwise, in metres and any pose. A type without one is not
+  // spread.
+  std::map<std::string, Contour2> spread_templates;
 };
 
 // Folds per garment type (seed 002 §VII-B: 2 for towels, shorts and trousers, 3 for T-shirts and shirts;

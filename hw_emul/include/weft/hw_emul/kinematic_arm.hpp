@@ -48,12 +48,16 @@ class KinematicArm final : public engine::Arm {
   Eigen::Isometry3d forward_kinematics(const Eigen::VectorXd& joints) const override;
   std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d& pose) const override;
   void move_to(const Eigen::Isometry3d& pose, double duration_s) override;
+  // The next waypoint of a motion that move_to began: solved without drawing another IK fault, since a
+  // planner that found the motion does not fail part way along it (a pose out of reach still throws).
+  void continue_to(const Eigen::Isometry3d& pose, double duration_s);
   void rotate_gripper(double angle_rad, double duration_s) override;
 
   using Follower = std::function<void(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to)>;
   void set_follower(Follower follower) { follower_ = std::move(follower); }
 
  private:
+  std::optional<Eigen::VectorXd> solve_ik(const Eigen::Isometry3d& pose) const;  // KDL, no fault drawn
   void go(const Eigen::VectorXd& joints, double duration_s, const std::string& action);
   bool within_limits(const Eigen::VectorXd& joints) const;
 
