@@ -115,13 +115,20 @@ bool LoopRun::try_pick(const RankedGrasp& grasp, const OrganizedCloud& cloud, co
   const double yaw = std::atan2(-grasp.candidate.point.normal_y, grasp.candidate.point.normal_x);
   ++result_.pick_attempts;
   bool held = false;
-  try {
-    held = robot_.grasp_from_pile(params_.pick_arm, world, yaw, params_.lift_m);
-  } catch (const Error& e) {
-    ++result_.ik_interruptions;
-    event("pick attempt " + std::to_string(attempt) + ": motion failed (" + e.what() + "), candidate skipped");
-    let_go();
-    return false;
+  // A motion that failed (an IK failure) is planned again from where the arm stopped, at most
+  // max_motion_retries times, before the candidate is given up: the failure may be the solver's, not the pose's.
+  for (int motion = 0;; ++motion) {
+    try {
+      held = robot_.grasp_from_pile(params_.pick_arm, world, yaw, params_.lift_m);
+      break;
+    } catch (const Error& e) {
+      ++result_.ik_interruptions;
+      let_go();
+      const bool again = motion < params_.max_motion_retries;
+      event("pick attempt " + std::to_string(attempt) + ": motion failed (" + e.what() + ")" +
+            (again ? ", tried again" : ", candidate skipped"));
+      if (!again) return false;
+    }
   }
   const RgbdFrame after = capture();
   const auto start = std::chrono::steady_clock::now();
