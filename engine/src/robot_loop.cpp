@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include "weft/core/error.hpp"
 #include "weft/core/trace.hpp"
@@ -22,17 +24,16 @@ namespace {
 constexpr double pi = 3.141592653589793;
 constexpr float held_above_table_m = 0.12f;  // a held garment is what stands this far above the table
 constexpr double jaws_across_sheet_rad = pi / 2;  // a regrasp closes the jaws across the hanging sheet
+constexpr double retry_spacing_m = 0.03;  // a retry grasps at least this far from every point already tried
 
 double wall_ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The laid garment's extent on the table, in world x and y.
+// The laid garment's extent on the table, in world x and y: whether a garment lies there at all.
 struct Extent {
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  std::vector<Eigen::Vector2d> cloth;  // every cloth point seen on the table
   bool empty() const { return !(x1 > x0 && y1 > y0); }
-  Eigen::Vector2d centre() const { return {(x0 + x1) / 2, (y0 + y1) / 2}; }
 };
 
 class LoopRun {
@@ -49,13 +50,16 @@ class LoopRun {
   void robot_stage(const std::string& stage, const std::function<void()>& motions);
   RgbdFrame capture();
   bool pick_from_pile();
+  std::vector<RankedGrasp> pile_grasps(const DepthFrame& frame);
+  Eigen::Vector3d grasp_point(const RankedGrasp& grasp, const OrganizedCloud& cloud);
   bool try_pick(const RankedGrasp& grasp, const OrganizedCloud& cloud, const DepthFrame& before, int attempt);
   bool find_and_regrasp();
   void turn(int arm, double angle_rad);
   bool regrasp_near(const Eigen::Vector3f& estimate, const std::vector<Eigen::Vector3f>& cloth);
   bool lay_flat();
   Extent laid_extent();
-  void spread(const Extent& extent);
+  void spread();
+  std::optional<SpreadingStroke> spreading_analysis(const Contour2& templ, int step);
   void fold(const std::string& garment_type);
   bool holding_both() { return robot_.gripper(0).holding() && robot_.gripper(1).holding(); }
   void let_go();
@@ -98,21 +102,26 @@ void LoopRun::let_go() {
 // Seed 002 §III-D: grasp, lift, and compare the depth image with the one before; a change under the
 // threshold (the garment did not come up, or slipped out) or an empty gripper means the next candidate.
 bool LoopRun::try_pick(const RankedGrasp& grasp, const OrganizedCloud& cloud, const DepthFrame& before, int attempt) {
-  const int u = grasp.candidate.point.x, v = grasp.candidate.point.y;
-  const Eigen::Vector3d camera_point(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v));
-  const Eigen::Vector3d world = robot_.table_camera_pose() * camera_point;
+  const Eigen::Vector3d world = grasp_point(grasp, cloud);
   // Jaws across the fold: along the ridge's normal, taken from the image (y down) to the table (y away
   // from the table camera, which looks down at it).
   const double yaw = std::atan2(-grasp.candidate.point.normal_y, grasp.candidate.point.normal_x);
   ++result_.pick_attempts;
   bool held = false;
-  try {
-    held = robot_.grasp_from_pile(params_.pick_arm, world, yaw, params_.lift_m);
-  } catch (const Error& e) {
-    ++result_.ik_interruptions;
-    event("pick attempt " + std::to_string(attempt) + ": motion failed (" + e.what() + "), candidate skipped");
-    let_go();
-    return false;
+  // A motion that failed (an IK failure) is planned again from where the arm stopped, at most
+  // max_motion_retries times, before the candidate is given up: the failure may be the solver's, not the pose's.
+  for (int motion = 0;; ++motion) {
+    try {
+      held = robot_.grasp_from_pile(params_.pick_arm, world, yaw, params_.lift_m);
+      break;
+    } catch (const Error& e) {
+      ++result_.ik_interruptions;
+      let_go();
+      const bool again = motion < params_.max_motion_retries;
+      event("pick attempt " + std::to_string(attempt) + ": motion failed (" + e.what() + ")" +
+            (again ? ", tried again" : ", candidate skipped"));
+      if (!again) return false;
+    }
   }
   const RgbdFrame after = capture();
   const auto start = std::chrono::steady_clock::now();
@@ -125,8 +134,34 @@ bool LoopRun::try_pick(const RankedGrasp& grasp, const OrganizedCloud& cloud, co
   return picked;
 }
 
+// Each attempt looks at the pile afresh: a failed grasp and its lift disturb the pile, so grasps planned on
+// the first capture would close on cloth that has moved, and the depth check would compare against a scene
+// that no longer exists. Candidates near a point already tried are passed over.
 bool LoopRun::pick_from_pile() {
-  const RgbdFrame before = capture();
+  std::vector<Eigen::Vector3d> tried;
+  bool picked = false;
+  robot_stage("robot_grasp_from_pile", [&] {
+    for (int attempt = 1; attempt <= 1 + params_.grasp_check.max_retries && !picked; ++attempt) {
+      const RgbdFrame before = capture();
+      const std::vector<RankedGrasp> grasps = pile_grasps(before.depth);
+      const OrganizedCloud cloud = to_cloud(before.depth);
+      const auto fresh = std::find_if(grasps.begin(), grasps.end(), [&](const RankedGrasp& g) {
+        const Eigen::Vector3d w = grasp_point(g, cloud);
+        return std::none_of(tried.begin(), tried.end(), [&](const Eigen::Vector3d& t) { return (t - w).norm() < retry_spacing_m; });
+      });
+      if (fresh == grasps.end()) {
+        event("pick attempt " + std::to_string(attempt) + ": no untried grasp candidate left");
+        break;
+      }
+      tried.push_back(grasp_point(*fresh, cloud));
+      picked = try_pick(*fresh, cloud, before.depth, attempt);
+    }
+  });
+  return picked;
+}
+
+// Seed 002 §III's grasp candidates on the pile, reachable by the pick arm's inverse kinematics.
+std::vector<RankedGrasp> LoopRun::pile_grasps(const DepthFrame& frame) {
   const Eigen::Isometry3d camera = robot_.table_camera_pose();
   Arm& arm = robot_.arm(params_.pick_arm);
   PileGraspParams pickup = params_.pickup;
@@ -136,19 +171,18 @@ bool LoopRun::pick_from_pile() {
   };
   const auto start = std::chrono::steady_clock::now();
   const Image<float> grey;
-  const PileGraspSelection selection = select_pile_grasps(before.depth, grey.view(), pickup, ctx_);
+  const PileGraspSelection selection = select_pile_grasps(frame, grey.view(), pickup, ctx_);
   result_.perception_ms["pile_grasp_point"].push_back(wall_ms_since(start));
   table_ = selection.table;
   result_.unreachable += selection.unreachable;
   event("pile: " + std::to_string(selection.grasps.size()) + " reachable grasp candidates, " +
         std::to_string(selection.unreachable) + " rejected by inverse kinematics");
-  const OrganizedCloud cloud = to_cloud(before.depth);
-  bool picked = false;
-  robot_stage("robot_grasp_from_pile", [&] {
-    const int tries = std::min<int>(static_cast<int>(selection.grasps.size()), 1 + params_.grasp_check.max_retries);
-    for (int i = 0; i < tries && !picked; ++i) picked = try_pick(selection.grasps[i], cloud, before.depth, i + 1);
-  });
-  return picked;
+  return selection.grasps;
+}
+
+Eigen::Vector3d LoopRun::grasp_point(const RankedGrasp& grasp, const OrganizedCloud& cloud) {
+  const int u = grasp.candidate.point.x, v = grasp.candidate.point.y;
+  return robot_.table_camera_pose() * Eigen::Vector3d(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v));
 }
 
 // The garment's cloth points (camera frame) and its ARF view: depth and mean curvature where it stands
@@ -289,7 +323,6 @@ Extent LoopRun::laid_extent() {
     for (int x = 0; x < cloud.width(); ++x) {
       if (!(height.at(x, y) > params_.cloth_min_height_m)) continue;
       const Eigen::Vector3d w = camera * Eigen::Vector3d(cloud.x.at(x, y), cloud.y.at(x, y), cloud.z.at(x, y));
-      e.cloth.push_back(w.head<2>());
       e.x0 = std::min(e.x0, w.x()), e.x1 = std::max(e.x1, w.x()), e.y0 = std::min(e.y0, w.y()), e.y1 = std::max(e.y1, w.y());
     }
   }
@@ -297,15 +330,63 @@ Extent LoopRun::laid_extent() {
   return e;
 }
 
-// One brush stroke from the garment's centre out past its +x edge. Which strokes the paper makes comes
-// from its contour analysis (seed 002 §V), which weft does not have: this stroke is fixed.
-void LoopRun::spread(const Extent& extent) {
-  robot_stage("robot_spreading_step", [&] {
-    const Eigen::Vector2d c = extent.centre();
-    robot_.spreading_step({c.x(), c.y(), 0}, {extent.x1 + 0.05, c.y(), 0});
-    ++result_.spreading_steps;
-  });
-  event("spreading step: a fixed stroke (contour analysis not implemented)");
+// Seed 002 §V: match the laid garment's contour to its type's template and brush out the largest
+// deformation (Algorithm 2), then look again, until nothing is deformed beyond d_thresh or after
+// max_spreading_steps strokes. The other arm's holding point p_h is reported, not pressed: the robot's
+// spreading step moves the brush only.
+void LoopRun::spread() {
+  const std::string type = result_.garment_class.substr(0, result_.garment_class.find('/'));
+  const auto templ = knowledge_.spread_templates.find(type);
+  if (templ == knowledge_.spread_templates.end()) {
+    event("spreading skipped: no spread-out template of a " + type);
+    return;
+  }
+  for (int step = 0;; ++step) {
+    const std::optional<SpreadingStroke> stroke = spreading_analysis(templ->second, step);
+    if (!stroke) return;
+    if (step == params_.max_spreading_steps) {
+      event("spreading stopped after " + std::to_string(step) + " strokes, still deformed");
+      return;
+    }
+    robot_stage("robot_spreading_step", [&] {
+      robot_.spreading_step({stroke->start.x(), stroke->start.y(), 0}, {stroke->end.x(), stroke->end.y(), 0});
+      ++result_.spreading_steps;
+    });
+  }
+}
+
+std::string centimetres(double m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", m * 100);
+  return text;
+}
+
+std::string table_point(const Eigen::Vector2d& p) { return "(" + centimetres(p.x()) + ", " + centimetres(p.y()) + ") cm"; }
+
+// One look at the table: C_g, Algorithm 2 against the template, each step timed; the stroke to make, or none
+// when the garment is spread enough or no contour is seen.
+std::optional<SpreadingStroke> LoopRun::spreading_analysis(const Contour2& templ, int step) {
+  const RgbdFrame frame = capture();
+  const auto start = std::chrono::steady_clock::now();
+  const OrganizedCloud cloud = to_cloud(frame.depth);
+  const Contour2 garment = table_contour(frame.depth, fit_table_plane(cloud), robot_.table_camera_pose(), params_.spreading_contour);
+  result_.perception_ms["spreading_table_contour"].push_back(wall_ms_since(start));
+  if (garment.empty()) {
+    event("spreading: no garment contour on the table");
+    return std::nullopt;
+  }
+  const SpreadingPlan plan = plan_spreading(garment, templ, params_.spreading);
+  result_.perception_ms["spreading_contour"].push_back(wall_ms_since(start));
+  for (const auto& [name, ms] : plan.stage_ms) result_.perception_ms["spreading_" + name].push_back(ms);
+  const std::string look = "spreading analysis " + std::to_string(step + 1) + ": largest deformation " +
+                           centimetres(plan.deformation.max_distance_m) + " cm";
+  if (!plan.stroke) {
+    event(look + ", within d_thresh " + centimetres(params_.spreading.deformation.threshold_m) + " cm: spread");
+    return std::nullopt;
+  }
+  event(look + " at " + table_point(plan.deformation.centroid) + ": brush " + table_point(plan.stroke->start) + " → " +
+        table_point(plan.stroke->end) + ", hold at " + table_point(plan.stroke->hold));
+  return plan.stroke;
 }
 
 // Seed 002 §VI: folding pose estimation, the type's folds, each checked by perception (garment_folding.hpp).
@@ -350,7 +431,7 @@ RobotLoopResult LoopRun::stages() {
     result_.stopped = "spreading: no garment seen on the table";
     return result_;
   }
-  spread(laid);
+  spread();
   const std::string type = result_.garment_class.substr(0, result_.garment_class.find('/'));
   fold(type);
   result_.completed = true;
