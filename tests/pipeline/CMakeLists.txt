@@ -44,3 +44,6 @@ add_dependencies(regrasp_cli_test weft)
 weft_add_test(robot_cli_test LABEL pipeline SOURCES robot_cli_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
 target_compile_definitions(robot_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(robot_cli_test weft)
+# Ridge points on cloth settled over rods and on pile-3, against crests taken from the settled meshes.
+weft_add_test(ridge_rendered_test LABEL pipeline SOURCES ridge_rendered_test.cpp mesh_crests.cpp
+  LIBRARIES weft_engine weft_hw_emul)

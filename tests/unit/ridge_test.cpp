@@ -2,6 +2,7 @@
 // of known crest, width and direction (seed 002 §III-A: ridge points on the crest, along the fold).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -121,6 +122,38 @@ INSTANTIATE_TEST_SUITE_P(Folds, SyntheticFold,
                            return "deg" + std::to_string(static_cast<int>(fold.param.direction_deg)) + "_width" +
                                   std::to_string(static_cast<int>(10 * fold.param.half_width_px));
                          });
+
+// A straight tent along y whose flanks fall `ratio` times faster on the left than on the right (height per
+// px): eq. (1) takes the smaller flank slope σ to either side, so its maximum moves off the crest towards the
+// gentler flank — the "biased fold locations when folds were asymmetric" of seed 002 §VII-B, and the bias
+// the rendered folds of tests/pipeline/ridge_rendered_test.cpp show. Measured: 0.3, 1.7 and 2.7 px for
+// ratios 1, 2 and 3 (the crest lies at x = 80.3).
+TEST(SyntheticFold, AsymmetricFlanksBiasTheRidgeTowardsTheGentlerOne) {
+  constexpr double crest_x = 80.3, right_slope = 0.004;
+  for (const double ratio : {1.0, 2.0, 3.0}) {
+    Image<float> h(161, 61, 1, 0.0f);
+    for (int y = 0; y < h.height(); ++y) {
+      for (int x = 0; x < h.width(); ++x) {
+        const double d = x - crest_x;
+        h.at(x, y) = static_cast<float>(std::max(0.0, 0.04 - (d < 0 ? -ratio * right_slope * d : right_slope * d)));
+      }
+    }
+    const Image<float> maps = ridge::filter(h.view());
+    const Image<std::uint8_t> ridges = ridge::suppress_non_maxima(maps.view(), 0.002f);
+    for (int y = 20; y < 41; ++y) {
+      int found = 0;
+      for (int x = 60; x < 100; ++x) {
+        if (ridges.at(x, y) == 0) continue;
+        ++found;
+        const double shift = x - crest_x;  // positive: towards the gentler right flank
+        if (ratio == 1.0) EXPECT_LE(std::fabs(shift), 1.0) << "ratio 1, (" << x << "," << y << ")";
+        else EXPECT_TRUE(shift >= 1.0 && shift <= ratio) << "ratio " << ratio << ": shift " << shift;
+        EXPECT_GE(std::fabs(maps.at(x, y, ridge::normal_x_plane)), std::cos(10 * pi / 180.0));
+      }
+      EXPECT_EQ(found, 1) << "ratio " << ratio << ", row " << y;
+    }
+  }
+}
 
 TEST(RidgePoints, PruneKeepsTheStrongestAndRejectsBadParameters) {
   Image<float> h(120, 100, 1, 0.0f);

@@ -1,0 +1,81 @@
+// Ground-truth fold crests of settled cloth, taken from the cloth's triangle mesh and the props' geometry
+// only (never from a rendered depth image or the ridge filter), projected through the camera into pixels;
+// and the matching of ridge points to them. Used by ridge_rendered_test.cpp.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "weft/core/camera.hpp"
+#include "weft/core/mesh.hpp"
+#include "weft/hw_emul/capsule.hpp"
+#include "weft/hw_emul/ray_caster.hpp"
+
+namespace weft::testing_crests {
+
+// A camera as the scene has it: intrinsics and the camera-to-world pose (camera frame x right, y down).
+struct View {
+  CameraIntrinsics camera;
+  Eigen::Isometry3f camera_to_world = Eigen::Isometry3f::Identity();
+};
+
+// A world point's pixel coordinates (u = cx + fx·x/z, the convention of weft::backproject).
+Eigen::Vector2d project(const View& view, const Eigen::Vector3f& world);
+
+struct RodCrestParams {
+  float end_margin_m = 0.05f;  // cross-sections start and stop this far inside the rod's ends
+  float step_m = 0.002f;       // between cross-sections along the rod
+  float half_window_m = 0.03f;  // the cloth is looked at this far to either side of the rod's axis
+  float cap_depth_m = 0.002f;  // the crest is the centre of the cloth lying within this of its top
+};
+
+// The crest of the cloth lying over a rod on the table (the rod's axis horizontal). In each vertical plane
+// across the rod, the upper envelope of the cloth's triangles (their exact cross-sections, sampled every
+// 0.25 mm across) has a top; the crest point is the middle of the contiguous stretch around that top that
+// lies within cap_depth_m of it, at the top's height. A single highest vertex is not used: the cloth's mesh
+// is faceted (1–2 cm edges) and flat on the rod's top within a fraction of a millimetre, so its argmax
+// wanders by several pixels across the rod while the fold's shape does not. Returns the crest points in
+// pixels, ordered along the rod; a cross-section with no cloth above the rod is skipped.
+std::vector<Eigen::Vector2d> rod_crest(const std::vector<TriangleMesh>& cloth, const hw_emul::Capsule& rod,
+                                       const View& view, const RodCrestParams& params = {});
+
+// A ridge point's match to the nearest crest polyline within the capture distance, beside its inside (a
+// point beyond either end of a crest is not matched to it): which crest, the distance to it (px), the
+// nearest crest point (`foot`), and the angle between the point's fold direction and the crest's (deg, in
+// [0, 90]; the crest's direction is taken over 7 samples, which a single mesh facet cannot tilt).
+struct CrestMatch {
+  int crest = -1;  // −1: no crest within the capture distance
+  double distance_px = 0;
+  Eigen::Vector2d foot{0, 0};
+  double angle_deg = 0;
+};
+
+// `normal` is the ridge point's unit normal across the fold (the fold runs along (−ny, nx)).
+CrestMatch match_to_crest(const std::vector<std::vector<Eigen::Vector2d>>& crests, const Eigen::Vector2d& pixel,
+                          const Eigen::Vector2d& normal, double capture_px);
+
+struct ProbeParams {
+  double half_length_px = 14;  // the probe line runs this far to either side of the ridge point
+  double step_px = 0.05;       // between rays along it
+  double min_prominence_m = 0.004;  // the mesh must fall this far below the crest on both sides
+  double cap_depth_m = 0.002;  // as RodCrestParams::cap_depth_m
+  double side_offset_px = 3;   // the crest is probed again this far along the fold on either side
+};
+
+// The mesh's own crest near a ridge point of a pile. Rays through the image line across the fold at the
+// point (along its normal) hit the settled meshes (exact ray–triangle intersections, no sensor model);
+// their heights above the table (z = 0) form a profile whose crest is found as in rod_crest. The point is
+// on a mesh crest when the profile's top is a real one (it falls by min_prominence_m on both sides within
+// the line) and lies within the line's middle half; its offset is then the crest's distance from the point
+// along the line. Two more probes side_offset_px along the fold on either side give the crest's local
+// direction, compared with the point's.
+struct Probe {
+  bool on_crest = false;
+  double offset_px = 0;
+  double angle_deg = 0;
+};
+
+Probe probe_mesh_crest(const hw_emul::RayCaster& meshes, const View& view, const Eigen::Vector2d& pixel,
+                       const Eigen::Vector2d& normal, const ProbeParams& params = {});
+
+}  // namespace weft::testing_crests

@@ -1,0 +1,313 @@
+// Ridge points on rendered cloth (seed 002 §III-A, issue 7): hw_emul's XPBD cloth settles over rods of known
+// geometry lying on the table (settled once per arrangement, reused), the Embree camera renders it with the
+// base camera's Kinect intrinsics (exact depth, and the Kinect sensor model with fixed seeds), and the
+// pick-up pipeline of `weft pickup` (table plane → height map → ridge filter → NMS → pruning) runs on it.
+// Its ridge pixels are matched to crests taken from the settled mesh (mesh_crests.hpp): a ridge pixel
+// belongs to the nearest crest within the capture distance beside the crest's inside; every check also
+// demands enough matched pixels, coverage of the crest and pruned points on it, so nothing matched fails.
+// Within 1 px and 10° holds for symmetric folds seen from above; the tilted base camera and asymmetric
+// folds bias the ridge by up to 3 and 4.5 px (eq. 1's bias towards the gentler flank), and crumpled piles
+// are looser still: each test states the bound it checks and what was measured.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "mesh_crests.hpp"
+#include "weft/engine/pile_pickup.hpp"
+#include "weft/hw_emul/depth_renderer.hpp"
+#include "weft/hw_emul/named_scenes.hpp"
+#include "weft/hw_emul/workcell.hpp"
+
+namespace weft {
+namespace {
+
+using testing_crests::CrestMatch;
+using Crests = std::vector<std::vector<Eigen::Vector2d>>;
+
+// A ridge pixel this close to a crest's inside belongs to it (6 px where the bound checked is above 1 px).
+constexpr double capture_px = 4;
+
+hw_emul::Capsule rod(float x, float y, float direction_deg, float length, float radius) {
+  const float a = direction_deg * 3.14159265f / 180.0f;
+  const Eigen::Vector3f half(0.5f * length * std::cos(a), 0.5f * length * std::sin(a), 0);
+  const Eigen::Vector3f centre(x, y, radius);
+  return hw_emul::Capsule{centre - half, centre + half, radius};
+}
+
+// Rods on the table with cloth settled over them, in the workcell whose base camera the robot loop uses.
+struct RodPile {
+  std::vector<hw_emul::Capsule> rods;
+  std::unique_ptr<hw_emul::Workcell> cell;
+};
+
+hw_emul::Garment towel(float size_scale, std::uint64_t seed) {
+  hw_emul::GarmentOptions options;
+  options.vertex_spacing_m = 0.01f;  // finer than the thinnest rod's diameter, so no rod slips between particles
+  options.size_scale = size_scale;
+  return hw_emul::make_garment(hw_emul::GarmentType::towel, seed, options);
+}
+
+// Moves a garment (its frame: flat in x, y) so that its middle lies at `centre`, its x axis turned to `yaw_deg`.
+void place(hw_emul::Garment& g, const Eigen::Vector3f& centre, float yaw_deg) {
+  Eigen::Vector3f mid = Eigen::Vector3f::Zero();
+  for (const Eigen::Vector3f& v : g.mesh.vertices) mid += v;
+  mid /= static_cast<float>(g.mesh.vertices.size());
+  const Eigen::Matrix3f turn = Eigen::AngleAxisf(yaw_deg * 3.14159265f / 180.0f, Eigen::Vector3f::UnitZ()).toRotationMatrix();
+  for (Eigen::Vector3f& v : g.mesh.vertices) v = centre + turn * (v - mid);
+}
+
+RodPile settle(std::vector<hw_emul::Capsule> rods, std::vector<hw_emul::Garment> garments) {
+  RodPile p{std::move(rods), std::make_unique<hw_emul::Workcell>(std::move(garments))};
+  for (std::size_t i = 0; i < p.rods.size(); ++i) p.cell->world().add_prop("rod" + std::to_string(i), p.rods[i]);
+  p.cell->world().settle(600);
+  return p;
+}
+
+// Symmetric folds: each rod under its own small towel, laid centred across it and dropped from 2 cm above
+// the rod, so the cloth falls the same way on both sides.
+const RodPile& draped_rods() {
+  static const RodPile pile = [] {
+    std::vector<hw_emul::Capsule> rods{rod(-0.26f, 0.0f, 80, 0.22f, 0.010f), rod(0.0f, 0.02f, 105, 0.22f, 0.015f),
+                                       rod(0.26f, -0.01f, 72, 0.22f, 0.020f)};
+    std::vector<hw_emul::Garment> garments;
+    for (std::size_t i = 0; i < rods.size(); ++i) {
+      hw_emul::Garment g = towel(0.5f, 11 + i);
+      const Eigen::Vector3f mid = 0.5f * (rods[i].a + rods[i].b);
+      const Eigen::Vector3f d = rods[i].b - rods[i].a;
+      place(g, mid + Eigen::Vector3f(0, 0, rods[i].radius_m + 0.02f), std::atan2(d.y(), d.x()) * 180.0f / 3.14159265f);
+      garments.push_back(std::move(g));
+    }
+    return settle(std::move(rods), std::move(garments));
+  }();
+  return pile;
+}
+
+// A pile-like arrangement: one towel dropped flat over three rods side by side, so each fold's flanks
+// differ (the cloth spans to the next rod on one side and falls to the table's edge on the other).
+const RodPile& towel_over_rods() {
+  static const RodPile pile = [] {
+    std::vector<hw_emul::Capsule> rods{rod(-0.17f, 0.0f, 80, 0.3f, 0.010f), rod(0.0f, 0.01f, 105, 0.3f, 0.015f),
+                                       rod(0.17f, -0.01f, 72, 0.3f, 0.020f)};
+    hw_emul::Garment g = towel(1.0f, 7);
+    place(g, {0, 0, 0.05f}, 0);
+    return settle(std::move(rods), {g});
+  }();
+  return pile;
+}
+
+testing_crests::View base_view(const RodPile& pile) {
+  return {pile.cell->base_camera().intrinsics(), pile.cell->base_camera().pose()};
+}
+
+// A camera with the base camera's intrinsics 0.9 m straight above a rod's middle: it sees the fold's two
+// flanks alike, where the tilted base camera sees the flank facing it stretched over more pixels.
+testing_crests::View nadir_view(const RodPile& pile, const hw_emul::Capsule& rod) {
+  const Eigen::Vector3f mid(0.5f * (rod.a.x() + rod.b.x()), 0.5f * (rod.a.y() + rod.b.y()), 0);
+  return {pile.cell->base_camera().intrinsics(), hw_emul::look_at(mid + Eigen::Vector3f(0, 0, 0.9f), mid, {0, 1, 0})};
+}
+
+Crests rod_crests(const RodPile& pile, const testing_crests::View& view) {
+  std::vector<TriangleMesh> cloth;
+  for (const hw_emul::Garment& g : pile.cell->world().garments()) cloth.push_back(g.mesh);
+  Crests crests;
+  for (const hw_emul::Capsule& rod : pile.rods) crests.push_back(testing_crests::rod_crest(cloth, rod, view));
+  return crests;
+}
+
+// The exact depth (still in whole millimetres) and the Kinect sensor model (axial noise, 1/8 px disparity
+// steps, shadows) with fixed seeds.
+struct Shot {
+  const char* name;
+  bool sensor_model;
+  std::uint64_t seed;
+};
+const std::vector<Shot> both_shots{{"exact", false, 1}, {"kinect seed 1", true, 1}};
+const std::vector<Shot> three_shots{{"exact", false, 1}, {"kinect seed 1", true, 1}, {"kinect seed 2", true, 2}};
+
+// What `weft pickup` computes (table plane → height map → ridge filter → NMS → pruning) on one frame.
+engine::PileGraspSelection pipeline_on(const RodPile& pile, const testing_crests::View& view, const Shot& shot) {
+  hw_emul::SensorModel model;
+  model.enabled = shot.sensor_model;
+  hw_emul::WorkcellCamera camera(pile.cell->world(), view.camera, view.camera_to_world, shot.seed, nullptr, model);
+  return engine::select_pile_grasps(camera.capture().depth, {});
+}
+
+// Per crest: how the ridge pixels after NMS that are matched to it (within capture_px of its inside) and
+// the pruned points lie. Offsets are signed: positive on the side of the crest facing the camera (the side
+// where the camera's foot on the table appears in the image).
+struct CrestAccuracy {
+  int matched = 0, within = 0;  // matched ridge pixels; those within 1 px and 10°
+  double mean_offset_px = 0, worst_px = 0, worst_deg = 0;
+  double coverage = 0;  // share of the crest's samples with a matched ridge pixel within 1 px of them
+  int points = 0, points_within = 0;  // pruned points matched to it; those within 1 px and 10°
+};
+
+std::vector<CrestAccuracy> measure(const engine::PileGraspSelection& s, const Crests& crests,
+                                   const testing_crests::View& view, double capture = capture_px) {
+  const Eigen::Vector3f eye = view.camera_to_world.translation();
+  const Eigen::Vector2d foot_of_camera = testing_crests::project(view, {eye.x(), eye.y(), 0});
+  std::vector<CrestAccuracy> a(crests.size());
+  std::vector<std::vector<bool>> covered;
+  for (const auto& c : crests) covered.emplace_back(c.size(), false);
+  const auto within = [](const CrestMatch& m) { return m.distance_px <= 1 && m.angle_deg <= 10; };
+  for (int y = 0; y < s.ridges.height(); ++y) {
+    for (int x = 0; x < s.ridges.width(); ++x) {
+      if (s.ridges.at(x, y) == 0) continue;
+      const Eigen::Vector2d pixel(x, y);
+      const Eigen::Vector2d normal(s.ridge_maps.at(x, y, ridge::normal_x_plane), s.ridge_maps.at(x, y, ridge::normal_y_plane));
+      const CrestMatch m = testing_crests::match_to_crest(crests, pixel, normal, capture);
+      if (m.crest < 0) continue;
+      CrestAccuracy& c = a[static_cast<std::size_t>(m.crest)];
+      ++c.matched;
+      const Eigen::Vector2d facing = foot_of_camera - m.foot;
+      c.mean_offset_px += (pixel - m.foot).dot(facing) >= 0 ? m.distance_px : -m.distance_px;
+      c.worst_px = std::max(c.worst_px, m.distance_px);
+      c.worst_deg = std::max(c.worst_deg, m.angle_deg);
+      if (!within(m)) continue;
+      ++c.within;
+      const auto& line = crests[static_cast<std::size_t>(m.crest)];
+      for (std::size_t i = 0; i < line.size(); ++i) {
+        if ((line[i] - pixel).norm() <= 1) covered[static_cast<std::size_t>(m.crest)][i] = true;
+      }
+    }
+  }
+  for (std::size_t c = 0; c < crests.size(); ++c) {
+    if (a[c].matched > 0) a[c].mean_offset_px /= a[c].matched;
+    a[c].coverage = static_cast<double>(std::count(covered[c].begin(), covered[c].end(), true)) /
+                    static_cast<double>(std::max<std::size_t>(1, covered[c].size()));
+  }
+  for (const ridge::RidgePoint& p : s.points) {
+    const CrestMatch m = testing_crests::match_to_crest(crests, {p.x, p.y}, {p.normal_x, p.normal_y}, capture);
+    if (m.crest < 0) continue;
+    ++a[static_cast<std::size_t>(m.crest)].points;
+    if (within(m)) ++a[static_cast<std::size_t>(m.crest)].points_within;
+  }
+  return a;
+}
+
+void report(const std::string& what, const CrestAccuracy& a) {
+  std::printf("%-34s %3d matched, %3d within 1 px and 10 deg, mean offset %+.2f px, worst %.2f px %.1f deg, "
+              "coverage %.2f, pruned points %d (%d within)\n",
+              what.c_str(), a.matched, a.within, a.mean_offset_px, a.worst_px, a.worst_deg, a.coverage, a.points,
+              a.points_within);
+}
+
+// Seen from straight above, a fold whose flanks fall alike has its ridge on the crest: every ridge pixel
+// matched to the crest lies within 1 px and 10° of it, the crest is covered, and pruning keeps a point on it.
+TEST(RidgeOnRenderedCloth, FoldsSeenFromAboveLieWithin1PxAnd10DegOfTheCrest) {
+  const RodPile& pile = draped_rods();
+  for (std::size_t r = 0; r < pile.rods.size(); ++r) {
+    const testing_crests::View view = nadir_view(pile, pile.rods[r]);
+    const Crests crests = rod_crests(pile, view);
+    ASSERT_GE(crests[r].size(), 50u) << "rod " << r << ": the cloth must lie over the rod";
+    for (const Shot& shot : both_shots) {
+      const engine::PileGraspSelection s = pipeline_on(pile, view, shot);
+      const CrestAccuracy a = measure(s, crests, view)[r];
+      const std::string what = "rod " + std::to_string(r) + " from above, " + shot.name;
+      report(what, a);
+      EXPECT_GE(a.matched, 40) << what;
+      EXPECT_EQ(a.within, a.matched) << what;
+      EXPECT_GE(a.coverage, 0.9) << what;
+      EXPECT_GE(a.points, 1) << what;
+      EXPECT_EQ(a.points_within, a.points) << what;
+      // The check can fail: against the crest moved 2 px sideways almost nothing is within 1 px.
+      Crests moved = crests;
+      for (Eigen::Vector2d& q : moved[r]) q.x() += 2;
+      const CrestAccuracy off = measure(s, moved, view)[r];
+      EXPECT_LT(off.within, a.matched / 10) << what;
+      EXPECT_LT(off.coverage, 0.1) << what;
+    }
+  }
+}
+
+// The robot loop's base camera looks down at 18° from 0.9 m: a fold off the image's middle has its flank
+// facing the camera spread over more pixels than the other, and eq. (1) — the smaller of the two flank
+// slopes σ either side — peaks off the crest towards the gentler flank (seed 002 §VII-B: "biased fold
+// locations when folds were asymmetric").
+TEST(RidgeOnRenderedCloth, TheTiltedBaseCameraBiasesOffAxisFoldsTowardsItself) {
+  const RodPile& pile = draped_rods();
+  const testing_crests::View view = base_view(pile);
+  const Crests crests = rod_crests(pile, view);
+  for (const Shot& shot : three_shots) {
+    const std::vector<CrestAccuracy> a = measure(pipeline_on(pile, view, shot), crests, view, 6);
+    for (std::size_t r = 0; r < a.size(); ++r) {
+      const std::string what = "rod " + std::to_string(r) + " base camera, " + shot.name;
+      report(what, a[r]);
+      EXPECT_GE(a[r].matched, 40) << what;
+      EXPECT_LE(a[r].worst_deg, 10) << what;
+      EXPECT_LE(a[r].worst_px, 3) << what;
+      EXPECT_GE(a[r].points, 1) << what;
+    }
+    // Rod 1 runs along the tilt, so the view is level across it: its fold stays on the crest.
+    EXPECT_GE(a[1].within, 0.6 * a[1].matched) << shot.name;
+    EXPECT_LE(a[1].worst_px, 1.5) << shot.name;
+    // Rods 0 and 2 lie 0.26 m to either side: their ridges shift towards the camera, by 1.5–2.2 px.
+    EXPECT_GE(a[0].mean_offset_px, 1) << shot.name;
+    EXPECT_GE(a[2].mean_offset_px, 1) << shot.name;
+  }
+}
+
+// One towel over three rods: each fold's flanks differ (towards the next rod the cloth spans a gap, on the
+// other side it falls to the table or the towel's edge), and eq. (1)'s bias towards the gentler flank stays
+// even from straight above. Measured (fixed seeds): worst 3.3 px and 12° from above, 4.1 px and 13° from the
+// base camera, with 10–50 % of the ridge pixels within 1 px. Checked: 4.5 px and 15°.
+TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderOneTowelStayWithin4_5PxAnd15Deg) {
+  const RodPile& pile = towel_over_rods();
+  for (int v = -1; v < 3; ++v) {
+    const testing_crests::View view = v < 0 ? base_view(pile) : nadir_view(pile, pile.rods[static_cast<std::size_t>(v)]);
+    const Crests crests = rod_crests(pile, view);
+    for (const Shot& shot : both_shots) {
+      const std::vector<CrestAccuracy> a = measure(pipeline_on(pile, view, shot), crests, view, 6);
+      for (std::size_t r = 0; r < a.size(); ++r) {
+        if (v >= 0 && static_cast<int>(r) != v) continue;  // from above: the rod under the camera
+        const std::string what = "towel rod " + std::to_string(r) + (v < 0 ? " base camera, " : " from above, ") + shot.name;
+        report(what, a[r]);
+        EXPECT_GE(a[r].matched, 60) << what;
+        EXPECT_LE(a[r].worst_px, 4.5) << what;
+        EXPECT_LE(a[r].worst_deg, 15) << what;
+        EXPECT_GE(a[r].points, 1) << what;
+      }
+    }
+  }
+}
+
+// pile-3 (the pile `make run` picks from, seed 2): the pruned ridge points that `weft pickup` ranks,
+// each probed against the meshes' own crest across it (mesh_crests.hpp: exact ray–mesh heights every
+// 0.05 px along the point's normal, a crest that falls 4 mm on both sides within 14 px). Crumpled cloth on a
+// 2 cm mesh is far from the rods' clean folds, and the camera looks down at 16°, so the bound is loose:
+// measured, 80 % of the points lie on a mesh crest; of those 57–72 % lie within 3 px, 18–20 % within 1 px
+// and 70–75 % within 10° of it (the probe cannot see offsets beyond 7 px). Checked: 70 %, 50 %, 10 points, 60 %.
+TEST(RidgeOnPile, PrunedPointsOfPile3LieOnTheMeshCrests) {
+  const hw_emul::Scene scene = hw_emul::make_named_scene("pile-3", 2);
+  const hw_emul::RayCaster meshes(scene);
+  const testing_crests::View view{scene.camera, scene.camera_to_world};
+  for (const Shot& shot : both_shots) {
+    hw_emul::SensorModel model;
+    model.enabled = shot.sensor_model;
+    const hw_emul::RenderedFrame f = hw_emul::DepthRenderer(scene).render(shot.seed, model);
+    const engine::PileGraspSelection s = engine::select_pile_grasps({f.depth_mm, 0.001, scene.camera}, {});
+    int on = 0, within_1px = 0, within_3px = 0, within_10deg = 0;
+    for (const ridge::RidgePoint& p : s.points) {
+      const testing_crests::Probe probe = testing_crests::probe_mesh_crest(meshes, view, {p.x, p.y}, {p.normal_x, p.normal_y});
+      if (!probe.on_crest) continue;
+      ++on;
+      within_1px += probe.offset_px <= 1;
+      within_3px += probe.offset_px <= 3;
+      within_10deg += probe.angle_deg <= 10;
+    }
+    std::printf("pile-3 seed 2, %s: %zu pruned points, %d on a mesh crest; within 1 px %d, within 3 px %d, within 10 deg %d\n",
+                shot.name, s.points.size(), on, within_1px, within_3px, within_10deg);
+    ASSERT_GE(s.points.size(), 50u) << shot.name;
+    EXPECT_GE(on, 0.7 * static_cast<double>(s.points.size())) << shot.name;
+    EXPECT_GE(within_3px, 0.5 * on) << shot.name;
+    EXPECT_GE(within_10deg, 0.6 * on) << shot.name;
+    EXPECT_GE(within_1px, 10) << shot.name;
+  }
+}
+
+}  // namespace
+}  // namespace weft
