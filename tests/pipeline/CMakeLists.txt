@@ -45,5 +45,7 @@ weft_add_test(robot_cli_test LABEL pipeline SOURCES robot_cli_test.cpp LIBRARIES
 target_compile_definitions(robot_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(robot_cli_test weft)
 # Ridge points on cloth settled over rods and on pile-3, against crests taken from the settled meshes.
-weft_add_test(ridge_rendered_test LABEL pipeline SOURCES ridge_rendered_test.cpp mesh_crests.cpp
+weft_add_test(ridge_rendered_test LABEL pipeline SOURCES ridge_rendered_test.cpp mesh_crests.cpp pile_ridge_probe.cpp
+  LIBRARIES weft_engine weft_hw_emul)
+weft_add_test(ridge_pile_seeds_test LABEL slow SOURCES ridge_pile_seeds_test.cpp mesh_crests.cpp pile_ridge_probe.cpp
   LIBRARIES weft_engine weft_hw_emul)

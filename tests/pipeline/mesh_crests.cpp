@@ -174,4 +174,19 @@ Probe probe_mesh_crest(const hw_emul::RayCaster& meshes, const View& view, const
   return probe;
 }
 
+ProbeCounts probe_points(const hw_emul::RayCaster& meshes, const View& view, const std::vector<ridge::RidgePoint>& points,
+                         const ProbeParams& params) {
+  ProbeCounts counts;
+  for (const ridge::RidgePoint& p : points) {
+    ++counts.points;
+    const Probe probe = probe_mesh_crest(meshes, view, {p.x, p.y}, {p.normal_x, p.normal_y}, params);
+    if (!probe.on_crest) continue;
+    ++counts.on_crest;
+    counts.within_1px += probe.offset_px <= 1;
+    counts.within_3px += probe.offset_px <= 3;
+    counts.within_10deg += probe.angle_deg <= 10;
+  }
+  return counts;
+}
+
 }  // namespace weft::testing_crests

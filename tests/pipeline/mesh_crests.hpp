@@ -10,6 +10,7 @@
 #include "weft/core/mesh.hpp"
 #include "weft/hw_emul/capsule.hpp"
 #include "weft/hw_emul/ray_caster.hpp"
+#include "weft/kernels/ridge_points.hpp"
 
 namespace weft::testing_crests {
 
@@ -77,5 +78,14 @@ struct Probe {
 
 Probe probe_mesh_crest(const hw_emul::RayCaster& meshes, const View& view, const Eigen::Vector2d& pixel,
                        const Eigen::Vector2d& normal, const ProbeParams& params = {});
+
+// Every point probed: how many lie on a mesh crest, and of those how many within 1 px, within 3 px and
+// within 10° of it.
+struct ProbeCounts {
+  int points = 0, on_crest = 0, within_1px = 0, within_3px = 0, within_10deg = 0;
+};
+
+ProbeCounts probe_points(const hw_emul::RayCaster& meshes, const View& view, const std::vector<ridge::RidgePoint>& points,
+                         const ProbeParams& params = {});
 
 }  // namespace weft::testing_crests

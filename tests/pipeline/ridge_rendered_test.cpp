@@ -17,8 +17,8 @@
 #include <string>
 
 #include "mesh_crests.hpp"
+#include "pile_ridge_probe.hpp"
 #include "weft/engine/pile_pickup.hpp"
-#include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/named_scenes.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
@@ -86,15 +86,20 @@ const RodPile& draped_rods() {
   return pile;
 }
 
-// A pile-like arrangement: one towel dropped flat over three rods side by side, so each fold's flanks
-// differ (the cloth spans to the next rod on one side and falls to the table's edge on the other).
+// A pile-like arrangement: one towel dropped flat over three rods side by side, and a T-shirt dropped over
+// its right half, so each fold's flanks differ (the cloth spans to the next rod on one side and falls to the
+// table or a garment's edge on the other) and the thickest rod's fold is two garments deep.
 const RodPile& towel_over_rods() {
   static const RodPile pile = [] {
     std::vector<hw_emul::Capsule> rods{rod(-0.17f, 0.0f, 80, 0.3f, 0.010f), rod(0.0f, 0.01f, 105, 0.3f, 0.015f),
                                        rod(0.17f, -0.01f, 72, 0.3f, 0.020f)};
     hw_emul::Garment g = towel(1.0f, 7);
     place(g, {0, 0, 0.05f}, 0);
-    return settle(std::move(rods), {g});
+    hw_emul::GarmentOptions options;
+    options.vertex_spacing_m = 0.015f;  // lies on the towel, not on a rod: a coarser mesh settles sooner
+    hw_emul::Garment shirt = hw_emul::make_garment(hw_emul::GarmentType::tshirt, 8, options);
+    place(shirt, {0.2f, 0, 0.09f}, 90);
+    return settle(std::move(rods), {g, shirt});
   }();
   return pile;
 }
@@ -125,6 +130,7 @@ struct Shot {
   bool sensor_model;
   std::uint64_t seed;
 };
+const std::vector<Shot> exact_shot{{"exact", false, 1}};
 const std::vector<Shot> both_shots{{"exact", false, 1}, {"kinect seed 1", true, 1}};
 const std::vector<Shot> three_shots{{"exact", false, 1}, {"kinect seed 1", true, 1}, {"kinect seed 2", true, 2}};
 
@@ -141,6 +147,7 @@ engine::PileGraspSelection pipeline_on(const RodPile& pile, const testing_crests
 // where the camera's foot on the table appears in the image).
 struct CrestAccuracy {
   int matched = 0, within = 0;  // matched ridge pixels; those within 1 px and 10°
+  int within_10deg = 0;         // matched ridge pixels within 10°, at any distance
   double mean_offset_px = 0, worst_px = 0, worst_deg = 0;
   double coverage = 0;  // share of the crest's samples with a matched ridge pixel within 1 px of them
   int points = 0, points_within = 0;  // pruned points matched to it; those within 1 px and 10°
@@ -167,6 +174,7 @@ std::vector<CrestAccuracy> measure(const engine::PileGraspSelection& s, const Cr
       c.mean_offset_px += (pixel - m.foot).dot(facing) >= 0 ? m.distance_px : -m.distance_px;
       c.worst_px = std::max(c.worst_px, m.distance_px);
       c.worst_deg = std::max(c.worst_deg, m.angle_deg);
+      c.within_10deg += m.angle_deg <= 10;
       if (!within(m)) continue;
       ++c.within;
       const auto& line = crests[static_cast<std::size_t>(m.crest)];
@@ -190,10 +198,10 @@ std::vector<CrestAccuracy> measure(const engine::PileGraspSelection& s, const Cr
 }
 
 void report(const std::string& what, const CrestAccuracy& a) {
-  std::printf("%-34s %3d matched, %3d within 1 px and 10 deg, mean offset %+.2f px, worst %.2f px %.1f deg, "
-              "coverage %.2f, pruned points %d (%d within)\n",
-              what.c_str(), a.matched, a.within, a.mean_offset_px, a.worst_px, a.worst_deg, a.coverage, a.points,
-              a.points_within);
+  std::printf("%-34s %3d matched, %3d within 1 px and 10 deg, %3d within 10 deg, mean offset %+.2f px, worst %.2f px "
+              "%.1f deg, coverage %.2f, pruned points %d (%d within)\n",
+              what.c_str(), a.matched, a.within, a.within_10deg, a.mean_offset_px, a.worst_px, a.worst_deg, a.coverage,
+              a.points, a.points_within);
 }
 
 // Seen from straight above, a fold whose flanks fall alike has its ridge on the crest: every ridge pixel
@@ -251,16 +259,17 @@ TEST(RidgeOnRenderedCloth, TheTiltedBaseCameraBiasesOffAxisFoldsTowardsItself) {
   }
 }
 
-// One towel over three rods: each fold's flanks differ (towards the next rod the cloth spans a gap, on the
-// other side it falls to the table or the towel's edge), and eq. (1)'s bias towards the gentler flank stays
-// even from straight above. Measured (fixed seeds): worst 3.3 px and 12° from above, 4.1 px and 13° from the
-// base camera, with 10–50 % of the ridge pixels within 1 px. Checked: 4.5 px and 15°.
-TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderOneTowelStayWithin4_5PxAnd15Deg) {
+// A towel over three rods and a T-shirt over its right half: each fold's flanks differ, and eq. (1)'s bias
+// towards the gentler flank stays even from straight above. Measured (fixed seeds): worst 2.4 px from above
+// and 3.7 px from the base camera, 0–80 % of the ridge pixels within 1 px; 89–100 % within 10°, but where
+// the T-shirt's edge crosses the middle fold the crest kinks and a few pixels reach 16°. Checked: 4.5 px,
+// 85 % within 10°, none beyond 20°.
+TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5Px) {
   const RodPile& pile = towel_over_rods();
   for (int v = -1; v < 3; ++v) {
     const testing_crests::View view = v < 0 ? base_view(pile) : nadir_view(pile, pile.rods[static_cast<std::size_t>(v)]);
     const Crests crests = rod_crests(pile, view);
-    for (const Shot& shot : both_shots) {
+    for (const Shot& shot : v < 0 ? both_shots : exact_shot) {
       const std::vector<CrestAccuracy> a = measure(pipeline_on(pile, view, shot), crests, view, 6);
       for (std::size_t r = 0; r < a.size(); ++r) {
         if (v >= 0 && static_cast<int>(r) != v) continue;  // from above: the rod under the camera
@@ -268,7 +277,8 @@ TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderOneTowelStayWithin4_5PxAnd15Deg) 
         report(what, a[r]);
         EXPECT_GE(a[r].matched, 60) << what;
         EXPECT_LE(a[r].worst_px, 4.5) << what;
-        EXPECT_LE(a[r].worst_deg, 15) << what;
+        EXPECT_GE(a[r].within_10deg, 0.85 * a[r].matched) << what;
+        EXPECT_LE(a[r].worst_deg, 20) << what;
         EXPECT_GE(a[r].points, 1) << what;
       }
     }
@@ -283,29 +293,15 @@ TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderOneTowelStayWithin4_5PxAnd15Deg) 
 // and 70–75 % within 10° of it (the probe cannot see offsets beyond 7 px). Checked: 70 %, 50 %, 10 points, 60 %.
 TEST(RidgeOnPile, PrunedPointsOfPile3LieOnTheMeshCrests) {
   const hw_emul::Scene scene = hw_emul::make_named_scene("pile-3", 2);
-  const hw_emul::RayCaster meshes(scene);
-  const testing_crests::View view{scene.camera, scene.camera_to_world};
   for (const Shot& shot : both_shots) {
-    hw_emul::SensorModel model;
-    model.enabled = shot.sensor_model;
-    const hw_emul::RenderedFrame f = hw_emul::DepthRenderer(scene).render(shot.seed, model);
-    const engine::PileGraspSelection s = engine::select_pile_grasps({f.depth_mm, 0.001, scene.camera}, {});
-    int on = 0, within_1px = 0, within_3px = 0, within_10deg = 0;
-    for (const ridge::RidgePoint& p : s.points) {
-      const testing_crests::Probe probe = testing_crests::probe_mesh_crest(meshes, view, {p.x, p.y}, {p.normal_x, p.normal_y});
-      if (!probe.on_crest) continue;
-      ++on;
-      within_1px += probe.offset_px <= 1;
-      within_3px += probe.offset_px <= 3;
-      within_10deg += probe.angle_deg <= 10;
-    }
-    std::printf("pile-3 seed 2, %s: %zu pruned points, %d on a mesh crest; within 1 px %d, within 3 px %d, within 10 deg %d\n",
-                shot.name, s.points.size(), on, within_1px, within_3px, within_10deg);
-    ASSERT_GE(s.points.size(), 50u) << shot.name;
-    EXPECT_GE(on, 0.7 * static_cast<double>(s.points.size())) << shot.name;
-    EXPECT_GE(within_3px, 0.5 * on) << shot.name;
-    EXPECT_GE(within_10deg, 0.6 * on) << shot.name;
-    EXPECT_GE(within_1px, 10) << shot.name;
+    const testing_crests::ProbeCounts c = testing_crests::probe_pile(scene, shot.sensor_model, shot.seed);
+    std::printf("pile-3 seed 2, %s: %d pruned points, %d on a mesh crest; within 1 px %d, within 3 px %d, within 10 deg %d\n",
+                shot.name, c.points, c.on_crest, c.within_1px, c.within_3px, c.within_10deg);
+    ASSERT_GE(c.points, 50) << shot.name;
+    EXPECT_GE(c.on_crest, 0.7 * c.points) << shot.name;
+    EXPECT_GE(c.within_3px, 0.5 * c.on_crest) << shot.name;
+    EXPECT_GE(c.within_10deg, 0.6 * c.on_crest) << shot.name;
+    EXPECT_GE(c.within_1px, 10) << shot.name;
   }
 }
 

@@ -1,0 +1,33 @@
+// pile-3 with seeds 1 and 3 (label slow: each seed drops and crumples three garments): the pruned ridge
+// points against the meshes' own crests, as ridge_rendered_test.cpp checks seed 2. Measured (exact depth and
+// Kinect seeds 1–2): 67–85 % of the points on a mesh crest; of those 59–68 % within 3 px, 52–71 % within
+// 10°. Checked: 60 %, 50 %, 50 %.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "pile_ridge_probe.hpp"
+#include "weft/hw_emul/named_scenes.hpp"
+
+namespace weft {
+namespace {
+
+TEST(RidgeOnPile, PrunedPointsOfPile3SeedsOneAndThreeLieOnTheMeshCrests) {
+  for (const std::uint64_t seed : {1, 3}) {
+    const hw_emul::Scene scene = hw_emul::make_named_scene("pile-3", seed);
+    for (const std::uint64_t noise_seed : {0, 1, 2}) {  // 0: the exact depth
+      const testing_crests::ProbeCounts c = testing_crests::probe_pile(scene, noise_seed > 0, noise_seed);
+      const std::string what = "pile-3 seed " + std::to_string(seed) + ", noise seed " + std::to_string(noise_seed);
+      std::printf("%s: %d pruned points, %d on a mesh crest; within 1 px %d, within 3 px %d, within 10 deg %d\n",
+                  what.c_str(), c.points, c.on_crest, c.within_1px, c.within_3px, c.within_10deg);
+      ASSERT_GE(c.points, 30) << what;
+      EXPECT_GE(c.on_crest, 0.6 * c.points) << what;
+      EXPECT_GE(c.within_3px, 0.5 * c.on_crest) << what;
+      EXPECT_GE(c.within_10deg, 0.5 * c.on_crest) << what;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace weft
