@@ -29,6 +29,7 @@ add_library(weft_kernels
   src/zhang_suen.cpp
   src/ridge.cpp
   src/ridge_points.cpp
+  src/crest_refinement.cpp
   src/normal_edges.cpp
   src/icp.cpp
   src/arf.cpp

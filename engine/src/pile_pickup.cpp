@@ -32,7 +32,9 @@ PileGraspSelection select_pile_grasps(const DepthFrame& frame, ConstImageView<fl
   s.height = height_map(cloud, s.table);
   s.ridge_maps = ridge::filter(s.height.view(), params.ridge, ctx);
   s.ridges = ridge::suppress_non_maxima(s.ridge_maps.view(), params.min_ridge_response_m);
-  s.points = ridge::prune(s.ridge_maps.view(), s.ridges.view(), params.prune);
+  // The gripper closes on the fold's top (§III), where eq. (1) peaks off it on asymmetric folds (§VII-B).
+  s.points = ridge::refine_to_crest(s.height.view(), ridge::prune(s.ridge_maps.view(), s.ridges.view(), params.prune),
+                                    params.crest);
 
   GraspabilityParams graspability = params.graspability;
   // A pixel on the table spans (distance to the table) / fx metres: d is that distance (|n| = 1).

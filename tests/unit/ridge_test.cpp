@@ -8,6 +8,7 @@
 
 #include "weft/core/error.hpp"
 #include "weft/harness/ridge_cases.hpp"
+#include "weft/kernels/crest_refinement.hpp"
 #include "weft/kernels/ridge.hpp"
 #include "weft/kernels/ridge_points.hpp"
 
@@ -123,6 +124,18 @@ INSTANTIATE_TEST_SUITE_P(Folds, SyntheticFold,
                                   std::to_string(static_cast<int>(10 * fold.param.half_width_px));
                          });
 
+// A straight tent along y, crest at x = crest_x, its left flank falling `ratio` times faster than its right.
+Image<float> asymmetric_tent(double crest_x, double ratio, double right_slope) {
+  Image<float> h(161, 61, 1, 0.0f);
+  for (int y = 0; y < h.height(); ++y) {
+    for (int x = 0; x < h.width(); ++x) {
+      const double d = x - crest_x;
+      h.at(x, y) = static_cast<float>(std::max(0.0, 0.04 - (d < 0 ? -ratio * right_slope * d : right_slope * d)));
+    }
+  }
+  return h;
+}
+
 // A straight tent along y whose flanks fall `ratio` times faster on the left than on the right (height per
 // px): eq. (1) takes the smaller flank slope σ to either side, so its maximum moves off the crest towards the
 // gentler flank — the "biased fold locations when folds were asymmetric" of seed 002 §VII-B, and the bias
@@ -131,13 +144,7 @@ INSTANTIATE_TEST_SUITE_P(Folds, SyntheticFold,
 TEST(SyntheticFold, AsymmetricFlanksBiasTheRidgeTowardsTheGentlerOne) {
   constexpr double crest_x = 80.3, right_slope = 0.004;
   for (const double ratio : {1.0, 2.0, 3.0}) {
-    Image<float> h(161, 61, 1, 0.0f);
-    for (int y = 0; y < h.height(); ++y) {
-      for (int x = 0; x < h.width(); ++x) {
-        const double d = x - crest_x;
-        h.at(x, y) = static_cast<float>(std::max(0.0, 0.04 - (d < 0 ? -ratio * right_slope * d : right_slope * d)));
-      }
-    }
+    const Image<float> h = asymmetric_tent(crest_x, ratio, right_slope);
     const Image<float> maps = ridge::filter(h.view());
     const Image<std::uint8_t> ridges = ridge::suppress_non_maxima(maps.view(), 0.002f);
     for (int y = 20; y < 41; ++y) {
@@ -153,6 +160,69 @@ TEST(SyntheticFold, AsymmetricFlanksBiasTheRidgeTowardsTheGentlerOne) {
       EXPECT_EQ(found, 1) << "ratio " << ratio << ", row " << y;
     }
   }
+}
+
+// The same tents after crest refinement (seed 002 §III: the grasp is at the fold's top): the pruned points,
+// biased by 1.7 and 2.7 px above, move back towards the crest. Measured: 0.0, 0.88 and 1.34 px for ratios
+// 1, 2 and 3 — what is left is the 2 px smoothing of the profile (crest_refinement.hpp) acting on the
+// tent's sharp kink, which a rounded fold top does not have. Checked: within 1 px for ratios 1 and 2, and
+// for ratio 3 within 1.5 px and under half the unrefined bias.
+TEST(SyntheticFold, CrestRefinementMovesTheBiasedPointsBackOntoTheCrest) {
+  constexpr double crest_x = 80.3;
+  for (const double ratio : {1.0, 2.0, 3.0}) {
+    const Image<float> h = asymmetric_tent(crest_x, ratio, 0.004);
+    const Image<float> maps = ridge::filter(h.view());
+    const std::vector<ridge::RidgePoint> pruned =
+        ridge::prune(maps.view(), ridge::suppress_non_maxima(maps.view(), 0.002f).view());
+    const std::vector<ridge::RidgePoint> refined = ridge::refine_to_crest(h.view(), pruned);
+    double worst_before = 0, worst_after = 0;
+    int inner = 0;
+    for (const ridge::RidgePoint& p : pruned) {
+      if (p.y >= 10 && p.y <= 50) worst_before = std::max(worst_before, std::fabs(p.x - crest_x));
+    }
+    for (const ridge::RidgePoint& p : refined) {
+      EXPECT_LE(std::fabs(p.offset_x), 0.5f);
+      EXPECT_LE(std::fabs(p.offset_y), 0.5f);
+      if (p.y < 10 || p.y > 50) continue;  // away from the image's top and bottom rows
+      ++inner;
+      worst_after = std::max(worst_after, std::fabs(p.x + p.offset_x - crest_x));
+    }
+    EXPECT_GE(inner, 1) << "ratio " << ratio;
+    if (ratio < 2.5) {
+      EXPECT_LE(worst_after, 1.0) << "ratio " << ratio;
+    } else {
+      EXPECT_LE(worst_after, 1.5) << "ratio " << ratio;
+      EXPECT_LE(worst_after, 0.5 * worst_before) << "ratio " << ratio;
+    }
+    if (ratio > 1) EXPECT_GE(worst_before, 1.0) << "ratio " << ratio << ": the unrefined points are biased";
+  }
+}
+
+// A point on a slope whose height keeps rising to the window's edge has no fold top near it and is dropped;
+// NaN holes in the profile are skipped, and a maximum beside a hole is not trusted (dropped too).
+TEST(CrestRefinement, DropsPointsWithoutAnInteriorMaximumAndSkipsHoles) {
+  Image<float> slope(60, 40, 1, 0.0f);
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < 60; ++x) slope.at(x, y) = 0.001f * static_cast<float>(x);
+  }
+  const ridge::RidgePoint on_slope{30, 20, 0.01f, 3.0f, 1.0f, 0.0f};
+  EXPECT_TRUE(ridge::refine_to_crest(slope.view(), {on_slope}).empty());
+
+  Image<float> tent = asymmetric_tent(80.3, 2.0, 0.004);
+  for (int y = 0; y < tent.height(); ++y) tent.at(76, y) = std::numeric_limits<float>::quiet_NaN();  // a hole across
+  const ridge::RidgePoint off_crest{78, 30, 0.01f, 4.0f, 1.0f, 0.0f};
+  const std::vector<ridge::RidgePoint> refined = ridge::refine_to_crest(tent.view(), {off_crest});
+  ASSERT_EQ(refined.size(), 1u);
+  EXPECT_LE(std::fabs(refined[0].x + refined[0].offset_x - 80.3), 1.0);
+  EXPECT_EQ(refined[0].y, 30);
+  for (int y = 0; y < tent.height(); ++y) tent.at(81, y) = std::numeric_limits<float>::quiet_NaN();  // beside the top
+  EXPECT_TRUE(ridge::refine_to_crest(tent.view(), {off_crest}).empty());
+
+  // Deterministic, and bad input is named.
+  EXPECT_EQ(ridge::refine_to_crest(slope.view(), {}).size(), 0u);
+  EXPECT_THROW(ridge::refine_to_crest(slope.view(), {{30, 20, 0.01f, 0.0f, 1.0f, 0.0f}}), Error);
+  EXPECT_THROW(ridge::refine_to_crest(slope.view(), {on_slope}, {0.0f, 1.0f, 0.5f, 0.5f}), Error);
+  EXPECT_THROW(ridge::refine_to_crest(Image<float>(4, 4, 2, 0.0f).view(), {on_slope}), Error);
 }
 
 TEST(RidgePoints, PruneKeepsTheStrongestAndRejectsBadParameters) {

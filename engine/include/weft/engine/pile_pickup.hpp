@@ -1,6 +1,6 @@
 // Picking one garment from a pile (seed 002 §III): table plane and height map, multiscale ridges, sparse
-// ridge points, virtual-gripper graspability, texture segments, region order and reachability, giving the
-// ranked grasps that the robot tries (with grasp_attempts.hpp's check) top to bottom.
+// ridge points moved onto the fold's top, virtual-gripper graspability, texture segments, region order and
+// reachability, giving the ranked grasps that the robot tries (with grasp_attempts.hpp's check) top to bottom.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,6 +14,7 @@
 #include "weft/engine/texture_segmentation.hpp"
 #include "weft/engine/workspace_box.hpp"
 #include "weft/kernels/backend.hpp"
+#include "weft/kernels/crest_refinement.hpp"
 #include "weft/kernels/ridge.hpp"
 #include "weft/kernels/ridge_points.hpp"
 
@@ -24,6 +25,7 @@ struct PileGraspParams {
   ridge::Params ridge;
   float min_ridge_response_m = 0.002f;  // non-maxima with a weaker response are not ridges
   ridge::PruneParams prune;
+  ridge::CrestRefineParams crest;       // pruned points move to the fold's top on the height map
   GraspabilityParams graspability;      // its metres_per_pixel is replaced by the table's (distance / fx)
   TextureSegmentationParams texture;
   int region_border_px = 6;
@@ -38,7 +40,7 @@ struct PileGraspSelection {
   Image<float> height;                     // metres above the table, NaN where the sensor had nothing
   Image<float> ridge_maps;                 // weft::ridge::filter's planes
   Image<std::uint8_t> ridges;              // after non-maxima suppression
-  std::vector<ridge::RidgePoint> points;   // pruned candidates
+  std::vector<ridge::RidgePoint> points;   // pruned candidates, moved onto the crest (refine_to_crest)
   Segmentation segments;
   std::vector<RankedGrasp> grasps;         // reachable, in the order to try them
   int unreachable = 0;                     // ranked candidates outside the workspace box (or not reachable)

@@ -12,8 +12,9 @@
 
 namespace weft::ridge {
 
-// A candidate ridge point: its pixel, response (a height, the input's unit), the scale σ (px) that gave it
-// and the unit normal n across the fold (the fold runs along (−ny, nx)).
+// A candidate ridge point: its pixel, response (a height, the input's unit), the scale σ (px) that gave it,
+// the unit normal n across the fold (the fold runs along (−ny, nx)) and its sub-pixel offset from the
+// pixel (0 after pruning; crest_refinement.hpp's refine_to_crest sets it, within ±0.5 px).
 struct RidgePoint {
   int x = 0;
   int y = 0;
@@ -21,6 +22,8 @@ struct RidgePoint {
   float sigma = 0;
   float normal_x = 0;
   float normal_y = 0;
+  float offset_x = 0;
+  float offset_y = 0;
 };
 
 // Value of a ridge pixel in suppress_non_maxima's output (0 elsewhere).

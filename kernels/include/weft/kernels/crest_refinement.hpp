@@ -1,0 +1,43 @@
+// Moving ridge points onto the fold's top (seed 002 §III: the gripper closes on the fold's top, so the
+// candidate must lie on the crest of the height over the table).
+//
+// Eq. (1)'s response is the smaller of the two flank slopes σ either side of a pixel, so on a fold whose
+// flanks differ (an asymmetric fold, or a symmetric one seen by a tilted camera) it peaks off the crest
+// towards the gentler flank — the "biased fold locations when folds were asymmetric" of seed 002 §VII-B.
+// This step removes that bias after pruning: it walks across each point's fold on the height map itself and
+// moves the point to the height maximum there. It runs over the sparse pruned points (not a hot path) and
+// reads only the height map and the points, so every backend's points refine to the same bits.
+#pragma once
+
+#include <vector>
+
+#include "weft/core/image.hpp"
+#include "weft/kernels/ridge_points.hpp"
+
+namespace weft::ridge {
+
+struct CrestRefineParams {
+  float half_window_sigmas = 2.0f;  // the profile spans ±this·σ across the fold (px): eq. (1)'s bias stays below σ
+  float along_half_sigmas = 1.0f;   // each profile sample averages the heights ±this·σ along the fold (1 px apart)
+  float smoothing_px = 2.0f;        // then the profile is smoothed across by a Gaussian of this (px): enough to
+                                    // find the middle of the Kinect's 1/8 px disparity plateaus on a rounded top,
+                                    // little enough not to move a sharp asymmetric top far towards its gentler flank
+  float step_px = 0.5f;             // between profile samples across the fold
+};
+
+// For each point: the height profile along its normal n through its position (pixel + sub-pixel offset),
+// samples step_px apart within ±half_window_sigmas·σ, each the mean of the bilinearly interpolated heights
+// along the fold (a bilinear sample touching a NaN or outside the image is skipped; a profile sample with
+// none is a hole), then smoothed across with a Gaussian over the samples that are not holes, to keep the
+// sensor's millimetre steps and noise from moving the maximum over a rounded top. The point moves along n
+// to the profile's highest sample, refined by the parabola through it and its two neighbours, and takes
+// the nearest pixel plus the sub-pixel offset; its response, σ and normal are kept.
+// A point whose maximum is not interior — it lies at the window's first or last sample, or next to a hole
+// — is dropped: the height keeps rising beyond the window (a slope or a wider fold's flank), so there is no
+// fold top near it to close the gripper on. Order is kept. Throws weft::Error (invalid_argument) for
+// parameters that are not positive or a point with σ ≤ 0, (size_mismatch) for a height map that is empty
+// or has more than one plane.
+std::vector<RidgePoint> refine_to_crest(ConstImageView<float> height, const std::vector<RidgePoint>& points,
+                                        const CrestRefineParams& params = {});
+
+}  // namespace weft::ridge

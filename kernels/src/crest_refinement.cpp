@@ -1,0 +1,117 @@
+// Ridge points moved to the height maximum across their fold (see the header).
+#include "weft/kernels/crest_refinement.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "weft/core/error.hpp"
+
+namespace weft::ridge {
+namespace {
+
+constexpr float nan = std::numeric_limits<float>::quiet_NaN();
+
+// Bilinear height at (x, y); NaN where one of the four pixels is NaN or outside the image.
+float bilinear(ConstImageView<float> h, float x, float y) {
+  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+  if (x0 < 0 || y0 < 0 || x0 + 1 >= h.width || y0 + 1 >= h.height) return nan;
+  const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
+  const float top = (1 - fx) * h.at(x0, y0) + fx * h.at(x0 + 1, y0);
+  const float bottom = (1 - fx) * h.at(x0, y0 + 1) + fx * h.at(x0 + 1, y0 + 1);
+  return (1 - fy) * top + fy * bottom;  // NaN in, NaN out
+}
+
+struct Line {
+  float x, y, nx, ny;  // the point's position and normal
+};
+
+// Profile sample at `across` px along n: the mean of the finite heights 1 px apart along the fold.
+float profile_sample(ConstImageView<float> h, const Line& l, float across, int along_half) {
+  double sum = 0;
+  int count = 0;
+  for (int b = -along_half; b <= along_half; ++b) {
+    const float v = bilinear(h, l.x + across * l.nx - static_cast<float>(b) * l.ny,
+                             l.y + across * l.ny + static_cast<float>(b) * l.nx);
+    if (std::isnan(v)) continue;
+    sum += v;
+    ++count;
+  }
+  return count > 0 ? static_cast<float>(sum / count) : nan;
+}
+
+// Normalized Gaussian smoothing over the samples that are not holes (holes stay holes).
+std::vector<float> smoothed(const std::vector<float>& p, float sigma_samples) {
+  const int radius = static_cast<int>(std::ceil(3 * sigma_samples));
+  const int n = static_cast<int>(p.size());
+  std::vector<float> out(p.size(), nan);
+  for (int i = 0; i < n; ++i) {
+    if (std::isnan(p[static_cast<std::size_t>(i)])) continue;
+    double sum = 0, weight = 0;
+    for (int k = std::max(0, i - radius); k <= std::min(n - 1, i + radius); ++k) {
+      const float v = p[static_cast<std::size_t>(k)];
+      if (std::isnan(v)) continue;
+      const double d = static_cast<double>(k - i) / sigma_samples;
+      const double w = std::exp(-0.5 * d * d);
+      sum += w * v;
+      weight += w;
+    }
+    out[static_cast<std::size_t>(i)] = static_cast<float>(sum / weight);
+  }
+  return out;
+}
+
+// The profile's interior maximum, in samples from the first one, refined by the parabola through it and
+// its neighbours; none when the maximum is at an end or next to a hole.
+std::optional<float> interior_maximum(const std::vector<float>& p) {
+  int best = -1;
+  for (int i = 0; i < static_cast<int>(p.size()); ++i) {
+    const float v = p[static_cast<std::size_t>(i)];
+    if (!std::isnan(v) && (best < 0 || v > p[static_cast<std::size_t>(best)])) best = i;
+  }
+  if (best <= 0 || best + 1 >= static_cast<int>(p.size())) return std::nullopt;
+  const float a = p[static_cast<std::size_t>(best - 1)], b = p[static_cast<std::size_t>(best)],
+              c = p[static_cast<std::size_t>(best + 1)];
+  if (std::isnan(a) || std::isnan(c)) return std::nullopt;
+  const float curvature = a - 2 * b + c;  // ≤ 0 at a maximum; 0 on a plateau of three
+  const float shift = curvature < 0 ? 0.5f * (a - c) / curvature : 0.0f;
+  return static_cast<float>(best) + shift;
+}
+
+}  // namespace
+
+std::vector<RidgePoint> refine_to_crest(ConstImageView<float> height, const std::vector<RidgePoint>& points,
+                                        const CrestRefineParams& params) {
+  require(!height.empty() && height.planes == 1, ErrorCode::size_mismatch,
+          "crest refinement needs a one-plane height map, not " + describe_size(height));
+  require(params.half_window_sigmas > 0 && params.along_half_sigmas >= 0 && params.smoothing_px > 0 &&
+              params.step_px > 0,
+          ErrorCode::invalid_argument, "crest refinement needs a positive window, smoothing and step");
+  std::vector<RidgePoint> refined;
+  for (const RidgePoint& p : points) {
+    require(p.sigma > 0, ErrorCode::invalid_argument,
+            "ridge point (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") has no positive scale");
+    const Line line{static_cast<float>(p.x) + p.offset_x, static_cast<float>(p.y) + p.offset_y, p.normal_x, p.normal_y};
+    const int half = std::max(1, static_cast<int>(std::floor(params.half_window_sigmas * p.sigma / params.step_px)));
+    const int along_half = static_cast<int>(std::floor(params.along_half_sigmas * p.sigma));
+    std::vector<float> profile(static_cast<std::size_t>(2 * half + 1));
+    for (int i = -half; i <= half; ++i) {
+      profile[static_cast<std::size_t>(i + half)] = profile_sample(height, line, static_cast<float>(i) * params.step_px, along_half);
+    }
+    const std::optional<float> top = interior_maximum(smoothed(profile, params.smoothing_px / params.step_px));
+    if (!top) continue;
+    const float across = (*top - static_cast<float>(half)) * params.step_px;
+    const float x = line.x + across * line.nx, y = line.y + across * line.ny;
+    RidgePoint q = p;
+    q.x = static_cast<int>(std::lround(x));
+    q.y = static_cast<int>(std::lround(y));
+    q.offset_x = x - static_cast<float>(q.x);
+    q.offset_y = y - static_cast<float>(q.y);
+    refined.push_back(q);
+  }
+  return refined;
+}
+
+}  // namespace weft::ridge
