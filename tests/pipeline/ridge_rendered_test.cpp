@@ -6,8 +6,10 @@
 // belongs to the nearest crest within the capture distance beside the crest's inside; every check also
 // demands enough matched pixels, coverage of the crest and pruned points on it, so nothing matched fails.
 // Within 1 px and 10° holds for symmetric folds seen from above; the tilted base camera and asymmetric
-// folds bias the ridge by up to 3 and 4.5 px (eq. 1's bias towards the gentler flank), and crumpled piles
-// are looser still: each test states the bound it checks and what was measured.
+// folds bias the ridge by up to 3 and 4.5 px (eq. 1's bias towards the gentler flank), which the crest
+// refinement (crest_refinement.hpp) removes: every ridge pixel refined, and the pruned points `weft pickup`
+// ranks (refined by it), are checked against the crest as well. Crumpled piles are looser still: each test
+// states the bound it checks and what was measured.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,6 +21,7 @@
 #include "mesh_crests.hpp"
 #include "pile_ridge_probe.hpp"
 #include "weft/engine/pile_pickup.hpp"
+#include "weft/kernels/crest_refinement.hpp"
 #include "weft/hw_emul/named_scenes.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
@@ -150,8 +153,25 @@ struct CrestAccuracy {
   int within_10deg = 0;         // matched ridge pixels within 10°, at any distance
   double mean_offset_px = 0, worst_px = 0, worst_deg = 0;
   double coverage = 0;  // share of the crest's samples with a matched ridge pixel within 1 px of them
-  int points = 0, points_within = 0;  // pruned points matched to it; those within 1 px and 10°
+  int points = 0, points_within = 0;  // pruned (and refined) points matched to it; those within 1 px and 10°
+  int refined = 0, refined_within = 0;  // every ridge pixel refined to the crest: matched, within 1 px and 10°
+  double refined_worst_px = 0, refined_worst_deg = 0;
 };
+
+// Every ridge pixel after NMS as a point (not only the pruned ones), for the statistics of the refinement.
+std::vector<ridge::RidgePoint> every_ridge_pixel(const engine::PileGraspSelection& s) {
+  std::vector<ridge::RidgePoint> points;
+  for (int y = 0; y < s.ridges.height(); ++y) {
+    for (int x = 0; x < s.ridges.width(); ++x) {
+      if (s.ridges.at(x, y) == 0) continue;
+      points.push_back({x, y, s.ridge_maps.at(x, y, ridge::response_plane), s.ridge_maps.at(x, y, ridge::sigma_plane),
+                        s.ridge_maps.at(x, y, ridge::normal_x_plane), s.ridge_maps.at(x, y, ridge::normal_y_plane)});
+    }
+  }
+  return points;
+}
+
+Eigen::Vector2d position(const ridge::RidgePoint& p) { return {p.x + p.offset_x, p.y + p.offset_y}; }
 
 std::vector<CrestAccuracy> measure(const engine::PileGraspSelection& s, const Crests& crests,
                                    const testing_crests::View& view, double capture = capture_px) {
@@ -189,19 +209,28 @@ std::vector<CrestAccuracy> measure(const engine::PileGraspSelection& s, const Cr
                     static_cast<double>(std::max<std::size_t>(1, covered[c].size()));
   }
   for (const ridge::RidgePoint& p : s.points) {
-    const CrestMatch m = testing_crests::match_to_crest(crests, {p.x, p.y}, {p.normal_x, p.normal_y}, capture);
+    const CrestMatch m = testing_crests::match_to_crest(crests, position(p), {p.normal_x, p.normal_y}, capture);
     if (m.crest < 0) continue;
     ++a[static_cast<std::size_t>(m.crest)].points;
     if (within(m)) ++a[static_cast<std::size_t>(m.crest)].points_within;
+  }
+  for (const ridge::RidgePoint& p : ridge::refine_to_crest(s.height.view(), every_ridge_pixel(s))) {
+    const CrestMatch m = testing_crests::match_to_crest(crests, position(p), {p.normal_x, p.normal_y}, capture);
+    if (m.crest < 0) continue;
+    CrestAccuracy& c = a[static_cast<std::size_t>(m.crest)];
+    ++c.refined;
+    c.refined_within += within(m);
+    c.refined_worst_px = std::max(c.refined_worst_px, m.distance_px);
+    c.refined_worst_deg = std::max(c.refined_worst_deg, m.angle_deg);
   }
   return a;
 }
 
 void report(const std::string& what, const CrestAccuracy& a) {
   std::printf("%-34s %3d matched, %3d within 1 px and 10 deg, %3d within 10 deg, mean offset %+.2f px, worst %.2f px "
-              "%.1f deg, coverage %.2f, pruned points %d (%d within)\n",
+              "%.1f deg, coverage %.2f, pruned points %d (%d within); refined %d, %d within, worst %.2f px %.1f deg\n",
               what.c_str(), a.matched, a.within, a.within_10deg, a.mean_offset_px, a.worst_px, a.worst_deg, a.coverage,
-              a.points, a.points_within);
+              a.points, a.points_within, a.refined, a.refined_within, a.refined_worst_px, a.refined_worst_deg);
 }
 
 // Seen from straight above, a fold whose flanks fall alike has its ridge on the crest: every ridge pixel
@@ -222,6 +251,9 @@ TEST(RidgeOnRenderedCloth, FoldsSeenFromAboveLieWithin1PxAnd10DegOfTheCrest) {
       EXPECT_GE(a.coverage, 0.9) << what;
       EXPECT_GE(a.points, 1) << what;
       EXPECT_EQ(a.points_within, a.points) << what;
+      // Refined, every ridge pixel stays: measured within 0.31 px (exact) and 0.79 px (Kinect).
+      EXPECT_EQ(a.refined, a.matched) << what;
+      EXPECT_EQ(a.refined_within, a.refined) << what;
       // The check can fail: against the crest moved 2 px sideways almost nothing is within 1 px.
       Crests moved = crests;
       for (Eigen::Vector2d& q : moved[r]) q.x() += 2;
@@ -235,8 +267,11 @@ TEST(RidgeOnRenderedCloth, FoldsSeenFromAboveLieWithin1PxAnd10DegOfTheCrest) {
 // The robot loop's base camera looks down at 18° from 0.9 m: a fold off the image's middle has its flank
 // facing the camera spread over more pixels than the other, and eq. (1) — the smaller of the two flank
 // slopes σ either side — peaks off the crest towards the gentler flank (seed 002 §VII-B: "biased fold
-// locations when folds were asymmetric").
-TEST(RidgeOnRenderedCloth, TheTiltedBaseCameraBiasesOffAxisFoldsTowardsItself) {
+// locations when folds were asymmetric"). Refined onto the height maximum, the points are back on the crest:
+// measured, 59–63 of 61–63 ridge pixels per rod within 1 px and 10° (worst 1.28 px, Kinect), and every
+// pruned point. Checked: 90 % of the refined pixels (the Kinect's disparity steps flatten the top of the
+// rounded fold, so a few land just beyond 1 px), all pruned points.
+TEST(RidgeOnRenderedCloth, TheTiltedBaseCameraBiasesOffAxisFoldsTowardsItselfUntilRefined) {
   const RodPile& pile = draped_rods();
   const testing_crests::View view = base_view(pile);
   const Crests crests = rod_crests(pile, view);
@@ -249,6 +284,10 @@ TEST(RidgeOnRenderedCloth, TheTiltedBaseCameraBiasesOffAxisFoldsTowardsItself) {
       EXPECT_LE(a[r].worst_deg, 10) << what;
       EXPECT_LE(a[r].worst_px, 3) << what;
       EXPECT_GE(a[r].points, 1) << what;
+      EXPECT_EQ(a[r].points_within, a[r].points) << what;
+      EXPECT_GE(a[r].refined, 0.95 * a[r].matched) << what;
+      EXPECT_GE(a[r].refined_within, 0.9 * a[r].refined) << what;
+      EXPECT_LE(a[r].refined_worst_px, 1.5) << what;
     }
     // Rod 1 runs along the tilt, so the view is level across it: its fold stays on the crest.
     EXPECT_GE(a[1].within, 0.6 * a[1].matched) << shot.name;
@@ -263,8 +302,12 @@ TEST(RidgeOnRenderedCloth, TheTiltedBaseCameraBiasesOffAxisFoldsTowardsItself) {
 // towards the gentler flank stays even from straight above. Measured (fixed seeds): worst 2.4 px from above
 // and 3.7 px from the base camera, 0–80 % of the ridge pixels within 1 px; 89–100 % within 10°, but where
 // the T-shirt's edge crosses the middle fold the crest kinks and a few pixels reach 16°. Checked: 4.5 px,
-// 85 % within 10°, none beyond 20°.
-TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5Px) {
+// 85 % within 10°, none beyond 20°. Refined: rods 0 and 2 have 88–100 % of their ridge pixels within 1 px
+// and 10° (worst 1.51 px, Kinect) and all pruned points but one (3 of 4); rod 1, two garments deep, only 33 %
+// (worst 2.86 px): its crest is the T-shirt's kinked edge lying on the towel's fold, a top 2 cm wide whose
+// height maximum is not the mesh crest's middle. Checked: rods 0 and 2, 85 % and all pruned points but one;
+// rod 1, 25 % and 3.5 px.
+TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5PxAndRefineOntoTheCrest) {
   const RodPile& pile = towel_over_rods();
   for (int v = -1; v < 3; ++v) {
     const testing_crests::View view = v < 0 ? base_view(pile) : nadir_view(pile, pile.rods[static_cast<std::size_t>(v)]);
@@ -280,6 +323,14 @@ TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5Px) {
         EXPECT_GE(a[r].within_10deg, 0.85 * a[r].matched) << what;
         EXPECT_LE(a[r].worst_deg, 20) << what;
         EXPECT_GE(a[r].points, 1) << what;
+        EXPECT_GE(a[r].refined, 0.95 * a[r].matched) << what;
+        if (r == 1) {
+          EXPECT_GE(a[r].refined_within, 0.25 * a[r].refined) << what;
+          EXPECT_LE(a[r].refined_worst_px, 3.5) << what;
+        } else {
+          EXPECT_GE(a[r].refined_within, 0.85 * a[r].refined) << what;
+          EXPECT_GE(a[r].points_within, a[r].points - 1) << what;
+        }
       }
     }
   }
@@ -289,8 +340,13 @@ TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5Px) {
 // each probed against the meshes' own crest across it (mesh_crests.hpp: exact ray–mesh heights every
 // 0.05 px along the point's normal, a crest that falls 4 mm on both sides within 14 px). Crumpled cloth on a
 // 2 cm mesh is far from the rods' clean folds, and the camera looks down at 16°, so the bound is loose:
-// measured, 80 % of the points lie on a mesh crest; of those 57–72 % lie within 3 px, 18–20 % within 1 px
-// and 70–75 % within 10° of it (the probe cannot see offsets beyond 7 px). Checked: 70 %, 50 %, 10 points, 60 %.
+// measured before crest refinement, 80 % of the points lie on a mesh crest; of those 57–72 % lie within
+// 3 px, 18–20 % within 1 px and 70–75 % within 10° of it (the probe cannot see offsets beyond 7 px). Refined
+// (what `weft pickup` ranks now): 87–89 % on a crest; of those 93–95 % within 3 px, 45–53 % within 1 px,
+// 68–72 % within 10°. The Done-when's 1 px is not reached here: the cloth's 2 cm facets make flat tops a
+// few pixels wide whose height maximum (the sensor's, smoothed) and the probe's cap middle part by more than
+// 1 px, and the direction is still eq. (1)'s. Checked: 80 % on a crest, 85 % within 3 px, 40 % within 1 px,
+// 60 % within 10°.
 TEST(RidgeOnPile, PrunedPointsOfPile3LieOnTheMeshCrests) {
   const hw_emul::Scene scene = hw_emul::make_named_scene("pile-3", 2);
   for (const Shot& shot : both_shots) {
@@ -298,10 +354,10 @@ TEST(RidgeOnPile, PrunedPointsOfPile3LieOnTheMeshCrests) {
     std::printf("pile-3 seed 2, %s: %d pruned points, %d on a mesh crest; within 1 px %d, within 3 px %d, within 10 deg %d\n",
                 shot.name, c.points, c.on_crest, c.within_1px, c.within_3px, c.within_10deg);
     ASSERT_GE(c.points, 50) << shot.name;
-    EXPECT_GE(c.on_crest, 0.7 * c.points) << shot.name;
-    EXPECT_GE(c.within_3px, 0.5 * c.on_crest) << shot.name;
+    EXPECT_GE(c.on_crest, 0.8 * c.points) << shot.name;
+    EXPECT_GE(c.within_3px, 0.85 * c.on_crest) << shot.name;
+    EXPECT_GE(c.within_1px, 0.4 * c.on_crest) << shot.name;
     EXPECT_GE(c.within_10deg, 0.6 * c.on_crest) << shot.name;
-    EXPECT_GE(c.within_1px, 10) << shot.name;
   }
 }
 
