@@ -80,6 +80,38 @@ std::optional<float> interior_maximum(const std::vector<float>& p) {
   return static_cast<float>(best) + shift;
 }
 
+// The crest's offset along the line's normal (px), when the profile there has an interior maximum.
+std::optional<float> crest_offset(ConstImageView<float> height, const Line& line, float sigma,
+                                  const CrestRefineParams& params) {
+  const int half = std::max(1, static_cast<int>(std::floor(params.half_window_sigmas * sigma / params.step_px)));
+  const int along_half = static_cast<int>(std::floor(params.along_half_sigmas * sigma));
+  std::vector<float> profile(static_cast<std::size_t>(2 * half + 1));
+  for (int i = -half; i <= half; ++i) {
+    profile[static_cast<std::size_t>(i + half)] = profile_sample(height, line, static_cast<float>(i) * params.step_px, along_half);
+  }
+  const std::optional<float> top = interior_maximum(smoothed(profile, params.smoothing_px / params.step_px));
+  if (!top) return std::nullopt;
+  return (*top - static_cast<float>(half)) * params.step_px;
+}
+
+// The fold's direction through the crests found max(2, σ) px along the fold on either side of the refined
+// position (x, y); the normal keeps p's sign, and p's normal when either side has no interior maximum.
+void refine_direction(ConstImageView<float> height, const RidgePoint& p, float x, float y,
+                      const CrestRefineParams& params, RidgePoint& q) {
+  const float reach = std::max(2.0f, p.sigma);
+  const Line before{x + reach * p.normal_y, y - reach * p.normal_x, p.normal_x, p.normal_y};
+  const Line after{x - reach * p.normal_y, y + reach * p.normal_x, p.normal_x, p.normal_y};
+  const std::optional<float> a = crest_offset(height, before, p.sigma, params);
+  const std::optional<float> b = crest_offset(height, after, p.sigma, params);
+  if (!a || !b) return;
+  const float fold_x = (after.x + *b * p.normal_x) - (before.x + *a * p.normal_x);
+  const float fold_y = (after.y + *b * p.normal_y) - (before.y + *a * p.normal_y);
+  const float sign = fold_y * p.normal_x - fold_x * p.normal_y < 0 ? -1.0f : 1.0f;  // the fold runs along (−ny, nx)
+  const float length = std::hypot(fold_x, fold_y);
+  q.normal_x = sign * fold_y / length;
+  q.normal_y = -sign * fold_x / length;
+}
+
 }  // namespace
 
 std::vector<RidgePoint> refine_to_crest(ConstImageView<float> height, const std::vector<RidgePoint>& points,
@@ -94,21 +126,15 @@ std::vector<RidgePoint> refine_to_crest(ConstImageView<float> height, const std:
     require(p.sigma > 0, ErrorCode::invalid_argument,
             "ridge point (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") has no positive scale");
     const Line line{static_cast<float>(p.x) + p.offset_x, static_cast<float>(p.y) + p.offset_y, p.normal_x, p.normal_y};
-    const int half = std::max(1, static_cast<int>(std::floor(params.half_window_sigmas * p.sigma / params.step_px)));
-    const int along_half = static_cast<int>(std::floor(params.along_half_sigmas * p.sigma));
-    std::vector<float> profile(static_cast<std::size_t>(2 * half + 1));
-    for (int i = -half; i <= half; ++i) {
-      profile[static_cast<std::size_t>(i + half)] = profile_sample(height, line, static_cast<float>(i) * params.step_px, along_half);
-    }
-    const std::optional<float> top = interior_maximum(smoothed(profile, params.smoothing_px / params.step_px));
-    if (!top) continue;
-    const float across = (*top - static_cast<float>(half)) * params.step_px;
-    const float x = line.x + across * line.nx, y = line.y + across * line.ny;
+    const std::optional<float> across = crest_offset(height, line, p.sigma, params);
+    if (!across) continue;
+    const float x = line.x + *across * line.nx, y = line.y + *across * line.ny;
     RidgePoint q = p;
     q.x = static_cast<int>(std::lround(x));
     q.y = static_cast<int>(std::lround(y));
     q.offset_x = x - static_cast<float>(q.x);
     q.offset_y = y - static_cast<float>(q.y);
+    refine_direction(height, p, x, y, params, q);
     refined.push_back(q);
   }
   return refined;

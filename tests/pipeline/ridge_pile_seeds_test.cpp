@@ -1,8 +1,8 @@
 // pile-3 with seeds 1 and 3 (label slow: each seed drops and crumples three garments): the pruned ridge
 // points (refined onto the crest, as `weft pickup` ranks them) against the meshes' own crests, as
-// ridge_rendered_test.cpp checks seed 2. Measured (exact depth and Kinect seeds 1–2): 85–91 % of the points
-// on a mesh crest; of those 91–97 % within 3 px, 50–59 % within 1 px, 49–63 % within 10° (before the
-// refinement: 67–85 %, 59–68 % within 3 px, 52–71 % within 10°). Checked: 80 %, 85 %, 40 %, 45 %.
+// ridge_rendered_test.cpp checks seed 2. Measured (exact depth and Kinect seeds 1–2): 88–91 % of the points
+// on a mesh crest; of those 91–97 % within 3 px, 44–57 % within 1 px, 63–74 % within 10° (before the
+// refinement: 67–85 %, 59–68 % within 3 px, 52–71 % within 10°). Checked: 80 %, 85 %, 40 %, 55 %.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -26,7 +26,7 @@ TEST(RidgeOnPile, PrunedPointsOfPile3SeedsOneAndThreeLieOnTheMeshCrests) {
       EXPECT_GE(c.on_crest, 0.8 * c.points) << what;
       EXPECT_GE(c.within_3px, 0.85 * c.on_crest) << what;
       EXPECT_GE(c.within_1px, 0.4 * c.on_crest) << what;
-      EXPECT_GE(c.within_10deg, 0.45 * c.on_crest) << what;
+      EXPECT_GE(c.within_10deg, 0.55 * c.on_crest) << what;
     }
   }
 }

@@ -302,8 +302,8 @@ TEST(RidgeOnRenderedCloth, TheTiltedBaseCameraBiasesOffAxisFoldsTowardsItselfUnt
 // towards the gentler flank stays even from straight above. Measured (fixed seeds): worst 2.4 px from above
 // and 3.7 px from the base camera, 0–80 % of the ridge pixels within 1 px; 89–100 % within 10°, but where
 // the T-shirt's edge crosses the middle fold the crest kinks and a few pixels reach 16°. Checked: 4.5 px,
-// 85 % within 10°, none beyond 20°. Refined: rods 0 and 2 have 88–100 % of their ridge pixels within 1 px
-// and 10° (worst 1.51 px, Kinect) and all pruned points but one (3 of 4); rod 1, two garments deep, only 33 %
+// 85 % within 10°, none beyond 20°. Refined: rods 0 and 2 have 87–100 % of their ridge pixels within 1 px
+// and 10° (worst 1.51 px, Kinect) and all pruned points but one (3 of 4); rod 1, two garments deep, only 31–33 %
 // (worst 2.86 px): its crest is the T-shirt's kinked edge lying on the towel's fold, a top 2 cm wide whose
 // height maximum is not the mesh crest's middle. Checked: rods 0 and 2, 85 % and all pruned points but one;
 // rod 1, 25 % and 3.5 px.
@@ -342,11 +342,11 @@ TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5PxAndRefi
 // 2 cm mesh is far from the rods' clean folds, and the camera looks down at 16°, so the bound is loose:
 // measured before crest refinement, 80 % of the points lie on a mesh crest; of those 57–72 % lie within
 // 3 px, 18–20 % within 1 px and 70–75 % within 10° of it (the probe cannot see offsets beyond 7 px). Refined
-// (what `weft pickup` ranks now): 87–89 % on a crest; of those 93–95 % within 3 px, 45–53 % within 1 px,
-// 68–72 % within 10°. The Done-when's 1 px is not reached here: the cloth's 2 cm facets make flat tops a
-// few pixels wide whose height maximum (the sensor's, smoothed) and the probe's cap middle part by more than
-// 1 px, and the direction is still eq. (1)'s. Checked: 80 % on a crest, 85 % within 3 px, 40 % within 1 px,
-// 60 % within 10°.
+// (what `weft pickup` ranks now, position and direction): 87–91 % on a crest; of those 95–97 % within
+// 3 px, 48–52 % within 1 px, 78–79 % within 10°. The Done-when's 1 px is not reached here: the cloth's 2 cm
+// facets make flat tops a few pixels wide whose height maximum (the sensor's, smoothed) and the probe's cap
+// middle part by more than 1 px. Checked: 80 % on a crest, 85 % within 3 px, 40 % within 1 px, 70 % within
+// 10°.
 TEST(RidgeOnPile, PrunedPointsOfPile3LieOnTheMeshCrests) {
   const hw_emul::Scene scene = hw_emul::make_named_scene("pile-3", 2);
   for (const Shot& shot : both_shots) {
@@ -357,7 +357,7 @@ TEST(RidgeOnPile, PrunedPointsOfPile3LieOnTheMeshCrests) {
     EXPECT_GE(c.on_crest, 0.8 * c.points) << shot.name;
     EXPECT_GE(c.within_3px, 0.85 * c.on_crest) << shot.name;
     EXPECT_GE(c.within_1px, 0.4 * c.on_crest) << shot.name;
-    EXPECT_GE(c.within_10deg, 0.6 * c.on_crest) << shot.name;
+    EXPECT_GE(c.within_10deg, 0.7 * c.on_crest) << shot.name;
   }
 }
 

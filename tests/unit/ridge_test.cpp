@@ -164,9 +164,9 @@ TEST(SyntheticFold, AsymmetricFlanksBiasTheRidgeTowardsTheGentlerOne) {
 
 // The same tents after crest refinement (seed 002 §III: the grasp is at the fold's top): the pruned points,
 // biased by 1.7 and 2.7 px above, move back towards the crest. Measured: 0.0, 0.88 and 1.34 px for ratios
-// 1, 2 and 3 — what is left is the 2 px smoothing of the profile (crest_refinement.hpp) acting on the
-// tent's sharp kink, which a rounded fold top does not have. Checked: within 1 px for ratios 1 and 2, and
-// for ratio 3 within 1.5 px and under half the unrefined bias.
+// 1, 2 and 3, normals within 1° of the fold's; what is left is the 2 px smoothing of the profile
+// (crest_refinement.hpp) acting on the tent's sharp kink, which a rounded fold top does not have. Checked:
+// within 1 px for ratios 1 and 2, and for ratio 3 within 1.5 px and under half the unrefined bias.
 TEST(SyntheticFold, CrestRefinementMovesTheBiasedPointsBackOntoTheCrest) {
   constexpr double crest_x = 80.3;
   for (const double ratio : {1.0, 2.0, 3.0}) {
@@ -185,6 +185,7 @@ TEST(SyntheticFold, CrestRefinementMovesTheBiasedPointsBackOntoTheCrest) {
       EXPECT_LE(std::fabs(p.offset_y), 0.5f);
       if (p.y < 10 || p.y > 50) continue;  // away from the image's top and bottom rows
       ++inner;
+      EXPECT_GE(std::fabs(p.normal_x), std::cos(pi / 180.0)) << "ratio " << ratio << ": the fold runs along y";
       worst_after = std::max(worst_after, std::fabs(p.x + p.offset_x - crest_x));
     }
     EXPECT_GE(inner, 1) << "ratio " << ratio;
@@ -194,7 +195,9 @@ TEST(SyntheticFold, CrestRefinementMovesTheBiasedPointsBackOntoTheCrest) {
       EXPECT_LE(worst_after, 1.5) << "ratio " << ratio;
       EXPECT_LE(worst_after, 0.5 * worst_before) << "ratio " << ratio;
     }
-    if (ratio > 1) EXPECT_GE(worst_before, 1.0) << "ratio " << ratio << ": the unrefined points are biased";
+    if (ratio > 1) {
+      EXPECT_GE(worst_before, 1.0) << "ratio " << ratio << ": the unrefined points are biased";
+    }
   }
 }
 

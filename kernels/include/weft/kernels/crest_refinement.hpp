@@ -5,8 +5,9 @@
 // flanks differ (an asymmetric fold, or a symmetric one seen by a tilted camera) it peaks off the crest
 // towards the gentler flank — the "biased fold locations when folds were asymmetric" of seed 002 §VII-B.
 // This step removes that bias after pruning: it walks across each point's fold on the height map itself and
-// moves the point to the height maximum there. It runs over the sparse pruned points (not a hot path) and
-// reads only the height map and the points, so every backend's points refine to the same bits.
+// moves the point to the height maximum there, and turns its normal to the crest's direction there. It
+// runs over the sparse pruned points (not a hot path) and reads only the height map and the points, so
+// every backend's points refine to the same bits.
 #pragma once
 
 #include <vector>
@@ -31,7 +32,9 @@ struct CrestRefineParams {
 // none is a hole), then smoothed across with a Gaussian over the samples that are not holes, to keep the
 // sensor's millimetre steps and noise from moving the maximum over a rounded top. The point moves along n
 // to the profile's highest sample, refined by the parabola through it and its two neighbours, and takes
-// the nearest pixel plus the sub-pixel offset; its response, σ and normal are kept.
+// the nearest pixel plus the sub-pixel offset. Its normal is then refined the same way: the crests found
+// by two more profiles max(2, σ) px along the fold on either side give the fold's direction (kept as it was
+// when either has no interior maximum; the normal's sign is kept). Its response and σ are kept.
 // A point whose maximum is not interior — it lies at the window's first or last sample, or next to a hole
 // — is dropped: the height keeps rising beyond the window (a slope or a wider fold's flank), so there is no
 // fold top near it to close the gripper on. Order is kept. Throws weft::Error (invalid_argument) for
