@@ -9,8 +9,8 @@
 
 #include "weft/core/error.hpp"
 #include "weft/harness/ridge_cases.hpp"
-#include "weft/kernels/registry.hpp"
 #include "weft/kernels/crest_refinement.hpp"
+#include "weft/kernels/registry.hpp"
 #include "weft/kernels/ridge.hpp"
 #include "weft/kernels/ridge_points.hpp"
 
