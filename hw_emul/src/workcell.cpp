@@ -13,7 +13,6 @@ namespace {
 constexpr double pi = 3.141592653589793;
 constexpr double joint_step_m = 0.05;  // arms moving together take turns every 5 cm
 constexpr float brush_radius_m = 0.015f, brush_half_length_m = 0.1f;
-constexpr int pile_rest_frames = 120;  // 2 s of physics: the garments' largest motion is over after 1 s
 
 Capsule parked_brush() {  // off the table's near-left corner, out of the cameras' way
   return {{-0.75f, -0.7f, 0.3f}, {-0.75f, -0.5f, 0.3f}, brush_radius_m};
@@ -53,7 +52,7 @@ Workcell::Workcell(std::vector<Garment> garments, const WorkcellOptions& options
   // A dropped pile (drop_and_crumple stops after 6 s of physics) still slumps by centimetres in its first
   // second: let it come to rest before the robot looks at it, or each grasp is planned on a surface that
   // has sunk below the fingertips by the time they close.
-  world_.settle(pile_rest_frames);
+  world_.settle(options.rest_frames);
 }
 
 std::size_t Workcell::index(int i) const {

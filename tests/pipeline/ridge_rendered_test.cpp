@@ -64,7 +64,9 @@ void place(hw_emul::Garment& g, const Eigen::Vector3f& centre, float yaw_deg) {
 }
 
 RodPile settle(std::vector<hw_emul::Capsule> rods, std::vector<hw_emul::Garment> garments) {
-  RodPile p{std::move(rods), std::make_unique<hw_emul::Workcell>(std::move(garments))};
+  hw_emul::WorkcellOptions options;
+  options.rest_frames = 0;  // the cloth must not fall before the rods are in place
+  RodPile p{std::move(rods), std::make_unique<hw_emul::Workcell>(std::move(garments), options)};
   for (std::size_t i = 0; i < p.rods.size(); ++i) p.cell->world().add_prop("rod" + std::to_string(i), p.rods[i]);
   p.cell->world().settle(600);
   return p;

@@ -26,6 +26,9 @@ struct WorkcellOptions {
   FaultRates faults;
   ActionDurations durations;
   ClothParameters cloth;
+  // Physics frames (60 a second) the garments settle before the robot looks: a dropped pile still slumps by
+  // centimetres in its first second. 0 for a caller that adds props first and settles itself.
+  int rest_frames = 120;
 };
 
 class Workcell final : public engine::GarmentRobot {
