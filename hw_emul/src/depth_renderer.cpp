@@ -108,14 +108,17 @@ RenderedFrame DepthRenderer::render(std::uint64_t seed, const SensorModel& model
 EmulatedRgbdCamera::EmulatedRgbdCamera(const Scene& scene, std::uint64_t seed, SensorModel model)
     : renderer_(scene), intrinsics_(scene.camera), next_seed_(seed), model_(model) {}
 
-engine::RgbdFrame EmulatedRgbdCamera::capture() {
-  RenderedFrame rendered = renderer_.render(next_seed_++, model_);
+engine::RgbdFrame to_rgbd_frame(RenderedFrame&& rendered, const CameraIntrinsics& camera) {
   engine::RgbdFrame frame;
   frame.depth.depth = std::move(rendered.depth_mm);
   frame.depth.depth_scale_m = 0.001;
-  frame.depth.camera = intrinsics_;
+  frame.depth.camera = camera;
   frame.rgb = std::move(rendered.rgb);
   return frame;
+}
+
+engine::RgbdFrame EmulatedRgbdCamera::capture() {
+  return to_rgbd_frame(renderer_.render(next_seed_++, model_), intrinsics_);
 }
 
 }  // namespace weft::hw_emul

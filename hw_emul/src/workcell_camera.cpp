@@ -35,14 +35,6 @@ RenderedFrame WorkcellCamera::capture_with_truth() {
   return DepthRenderer(world_->scene(intrinsics_, pose_())).render(seed, model);
 }
 
-engine::RgbdFrame WorkcellCamera::capture() {
-  RenderedFrame rendered = capture_with_truth();
-  engine::RgbdFrame frame;
-  frame.depth.depth = std::move(rendered.depth_mm);
-  frame.depth.depth_scale_m = 0.001;
-  frame.depth.camera = intrinsics_;
-  frame.rgb = std::move(rendered.rgb);
-  return frame;
-}
+engine::RgbdFrame WorkcellCamera::capture() { return to_rgbd_frame(capture_with_truth(), intrinsics_); }
 
 }  // namespace weft::hw_emul

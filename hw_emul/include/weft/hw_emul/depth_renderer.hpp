@@ -32,6 +32,9 @@ struct RenderedFrame {
   Image<float> uv;                // 2 planes, NaN off garments
 };
 
+// What an engine::RgbdCamera hands the engine from a rendered frame: the sensor's depth (mm) and colour.
+engine::RgbdFrame to_rgbd_frame(RenderedFrame&& rendered, const CameraIntrinsics& camera);
+
 class DepthRenderer {
  public:
   explicit DepthRenderer(const Scene& scene);
