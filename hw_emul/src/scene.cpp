@@ -23,6 +23,10 @@ int add_garment(Scene& scene, const Garment& garment, const Eigen::Isometry3f& p
   return scene.objects.back().garment_id;
 }
 
+void smooth_garments(Scene& scene) {
+  for (SceneObject& object : scene.objects) object.smooth = object.garment_id > 0;
+}
+
 void add_box(Scene& scene, const Eigen::Vector3f& centre, const Eigen::Vector3f& half, const Eigen::Vector3f& colour) {
   SceneObject box;
   for (int i = 0; i < 8; ++i) {

@@ -8,6 +8,7 @@
 
 #include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/named_scenes.hpp"
+#include "weft/hw_emul/ray_caster.hpp"
 
 namespace weft::hw_emul {
 namespace {
@@ -127,6 +128,96 @@ TEST(DepthRenderer, EmbreeAgreesWithBruteForceOnAGarment) {
     }
   }
   EXPECT_GT(compared, 50);
+}
+
+// Smooth cloth (SceneObject::smooth): Embree's Catmull–Clark limit surface over the garment's triangles. On
+// a garment tilted before the camera it stays within a millimetre of the flat facets away from the seams,
+// and every hit keeps its triangle's part label and barycentric coordinates inside that triangle.
+TEST(DepthRenderer, SmoothGarmentStaysOnItsFacetsAndKeepsItsLabels) {
+  Scene scene;
+  scene.camera = small_camera();
+  Eigen::Isometry3f pose = Eigen::Isometry3f::Identity();
+  pose.translate(Eigen::Vector3f(0, -0.35f, 1.1f));
+  pose.rotate(Eigen::AngleAxisf(0.4f, Eigen::Vector3f::UnitX()));
+  add_garment(scene, make_garment(GarmentType::tshirt, 9), pose);
+  const RenderedFrame flat = DepthRenderer(scene).render(1, exact());
+  smooth_garments(scene);
+  ASSERT_TRUE(scene.objects[0].smooth);
+  const RenderedFrame smooth = DepthRenderer(scene).render(1, exact());
+  const RayCaster caster(scene);
+  const CameraIntrinsics c = scene.camera;
+  int both = 0, near = 0, flat_hits = 0, smooth_hits = 0;
+  for (int v = 0; v < c.height; ++v) {
+    for (int u = 0; u < c.width; ++u) {
+      const float a = flat.true_depth_m.at(u, v), b = smooth.true_depth_m.at(u, v);
+      flat_hits += !std::isnan(a);
+      smooth_hits += !std::isnan(b);
+      if (std::isnan(b)) continue;
+      const Eigen::Vector3f d(static_cast<float>((u - c.cx) / c.fx), static_cast<float>((v - c.cy) / c.fy), 1.0f);
+      const RayHit hit = caster.cast(Eigen::Vector3f::Zero(), d);
+      ASSERT_TRUE(hit.found) << u << "," << v;
+      EXPECT_GE(hit.u, -1e-4f) << u << "," << v;
+      EXPECT_GE(hit.v, -1e-4f) << u << "," << v;
+      EXPECT_LE(hit.u + hit.v, 1 + 1e-4f) << u << "," << v;
+      EXPECT_EQ(smooth.labels.at(u, v, 1), scene.objects[0].triangle_parts[hit.triangle]) << u << "," << v;
+      if (std::isnan(a)) continue;
+      ++both;
+      near += std::abs(a - b) < 1e-3f;
+    }
+  }
+  EXPECT_GT(both, 2000);
+  EXPECT_GT(near, 0.9 * both);  // the rest lie along the seams, which the limit surface rounds
+  EXPECT_GT(smooth_hits, 0.95 * flat_hits);  // the open boundaries shrink a little, no more
+}
+
+// A sheet bent into a sharp roof (a 90° crease, 2 cm edges) and a table under it: flat, the depth across the
+// crease has a kink; smooth, the crease is rounded, so the slope changes over many pixels; the table, a
+// prop, stays flat.
+TEST(DepthRenderer, SmoothClothRoundsACreaseAndLeavesPropsFlat) {
+  Scene scene;
+  scene.camera = small_camera();
+  scene.camera_to_world = look_at({0, 0, 0.6f}, {0, 0, 0}, {0, 1, 0});
+  add_table(scene, 1.0f, 1.0f);
+  SceneObject sheet;
+  const int n = 11;  // vertices per side, 2 cm apart
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const float x = 0.02f * static_cast<float>(i - n / 2), y = 0.02f * static_cast<float>(j - n / 2);
+      sheet.mesh.vertices.emplace_back(x, y, 0.15f - std::abs(x));
+    }
+  }
+  for (int j = 0; j + 1 < n; ++j) {
+    for (int i = 0; i + 1 < n; ++i) {
+      const int a = j * n + i;
+      sheet.mesh.triangles.emplace_back(a, a + 1, a + n + 1);
+      sheet.mesh.triangles.emplace_back(a, a + n + 1, a + n);
+    }
+  }
+  sheet.triangle_parts.assign(sheet.mesh.triangles.size(), 1);
+  sheet.garment_id = 1;
+  scene.objects.push_back(sheet);
+  scene.garment_types.push_back(GarmentType::towel);
+  const RenderedFrame flat = DepthRenderer(scene).render(1, exact());
+  smooth_garments(scene);
+  EXPECT_FALSE(scene.objects[0].smooth);
+  const RenderedFrame smooth = DepthRenderer(scene).render(1, exact());
+  // The largest change of slope between neighbouring pixels across the crest, along the image row.
+  const auto sharpest_bend = [](const RenderedFrame& f, int row) {
+    float worst = 0;
+    for (int u = 65; u <= 95; ++u) {
+      const float bend = f.true_depth_m.at(u - 1, row) - 2 * f.true_depth_m.at(u, row) + f.true_depth_m.at(u + 1, row);
+      worst = std::max(worst, std::abs(bend));
+    }
+    return worst;
+  };
+  const float flat_bend = sharpest_bend(flat, 60), smooth_bend = sharpest_bend(smooth, 60);
+  // Measured: 2.85 mm flat (the slope turns from −2.8 to +2.8 mm per pixel at one pixel), 0.95 mm smooth
+  // (the limit surface's rounded top, about a centimetre in radius, bends over three pixels or so).
+  EXPECT_GT(flat_bend, 2e-3f);
+  EXPECT_LT(smooth_bend, 0.5f * flat_bend);
+  for (int u = 0; u < 160; ++u) {  // the table's row beyond the sheet
+    ASSERT_EQ(flat.true_depth_m.at(u, 2), smooth.true_depth_m.at(u, 2)) << u;
+  }
 }
 
 // Sensor noise: over a plane at 1.5 m, unquantized depth scatters with the model's axial σ(z).

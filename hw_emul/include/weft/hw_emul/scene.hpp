@@ -21,6 +21,9 @@ struct SceneObject {
   int garment_id = 0;                        // 1.. for garments, 0 for the table and props
   Eigen::Vector3f colour{0.5f, 0.5f, 0.5f};
   int stripe_count = 0;
+  // Cast as the smooth Catmull–Clark limit surface of the mesh instead of its flat triangles (ray_caster.hpp):
+  // real cloth has no 2 cm facets. Props keep their flat faces.
+  bool smooth = false;
 };
 
 struct Scene {
@@ -34,6 +37,8 @@ struct Scene {
 
 // Adds a garment, moved by `pose` from its own frame into the world; returns its garment id.
 int add_garment(Scene& scene, const Garment& garment, const Eigen::Isometry3f& pose);
+// Marks every garment of the scene smooth (SceneObject::smooth); the table and props stay faceted.
+void smooth_garments(Scene& scene);
 // Adds a table top: a thin box whose upper face is the plane z = 0.
 void add_table(Scene& scene, float size_x_m, float size_y_m);
 // Adds an axis-aligned box prop (e.g. a gripper jaw) with the given centre and half sizes.
