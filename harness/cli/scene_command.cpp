@@ -1,4 +1,4 @@
-// `weft scene NAME [--seed S] --out DIR` renders a named hw_emul scene and writes every output file;
+// `weft scene NAME [--seed S] [--exact] [--smooth] --out DIR` renders a named hw_emul scene and writes every output file;
 // `weft scene --list` lists the scenes.
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +21,7 @@ struct SceneArgs {
   std::string out;
   bool list = false;
   bool exact = false;
+  bool smooth = false;
 };
 
 int list_scenes() {
@@ -39,12 +40,14 @@ Command add_scene_command(CLI::App& weft) {
   app->add_option("--seed", args->seed, "Seed for garments, placement and sensor noise")->capture_default_str();
   app->add_option("--out", args->out, "Output folder (created if missing)");
   app->add_flag("--exact", args->exact, "Noise-free depth (no sensor model)");
+  app->add_flag("--smooth", args->smooth, "Render garments as their smooth subdivision surface, not 2 cm facets");
   app->add_flag("--list", args->list, "List the named scenes");
   return with_trace_option({app, [args] {
             if (args->list) return list_scenes();
             require(!args->name.empty() && !args->out.empty(), ErrorCode::invalid_argument,
                     "weft scene needs a scene name and --out DIR (or --list)");
-            const hw_emul::Scene scene = hw_emul::make_named_scene(args->name, args->seed);
+            hw_emul::Scene scene = hw_emul::make_named_scene(args->name, args->seed);
+            if (args->smooth) hw_emul::smooth_garments(scene);
             hw_emul::SensorModel model;
             model.enabled = !args->exact;
             const hw_emul::RenderedFrame frame = hw_emul::DepthRenderer(scene).render(args->seed, model);
