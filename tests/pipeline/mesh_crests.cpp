@@ -179,7 +179,7 @@ ProbeCounts probe_points(const hw_emul::RayCaster& meshes, const View& view, con
   ProbeCounts counts;
   for (const ridge::RidgePoint& p : points) {
     ++counts.points;
-    const Probe probe = probe_mesh_crest(meshes, view, {p.x, p.y}, {p.normal_x, p.normal_y}, params);
+    const Probe probe = probe_mesh_crest(meshes, view, {p.x + p.offset_x, p.y + p.offset_y}, {p.normal_x, p.normal_y}, params);
     if (!probe.on_crest) continue;
     ++counts.on_crest;
     counts.within_1px += probe.offset_px <= 1;
