@@ -80,6 +80,27 @@ std::optional<float> interior_maximum(const std::vector<float>& p) {
   return static_cast<float>(best) + shift;
 }
 
+// Holes from the first cliff on either side of the middle sample outwards: a height step between
+// neighbouring samples larger than `cliff` is taken for an occluding edge (a layer's edge over what lies
+// below, usually smeared over a few samples by the averaging along the fold), not a fold's flank, and
+// smoothing across it would pull the maximum away from the edge.
+void cut_at_cliffs(std::vector<float>& p, std::size_t middle, float cliff) {
+  if (cliff == 0) return;
+  const auto is_cliff = [&](std::size_t a, std::size_t b) {
+    return !std::isnan(p[a]) && !std::isnan(p[b]) && std::fabs(p[a] - p[b]) > cliff;
+  };
+  for (std::size_t i = middle + 1; i < p.size(); ++i) {
+    if (!is_cliff(i - 1, i)) continue;
+    std::fill(p.begin() + static_cast<long>(i), p.end(), nan);
+    break;
+  }
+  for (std::size_t i = middle; i > 0; --i) {
+    if (!is_cliff(i, i - 1)) continue;
+    std::fill(p.begin(), p.begin() + static_cast<long>(i), nan);
+    break;
+  }
+}
+
 // The crest's offset along the line's normal (px), when the profile there has an interior maximum.
 std::optional<float> crest_offset(ConstImageView<float> height, const Line& line, float sigma,
                                   const CrestRefineParams& params) {
@@ -89,6 +110,7 @@ std::optional<float> crest_offset(ConstImageView<float> height, const Line& line
   for (int i = -half; i <= half; ++i) {
     profile[static_cast<std::size_t>(i + half)] = profile_sample(height, line, static_cast<float>(i) * params.step_px, along_half);
   }
+  cut_at_cliffs(profile, static_cast<std::size_t>(half), params.cliff);
   const std::optional<float> top = interior_maximum(smoothed(profile, params.smoothing_px / params.step_px));
   if (!top) return std::nullopt;
   return (*top - static_cast<float>(half)) * params.step_px;
@@ -119,8 +141,9 @@ std::vector<RidgePoint> refine_to_crest(ConstImageView<float> height, const std:
   require(!height.empty() && height.planes == 1, ErrorCode::size_mismatch,
           "crest refinement needs a one-plane height map, not " + describe_size(height));
   require(params.half_window_sigmas > 0 && params.along_half_sigmas >= 0 && params.smoothing_px > 0 &&
-              params.step_px > 0,
-          ErrorCode::invalid_argument, "crest refinement needs a positive window, smoothing and step");
+              params.step_px > 0 && params.cliff >= 0,
+          ErrorCode::invalid_argument,
+          "crest refinement needs a positive window, smoothing and step, and a cliff height of 0 or more");
   std::vector<RidgePoint> refined;
   for (const RidgePoint& p : points) {
     require(p.sigma > 0, ErrorCode::invalid_argument,

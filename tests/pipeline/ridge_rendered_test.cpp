@@ -216,7 +216,7 @@ std::vector<CrestAccuracy> measure(const engine::PileGraspSelection& s, const Cr
     ++a[static_cast<std::size_t>(m.crest)].points;
     if (within(m)) ++a[static_cast<std::size_t>(m.crest)].points_within;
   }
-  for (const ridge::RidgePoint& p : ridge::refine_to_crest(s.height.view(), every_ridge_pixel(s))) {
+  for (const ridge::RidgePoint& p : ridge::refine_to_crest(s.height.view(), every_ridge_pixel(s), engine::PileGraspParams{}.crest)) {
     const CrestMatch m = testing_crests::match_to_crest(crests, position(p), {p.normal_x, p.normal_y}, capture);
     if (m.crest < 0) continue;
     CrestAccuracy& c = a[static_cast<std::size_t>(m.crest)];

@@ -25,7 +25,9 @@ struct PileGraspParams {
   ridge::Params ridge;
   float min_ridge_response_m = 0.002f;  // non-maxima with a weaker response are not ridges
   ridge::PruneParams prune;
-  ridge::CrestRefineParams crest;       // pruned points move to the fold's top on the height map
+  // Pruned points move to the fold's top on the height map (metres). A step over 4 mm between profile samples
+  // half a pixel (≈ 1 mm at 1 m) apart is steeper than 75°: a layer's edge over the one below, not a flank.
+  ridge::CrestRefineParams crest{.cliff = 0.004f};
   GraspabilityParams graspability;      // its metres_per_pixel is replaced by the table's (distance / fx)
   TextureSegmentationParams texture;
   int region_border_px = 6;
