@@ -36,7 +36,8 @@ struct RodCrestParams {
 // lies within cap_depth_m of it, at the top's height. A single highest vertex is not used: the cloth's mesh
 // is faceted (1–2 cm edges) and flat on the rod's top within a fraction of a millimetre, so its argmax
 // wanders by several pixels across the rod while the fold's shape does not. Returns the crest points in
-// pixels, ordered along the rod; a cross-section with no cloth above the rod is skipped.
+// pixels, ordered along the rod; a cross-section with no cloth above the rod is skipped. It reads the flat
+// triangles, so it is the crest of a faceted render (the rod tests render faceted).
 std::vector<Eigen::Vector2d> rod_crest(const std::vector<TriangleMesh>& cloth, const hw_emul::Capsule& rod,
                                        const View& view, const RodCrestParams& params = {});
 
@@ -59,12 +60,17 @@ struct ProbeParams {
   double half_length_px = 14;  // the probe line runs this far to either side of the ridge point
   double step_px = 0.05;       // between rays along it
   double min_prominence_m = 0.004;  // the mesh must fall this far below the crest on both sides
-  double cap_depth_m = 0.002;  // as RodCrestParams::cap_depth_m
+  // As RodCrestParams::cap_depth_m. Kept on smooth surfaces: a broad top's single highest point moves by
+  // pixels for a tenth of a millimetre, the middle of its top 2 mm does not (the gripper closes on those).
+  // Measured on smooth pile-3 (seeds 1–3): with a 1 mm cap the refined points' share within 1 px moves by
+  // −11 to +4 points, with the bare maximum it falls by 1–12; within 3 px both fall, by up to 13.
+  double cap_depth_m = 0.002;
   double side_offset_px = 3;   // the crest is probed again this far along the fold on either side
 };
 
 // The mesh's own crest near a ridge point of a pile. Rays through the image line across the fold at the
-// point (along its normal) hit the settled meshes (exact ray–triangle intersections, no sensor model);
+// point (along its normal) hit the settled meshes as `meshes` casts them — flat triangles, or for smooth
+// objects the same Embree subdivision surface the camera rendered — exactly, with no sensor model;
 // their heights above the table (z = 0) form a profile whose crest is found as in rod_crest. The point is
 // on a mesh crest when the profile's top is a real one (it falls by min_prominence_m on both sides within
 // the line) and lies within the line's middle half; its offset is then the crest's distance from the point

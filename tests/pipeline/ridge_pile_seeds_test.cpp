@@ -1,8 +1,8 @@
-// pile-3 with seeds 1 and 3 (label slow: each seed drops and crumples three garments): the pruned ridge
-// points (refined onto the crest, as `weft pickup` ranks them) against the meshes' own crests, as
-// ridge_rendered_test.cpp checks seed 2. Measured (exact depth and Kinect seeds 1–2): 88–91 % of the points
-// on a mesh crest; of those 91–97 % within 3 px, 44–57 % within 1 px, 63–74 % within 10° (before the
-// refinement: 67–85 %, 59–68 % within 3 px, 52–71 % within 10°). Checked: 80 %, 85 %, 40 %, 55 %.
+// pile-3 with seeds 1 and 3 (label slow: each seed drops and crumples three garments), rendered smooth: the
+// pruned ridge points (refined onto the crest, as `weft pickup` ranks them) against the meshes' own crests,
+// as ridge_rendered_test.cpp checks seed 2. Measured (exact depth and Kinect seeds 1–2): 30–102 points,
+// 80–89 % of them on a mesh crest; of those 93–100 % within 3 px, 75–89 % within 1 px, 78–85 % within 10°
+// (rendered faceted: 59–68 % within 1 px, 59–77 % within 10°). Checked: 75 %, 90 %, 70 %, 75 %.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -14,19 +14,20 @@
 namespace weft {
 namespace {
 
-TEST(RidgeOnPile, PrunedPointsOfPile3SeedsOneAndThreeLieOnTheMeshCrests) {
+TEST(RidgeOnPile, PrunedPointsOfSmoothPile3SeedsOneAndThreeLieOnTheMeshCrests) {
   for (const std::uint64_t seed : {1, 3}) {
-    const hw_emul::Scene scene = hw_emul::make_named_scene("pile-3", seed);
+    hw_emul::Scene scene = hw_emul::make_named_scene("pile-3", seed);
+    hw_emul::smooth_garments(scene);
     for (const std::uint64_t noise_seed : {0, 1, 2}) {  // 0: the exact depth
       const testing_crests::ProbeCounts c = testing_crests::probe_pile(scene, noise_seed > 0, noise_seed);
       const std::string what = "pile-3 seed " + std::to_string(seed) + ", noise seed " + std::to_string(noise_seed);
       std::printf("%s: %d pruned points, %d on a mesh crest; within 1 px %d, within 3 px %d, within 10 deg %d\n",
                   what.c_str(), c.points, c.on_crest, c.within_1px, c.within_3px, c.within_10deg);
-      ASSERT_GE(c.points, 30) << what;
-      EXPECT_GE(c.on_crest, 0.8 * c.points) << what;
-      EXPECT_GE(c.within_3px, 0.85 * c.on_crest) << what;
-      EXPECT_GE(c.within_1px, 0.4 * c.on_crest) << what;
-      EXPECT_GE(c.within_10deg, 0.55 * c.on_crest) << what;
+      ASSERT_GE(c.points, 25) << what;
+      EXPECT_GE(c.on_crest, 0.75 * c.points) << what;
+      EXPECT_GE(c.within_3px, 0.9 * c.on_crest) << what;
+      EXPECT_GE(c.within_1px, 0.7 * c.on_crest) << what;
+      EXPECT_GE(c.within_10deg, 0.75 * c.on_crest) << what;
     }
   }
 }

@@ -8,8 +8,8 @@
 // Within 1 px and 10° holds for symmetric folds seen from above; the tilted base camera and asymmetric
 // folds bias the ridge by up to 3 and 4.5 px (eq. 1's bias towards the gentler flank), which the crest
 // refinement (crest_refinement.hpp) removes: every ridge pixel refined, and the pruned points `weft pickup`
-// ranks (refined by it), are checked against the crest as well. Crumpled piles are looser still: each test
-// states the bound it checks and what was measured.
+// ranks (refined by it), are checked against the crest as well. Crumpled piles (rendered smooth) are looser
+// still: each test states the bound it checks and what was measured.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -338,28 +338,28 @@ TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5PxAndRefi
   }
 }
 
-// pile-3 (the pile `make run` picks from, seed 2): the pruned ridge points that `weft pickup` ranks,
-// each probed against the meshes' own crest across it (mesh_crests.hpp: exact ray–mesh heights every
-// 0.05 px along the point's normal, a crest that falls 4 mm on both sides within 14 px). Crumpled cloth on a
-// 2 cm mesh is far from the rods' clean folds, and the camera looks down at 16°, so the bound is loose:
-// measured before crest refinement, 80 % of the points lie on a mesh crest; of those 57–72 % lie within
-// 3 px, 18–20 % within 1 px and 70–75 % within 10° of it (the probe cannot see offsets beyond 7 px). Refined
-// (what `weft pickup` ranks now, position and direction): 87–91 % on a crest; of those 95–97 % within
-// 3 px, 48–52 % within 1 px, 78–79 % within 10°. The Done-when's 1 px is not reached here: the cloth's 2 cm
-// facets make flat tops a few pixels wide whose height maximum (the sensor's, smoothed) and the probe's cap
-// middle part by more than 1 px. Checked: 80 % on a crest, 85 % within 3 px, 40 % within 1 px, 70 % within
-// 10°.
-TEST(RidgeOnPile, PrunedPointsOfPile3LieOnTheMeshCrests) {
-  const hw_emul::Scene scene = hw_emul::make_named_scene("pile-3", 2);
+// pile-3 (the pile `make run` picks from, seed 2), its garments rendered as their smooth subdivision surface
+// (SceneObject::smooth; hw_emul's 2 cm facets are a simulation artefact that real cloth does not have): the
+// pruned ridge points that `weft pickup` ranks, each probed against the meshes' own crest across it
+// (mesh_crests.hpp: exact ray heights on the same smooth surface every 0.05 px along the point's normal, a
+// crest that falls 4 mm on both sides within 14 px). Crumpled cloth is far from the rods' clean folds and
+// the camera looks down at 16°. Measured (exact depth, Kinect seed 1): 71–72 points, 86–87 % on a mesh
+// crest; of those 97–98 % within 3 px, 69–77 % within 1 px, 85–87 % within 10°. Rendered faceted, the same
+// pipeline gets 58–66 % within 1 px and 68–74 % within 10°. Most points beyond 1 px lie on broad tops (the
+// largest ridge scale), whose height maximum whole-millimetre depth cannot place within a pixel. Checked:
+// 80 % on a crest, 90 % within 3 px, 65 % within 1 px, 80 % within 10°.
+TEST(RidgeOnPile, PrunedPointsOfSmoothPile3LieOnTheMeshCrests) {
+  hw_emul::Scene scene = hw_emul::make_named_scene("pile-3", 2);
+  hw_emul::smooth_garments(scene);
   for (const Shot& shot : both_shots) {
     const testing_crests::ProbeCounts c = testing_crests::probe_pile(scene, shot.sensor_model, shot.seed);
     std::printf("pile-3 seed 2, %s: %d pruned points, %d on a mesh crest; within 1 px %d, within 3 px %d, within 10 deg %d\n",
                 shot.name, c.points, c.on_crest, c.within_1px, c.within_3px, c.within_10deg);
     ASSERT_GE(c.points, 50) << shot.name;
     EXPECT_GE(c.on_crest, 0.8 * c.points) << shot.name;
-    EXPECT_GE(c.within_3px, 0.85 * c.on_crest) << shot.name;
-    EXPECT_GE(c.within_1px, 0.4 * c.on_crest) << shot.name;
-    EXPECT_GE(c.within_10deg, 0.7 * c.on_crest) << shot.name;
+    EXPECT_GE(c.within_3px, 0.9 * c.on_crest) << shot.name;
+    EXPECT_GE(c.within_1px, 0.65 * c.on_crest) << shot.name;
+    EXPECT_GE(c.within_10deg, 0.8 * c.on_crest) << shot.name;
   }
 }
 
