@@ -1,7 +1,8 @@
 // hw_emul benchmarks: rendering an RGB-D frame with Embree, and XPBD cloth steps, against issue 5's targets
 // (a 50k-triangle frame ≤ 10 ms; one step of a 5k-node garment ≤ 5 ms; settling a dropped 3k-node garment
-// ≤ 2 s wall), and the emulated arms' inverse kinematics (KDL), which every robot action runs. No reference or
-// peer computes these, so the figures stand alone.
+// ≤ 2 s wall), pile-3 rendered with its garments faceted and smooth (Embree's subdivision surface: the
+// scene's build and a Kinect frame), and the emulated arms' inverse kinematics (KDL), which every robot
+// action runs. No reference or peer computes these, so the figures stand alone.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -41,6 +42,29 @@ void render(benchmark::State& state, float spacing_m) {
   std::uint64_t seed = 0;
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(++seed).depth_mm.data());
   state.counters["pixels_per_second"] = benchmark::Counter(640.0 * 480.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// pile-3 seed 2, settled once per process (a few seconds of cloth simulation), its garments smooth or not.
+hw_emul::Scene pile_scene(bool smooth) {
+  static const hw_emul::Scene pile = hw_emul::make_named_scene("pile-3", 2);
+  hw_emul::Scene scene = pile;
+  if (smooth) hw_emul::smooth_garments(scene);
+  return scene;
+}
+
+void render_pile(benchmark::State& state, bool smooth) {
+  const hw_emul::DepthRenderer renderer(pile_scene(smooth));
+  std::uint64_t seed = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(renderer.render(++seed).depth_mm.data());
+  state.counters["pixels_per_second"] = benchmark::Counter(640.0 * 480.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void build_pile(benchmark::State& state, bool smooth) {
+  const hw_emul::Scene scene = pile_scene(smooth);
+  for (auto _ : state) {
+    const hw_emul::DepthRenderer renderer(scene);  // Embree's BVH, and for smooth cloth its tessellation
+    benchmark::ClobberMemory();
+  }
 }
 
 void cloth_step(benchmark::State& state, float spacing_m) {
@@ -83,6 +107,14 @@ void register_hw_emul_benchmarks() {
   benchmark::RegisterBenchmark(("render/embree/640x480/triangles:" + thousands(triangles) + "/threads:" + std::to_string(cores)).c_str(),
                                render, render_spacing)
       ->Unit(benchmark::kMillisecond)->UseRealTime();
+  for (const bool smooth : {false, true}) {
+    const std::string surface = smooth ? "pile-3:smooth" : "pile-3:faceted";
+    benchmark::RegisterBenchmark(("render/embree/640x480/" + surface + "/threads:" + std::to_string(cores)).c_str(),
+                                 render_pile, smooth)
+        ->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark(("render-build/embree/" + surface + "/threads:1").c_str(), build_pile, smooth)
+        ->Unit(benchmark::kMillisecond)->UseRealTime();
+  }
   benchmark::RegisterBenchmark(("cloth/xpbd/step/nodes:" + thousands(step_nodes) + "/threads:1").c_str(), cloth_step, step_spacing)
       ->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark(("cloth/xpbd/drop-settle/nodes:" + thousands(settle_nodes) + "/threads:1").c_str(), cloth_settle,
