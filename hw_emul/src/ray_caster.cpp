@@ -11,7 +11,8 @@ namespace weft::hw_emul {
 namespace {
 
 // Quads per original edge of a smooth object's limit surface. A garment's 2 cm edges become 2.5 mm grid
-// cells, about a pixel of the Kinect at 1 m: finer costs build time and memory without changing the depth.
+// cells, about a pixel of the Kinect at 1 m. Rates 4 and 16 moved the pile-3 crest checks of
+// tests/pipeline/ridge_rendered_test.cpp by no more than a few points either way.
 constexpr float smooth_tessellation_rate = 8.0f;
 
 // The two slots of a smooth object's vertex attributes: topology 1 gives each face its own three corners,
