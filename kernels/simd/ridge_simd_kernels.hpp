@@ -256,61 +256,110 @@ Slopes bilinear(const RidgeResponseRow& r, Batch px, Batch py) {
           interpolate(top.gy0, top.gy1, bottom.gy0, bottom.gy1, tx, ty)};
 }
 
-// Steps 4–6 for the `lanes` pixels starting at x; `j*` and the map pointers address those pixels.
-void response_lanes(const RidgeResponseRow& r, int x, const float* jxx, const float* jxy, const float* jyy,
-                    float* response, float* normal_x, float* normal_y, float* sigma_out) {
+// 0, 1, …, lanes − 1.
+Batch lane_indices() {
+  alignas(64) static constexpr float indices[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+  return Batch::load_aligned(indices);
+}
+
+// Step 4 for `lanes` pixels: the dominant eigenvector n of J.
+void dominant_direction(const float* jxx, const float* jxy, const float* jyy, Batch& nx, Batch& ny) {
   const Batch d = Batch::load_unaligned(jxx) - Batch::load_unaligned(jyy);
   const Batch e = Batch(2.0f) * Batch::load_unaligned(jxy);
   const Batch q = xsimd::sqrt(d * d + e * e);
   const Batch c2 = xsimd::select(q > Batch(0.0f), d / q, Batch(1.0f));
-  const Batch nx = xsimd::sqrt(pos((Batch(1.0f) + c2) * Batch(0.5f)));
+  nx = xsimd::sqrt(pos((Batch(1.0f) + c2) * Batch(0.5f)));
   const Batch m = xsimd::sqrt(pos((Batch(1.0f) - c2) * Batch(0.5f)));
   // −m by a multiply: xsimd 8's AVX-512 negation is 0 − m, which turns −0 into +0 (the reference's −m flips
   // the sign bit).
-  const Batch ny = xsimd::select(e < Batch(0.0f), Batch(-1.0f) * m, m);
+  ny = xsimd::select(e < Batch(0.0f), Batch(-1.0f) * m, m);
+}
 
-  alignas(64) float offsets[lanes];
-  for (int l = 0; l < lanes; ++l) offsets[l] = static_cast<float>(x + l);
-  const Batch xs = Batch::load_aligned(offsets), ys(static_cast<float>(r.y));
-  const Batch sigma(r.sigma);
-  const Batch ox = sigma * nx, oy = sigma * ny;
+// Step 5's flank slope s = g·n at u + side·σ·n (side −1: the left flank, +1: the right one) for the `lanes`
+// pixels starting at x of row r.y.
+Batch flank_slope(const RidgeResponseRow& r, int x, Batch nx, Batch ny, float side) {
+  const Batch xs = Batch(static_cast<float>(x)) + lane_indices();  // x + l exactly (integers below 2^24)
+  const Batch ys(static_cast<float>(r.y));
+  const Batch ox = Batch(r.sigma) * nx, oy = Batch(r.sigma) * ny;
   const Batch max_x(static_cast<float>(r.width - 1)), max_y(static_cast<float>(r.height - 1));
-  const Batch xl = smaller(pos(xs - ox), max_x), yl = smaller(pos(ys - oy), max_y);
-  const Batch xr = smaller(pos(xs + ox), max_x), yr = smaller(pos(ys + oy), max_y);
-  const Slopes left = bilinear(r, xl, yl);
-  const Batch sl = left.gx * nx + left.gy * ny;
-  const Batch best = Batch::load_unaligned(response);
+  const Batch px = side < 0 ? xs - ox : xs + ox, py = side < 0 ? ys - oy : ys + oy;
+  const Slopes g = bilinear(r, smaller(pos(px), max_x), smaller(pos(py), max_y));
+  return g.gx * nx + g.gy * ny;
+}
+
+// The most vectors one chunk of a row holds in its scratch arrays.
+constexpr int chunk_vectors = 8;
+
+// Where one chunk reads J and updates the maps: each pointer addresses the chunk's first pixel.
+struct ChunkPlanes {
+  const float* jxx;
+  const float* jxy;
+  const float* jyy;
+  float* response;
+  float* normal_x;
+  float* normal_y;
+  float* sigma_out;
+};
+
+// Steps 4–6 for `count` ≤ chunk_vectors vectors of pixels starting at x, in three passes over the chunk
+// (directions, left flanks, right flanks where needed): each pass is a short loop without a data-dependent
+// branch, so the out-of-order core overlaps the square roots, the division and the sample loads of
+// neighbouring vectors instead of waiting on one vector's long chain behind a mispredicted early exit.
+void respond_chunk(const RidgeResponseRow& r, int x, int count, const ChunkPlanes& c) {
+  alignas(64) float nx[chunk_vectors][lanes], ny[chunk_vectors][lanes], sl[chunk_vectors][lanes];
+  for (int v = 0; v < count; ++v) {
+    Batch bx, by;
+    dominant_direction(c.jxx + v * lanes, c.jxy + v * lanes, c.jyy + v * lanes, bx, by);
+    bx.store_aligned(nx[v]);
+    by.store_aligned(ny[v]);
+  }
   // σ·min(Pos(sl), ·) ≤ σ·Pos(sl) (a positive factor keeps the order through rounding): where that does not
   // beat the best scale so far in any lane, nothing changes and the right flank need not be sampled.
-  if (xsimd::none(sigma * pos(sl) > best)) return;
-  const Slopes right = bilinear(r, xr, yr);
-  const Batch sr = right.gx * nx + right.gy * ny;
-  const Batch value = sigma * smaller(pos(sl), pos(Batch(-1.0f) * sr));
-
-  const auto better = value > best;
-  xsimd::select(better, value, best).store_unaligned(response);
-  xsimd::select(better, nx, Batch::load_unaligned(normal_x)).store_unaligned(normal_x);
-  xsimd::select(better, ny, Batch::load_unaligned(normal_y)).store_unaligned(normal_y);
-  xsimd::select(better, sigma, Batch::load_unaligned(sigma_out)).store_unaligned(sigma_out);
+  int pending[chunk_vectors];
+  int pending_count = 0;
+  const Batch sigma(r.sigma);
+  for (int v = 0; v < count; ++v) {
+    const Batch s = flank_slope(r, x + v * lanes, Batch::load_aligned(nx[v]), Batch::load_aligned(ny[v]), -1.0f);
+    s.store_aligned(sl[v]);
+    pending[pending_count] = v;
+    pending_count += xsimd::any(sigma * pos(s) > Batch::load_unaligned(c.response + v * lanes)) ? 1 : 0;
+  }
+  for (int i = 0; i < pending_count; ++i) {
+    const int v = pending[i];
+    const Batch bx = Batch::load_aligned(nx[v]), by = Batch::load_aligned(ny[v]);
+    const Batch sr = flank_slope(r, x + v * lanes, bx, by, 1.0f);
+    const Batch value = sigma * smaller(pos(Batch::load_aligned(sl[v])), pos(Batch(-1.0f) * sr));
+    float* const response = c.response + v * lanes;
+    const Batch best = Batch::load_unaligned(response);
+    const auto better = value > best;
+    xsimd::select(better, value, best).store_unaligned(response);
+    float* const normal_x = c.normal_x + v * lanes;
+    float* const normal_y = c.normal_y + v * lanes;
+    float* const sigma_out = c.sigma_out + v * lanes;
+    xsimd::select(better, bx, Batch::load_unaligned(normal_x)).store_unaligned(normal_x);
+    xsimd::select(better, by, Batch::load_unaligned(normal_y)).store_unaligned(normal_y);
+    xsimd::select(better, sigma, Batch::load_unaligned(sigma_out)).store_unaligned(sigma_out);
+  }
 }
 
 void response_row(const RidgeResponseRow& r) {
-  int x = 0;
-  for (; x + lanes <= r.width; x += lanes) {
-    response_lanes(r, x, r.jxx + x, r.jxy + x, r.jyy + x, r.response + x, r.normal_x + x, r.normal_y + x,
-                   r.sigma_out + x);
+  const int whole = r.width / lanes * lanes;
+  for (int x = 0; x < whole; x += chunk_vectors * lanes) {
+    const int count = std::min(chunk_vectors, (whole - x) / lanes);
+    respond_chunk(r, x, count,
+                  {r.jxx + x, r.jxy + x, r.jyy + x, r.response + x, r.normal_x + x, r.normal_y + x, r.sigma_out + x});
   }
-  if (x == r.width) return;
+  if (whole == r.width) return;
   // The tail: the same lanes on copies, lanes past the row repeating its last pixel, only real ones kept.
   alignas(64) float buffers[7][lanes];
-  const int count = r.width - x;
+  const int count = r.width - whole;
   const float* sources[7] = {r.jxx, r.jxy, r.jyy, r.response, r.normal_x, r.normal_y, r.sigma_out};
   for (int b = 0; b < 7; ++b) {
-    for (int l = 0; l < lanes; ++l) buffers[b][l] = sources[b][x + std::min(l, count - 1)];
+    for (int l = 0; l < lanes; ++l) buffers[b][l] = sources[b][whole + std::min(l, count - 1)];
   }
-  response_lanes(r, x, buffers[0], buffers[1], buffers[2], buffers[3], buffers[4], buffers[5], buffers[6]);
+  respond_chunk(r, whole, 1, {buffers[0], buffers[1], buffers[2], buffers[3], buffers[4], buffers[5], buffers[6]});
   float* targets[4] = {r.response, r.normal_x, r.normal_y, r.sigma_out};
-  for (int b = 0; b < 4; ++b) std::copy_n(buffers[3 + b], count, targets[b] + x);
+  for (int b = 0; b < 4; ++b) std::copy_n(buffers[3 + b], count, targets[b] + whole);
 }
 
 }  // namespace
