@@ -44,11 +44,11 @@ struct Ring {
 // in fresh pages.
 struct StripWorkspace {
   std::vector<float> padded;       // one row with `radius` replicated pixels on each side, 3 of them
-  Ring height_rows;                // step 1's row pass over the heights: 2r + 2 rows
-  Ring smoothed;                   // S: the 3 rows Sobel reads and the one made with the last of them
-  Ring product_rows[3];            // step 3's row pass over gx·gx, gx·gy, gy·gy: 2r + 2 rows each
+  Ring height_rows;                // step 1's row pass over the heights: 2r + column_rows rows
+  Ring smoothed;                   // S: the 3 rows Sobel reads and the ones made with the last of them
+  Ring product_rows[3];            // step 3's row pass over gx·gx, gx·gy, gy·gy: 2r + column_rows rows each
   std::vector<float> pairs;        // (gx, gy) of the strip's rows and its halo, for step 5
-  std::vector<float> structure;    // J of the current two rows: jxx, jxy, jyy of row y, then of y + 1
+  std::vector<float> structure;    // J of the current column_rows rows: jxx, jxy, jyy of row y, then y + 1, …
   std::vector<const float*> taps;  // the rows one column pass reads
 };
 
@@ -58,9 +58,12 @@ struct Geometry {
   int clamp_row(int y) const { return std::clamp(y, 0, height - 1); }
 };
 
+// Rows one column pass makes: each row of a ring it reads serves all of them.
+constexpr int column_rows = max_column_outputs;
+
 // One scale over the rows [y0, y1) of the output. Each produce_*_to(y) makes its step's rows up to y,
-// asking the step before it for the rows it reads. Column passes make two rows at a time (the rings hold
-// 2r + 2 rows for that), so a step may run one row ahead of what was asked.
+// asking the step before it for the rows it reads. Column passes make column_rows rows at a time (the
+// rings hold 2r + column_rows rows for that), so a step may run column_rows − 1 rows ahead of what was asked.
 class StripScale {
  public:
   StripScale(const RidgeKernels& k, ConstImageView<float> height, const std::vector<float>& w, float sigma, int y0,
@@ -76,26 +79,24 @@ class StripScale {
     pair_stride_ = 2 * (width + 1);
     ws_.pairs.resize(static_cast<std::size_t>(pair_stride_) * gradient_rows);
     ws_.padded.resize(3 * (static_cast<std::size_t>(width) + 2 * r));
-    ws_.height_rows.reset(width, 2 * r + 2);
-    ws_.smoothed.reset(width, 4);
-    for (Ring& ring : ws_.product_rows) ring.reset(width, 2 * r + 2);
-    ws_.structure.resize(6 * static_cast<std::size_t>(width));
-    ws_.taps.resize(2 * static_cast<std::size_t>(r) + 2);
+    ws_.height_rows.reset(width, 2 * r + column_rows);
+    ws_.smoothed.reset(width, column_rows + 2);
+    for (Ring& ring : ws_.product_rows) ring.reset(width, 2 * r + column_rows);
+    ws_.structure.resize(3 * column_rows * static_cast<std::size_t>(width));
+    ws_.taps.resize(2 * static_cast<std::size_t>(r) + column_rows);
   }
 
   void run(ImageView<float> maps) {
     const std::size_t width = static_cast<std::size_t>(g_.width);
-    float* const j0 = ws_.structure.data();
-    float* const j1 = j0 + 3 * width;
-    for (int y = y0_; y < y1_; y += 2) {
-      const bool pair = y + 1 < y1_;
-      produce_gradients_to(std::min(g_.height - 1, y + (pair ? 1 : 0) + radius_));
+    for (int y = y0_; y < y1_; y += column_rows) {
+      const int rows = std::min(column_rows, y1_ - y);
+      produce_gradients_to(std::min(g_.height - 1, y + rows - 1 + radius_));
       for (int p = 0; p < 3; ++p) {
-        if (pair) column_pass_pair(ws_.product_rows[p], y, j0 + p * width, j1 + p * width);
-        else column_pass(ws_.product_rows[p], y, j0 + p * width);
+        float* out[column_rows];
+        for (int o = 0; o < rows; ++o) out[o] = ws_.structure.data() + (3 * o + p) * width;
+        column_pass(ws_.product_rows[p], y, rows, out);
       }
-      respond(y, j0, maps);
-      if (pair) respond(y + 1, j1, maps);
+      for (int o = 0; o < rows; ++o) respond(y + o, ws_.structure.data() + 3 * o * width, maps);
     }
   }
 
@@ -124,24 +125,21 @@ class StripScale {
                      maps.row(y, 1), maps.row(y, 2), maps.row(y, 3), g_.width, g_.height, y, sigma_});
   }
 
-  // Step 1's column pass over `rows` at row y into `out`, and at rows y and y + 1.
-  void column_pass(Ring& rows, int y, float* out) {
-    for (int j = -radius_; j <= radius_; ++j) ws_.taps[j + radius_] = rows.row(g_.clamp_row(y + j));
-    k_.smooth_column(ws_.taps.data(), out, g_.width, w_.data(), radius_);
-  }
-  void column_pass_pair(Ring& rows, int y, float* out_a, float* out_b) {
-    for (int j = -radius_; j <= radius_ + 1; ++j) ws_.taps[j + radius_] = rows.row(g_.clamp_row(y + j));
-    k_.smooth_column_pair(ws_.taps.data(), out_a, out_b, g_.width, w_.data(), radius_);
+  // Step 1's column pass over `rows` at the `count` rows from y into out[0..count).
+  void column_pass(Ring& rows, int y, int count, float* const* out) {
+    for (int j = -radius_; j < radius_ + count; ++j) ws_.taps[j + radius_] = rows.row(g_.clamp_row(y + j));
+    k_.smooth_columns(ws_.taps.data(), out, count, g_.width, w_.data(), radius_);
   }
 
   void produce_smoothed_to(int y) {
     while (next_smoothed_ <= y) {
       const int row = next_smoothed_;
-      const bool pair = row + 1 < g_.height;
-      produce_height_rows_to(std::min(g_.height - 1, row + (pair ? 1 : 0) + radius_));
-      if (pair) column_pass_pair(ws_.height_rows, row, ws_.smoothed.row(row), ws_.smoothed.row(row + 1));
-      else column_pass(ws_.height_rows, row, ws_.smoothed.row(row));
-      next_smoothed_ += pair ? 2 : 1;
+      const int count = std::min(column_rows, g_.height - row);
+      produce_height_rows_to(std::min(g_.height - 1, row + count - 1 + radius_));
+      float* out[column_rows];
+      for (int o = 0; o < count; ++o) out[o] = ws_.smoothed.row(row + o);
+      column_pass(ws_.height_rows, row, count, out);
+      next_smoothed_ += count;
     }
   }
 

@@ -38,15 +38,17 @@ struct RidgeResponseRow {
   float sigma;
 };
 
+// The most rows one column pass makes.
+inline constexpr int max_column_outputs = 4;
+
 struct RidgeKernels {
   // Step 1 along a row: out[x] = w0·in[x] + Σ_{k=1..r} wk·(in[x−k] + in[x+k]), x ∈ [0, width), where
   // `padded` points at in[−r] (r replicated pixels on each side).
   void (*smooth_row)(const float* padded, float* out, int width, const float* w, int radius);
-  // Step 1 down the columns: rows[j] is row y − r + j (already clamped), out the same sum over rows.
-  void (*smooth_column)(const float* const* rows, float* out, int width, const float* w, int radius);
-  // The same for rows y (into out_a) and y + 1 (out_b): rows[j] is row y − r + j, j ∈ [0, 2r + 1].
-  void (*smooth_column_pair)(const float* const* rows, float* out_a, float* out_b, int width, const float* w,
-                             int radius);
+  // Step 1 down the columns for `outputs` ∈ [1, max_column_outputs] consecutive rows y + o into out[o]:
+  // rows[j] is row y − r + j (already clamped), j ∈ [0, 2r + outputs).
+  void (*smooth_columns)(const float* const* rows, float* const* out, int outputs, int width, const float* w,
+                         int radius);
   // Steps 2–3 for one row: Sobel slopes and their products, from the smoothed rows above, at and below.
   void (*sobel_row)(const float* above, const float* row, const float* below, int width, const RidgeSobelRow& out);
   // Steps 4–6 for one row.

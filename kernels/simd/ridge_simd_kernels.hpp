@@ -61,77 +61,54 @@ void smooth_row(const float* padded, float* out, int width, const float* w, int 
   for (; x < width; ++x) out[x] = tap_sum_row<float>(in + x, w, radius);
 }
 
-template <class V>
-V tap_sum_column(const float* const* rows, int x, const float* w, int radius) {
-  V sum = V(w[0]) * load(rows[radius] + x, V{});
-  for (int k = 1; k <= radius; ++k) {
-    sum = sum + V(w[k]) * (load(rows[radius - k] + x, V{}) + load(rows[radius + k] + x, V{}));
-  }
-  return sum;
-}
+// Vectors per register block of a column pass.
+constexpr int column_block = 2;
 
-// tap_sum_column for `block` consecutive vectors starting at x.
-void tap_sum_column_block(const float* const* rows, int x, float* out, const float* w, int radius) {
-  Batch sum[block];
-  for (int b = 0; b < block; ++b) sum[b] = Batch(w[0]) * load(rows[radius] + x + b * lanes, Batch{});
-  for (int k = 1; k <= radius; ++k) {
-    const Batch wk(w[k]);
-    const float* above = rows[radius - k] + x;
-    const float* below = rows[radius + k] + x;
-    for (int b = 0; b < block; ++b) {
-      sum[b] = sum[b] + wk * (load(above + b * lanes, Batch{}) + load(below + b * lanes, Batch{}));
-    }
-  }
-  for (int b = 0; b < block; ++b) sum[b].store_unaligned(out + x + b * lanes);
-}
-
-void smooth_column(const float* const* rows, float* out, int width, const float* w, int radius) {
-  int x = 0;
-  for (; x + block * lanes <= width; x += block * lanes) tap_sum_column_block(rows, x, out, w, radius);
-  for (; x + lanes <= width; x += lanes) tap_sum_column<Batch>(rows, x, w, radius).store_unaligned(out + x);
-  for (; x < width; ++x) out[x] = tap_sum_column<float>(rows, x, w, radius);
-}
-
-// tap_sum_column for two consecutive output rows a (centre rows[r]) and b (centre rows[r + 1]) from 2r + 2
-// rows: b's tap k pairs a's tap k − 1 upper row with a new lower one, so each row is loaded once for both
-// (the column passes read from the ring in L2, and were its slowest step).
-template <class V, int count>
-void tap_sum_column_pair(const float* const* rows, int x, float* out_a, float* out_b, const float* w, int radius) {
-  V a[count], b[count], last_up[count], last_down[count];
-  for (int i = 0; i < count; ++i) {
-    last_up[i] = load(rows[radius] + x + i * lanes, V{});
-    last_down[i] = load(rows[radius + 1] + x + i * lanes, V{});
-    a[i] = V(w[0]) * last_up[i];
-    b[i] = V(w[0]) * last_down[i];
+// tap_sum along columns for `outputs` consecutive rows, output o centred on rows[r + o], from the 2r +
+// outputs rows. The outputs of one block of vectors are summed together, so each row's block is fetched
+// from the ring (in L2) once and then read from L1 by the other outputs' taps: the column passes' loads
+// from L2 were the filter's slowest step.
+template <class V, int outputs, int count>
+void tap_sum_columns(const float* const* rows, int x, float* const* out, const float* w, int radius) {
+  V sum[outputs][count];
+  for (int o = 0; o < outputs; ++o) {
+    for (int i = 0; i < count; ++i) sum[o][i] = V(w[0]) * load(rows[radius + o] + x + i * lanes, V{});
   }
   for (int k = 1; k <= radius; ++k) {
     const V wk(w[k]);
-    const float* upper = rows[radius - k] + x;
-    const float* lower = rows[radius + 1 + k] + x;
-    for (int i = 0; i < count; ++i) {
-      const V up = load(upper + i * lanes, V{}), down = load(lower + i * lanes, V{});
-      a[i] = a[i] + wk * (up + last_down[i]);
-      b[i] = b[i] + wk * (last_up[i] + down);
-      last_up[i] = up;
-      last_down[i] = down;
+    for (int o = 0; o < outputs; ++o) {
+      const float* up = rows[radius + o - k] + x;
+      const float* down = rows[radius + o + k] + x;
+      for (int i = 0; i < count; ++i) {
+        sum[o][i] = sum[o][i] + wk * (load(up + i * lanes, V{}) + load(down + i * lanes, V{}));
+      }
     }
   }
-  for (int i = 0; i < count; ++i) {
-    if constexpr (std::is_same_v<V, float>) {
-      out_a[x + i] = a[i];
-      out_b[x + i] = b[i];
-    } else {
-      a[i].store_unaligned(out_a + x + i * lanes);
-      b[i].store_unaligned(out_b + x + i * lanes);
+  for (int o = 0; o < outputs; ++o) {
+    for (int i = 0; i < count; ++i) {
+      if constexpr (std::is_same_v<V, float>) out[o][x + i] = sum[o][i];
+      else sum[o][i].store_unaligned(out[o] + x + i * lanes);
     }
   }
 }
 
-void smooth_column_pair(const float* const* rows, float* out_a, float* out_b, int width, const float* w, int radius) {
+template <int outputs>
+void smooth_columns_of(const float* const* rows, float* const* out, int width, const float* w, int radius) {
   int x = 0;
-  for (; x + block * lanes <= width; x += block * lanes) tap_sum_column_pair<Batch, block>(rows, x, out_a, out_b, w, radius);
-  for (; x + lanes <= width; x += lanes) tap_sum_column_pair<Batch, 1>(rows, x, out_a, out_b, w, radius);
-  for (; x < width; ++x) tap_sum_column_pair<float, 1>(rows, x, out_a, out_b, w, radius);
+  for (; x + column_block * lanes <= width; x += column_block * lanes) {
+    tap_sum_columns<Batch, outputs, column_block>(rows, x, out, w, radius);
+  }
+  for (; x + lanes <= width; x += lanes) tap_sum_columns<Batch, outputs, 1>(rows, x, out, w, radius);
+  for (; x < width; ++x) tap_sum_columns<float, outputs, 1>(rows, x, out, w, radius);
+}
+
+void smooth_columns(const float* const* rows, float* const* out, int outputs, int width, const float* w, int radius) {
+  switch (outputs) {
+    case 1: return smooth_columns_of<1>(rows, out, width, w, radius);
+    case 2: return smooth_columns_of<2>(rows, out, width, w, radius);
+    case 3: return smooth_columns_of<3>(rows, out, width, w, radius);
+    default: return smooth_columns_of<4>(rows, out, width, w, radius);
+  }
 }
 
 // (gx, gy) interleaved into 2·lanes floats at p.
@@ -364,6 +341,6 @@ void response_row(const RidgeResponseRow& r) {
 
 }  // namespace
 
-RidgeKernels ridge_kernels() { return {&smooth_row, &smooth_column, &smooth_column_pair, &sobel_row, &response_row}; }
+RidgeKernels ridge_kernels() { return {&smooth_row, &smooth_columns, &sobel_row, &response_row}; }
 
 }  // namespace weft::simd::WEFT_SIMD_NAMESPACE
