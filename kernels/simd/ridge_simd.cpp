@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include "weft/core/error.hpp"
 #include "weft/core/gaussian_kernel.hpp"
@@ -26,18 +27,27 @@ RidgeKernels kernels_for_this_cpu() {
 // Fewer rows than this per strip and its halo costs more than the thread saves.
 constexpr int min_rows_per_strip = 16;
 
+// Rows start on a cache line, so that the column passes' vector loads never straddle two (an AVX-512 load
+// at an odd offset always does, and then costs two).
+constexpr std::size_t line_floats = 16;
+using AlignedFloats = std::vector<float, xsimd::aligned_allocator<float, line_floats * sizeof(float)>>;
+
+std::size_t aligned_stride(int width) {
+  return (static_cast<std::size_t>(width) + line_floats - 1) / line_floats * line_floats;
+}
+
 // The last `size` rows of one plane produced in order; row y lives in slot y mod size.
 struct Ring {
-  std::vector<float> values;
-  int width = 0;
+  AlignedFloats values;
+  std::size_t stride = 0;
   int size = 0;
 
-  void reset(int w, int rows) {
-    width = w;
+  void reset(int width, int rows) {
+    stride = aligned_stride(width);
     size = rows;
-    values.resize(static_cast<std::size_t>(w) * rows);
+    values.resize(stride * rows);
   }
-  float* row(int y) { return values.data() + static_cast<std::size_t>(y % size) * width; }
+  float* row(int y) { return values.data() + static_cast<std::size_t>(y % size) * stride; }
 };
 
 // One thread's buffers, kept per thread so that repeated calls (a camera stream) neither allocate nor fault
@@ -48,7 +58,7 @@ struct StripWorkspace {
   Ring smoothed;                   // S: the 3 rows Sobel reads and the ones made with the last of them
   Ring product_rows[3];            // step 3's row pass over gx·gx, gx·gy, gy·gy: 2r + column_rows rows each
   std::vector<float> pairs;        // (gx, gy) of the strip's rows and its halo, for step 5
-  std::vector<float> structure;    // J of the current column_rows rows: jxx, jxy, jyy of row y, then y + 1, …
+  AlignedFloats structure;         // J of the current column_rows rows: jxx, jxy, jyy of row y, then y + 1, …
   std::vector<const float*> taps;  // the rows one column pass reads
 };
 
@@ -82,12 +92,12 @@ class StripScale {
     ws_.height_rows.reset(width, 2 * r + column_rows);
     ws_.smoothed.reset(width, column_rows + 2);
     for (Ring& ring : ws_.product_rows) ring.reset(width, 2 * r + column_rows);
-    ws_.structure.resize(3 * column_rows * static_cast<std::size_t>(width));
+    ws_.structure.resize(3 * column_rows * aligned_stride(width));
     ws_.taps.resize(2 * static_cast<std::size_t>(r) + column_rows);
   }
 
   void run(ImageView<float> maps) {
-    const std::size_t width = static_cast<std::size_t>(g_.width);
+    const std::size_t width = aligned_stride(g_.width);
     for (int y = y0_; y < y1_; y += column_rows) {
       const int rows = std::min(column_rows, y1_ - y);
       produce_gradients_to(std::min(g_.height - 1, y + rows - 1 + radius_));
@@ -120,7 +130,7 @@ class StripScale {
 
   // Steps 4–6 at row y from its structure rows `j` (jxx, jxy, jyy, one row each).
   void respond(int y, const float* j, ImageView<float> maps) {
-    const std::size_t width = static_cast<std::size_t>(g_.width);
+    const std::size_t width = aligned_stride(g_.width);
     k_.response_row({ws_.pairs.data(), pair_stride_, first_gradient_row_, j, j + width, j + 2 * width, maps.row(y, 0),
                      maps.row(y, 1), maps.row(y, 2), maps.row(y, 3), g_.width, g_.height, y, sigma_});
   }
