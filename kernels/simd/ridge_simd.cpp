@@ -10,7 +10,6 @@
 #include "ridge_simd.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <string>
 #include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
@@ -122,7 +121,7 @@ class StripScale {
     for (; next_height_row_ <= y; ++next_height_row_) {
       const float* in = in_.row(next_height_row_);
       float* padded = ws_.padded.data();
-      for (int x = 0; x < g_.width; ++x) padded[radius_ + x] = std::isnan(in[x]) ? 0.0f : in[x];
+      k_.holes_to_zero(in, padded + radius_, g_.width);
       replicate_ends(padded);
       k_.smooth_row(padded, ws_.height_rows.row(next_height_row_), g_.width, w_.data(), radius_);
     }
@@ -191,13 +190,10 @@ void clear_rows(ImageView<float> maps, int y0, int y1) {
   }
 }
 
-void clear_holes(ConstImageView<float> height, ImageView<float> maps, int y0, int y1) {
+void clear_holes(const RidgeKernels& k, ConstImageView<float> height, ImageView<float> maps, int y0, int y1) {
   for (int y = y0; y < y1; ++y) {
-    const float* in = height.row(y);
-    for (int x = 0; x < height.width; ++x) {
-      if (!std::isnan(in[x])) continue;
-      for (int p = 0; p < 4; ++p) maps.at(x, y, p) = 0.0f;
-    }
+    float* const planes[4] = {maps.row(y, 0), maps.row(y, 1), maps.row(y, 2), maps.row(y, 3)};
+    k.clear_holes(height.row(y), planes, height.width);
   }
 }
 
@@ -215,7 +211,7 @@ void ridge(ConstImageView<float> height, ImageView<float> maps, const std::vecto
     const int y1 = static_cast<int>(static_cast<long long>(height.height) * (s + 1) / strips);
     clear_rows(maps, y0, y1);
     for (std::size_t i = 0; i < sigmas.size(); ++i) StripScale(k, height, weights[i], sigmas[i], y0, y1, ws).run(maps);
-    clear_holes(height, maps, y0, y1);
+    clear_holes(k, height, maps, y0, y1);
   }
 }
 

@@ -42,6 +42,10 @@ struct RidgeResponseRow {
 inline constexpr int max_column_outputs = 4;
 
 struct RidgeKernels {
+  // Step 0 for one row: in[x], or 0 where it is NaN, into out[x].
+  void (*holes_to_zero)(const float* in, float* out, int width);
+  // The end of the spec's output: the four planes[p] of one row set to 0 where that row's height is NaN.
+  void (*clear_holes)(const float* height, float* const* planes, int width);
   // Step 1 along a row: out[x] = w0·in[x] + Σ_{k=1..r} wk·(in[x−k] + in[x+k]), x ∈ [0, width), where
   // `padded` points at in[−r] (r replicated pixels on each side).
   void (*smooth_row)(const float* padded, float* out, int width, const float* w, int radius);

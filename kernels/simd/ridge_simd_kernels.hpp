@@ -28,6 +28,31 @@ Batch load(const float* p, Batch) { return Batch::load_unaligned(p); }
 Batch pos(Batch v) { return xsimd::select(v > Batch(0.0f), v, Batch(0.0f)); }
 Batch smaller(Batch a, Batch b) { return xsimd::select(b < a, b, a); }
 
+// Step 0 for one row: out[x] = in[x], or 0 where in[x] is NaN.
+void holes_to_zero(const float* in, float* out, int width) {
+  int x = 0;
+  for (; x + lanes <= width; x += lanes) {
+    const Batch v = Batch::load_unaligned(in + x);
+    xsimd::select(xsimd::isnan(v), Batch(0.0f), v).store_unaligned(out + x);
+  }
+  for (; x < width; ++x) out[x] = std::isnan(in[x]) ? 0.0f : in[x];
+}
+
+// Zeroes the four output planes' pixels of one row where its height is NaN.
+void clear_holes(const float* height, float* const* planes, int width) {
+  int x = 0;
+  for (; x + lanes <= width; x += lanes) {
+    const Batch v = Batch::load_unaligned(height + x);
+    const auto hole = xsimd::isnan(v);
+    if (xsimd::none(hole)) continue;
+    for (int p = 0; p < 4; ++p) xsimd::select(hole, Batch(0.0f), Batch::load_unaligned(planes[p] + x)).store_unaligned(planes[p] + x);
+  }
+  for (; x < width; ++x) {
+    if (!std::isnan(height[x])) continue;
+    for (int p = 0; p < 4; ++p) planes[p][x] = 0.0f;
+  }
+}
+
 template <class V>
 V tap_sum_row(const float* centre, const float* w, int radius) {
   V sum = V(w[0]) * load(centre, V{});
@@ -341,6 +366,8 @@ void response_row(const RidgeResponseRow& r) {
 
 }  // namespace
 
-RidgeKernels ridge_kernels() { return {&smooth_row, &smooth_columns, &sobel_row, &response_row}; }
+RidgeKernels ridge_kernels() {
+  return {&holes_to_zero, &clear_holes, &smooth_row, &smooth_columns, &sobel_row, &response_row};
+}
 
 }  // namespace weft::simd::WEFT_SIMD_NAMESPACE
