@@ -1,9 +1,12 @@
 // The simd ridge-filter schedule: the image is cut into one horizontal strip per thread, and each strip is
 // streamed row by row through every step of every scale (rows of heights smoothed, columns smoothed,
 // Sobel, products smoothed along rows, then down columns, response), each step keeping only the rows its
-// successor still reads in a small ring. Nothing waits for another thread: a strip recomputes the rows
-// of its neighbours that its own rows depend on (the halo, 2r + 1 rows of the cheap first steps and r of
-// the rest), and the intermediate planes stay in the core's cache instead of streaming through memory.
+// successor still reads in a small ring. Column passes make four rows at a time, so that each ring row
+// fetched from L2 serves four outputs; ring rows start on cache lines. Nothing waits for another thread: a
+// strip recomputes the rows of its neighbours that its own rows depend on (the halo, 2r + 1 rows of the
+// cheap first steps and r of the rest), and the intermediate planes stay in the core's cache instead of
+// streaming through memory. The output rows are cleared by the first scale and their holes by the last
+// one, each while the row is in cache.
 //
 // Every output pixel is computed by the same operations whichever strip holds it, so the result does not
 // depend on the thread count.
@@ -70,15 +73,23 @@ struct Geometry {
 // Rows one column pass makes: each row of a ring it reads serves all of them.
 constexpr int column_rows = max_column_outputs;
 
+// Where a scale stands in the order of the sigmas: the first one clears each output row just before its
+// response step reads it, and the last one clears the holes of each row right after it, while the row is
+// still in cache (done as separate passes over the strip, both went out to memory).
+struct ScaleRole {
+  bool first;
+  bool last;
+};
+
 // One scale over the rows [y0, y1) of the output. Each produce_*_to(y) makes its step's rows up to y,
 // asking the step before it for the rows it reads. Column passes make column_rows rows at a time (the
 // rings hold 2r + column_rows rows for that), so a step may run column_rows − 1 rows ahead of what was asked.
 class StripScale {
  public:
-  StripScale(const RidgeKernels& k, ConstImageView<float> height, const std::vector<float>& w, float sigma, int y0,
-             int y1, StripWorkspace& ws)
+  StripScale(const RidgeKernels& k, ConstImageView<float> height, const std::vector<float>& w, float sigma,
+             ScaleRole role, int y0, int y1, StripWorkspace& ws)
       : k_(k), in_(height), g_{height.width, height.height}, w_(w), radius_(static_cast<int>(w.size()) - 1),
-        sigma_(sigma), y0_(y0), y1_(y1), ws_(ws) {
+        sigma_(sigma), role_(role), y0_(y0), y1_(y1), ws_(ws) {
     const int r = radius_, width = g_.width;
     first_gradient_row_ = std::max(0, y0 - r);
     next_gradient_ = first_gradient_row_;
@@ -130,8 +141,13 @@ class StripScale {
   // Steps 4–6 at row y from its structure rows `j` (jxx, jxy, jyy, one row each).
   void respond(int y, const float* j, ImageView<float> maps) {
     const std::size_t width = aligned_stride(g_.width);
-    k_.response_row({ws_.pairs.data(), pair_stride_, first_gradient_row_, j, j + width, j + 2 * width, maps.row(y, 0),
-                     maps.row(y, 1), maps.row(y, 2), maps.row(y, 3), g_.width, g_.height, y, sigma_});
+    float* const planes[4] = {maps.row(y, 0), maps.row(y, 1), maps.row(y, 2), maps.row(y, 3)};
+    if (role_.first) {
+      for (float* plane : planes) std::fill_n(plane, g_.width, 0.0f);
+    }
+    k_.response_row({ws_.pairs.data(), pair_stride_, first_gradient_row_, j, j + width, j + 2 * width, planes[0],
+                     planes[1], planes[2], planes[3], g_.width, g_.height, y, sigma_});
+    if (role_.last) k_.clear_holes(in_.row(y), planes, g_.width);
   }
 
   // Step 1's column pass over `rows` at the `count` rows from y into out[0..count).
@@ -177,25 +193,13 @@ class StripScale {
   const std::vector<float>& w_;
   int radius_;
   float sigma_;
+  ScaleRole role_;
   int y0_, y1_;
   StripWorkspace& ws_;
   int first_gradient_row_ = 0;
   int pair_stride_ = 0;
   int next_height_row_ = 0, next_smoothed_ = 0, next_gradient_ = 0;
 };
-
-void clear_rows(ImageView<float> maps, int y0, int y1) {
-  for (int p = 0; p < 4; ++p) {
-    for (int y = y0; y < y1; ++y) std::fill_n(maps.row(y, p), maps.width, 0.0f);
-  }
-}
-
-void clear_holes(const RidgeKernels& k, ConstImageView<float> height, ImageView<float> maps, int y0, int y1) {
-  for (int y = y0; y < y1; ++y) {
-    float* const planes[4] = {maps.row(y, 0), maps.row(y, 1), maps.row(y, 2), maps.row(y, 3)};
-    k.clear_holes(height.row(y), planes, height.width);
-  }
-}
 
 }  // namespace
 
@@ -209,9 +213,10 @@ void ridge(ConstImageView<float> height, ImageView<float> maps, const std::vecto
     thread_local StripWorkspace ws;
     const int y0 = static_cast<int>(static_cast<long long>(height.height) * s / strips);
     const int y1 = static_cast<int>(static_cast<long long>(height.height) * (s + 1) / strips);
-    clear_rows(maps, y0, y1);
-    for (std::size_t i = 0; i < sigmas.size(); ++i) StripScale(k, height, weights[i], sigmas[i], y0, y1, ws).run(maps);
-    clear_holes(k, height, maps, y0, y1);
+    for (std::size_t i = 0; i < sigmas.size(); ++i) {
+      const ScaleRole role{i == 0, i + 1 == sigmas.size()};
+      StripScale(k, height, weights[i], sigmas[i], role, y0, y1, ws).run(maps);
+    }
   }
 }
 
