@@ -70,9 +70,6 @@ struct Geometry {
   int clamp_row(int y) const { return std::clamp(y, 0, height - 1); }
 };
 
-// Rows one column pass makes: each row of a ring it reads serves all of them.
-constexpr int column_rows = max_column_outputs;
-
 // Where a scale stands in the order of the sigmas: the first one clears each output row just before its
 // response step reads it, and the last one clears the holes of each row right after it, while the row is
 // still in cache (done as separate passes over the strip, both went out to memory).
@@ -83,13 +80,15 @@ struct ScaleRole {
 
 // One scale over the rows [y0, y1) of the output. Each produce_*_to(y) makes its step's rows up to y,
 // asking the step before it for the rows it reads. Column passes make column_rows rows at a time (the
-// rings hold 2r + column_rows rows for that), so a step may run column_rows − 1 rows ahead of what was asked.
+// kernels' column_outputs: each row of a ring they read serves all of them; the rings hold 2r + column_rows
+// rows for that), so a step may run column_rows − 1 rows ahead of what was asked.
 class StripScale {
  public:
   StripScale(const RidgeKernels& k, ConstImageView<float> height, const std::vector<float>& w, float sigma,
              ScaleRole role, int y0, int y1, StripWorkspace& ws)
       : k_(k), in_(height), g_{height.width, height.height}, w_(w), radius_(static_cast<int>(w.size()) - 1),
-        sigma_(sigma), role_(role), y0_(y0), y1_(y1), ws_(ws) {
+        sigma_(sigma), role_(role), column_rows_(k.column_outputs), y0_(y0), y1_(y1), ws_(ws) {
+    const int column_rows = column_rows_;
     const int r = radius_, width = g_.width;
     first_gradient_row_ = std::max(0, y0 - r);
     next_gradient_ = first_gradient_row_;
@@ -108,11 +107,11 @@ class StripScale {
 
   void run(ImageView<float> maps) {
     const std::size_t width = aligned_stride(g_.width);
-    for (int y = y0_; y < y1_; y += column_rows) {
-      const int rows = std::min(column_rows, y1_ - y);
+    for (int y = y0_; y < y1_; y += column_rows_) {
+      const int rows = std::min(column_rows_, y1_ - y);
       produce_gradients_to(std::min(g_.height - 1, y + rows - 1 + radius_));
       for (int p = 0; p < 3; ++p) {
-        float* out[column_rows];
+        float* out[max_column_outputs];
         for (int o = 0; o < rows; ++o) out[o] = ws_.structure.data() + (3 * o + p) * width;
         column_pass(ws_.product_rows[p], y, rows, out);
       }
@@ -159,9 +158,9 @@ class StripScale {
   void produce_smoothed_to(int y) {
     while (next_smoothed_ <= y) {
       const int row = next_smoothed_;
-      const int count = std::min(column_rows, g_.height - row);
+      const int count = std::min(column_rows_, g_.height - row);
       produce_height_rows_to(std::min(g_.height - 1, row + count - 1 + radius_));
-      float* out[column_rows];
+      float* out[max_column_outputs];
       for (int o = 0; o < count; ++o) out[o] = ws_.smoothed.row(row + o);
       column_pass(ws_.height_rows, row, count, out);
       next_smoothed_ += count;
@@ -194,6 +193,7 @@ class StripScale {
   int radius_;
   float sigma_;
   ScaleRole role_;
+  int column_rows_;
   int y0_, y1_;
   StripWorkspace& ws_;
   int first_gradient_row_ = 0;

@@ -38,8 +38,8 @@ struct RidgeResponseRow {
   float sigma;
 };
 
-// The most rows one column pass makes.
-inline constexpr int max_column_outputs = 4;
+// The most rows one column pass of any target makes.
+inline constexpr int max_column_outputs = 8;
 
 struct RidgeKernels {
   // Step 0 for one row: in[x], or 0 where it is NaN, into out[x].
@@ -49,7 +49,10 @@ struct RidgeKernels {
   // Step 1 along a row: out[x] = w0·in[x] + Σ_{k=1..r} wk·(in[x−k] + in[x+k]), x ∈ [0, width), where
   // `padded` points at in[−r] (r replicated pixels on each side).
   void (*smooth_row)(const float* padded, float* out, int width, const float* w, int radius);
-  // Step 1 down the columns for `outputs` ∈ [1, max_column_outputs] consecutive rows y + o into out[o]:
+  // Rows a column pass makes at most, for the schedule (≤ max_column_outputs): more share each row read,
+  // as long as their sums fit in the target's registers.
+  int column_outputs;
+  // Step 1 down the columns for `outputs` ∈ [1, column_outputs] consecutive rows y + o into out[o]:
   // rows[j] is row y − r + j (already clamped), j ∈ [0, 2r + outputs).
   void (*smooth_columns)(const float* const* rows, float* const* out, int outputs, int width, const float* w,
                          int radius);

@@ -86,8 +86,12 @@ void smooth_row(const float* padded, float* out, int width, const float* w, int 
   for (; x < width; ++x) out[x] = tap_sum_row<float>(in + x, w, radius);
 }
 
-// Vectors per register block of a column pass.
+// Rows per column pass and vectors per register block: the column_outputs·column_block sums, a row's
+// vector and the weight stay in registers (32 of them with AVX-512, 16 otherwise). Measured on AVX-512:
+// 8 rows a pass beat 4.
+constexpr int column_outputs = lanes == 16 ? 8 : 4;
 constexpr int column_block = 2;
+static_assert(column_outputs <= max_column_outputs);
 
 // tap_sum along columns for `outputs` consecutive rows, output o centred on rows[r + o], from the 2r +
 // outputs rows. The outputs of one block of vectors are summed together, so each row's block is fetched
@@ -132,7 +136,11 @@ void smooth_columns(const float* const* rows, float* const* out, int outputs, in
     case 1: return smooth_columns_of<1>(rows, out, width, w, radius);
     case 2: return smooth_columns_of<2>(rows, out, width, w, radius);
     case 3: return smooth_columns_of<3>(rows, out, width, w, radius);
-    default: return smooth_columns_of<4>(rows, out, width, w, radius);
+    case 4: return smooth_columns_of<4>(rows, out, width, w, radius);
+    case 5: return smooth_columns_of<std::min(5, column_outputs)>(rows, out, width, w, radius);
+    case 6: return smooth_columns_of<std::min(6, column_outputs)>(rows, out, width, w, radius);
+    case 7: return smooth_columns_of<std::min(7, column_outputs)>(rows, out, width, w, radius);
+    default: return smooth_columns_of<column_outputs>(rows, out, width, w, radius);
   }
 }
 
@@ -367,7 +375,7 @@ void response_row(const RidgeResponseRow& r) {
 }  // namespace
 
 RidgeKernels ridge_kernels() {
-  return {&holes_to_zero, &clear_holes, &smooth_row, &smooth_columns, &sobel_row, &response_row};
+  return {&holes_to_zero, &clear_holes, &smooth_row, column_outputs, &smooth_columns, &sobel_row, &response_row};
 }
 
 }  // namespace weft::simd::WEFT_SIMD_NAMESPACE
