@@ -1,8 +1,8 @@
 // The simd ridge-filter schedule: the image is cut into one horizontal strip per thread, and each strip is
 // streamed row by row through every step of every scale (rows of heights smoothed, columns smoothed,
 // Sobel, products smoothed along rows, then down columns, response), each step keeping only the rows its
-// successor still reads in a small ring. Column passes make four rows at a time, so that each ring row
-// fetched from L2 serves four outputs; ring rows start on cache lines. Nothing waits for another thread: a
+// successor still reads in a small ring. Column passes make several rows at a time (8 with AVX-512, 4
+// otherwise), so that each ring row fetched from L2 serves all of them; ring rows start on cache lines. Nothing waits for another thread: a
 // strip recomputes the rows of its neighbours that its own rows depend on (the halo, 2r + 1 rows of the
 // cheap first steps and r of the rest), and the intermediate planes stay in the core's cache instead of
 // streaming through memory. The output rows are cleared by the first scale and their holes by the last
@@ -88,7 +88,6 @@ class StripScale {
              ScaleRole role, int y0, int y1, StripWorkspace& ws)
       : k_(k), in_(height), g_{height.width, height.height}, w_(w), radius_(static_cast<int>(w.size()) - 1),
         sigma_(sigma), role_(role), column_rows_(k.column_outputs), y0_(y0), y1_(y1), ws_(ws) {
-    const int column_rows = column_rows_;
     const int r = radius_, width = g_.width;
     first_gradient_row_ = std::max(0, y0 - r);
     next_gradient_ = first_gradient_row_;
@@ -98,11 +97,11 @@ class StripScale {
     pair_stride_ = 2 * (width + 1);
     ws_.pairs.resize(static_cast<std::size_t>(pair_stride_) * gradient_rows);
     ws_.padded.resize(3 * (static_cast<std::size_t>(width) + 2 * r));
-    ws_.height_rows.reset(width, 2 * r + column_rows);
-    ws_.smoothed.reset(width, column_rows + 2);
-    for (Ring& ring : ws_.product_rows) ring.reset(width, 2 * r + column_rows);
-    ws_.structure.resize(3 * column_rows * aligned_stride(width));
-    ws_.taps.resize(2 * static_cast<std::size_t>(r) + column_rows);
+    ws_.height_rows.reset(width, 2 * r + column_rows_);
+    ws_.smoothed.reset(width, column_rows_ + 2);
+    for (Ring& ring : ws_.product_rows) ring.reset(width, 2 * r + column_rows_);
+    ws_.structure.resize(3 * static_cast<std::size_t>(column_rows_) * aligned_stride(width));
+    ws_.taps.resize(2 * static_cast<std::size_t>(r) + column_rows_);
   }
 
   void run(ImageView<float> maps) {
