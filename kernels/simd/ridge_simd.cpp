@@ -2,11 +2,11 @@
 // streamed row by row through every step of every scale (rows of heights smoothed, columns smoothed,
 // Sobel, products smoothed along rows, then down columns, response), each step keeping only the rows its
 // successor still reads in a small ring. Column passes make several rows at a time (8 with AVX-512, 4
-// otherwise), so that each ring row fetched from L2 serves all of them; ring rows start on cache lines. Nothing waits for another thread: a
-// strip recomputes the rows of its neighbours that its own rows depend on (the halo, 2r + 1 rows of the
-// cheap first steps and r of the rest), and the intermediate planes stay in the core's cache instead of
-// streaming through memory. The output rows are cleared by the first scale and their holes by the last
-// one, each while the row is in cache.
+// otherwise), so that each ring row fetched from L2 serves all of them; ring rows start on cache lines.
+// Nothing waits for another thread: a strip recomputes the rows of its neighbours that its own rows depend
+// on (the halo, 2r + 1 rows of the cheap first steps and r of the rest), and the intermediate planes stay
+// in the core's cache instead of streaming through memory. The output rows are cleared by the first scale
+// and their holes by the last one, each while the row is in cache.
 //
 // Every output pixel is computed by the same operations whichever strip holds it, so the result does not
 // depend on the thread count.

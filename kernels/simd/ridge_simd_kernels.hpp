@@ -45,7 +45,9 @@ void clear_holes(const float* height, float* const* planes, int width) {
     const Batch v = Batch::load_unaligned(height + x);
     const auto hole = xsimd::isnan(v);
     if (xsimd::none(hole)) continue;
-    for (int p = 0; p < 4; ++p) xsimd::select(hole, Batch(0.0f), Batch::load_unaligned(planes[p] + x)).store_unaligned(planes[p] + x);
+    for (int p = 0; p < 4; ++p) {
+      xsimd::select(hole, Batch(0.0f), Batch::load_unaligned(planes[p] + x)).store_unaligned(planes[p] + x);
+    }
   }
   for (; x < width; ++x) {
     if (!std::isnan(height[x])) continue;
