@@ -1,17 +1,20 @@
 // The simd ridge-filter schedule: the image is cut into one horizontal strip per thread, and each strip is
 // streamed row by row through every step of every scale (rows of heights smoothed, columns smoothed,
 // Sobel, products smoothed along rows, then down columns, response), each step keeping only the rows its
-// successor still reads in a small ring. Nothing waits for another thread: a strip recomputes the rows
-// of its neighbours that its own rows depend on (the halo, 2r + 1 rows of the cheap first steps and r of
-// the rest), and the intermediate planes stay in the core's cache instead of streaming through memory.
+// successor still reads in a small ring. Column passes make several rows at a time (8 with AVX-512, 4
+// otherwise), so that each ring row fetched from L2 serves all of them; ring rows start on cache lines.
+// Nothing waits for another thread: a strip recomputes the rows of its neighbours that its own rows depend
+// on (the halo, 2r + 1 rows of the cheap first steps and r of the rest), and the intermediate planes stay
+// in the core's cache instead of streaming through memory. The output rows are cleared by the first scale
+// and their holes by the last one, each while the row is in cache.
 //
 // Every output pixel is computed by the same operations whichever strip holds it, so the result does not
 // depend on the thread count.
 #include "ridge_simd.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <string>
+#include <xsimd/memory/xsimd_aligned_allocator.hpp>
 
 #include "weft/core/error.hpp"
 #include "weft/core/gaussian_kernel.hpp"
@@ -26,29 +29,38 @@ RidgeKernels kernels_for_this_cpu() {
 // Fewer rows than this per strip and its halo costs more than the thread saves.
 constexpr int min_rows_per_strip = 16;
 
+// Rows start on a cache line, so that the column passes' vector loads never straddle two (an AVX-512 load
+// at an odd offset always does, and then costs two).
+constexpr std::size_t line_floats = 16;
+using AlignedFloats = std::vector<float, xsimd::aligned_allocator<float, line_floats * sizeof(float)>>;
+
+std::size_t aligned_stride(int width) {
+  return (static_cast<std::size_t>(width) + line_floats - 1) / line_floats * line_floats;
+}
+
 // The last `size` rows of one plane produced in order; row y lives in slot y mod size.
 struct Ring {
-  std::vector<float> values;
-  int width = 0;
+  AlignedFloats values;
+  std::size_t stride = 0;
   int size = 0;
 
-  void reset(int w, int rows) {
-    width = w;
+  void reset(int width, int rows) {
+    stride = aligned_stride(width);
     size = rows;
-    values.resize(static_cast<std::size_t>(w) * rows);
+    values.resize(stride * rows);
   }
-  float* row(int y) { return values.data() + static_cast<std::size_t>(y % size) * width; }
+  float* row(int y) { return values.data() + static_cast<std::size_t>(y % size) * stride; }
 };
 
 // One thread's buffers, kept per thread so that repeated calls (a camera stream) neither allocate nor fault
 // in fresh pages.
 struct StripWorkspace {
   std::vector<float> padded;       // one row with `radius` replicated pixels on each side, 3 of them
-  Ring height_rows;                // step 1's row pass over the heights: 2r + 2 rows
-  Ring smoothed;                   // S: the 3 rows Sobel reads and the one made with the last of them
-  Ring product_rows[3];            // step 3's row pass over gx·gx, gx·gy, gy·gy: 2r + 2 rows each
+  Ring height_rows;                // step 1's row pass over the heights: 2r + column_rows rows
+  Ring smoothed;                   // S: the 3 rows Sobel reads and the ones made with the last of them
+  Ring product_rows[3];            // step 3's row pass over gx·gx, gx·gy, gy·gy: 2r + column_rows rows each
   std::vector<float> pairs;        // (gx, gy) of the strip's rows and its halo, for step 5
-  std::vector<float> structure;    // J of the current two rows: jxx, jxy, jyy of row y, then of y + 1
+  AlignedFloats structure;         // J of the current column_rows rows: jxx, jxy, jyy of row y, then y + 1, …
   std::vector<const float*> taps;  // the rows one column pass reads
 };
 
@@ -58,15 +70,24 @@ struct Geometry {
   int clamp_row(int y) const { return std::clamp(y, 0, height - 1); }
 };
 
+// Where a scale stands in the order of the sigmas: the first one clears each output row just before its
+// response step reads it, and the last one clears the holes of each row right after it, while the row is
+// still in cache (done as separate passes over the strip, both went out to memory).
+struct ScaleRole {
+  bool first;
+  bool last;
+};
+
 // One scale over the rows [y0, y1) of the output. Each produce_*_to(y) makes its step's rows up to y,
-// asking the step before it for the rows it reads. Column passes make two rows at a time (the rings hold
-// 2r + 2 rows for that), so a step may run one row ahead of what was asked.
+// asking the step before it for the rows it reads. Column passes make column_rows rows at a time (the
+// kernels' column_outputs: each row of a ring they read serves all of them; the rings hold 2r + column_rows
+// rows for that), so a step may run column_rows − 1 rows ahead of what was asked.
 class StripScale {
  public:
-  StripScale(const RidgeKernels& k, ConstImageView<float> height, const std::vector<float>& w, float sigma, int y0,
-             int y1, StripWorkspace& ws)
+  StripScale(const RidgeKernels& k, ConstImageView<float> height, const std::vector<float>& w, float sigma,
+             ScaleRole role, int y0, int y1, StripWorkspace& ws)
       : k_(k), in_(height), g_{height.width, height.height}, w_(w), radius_(static_cast<int>(w.size()) - 1),
-        sigma_(sigma), y0_(y0), y1_(y1), ws_(ws) {
+        sigma_(sigma), role_(role), column_rows_(k.column_outputs), y0_(y0), y1_(y1), ws_(ws) {
     const int r = radius_, width = g_.width;
     first_gradient_row_ = std::max(0, y0 - r);
     next_gradient_ = first_gradient_row_;
@@ -76,26 +97,24 @@ class StripScale {
     pair_stride_ = 2 * (width + 1);
     ws_.pairs.resize(static_cast<std::size_t>(pair_stride_) * gradient_rows);
     ws_.padded.resize(3 * (static_cast<std::size_t>(width) + 2 * r));
-    ws_.height_rows.reset(width, 2 * r + 2);
-    ws_.smoothed.reset(width, 4);
-    for (Ring& ring : ws_.product_rows) ring.reset(width, 2 * r + 2);
-    ws_.structure.resize(6 * static_cast<std::size_t>(width));
-    ws_.taps.resize(2 * static_cast<std::size_t>(r) + 2);
+    ws_.height_rows.reset(width, 2 * r + column_rows_);
+    ws_.smoothed.reset(width, column_rows_ + 2);
+    for (Ring& ring : ws_.product_rows) ring.reset(width, 2 * r + column_rows_);
+    ws_.structure.resize(3 * static_cast<std::size_t>(column_rows_) * aligned_stride(width));
+    ws_.taps.resize(2 * static_cast<std::size_t>(r) + column_rows_);
   }
 
   void run(ImageView<float> maps) {
-    const std::size_t width = static_cast<std::size_t>(g_.width);
-    float* const j0 = ws_.structure.data();
-    float* const j1 = j0 + 3 * width;
-    for (int y = y0_; y < y1_; y += 2) {
-      const bool pair = y + 1 < y1_;
-      produce_gradients_to(std::min(g_.height - 1, y + (pair ? 1 : 0) + radius_));
+    const std::size_t width = aligned_stride(g_.width);
+    for (int y = y0_; y < y1_; y += column_rows_) {
+      const int rows = std::min(column_rows_, y1_ - y);
+      produce_gradients_to(std::min(g_.height - 1, y + rows - 1 + radius_));
       for (int p = 0; p < 3; ++p) {
-        if (pair) column_pass_pair(ws_.product_rows[p], y, j0 + p * width, j1 + p * width);
-        else column_pass(ws_.product_rows[p], y, j0 + p * width);
+        float* out[max_column_outputs];
+        for (int o = 0; o < rows; ++o) out[o] = ws_.structure.data() + (3 * o + p) * width;
+        column_pass(ws_.product_rows[p], y, rows, out);
       }
-      respond(y, j0, maps);
-      if (pair) respond(y + 1, j1, maps);
+      for (int o = 0; o < rows; ++o) respond(y + o, ws_.structure.data() + 3 * o * width, maps);
     }
   }
 
@@ -111,7 +130,7 @@ class StripScale {
     for (; next_height_row_ <= y; ++next_height_row_) {
       const float* in = in_.row(next_height_row_);
       float* padded = ws_.padded.data();
-      for (int x = 0; x < g_.width; ++x) padded[radius_ + x] = std::isnan(in[x]) ? 0.0f : in[x];
+      k_.holes_to_zero(in, padded + radius_, g_.width);
       replicate_ends(padded);
       k_.smooth_row(padded, ws_.height_rows.row(next_height_row_), g_.width, w_.data(), radius_);
     }
@@ -119,29 +138,31 @@ class StripScale {
 
   // Steps 4–6 at row y from its structure rows `j` (jxx, jxy, jyy, one row each).
   void respond(int y, const float* j, ImageView<float> maps) {
-    const std::size_t width = static_cast<std::size_t>(g_.width);
-    k_.response_row({ws_.pairs.data(), pair_stride_, first_gradient_row_, j, j + width, j + 2 * width, maps.row(y, 0),
-                     maps.row(y, 1), maps.row(y, 2), maps.row(y, 3), g_.width, g_.height, y, sigma_});
+    const std::size_t width = aligned_stride(g_.width);
+    float* const planes[4] = {maps.row(y, 0), maps.row(y, 1), maps.row(y, 2), maps.row(y, 3)};
+    if (role_.first) {
+      for (float* plane : planes) std::fill_n(plane, g_.width, 0.0f);
+    }
+    k_.response_row({ws_.pairs.data(), pair_stride_, first_gradient_row_, j, j + width, j + 2 * width, planes[0],
+                     planes[1], planes[2], planes[3], g_.width, g_.height, y, sigma_});
+    if (role_.last) k_.clear_holes(in_.row(y), planes, g_.width);
   }
 
-  // Step 1's column pass over `rows` at row y into `out`, and at rows y and y + 1.
-  void column_pass(Ring& rows, int y, float* out) {
-    for (int j = -radius_; j <= radius_; ++j) ws_.taps[j + radius_] = rows.row(g_.clamp_row(y + j));
-    k_.smooth_column(ws_.taps.data(), out, g_.width, w_.data(), radius_);
-  }
-  void column_pass_pair(Ring& rows, int y, float* out_a, float* out_b) {
-    for (int j = -radius_; j <= radius_ + 1; ++j) ws_.taps[j + radius_] = rows.row(g_.clamp_row(y + j));
-    k_.smooth_column_pair(ws_.taps.data(), out_a, out_b, g_.width, w_.data(), radius_);
+  // Step 1's column pass over `rows` at the `count` rows from y into out[0..count).
+  void column_pass(Ring& rows, int y, int count, float* const* out) {
+    for (int j = -radius_; j < radius_ + count; ++j) ws_.taps[j + radius_] = rows.row(g_.clamp_row(y + j));
+    k_.smooth_columns(ws_.taps.data(), out, count, g_.width, w_.data(), radius_);
   }
 
   void produce_smoothed_to(int y) {
     while (next_smoothed_ <= y) {
       const int row = next_smoothed_;
-      const bool pair = row + 1 < g_.height;
-      produce_height_rows_to(std::min(g_.height - 1, row + (pair ? 1 : 0) + radius_));
-      if (pair) column_pass_pair(ws_.height_rows, row, ws_.smoothed.row(row), ws_.smoothed.row(row + 1));
-      else column_pass(ws_.height_rows, row, ws_.smoothed.row(row));
-      next_smoothed_ += pair ? 2 : 1;
+      const int count = std::min(column_rows_, g_.height - row);
+      produce_height_rows_to(std::min(g_.height - 1, row + count - 1 + radius_));
+      float* out[max_column_outputs];
+      for (int o = 0; o < count; ++o) out[o] = ws_.smoothed.row(row + o);
+      column_pass(ws_.height_rows, row, count, out);
+      next_smoothed_ += count;
     }
   }
 
@@ -170,28 +191,14 @@ class StripScale {
   const std::vector<float>& w_;
   int radius_;
   float sigma_;
+  ScaleRole role_;
+  int column_rows_;
   int y0_, y1_;
   StripWorkspace& ws_;
   int first_gradient_row_ = 0;
   int pair_stride_ = 0;
   int next_height_row_ = 0, next_smoothed_ = 0, next_gradient_ = 0;
 };
-
-void clear_rows(ImageView<float> maps, int y0, int y1) {
-  for (int p = 0; p < 4; ++p) {
-    for (int y = y0; y < y1; ++y) std::fill_n(maps.row(y, p), maps.width, 0.0f);
-  }
-}
-
-void clear_holes(ConstImageView<float> height, ImageView<float> maps, int y0, int y1) {
-  for (int y = y0; y < y1; ++y) {
-    const float* in = height.row(y);
-    for (int x = 0; x < height.width; ++x) {
-      if (!std::isnan(in[x])) continue;
-      for (int p = 0; p < 4; ++p) maps.at(x, y, p) = 0.0f;
-    }
-  }
-}
 
 }  // namespace
 
@@ -205,9 +212,10 @@ void ridge(ConstImageView<float> height, ImageView<float> maps, const std::vecto
     thread_local StripWorkspace ws;
     const int y0 = static_cast<int>(static_cast<long long>(height.height) * s / strips);
     const int y1 = static_cast<int>(static_cast<long long>(height.height) * (s + 1) / strips);
-    clear_rows(maps, y0, y1);
-    for (std::size_t i = 0; i < sigmas.size(); ++i) StripScale(k, height, weights[i], sigmas[i], y0, y1, ws).run(maps);
-    clear_holes(height, maps, y0, y1);
+    for (std::size_t i = 0; i < sigmas.size(); ++i) {
+      const ScaleRole role{i == 0, i + 1 == sigmas.size()};
+      StripScale(k, height, weights[i], sigmas[i], role, y0, y1, ws).run(maps);
+    }
   }
 }
 
