@@ -18,7 +18,8 @@ add_library(weft_hw_emul
   src/named_scenes.cpp
   src/scene_files.cpp
   src/workcell.cpp
-  src/workcell_camera.cpp)
+  src/workcell_camera.cpp
+  src/workcell_layout.cpp)
 add_library(weft::hw_emul ALIAS weft_hw_emul)
 target_include_directories(weft_hw_emul
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>

@@ -45,8 +45,7 @@ class FoldingRun {
       : robot_(robot), hooks_(hooks), params_(params) {
     const OrganizedCloud cloud = to_cloud(background.depth);
     camera_ = {background.depth.camera, robot.table_camera_pose(), fit_table_plane(cloud)};
-    folding::OutlineParams below_held = params.outline;
-    const Image<std::uint8_t> table = folding::on_table(background, camera_.plane, below_held);
+    const Image<std::uint8_t> table = folding::on_table(background, camera_, params.outline);
     folding::ColourMixtureParams mixture;
     mixture.components = params.background_components;
     background_ = folding::train_colour_mixture(background.rgb.view(), table.view(), mixture);

@@ -30,13 +30,18 @@ Eigen::Vector2d table_pixel(const TableCamera& camera, const Eigen::Vector2d& po
   return {camera.intrinsics.fx * c.x() / c.z() + camera.intrinsics.cx, camera.intrinsics.fy * c.y() / c.z() + camera.intrinsics.cy};
 }
 
-Image<std::uint8_t> on_table(const engine::RgbdFrame& frame, const engine::TablePlane& plane, const OutlineParams& params) {
-  const Image<float> height = engine::height_map(engine::to_cloud(frame.depth), plane);
+Image<std::uint8_t> on_table(const engine::RgbdFrame& frame, const TableCamera& camera, const OutlineParams& params) {
+  const OrganizedCloud cloud = engine::to_cloud(frame.depth);
+  const Image<float> height = engine::height_map(cloud, camera.plane);
   Image<std::uint8_t> region(height.width(), height.height(), 1);
   for (int y = 0; y < height.height(); ++y) {
     for (int x = 0; x < height.width(); ++x) {
       const float h = height.at(x, y);
-      region.at(x, y) = h >= params.min_height_m && h <= params.max_height_m ? 255 : 0;
+      const auto inside = [&] {
+        const Eigen::Vector3d p = camera.pose * Eigen::Vector3d(cloud.x.at(x, y), cloud.y.at(x, y), cloud.z.at(x, y));
+        return params.area->contains(p.head<2>());
+      };
+      region.at(x, y) = h >= params.min_height_m && h <= params.max_height_m && (!params.area || inside()) ? 255 : 0;
     }
   }
   return region;
@@ -47,7 +52,7 @@ GarmentOutline garment_outline(const engine::RgbdFrame& frame, const ColourMixtu
   require(frame.rgb.width() == frame.depth.depth.width() && frame.rgb.height() == frame.depth.depth.height(),
           ErrorCode::size_mismatch, "garment outline: colour and depth differ in size");
   GarmentOutline out;
-  const Image<std::uint8_t> region = on_table(frame, camera.plane, params);
+  const Image<std::uint8_t> region = on_table(frame, camera, params);
   out.mask = largest_region(segment_garment(frame.rgb.view(), region.view(), background, params.segmentation).view());
   out.contour = moore_contour(out.mask.view());
   std::vector<Eigen::Vector2d> table;

@@ -30,7 +30,7 @@ double wall_ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The laid garment's extent on the table, in world x and y: whether a garment lies there at all.
+// The laid garment's extent on the folding area, in world x and y: whether a garment lies there at all.
 struct Extent {
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   bool empty() const { return !(x1 > x0 && y1 > y0); }
@@ -40,7 +40,9 @@ class LoopRun {
  public:
   LoopRun(GarmentRobot& robot, const GarmentKnowledge& knowledge, const RobotLoopParams& params,
           const ExecutionContext& ctx)
-      : robot_(robot), knowledge_(knowledge), params_(params), ctx_(ctx) {}
+      : robot_(robot), knowledge_(knowledge), params_(params), ctx_(ctx), area_(robot.folding_area()) {
+    params_.spreading_contour.area = area_;  // the garment is laid there; what lies elsewhere is the pile
+  }
 
   RobotLoopResult run();
   RobotLoopResult stages();
@@ -71,6 +73,7 @@ class LoopRun {
   RobotLoopResult result_;
   TablePlane table_;
   RgbdFrame before_laying_;  // the table without the laid garment: folding learns its colours from it
+  Eigen::AlignedBox2d area_;  // the robot's folding area, where the garment is laid
   int other_arm() const { return params_.pick_arm == 0 ? 1 : 0; }
 };
 
@@ -323,6 +326,7 @@ Extent LoopRun::laid_extent() {
     for (int x = 0; x < cloud.width(); ++x) {
       if (!(height.at(x, y) > params_.cloth_min_height_m)) continue;
       const Eigen::Vector3d w = camera * Eigen::Vector3d(cloud.x.at(x, y), cloud.y.at(x, y), cloud.z.at(x, y));
+      if (!area_.contains(w.head<2>())) continue;  // the rest of the pile
       e.x0 = std::min(e.x0, w.x()), e.x1 = std::max(e.x1, w.x()), e.y0 = std::min(e.y0, w.y()), e.y1 = std::max(e.y1, w.y());
     }
   }
@@ -396,7 +400,9 @@ void LoopRun::fold(const std::string& garment_type) {
   hooks.event = [&](const std::string& what) { event(what); };
   hooks.robot_stage = [&](const std::string& stage, const std::function<void()>& motions) { robot_stage(stage, motions); };
   hooks.perception_ms = [&](const std::string& stage, double ms) { result_.perception_ms[stage].push_back(ms); };
-  const FoldingOutcome outcome = fold_laid_garment(robot_, garment_type, before_laying_, hooks);
+  FoldingParams folding;
+  folding.outline.area = area_;
+  const FoldingOutcome outcome = fold_laid_garment(robot_, garment_type, before_laying_, hooks, folding);
   result_.folds = outcome.succeeded;
   event("folding: " + std::to_string(outcome.succeeded) + " of " + std::to_string(outcome.planned) + " folds confirmed");
 }

@@ -68,7 +68,14 @@ Contour2 table_contour(const DepthFrame& frame, const TablePlane& table, const E
   const Image<float> height = height_map(cloud, table);
   Image<std::uint8_t> mask(cloud.width(), cloud.height(), 1);
   for (int y = 0; y < cloud.height(); ++y) {
-    for (int x = 0; x < cloud.width(); ++x) mask.at(x, y) = height.at(x, y) > params.min_height_m ? 1 : 0;
+    for (int x = 0; x < cloud.width(); ++x) {
+      const bool cloth = height.at(x, y) > params.min_height_m;
+      const auto inside = [&] {
+        const Eigen::Vector3d p = camera_to_world * Eigen::Vector3d(cloud.x.at(x, y), cloud.y.at(x, y), cloud.z.at(x, y));
+        return params.area->contains(p.head<2>());
+      };
+      mask.at(x, y) = cloth && (!params.area || inside()) ? 1 : 0;
+    }
   }
   const std::vector<Eigen::Vector2i> border = outer_border(mask.view());
   Contour2 world;

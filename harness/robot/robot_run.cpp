@@ -152,7 +152,8 @@ RobotRun run_robot(const RobotOptions& options) {
   cell_options.faults.dropped_frame = options.fault_rate;
   cell_options.faults.grasp_slip = options.fault_rate;
   cell_options.faults.ik_failure = options.fault_rate;
-  hw_emul::Workcell cell(pile(options.scene, options.seed, options.vertex_spacing_m), cell_options);
+  hw_emul::Workcell cell(hw_emul::on_pile_area(pile(options.scene, options.seed, options.vertex_spacing_m), cell_options.layout),
+                         cell_options);
   const Knowledge knowledge = train_knowledge(options.seed);
   const engine::RobotLoopResult result = engine::run_garment_loop(
       cell, {&knowledge.model, &knowledge.forest, knowledge.names, spread_templates(knowledge.names, options.seed)}, {},

@@ -46,8 +46,8 @@ Workcell::Workcell(std::vector<Garment> garments, const WorkcellOptions& options
     wrist_cameras_.push_back(std::make_unique<WorkcellCamera>(world_, kinect, *arms_[i], wrist_mount,
                                                               options.seed + 1000003 * (i + 1), &faults_));
   }
-  base_camera_ = std::make_unique<WorkcellCamera>(world_, kinect, look_at({0, -0.30f, 0.90f}, {0, 0, 0}, {0, 1, 0}),
-                                                  options.seed, &faults_);
+  base_camera_ = std::make_unique<WorkcellCamera>(
+      world_, kinect, look_at(options.layout.camera_eye, options.layout.camera_target, {0, 1, 0}), options.seed, &faults_);
   brush_ = world_.add_prop("brush", parked_brush());
   // A dropped pile (drop_and_crumple stops after 6 s of physics) still slumps by centimetres in its first
   // second: let it come to rest before the robot looks at it, or each grasp is planned on a surface that
@@ -121,18 +121,18 @@ void Workcell::stretch_and_lay_flat(double width_m, double height) {
   require(width_m > 0 && width_m < 1.2, ErrorCode::invalid_argument, "lay flat: the stretch width must be in (0, 1.2) m");
   const double motion_s = options_.durations.place_flat_s - 2 * options_.durations.gripper_actuation_s;
   require(height > 0.05 && height < 1.2, ErrorCode::invalid_argument, "lay flat: the lift height must be in (0.05, 1.2) m");
-  const double start_y = 0.35;
-  move_arms({0, 1}, {pointing_down({-width_m / 2, start_y, height}, 0), pointing_down({width_m / 2, start_y, height}, 0)},
+  const double x = options_.layout.laying_x, start_y = options_.layout.laying_far_y;
+  move_arms({0, 1}, {pointing_down({x - width_m / 2, start_y, height}, 0), pointing_down({x + width_m / 2, start_y, height}, 0)},
             0.3 * motion_s);
   world_.settle(240);
   float lowest = INFINITY;
-  for (const auto& x : world_.simulation().positions()) lowest = std::min(lowest, x.z());
+  for (const auto& p : world_.simulation().positions()) lowest = std::min(lowest, p.z());
   // Lower the grippers while drawing them back by the hanging length: the cloth lands along +y from the
   // near grippers, as a person lays a shirt down.
   const double hanging = std::max(0.0, height - std::max(0.0f, lowest));
   const double end_y = start_y - hanging;
   const double low = options_.cloth.thickness_m * 2 + 0.01;
-  move_arms({0, 1}, {pointing_down({-width_m / 2, end_y, low}, 0), pointing_down({width_m / 2, end_y, low}, 0)},
+  move_arms({0, 1}, {pointing_down({x - width_m / 2, end_y, low}, 0), pointing_down({x + width_m / 2, end_y, low}, 0)},
             0.7 * motion_s);
   gripper(0).open();
   gripper(1).open();

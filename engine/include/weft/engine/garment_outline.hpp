@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <vector>
 
 #include "weft/engine/contour_graph.hpp"
@@ -27,6 +28,9 @@ struct OutlineParams {
   PolylineParams polyline;
   float min_height_m = -0.02f;  // pixels outside [min, max] height over the table are not on it
   float max_height_m = 0.12f;
+  // Where the garment may lie (world x, y), e.g. the robot's folding area: pixels seen outside it are not on
+  // the table as far as segmentation goes (the rest of the pile). None: the whole view.
+  std::optional<Eigen::AlignedBox2d> area;
 };
 
 struct GarmentOutline {
@@ -40,8 +44,8 @@ Eigen::Vector2d table_point(const TableCamera& camera, double u, double v);
 // The image pixel where the table point (x, y) is seen.
 Eigen::Vector2d table_pixel(const TableCamera& camera, const Eigen::Vector2d& point);
 
-// The pixels of `frame` on the table (a finite height within the params' range), 0/255.
-Image<std::uint8_t> on_table(const engine::RgbdFrame& frame, const engine::TablePlane& plane, const OutlineParams& params = {});
+// The pixels of `frame` on the table (a finite height within the params' range, inside their area if any), 0/255.
+Image<std::uint8_t> on_table(const engine::RgbdFrame& frame, const TableCamera& camera, const OutlineParams& params = {});
 
 // Segments `frame` against the `background` colours and traces and simplifies the garment contour. The
 // polygon is empty when fewer than max(N, max_samples / 4) contour pixels meet the table (no garment, or a

@@ -22,6 +22,9 @@ class GarmentRobot {
   // The fixed camera over the table and where it is (camera frame x right, y down, z forward → world).
   virtual RgbdCamera& table_camera() = 0;
   virtual Eigen::Isometry3d table_camera_pose() = 0;
+  // The free part of the table (world x, y) where stretch_and_lay_flat lays a garment, in the table
+  // camera's view and clear of the pile: perception of the laid garment looks only there.
+  virtual Eigen::AlignedBox2d folding_area() = 0;
 
   // Each motion below charges the clock its duration; a pose the arm cannot reach (or an IK failure) throws
   // weft::Error and leaves the arm where the motion stopped.

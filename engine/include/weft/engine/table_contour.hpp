@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "weft/core/image.hpp"
@@ -17,6 +18,9 @@ using Contour2 = std::vector<Eigen::Vector2d>;  // a closed contour: the last po
 struct TableContourParams {
   float min_height_m = 0.006f;  // cloth is what stands this far above the table plane
   int points = 240;             // seed 002 §VII-B: contours of N_c = 240 points
+  // Where the garment may lie (world x, y), e.g. the robot's folding area: cloth outside it (the rest of the
+  // pile) is not part of the mask. None: the whole view.
+  std::optional<Eigen::AlignedBox2d> area;
 };
 
 // The outer border of the largest 8-connected region of non-zero pixels (Suzuki–Abe border following,
@@ -31,7 +35,8 @@ Contour2 resample_closed(const Contour2& polyline, int points);
 // The same contour, counter-clockwise (positive signed area), starting at the same point.
 Contour2 counter_clockwise(Contour2 contour);
 
-// C_g from a frame of the table camera: pixels more than min_height_m above `table` form the mask; each
+// C_g from a frame of the table camera: pixels more than min_height_m above `table` (and inside the params'
+// area, if any) form the mask; each
 // point of its outer border is taken to the world frame by `camera_to_world` and its (x, y) kept (the
 // table is the world's z = 0). Counter-clockwise seen from above, `points` points. Empty when no cloth is
 // seen.

@@ -17,6 +17,7 @@
 #include "weft/hw_emul/jaw_gripper.hpp"
 #include "weft/hw_emul/kinematic_arm.hpp"
 #include "weft/hw_emul/workcell_camera.hpp"
+#include "weft/hw_emul/workcell_layout.hpp"
 
 namespace weft::hw_emul {
 
@@ -26,6 +27,7 @@ struct WorkcellOptions {
   FaultRates faults;
   ActionDurations durations;
   ClothParameters cloth;
+  WorkcellLayout layout;  // where the pile, the folding area and the base camera are
   // Physics frames (60 a second) the garments settle before the robot looks: a dropped pile still slumps by
   // centimetres in its first second. 0 for a caller that adds props first and settles itself.
   int rest_frames = 120;
@@ -48,6 +50,7 @@ class Workcell final : public engine::GarmentRobot {
   WorkcellCamera& base_camera() { return *base_camera_; }
   engine::RgbdCamera& table_camera() override { return *base_camera_; }
   Eigen::Isometry3d table_camera_pose() override { return base_camera_->pose().cast<double>(); }
+  Eigen::AlignedBox2d folding_area() override { return options_.layout.folding_area; }
 
   // A tool pose with the fingers pointing straight down at `point` and the jaws closing along the
   // table direction at `jaw_yaw_rad` from x.
@@ -60,7 +63,8 @@ class Workcell final : public engine::GarmentRobot {
   // Turns the held garment about the gripper axis to show the cameras another side.
   void rotate_for_viewpoint(int arm, double angle_rad) override;
   // Seed 003 §V / seed 002 Fig. 1e–f: with both arms holding, lift the grippers to `height_m` `width_m`
-  // apart so the garment hangs stretched between them, then lay it flat on the table along +y and let go.
+  // apart so the garment hangs stretched between them, then lay it flat on the folding area (the layout's
+  // laying_x, from laying_far_y towards the robot) and let go.
   void stretch_and_lay_flat(double width_m, double height_m = 0.6) override;
   // Seed 002 §V: sweep a brush (a capsule lying on the table) from `from` to `to`.
   void spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to) override;

@@ -1,0 +1,31 @@
+// Where things are on the workcell's table (seed 002 §VII: a table with the pile and a free area for
+// spreading and folding): the pile on the left, in reach of the picking arm, the folding area on the right,
+// and the base camera high enough to see both, so that a garment laid on the free area is seen alone.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "weft/hw_emul/garment.hpp"
+
+namespace weft::hw_emul {
+
+struct WorkcellLayout {
+  Eigen::Vector2d pile_centre{-0.52, 0.15};  // a pile is placed centred here (world x, y; the table is 1.6 × 1.2 m)
+  // stretch_and_lay_flat lays a garment centred on x = laying_x, from y = laying_far_y back towards the robot.
+  double laying_x = 0.38;
+  double laying_far_y = 0.42;
+  // The folding area the engine is told of: the table right of the pile's side, as far as the camera sees.
+  Eigen::AlignedBox2d folding_area{Eigen::Vector2d(-0.1, -0.55), Eigen::Vector2d(0.8, 0.6)};
+  // The Kinect-like base camera (640 × 480, 525 px focal length): from 1.35 m it sees the whole 1.6 m width
+  // of the table, both the pile and the folding area (from 0.9 m it saw 1.15 m across: one or the other).
+  Eigen::Vector3f camera_eye{0.05f, -0.35f, 1.35f};
+  Eigen::Vector3f camera_target{0.05f, 0.05f, 0};
+};
+
+// `garments` (a pile settled on the table, e.g. from drop_and_crumple) shifted across the table so that
+// their bounding box is centred on the layout's pile centre: the physics of a pile on a level table does
+// not depend on where it lies.
+std::vector<Garment> on_pile_area(std::vector<Garment> garments, const WorkcellLayout& layout = {});
+
+}  // namespace weft::hw_emul
