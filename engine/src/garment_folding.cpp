@@ -56,6 +56,7 @@ class FoldingRun {
  private:
   std::optional<PoseEstimate> estimate(const folding::PolygonModel& model);
   bool g_fold(const std::vector<Eigen::Vector2d>& grasps, const FoldLine& line, const RgbdFrame& frame);
+  double table_z(const Eigen::Vector2d& point) const;
   double surface_z(const RgbdFrame& frame, const Eigen::Vector2d& point) const;
 
   GarmentRobot& robot_;
@@ -76,19 +77,27 @@ std::optional<PoseEstimate> FoldingRun::estimate(const folding::PolygonModel& mo
   return e;
 }
 
-// The table's height under `point` as the frame sees it (world z): where the grasp's fingertips go.
+// The table plane's height (world z) under `point`.
+double FoldingRun::table_z(const Eigen::Vector2d& point) const {
+  const Eigen::Vector3d n = camera_.pose.linear() * Eigen::Vector3d(camera_.plane.nx, camera_.plane.ny, camera_.plane.nz);
+  const double d = camera_.plane.d - n.dot(camera_.pose.translation());
+  return -(d + n.x() * point.x() + n.y() * point.y()) / n.z();
+}
+
+// The cloth's top under `point` as the frame sees it (world z): the highest reading of a 5 × 5 window, or
+// the table where nothing is seen.
 double FoldingRun::surface_z(const RgbdFrame& frame, const Eigen::Vector2d& point) const {
   const OrganizedCloud cloud = to_cloud(frame.depth);
   const Eigen::Vector2d px = folding::table_pixel(camera_, point);
   const int u0 = static_cast<int>(std::lround(px.x())), v0 = static_cast<int>(std::lround(px.y()));
   double highest = -INFINITY;
-  for (int v = v0 - 2; v <= v0 + 2; ++v) {  // the highest reading of a 5 × 5 window: the cloth's top
+  for (int v = v0 - 2; v <= v0 + 2; ++v) {
     for (int u = u0 - 2; u <= u0 + 2; ++u) {
       if (u < 0 || v < 0 || u >= cloud.width() || v >= cloud.height() || !std::isfinite(cloud.z.at(u, v))) continue;
       highest = std::max(highest, (camera_.pose * Eigen::Vector3d(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v))).z());
     }
   }
-  return std::isfinite(highest) ? highest : 0.0;
+  return std::isfinite(highest) ? highest : table_z(point);
 }
 
 // Seed 002 §VI-C: grasp the flap's far vertices (one arm each, the left arm the one further to −x), carry
@@ -103,8 +112,13 @@ bool FoldingRun::g_fold(const std::vector<Eigen::Vector2d>& grasps, const FoldLi
     const int arm = order.size() == 1 ? (order[k].x() < 0 ? 0 : 1) : static_cast<int>(k);
     const Eigen::Vector2d inward = (folding::mirror(line, order[k]) - order[k]).normalized();
     const Eigen::Vector2d at = order[k] + params_.grasp_inset_m * inward;
+    // The fingertips go down to the table, so the jaws close on every layer of the flap (a folded stack
+    // too): holding the top layer alone pulls it off the layers under it. The flap is carried as high above
+    // the table as it is thick and grasp_lift_m more, so it lands on the part that stays (a stack as thick)
+    // instead of being pushed into it, which drags the whole stack along.
+    const double table = table_z(at), thickness = std::max(0.0, surface_z(frame, at) - table);
     try {
-      const bool got = robot_.grasp_from_pile(arm, {at.x(), at.y(), surface_z(frame, at)}, yaw, params_.grasp_lift_m);
+      const bool got = robot_.grasp_from_pile(arm, {at.x(), at.y(), table}, yaw, params_.grasp_lift_m + thickness);
       hooks_.event(std::string("fold grasp with arm ") + std::to_string(arm) + (got ? ": holds cloth" : ": nothing between the jaws"));
       if (!got) robot_.gripper(arm).open();
       held |= got;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "weft/core/error.hpp"
 
@@ -125,15 +126,27 @@ void Workcell::stretch_and_lay_flat(double width_m, double height) {
   move_arms({0, 1}, {pointing_down({x - width_m / 2, start_y, height}, 0), pointing_down({x + width_m / 2, start_y, height}, 0)},
             0.3 * motion_s);
   world_.settle(240);
+  // The hanging length of the held garment alone: the rest of the pile lies on the table below.
+  std::set<int> held;
+  for (int a = 0; a < 2; ++a) {
+    for (int g : gripper(a).held_objects()) held.insert(g);
+  }
   float lowest = INFINITY;
-  for (const auto& p : world_.simulation().positions()) lowest = std::min(lowest, p.z());
-  // Lower the grippers while drawing them back by the hanging length: the cloth lands along +y from the
-  // near grippers, as a person lays a shirt down.
+  const auto& positions = world_.simulation().positions();
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    if (held.count(world_.garment_of(static_cast<int>(i)))) lowest = std::min(lowest, positions[i].z());
+  }
   const double hanging = std::max(0.0, height - std::max(0.0f, lowest));
+  // Lower the grippers until the hem touches the table, then draw them back by the hanging length while
+  // lowering them to the table, as a person lays a shirt down: the cloth lands along +y from the grippers,
+  // as long on the table as it hung. Lowering and drawing back at once from the top leaves it that much
+  // slack, which lands in a bunch.
+  const double low = options_.cloth.thickness_m * 2 + 0.01, touch = std::min(height, low + hanging);
   const double end_y = start_y - hanging;
-  const double low = options_.cloth.thickness_m * 2 + 0.01;
+  move_arms({0, 1}, {pointing_down({x - width_m / 2, start_y, touch}, 0), pointing_down({x + width_m / 2, start_y, touch}, 0)},
+            0.2 * motion_s);
   move_arms({0, 1}, {pointing_down({x - width_m / 2, end_y, low}, 0), pointing_down({x + width_m / 2, end_y, low}, 0)},
-            0.7 * motion_s);
+            0.5 * motion_s);
   gripper(0).open();
   gripper(1).open();
   world_.settle();

@@ -169,6 +169,36 @@ TEST(TableContour, ResamplesEvenlyAndTurnsCounterClockwise) {
   for (const auto& p : border) EXPECT_TRUE(p.x() >= 1 && p.x() <= 6 && p.y() >= 2 && p.y() <= 4);
 }
 
+// A camera 1 m straight above the table (world z = 0) sees two cloth blobs 2 cm high: the larger on the
+// right, the smaller on the left. C_g is the larger one's border, or the left one's when the area (the
+// robot's folding area) leaves the right one out.
+TEST(TableContour, AnAreaKeepsOnlyTheClothInsideIt) {
+  weft::engine::DepthFrame frame;
+  frame.camera = weft::CameraIntrinsics{100, 100, 63.5, 31.5, 128, 64};
+  frame.depth = weft::Image<std::uint16_t>(128, 64, 1);
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 128; ++x) {
+      const bool left = x >= 10 && x <= 30 && y >= 10 && y <= 30, right = x >= 60 && x <= 100 && y >= 10 && y <= 40;
+      frame.depth.at(x, y) = left || right ? 980 : 1000;
+    }
+  }
+  const weft::engine::TablePlane table{0, 0, -1, 1.0f, 128 * 64};  // z = 1 m in the camera frame
+  Eigen::Isometry3d down = Eigen::Isometry3d::Identity();  // camera x = world x, y = −y, z = −z
+  down.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  down.translation() = Eigen::Vector3d(0, 0, 1);
+  weft::engine::TableContourParams params;
+  params.points = 40;
+  const Contour2 whole = weft::engine::table_contour(frame, table, down, params);
+  ASSERT_EQ(whole.size(), 40u);
+  for (const auto& p : whole) EXPECT_GT(p.x(), -0.1) << "the larger blob, on the right";
+  params.area = Eigen::AlignedBox2d(Vector2d(-1, -1), Vector2d(-0.2, 1));
+  const Contour2 left = weft::engine::table_contour(frame, table, down, params);
+  ASSERT_EQ(left.size(), 40u);
+  for (const auto& p : left) EXPECT_LT(p.x(), -0.2);
+  params.area = Eigen::AlignedBox2d(Vector2d(0.5, -1), Vector2d(1, 1));  // bare table only
+  EXPECT_TRUE(weft::engine::table_contour(frame, table, down, params).empty());
+}
+
 TEST(SpreadingPlan, BadInputIsAnError) {
   const Contour2 line = {{0, 0}, {1, 0}};
   EXPECT_THROW(weft::engine::idsc(line), weft::Error);

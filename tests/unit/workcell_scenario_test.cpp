@@ -12,6 +12,7 @@
 
 #include "weft/hw_emul/cloth_scenarios.hpp"
 #include "weft/hw_emul/scene_files.hpp"
+#include "weft/core/error.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
 namespace weft::hw_emul {
@@ -96,6 +97,43 @@ TEST(WorkcellScenario, StretchedBetweenTwoGrippersAndLaidFlat) {
   EXPECT_NEAR((landmark(cell, "corner_a") - landmark(cell, "corner_d")).norm(), 0.95 * edge, 0.06);
   EXPECT_GT((landmark(cell, "corner_b") - landmark(cell, "corner_c")).norm(), 0.4);  // the far edge spread too
   EXPECT_GT((landmark(cell, "corner_b") - landmark(cell, "corner_a")).norm(), 0.3);  // lying at length, not bunched
+  // Laid on the folding area, clear of where the pile lies, and in the base camera's view.
+  const Eigen::AlignedBox2d area = cell.folding_area();
+  const WorkcellCamera& camera = cell.base_camera();
+  for (const auto& x : cell.world().simulation().positions()) {
+    EXPECT_TRUE(area.contains(x.head<2>().cast<double>())) << x.transpose();
+    const Eigen::Vector3f c = camera.pose().inverse() * x;
+    const float u = 525 * c.x() / c.z() + 319.5f, v = 525 * c.y() / c.z() + 239.5f;
+    EXPECT_TRUE(u >= 0 && u < 640 && v >= 0 && v < 480) << u << ", " << v;
+  }
+}
+
+// The layout of seed 002 §VII's table: a pile is placed on its own side, outside the folding area, and the
+// base camera sees both the pile's centre and every corner of the folding area that lies on the table.
+TEST(WorkcellScenario, ThePileLiesBesideTheFoldingAreaAndTheCameraSeesBoth) {
+  const WorkcellLayout layout;
+  const std::vector<Garment> pile = on_pile_area({towel_at(6, {0.1f, -0.2f, 0.002f}), towel_at(7, {0.12f, -0.1f, 0.01f})}, layout);
+  Eigen::AlignedBox2f box;
+  for (const Garment& g : pile) {
+    for (const auto& v : g.mesh.vertices) box.extend(v.head<2>());
+  }
+  EXPECT_TRUE(box.center().cast<double>().isApprox(layout.pile_centre, 1e-5));
+  EXPECT_LT(box.max().x(), layout.folding_area.min().x());  // two towels, 0.62 m across
+  Workcell cell(pile, WorkcellOptions{});
+  const auto seen = [&](const Eigen::Vector3f& p) {
+    const Eigen::Vector3f c = cell.base_camera().pose().inverse() * p;
+    const float u = 525 * c.x() / c.z() + 319.5f, v = 525 * c.y() / c.z() + 239.5f;
+    return c.z() > 0 && u >= 0 && u < 640 && v >= 0 && v < 480;
+  };
+  EXPECT_TRUE(seen({static_cast<float>(layout.pile_centre.x()), static_cast<float>(layout.pile_centre.y()), 0}));
+  const Eigen::AlignedBox2d table(Eigen::Vector2d(-0.8, -0.6), Eigen::Vector2d(0.8, 0.6));
+  const Eigen::AlignedBox2d on_table = layout.folding_area.intersection(table);
+  for (const auto corner : {Eigen::AlignedBox2d::BottomLeft, Eigen::AlignedBox2d::BottomRight, Eigen::AlignedBox2d::TopLeft,
+                            Eigen::AlignedBox2d::TopRight}) {
+    const Eigen::Vector2d c = on_table.corner(corner);
+    EXPECT_TRUE(seen({static_cast<float>(c.x()), static_cast<float>(c.y()), 0})) << c.transpose();
+  }
+  EXPECT_THROW(on_pile_area({}, layout), Error);
 }
 
 TEST(WorkcellScenario, TheBrushPushesTheClothAlongItsSweep) {

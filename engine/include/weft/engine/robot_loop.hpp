@@ -28,7 +28,7 @@ struct RobotLoopParams {
   int max_motion_retries = 3;  // an action interrupted by an IK failure is tried again this many times
   int max_restarts = 3;        // times the loop goes back to the pile after the garment was lost
   double lay_flat_height_m = 0.6;
-  double max_stretch_width_m = 0.8;
+  double max_stretch_width_m = 0.7;  // as wide as the robot's folding area allows beside the pile
   float cloth_min_height_m = 0.006f;  // the laid garment's extent: pixels this far above the table
   TableContourParams spreading_contour;  // C_g of the laid garment (seed 002 §V)
   SpreadingParams spreading;             // Algorithm 2

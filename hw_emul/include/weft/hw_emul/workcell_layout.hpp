@@ -11,12 +11,12 @@
 namespace weft::hw_emul {
 
 struct WorkcellLayout {
-  Eigen::Vector2d pile_centre{-0.52, 0.15};  // a pile is placed centred here (world x, y; the table is 1.6 × 1.2 m)
+  Eigen::Vector2d pile_centre{-0.45, 0.2};  // a pile is placed centred here (world x, y; the table is 1.6 × 1.2 m)
   // stretch_and_lay_flat lays a garment centred on x = laying_x, from y = laying_far_y back towards the robot.
-  double laying_x = 0.38;
-  double laying_far_y = 0.42;
+  double laying_x = 0.3;
+  double laying_far_y = 0.3;
   // The folding area the engine is told of: the table right of the pile's side, as far as the camera sees.
-  Eigen::AlignedBox2d folding_area{Eigen::Vector2d(-0.1, -0.55), Eigen::Vector2d(0.8, 0.6)};
+  Eigen::AlignedBox2d folding_area{Eigen::Vector2d(-0.12, -0.5), Eigen::Vector2d(0.8, 0.6)};
   // The Kinect-like base camera (640 × 480, 525 px focal length): from 1.35 m it sees the whole 1.6 m width
   // of the table, both the pile and the folding area (from 0.9 m it saw 1.15 m across: one or the other).
   Eigen::Vector3f camera_eye{0.05f, -0.35f, 1.35f};
