@@ -46,7 +46,8 @@ Folded fold(hw_emul::GarmentType type, const std::string& model, std::uint64_t s
 }
 
 // The towel's first fold (far half over the near one) is confirmed; its second, across the folded half,
-// drags the four-layer stack in hw_emul's cloth (IoU ≈ 0.43 for this seed) and is reported as not folded.
+// moves and turns the four-layer stack in hw_emul's frictionless layers (IoU ≈ 0.66 for this seed) and is
+// reported as not folded.
 TEST(GarmentFolding, ATowelLaidFlatIsFoldedInHalfAndTheFoldConfirmed) {
   const Folded f = fold(hw_emul::GarmentType::towel, "towel", 3);
   EXPECT_EQ(f.outcome.planned, 2);

@@ -41,7 +41,8 @@ hw_emul::Capsule rod(float x, float y, float direction_deg, float length, float 
   return hw_emul::Capsule{centre - half, centre + half, radius};
 }
 
-// Rods on the table with cloth settled over them, in the workcell whose base camera the robot loop uses.
+// Rods on the table with cloth settled over them, in the workcell, seen by a base camera 0.9 m above them at
+// the tilt these measurements were made with (the robot loop's camera now looks from 1.35 m, workcell_layout.hpp).
 struct RodPile {
   std::vector<hw_emul::Capsule> rods;
   std::unique_ptr<hw_emul::Workcell> cell;
@@ -66,6 +67,8 @@ void place(hw_emul::Garment& g, const Eigen::Vector3f& centre, float yaw_deg) {
 RodPile settle(std::vector<hw_emul::Capsule> rods, std::vector<hw_emul::Garment> garments) {
   hw_emul::WorkcellOptions options;
   options.rest_frames = 0;  // the cloth must not fall before the rods are in place
+  options.layout.camera_eye = {0, -0.30f, 0.90f};
+  options.layout.camera_target = {0, 0, 0};
   RodPile p{std::move(rods), std::make_unique<hw_emul::Workcell>(std::move(garments), options)};
   for (std::size_t i = 0; i < p.rods.size(); ++i) p.cell->world().add_prop("rod" + std::to_string(i), p.rods[i]);
   p.cell->world().settle(600);
