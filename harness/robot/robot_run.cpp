@@ -88,6 +88,21 @@ std::string median_note(const engine::RobotLoopResult& r, const std::string& sta
   return text;
 }
 
+// The emulator's ground truth, which the engine never sees: the type of the garment with the most of its
+// mesh on the folding area at the end (the one the loop laid), to set against the forest's class.
+std::string laid_truth(hw_emul::Workcell& cell) {
+  std::string type;
+  std::size_t most = 0;
+  for (const hw_emul::Garment& g : cell.world().garments()) {
+    const auto inside = static_cast<std::size_t>(std::count_if(g.mesh.vertices.begin(), g.mesh.vertices.end(), [&](const Eigen::Vector3f& v) {
+      return cell.folding_area().contains(v.head<2>().cast<double>());
+    }));
+    if (inside > most) most = inside, type = hw_emul::to_string(g.type);
+  }
+  const std::string truth = "hw_emul truth (not seen by the engine): ";
+  return most == 0 ? truth + "no garment on the folding area" : truth + "the garment most on the folding area is a " + type;
+}
+
 std::vector<std::string> notes(const engine::RobotLoopResult& r, hw_emul::Workcell& cell) {
   std::vector<std::string> out;
   char line[512];
@@ -98,6 +113,7 @@ std::vector<std::string> notes(const engine::RobotLoopResult& r, hw_emul::Workce
                 r.garment_class.empty() ? "-" : r.garment_class.c_str(), r.pick_attempts, r.unreachable, r.views,
                 r.spreading_steps, r.folds);
   out.push_back(line);
+  out.push_back(laid_truth(cell));
   hw_emul::FaultInjector& f = cell.faults();
   std::snprintf(line, sizeof line,
                 "faults injected: %d dropped frames, %d grasp slips, %d IK failures; handled: %d frames captured "

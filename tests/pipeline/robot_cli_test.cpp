@@ -53,7 +53,7 @@ TEST(RobotCli, CompletesTheLoopChargesEachStageItsDurationsAndTraces) {
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
   EXPECT_TRUE(r.json["robot"]["completed"].get<bool>()) << r.cli.output;
   for (const char* text : {"pile_grasp_point", "arf_unfolding_view", "robot_whole_garment", "not implemented",
-                           "robot loop completed"}) {
+                           "robot loop completed", "hw_emul truth (not seen by the engine): the garment most on the folding area is a "}) {
     EXPECT_NE(r.cli.output.find(text), std::string::npos) << text << "\n" << r.cli.output;
   }
   EXPECT_GE(r.json["robot"]["pick_attempts"].get<int>(), 1);
