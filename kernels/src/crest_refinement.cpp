@@ -28,18 +28,73 @@ struct Line {
   float x, y, nx, ny;  // the point's position and normal
 };
 
-// Profile sample at `across` px along n: the mean of the finite heights 1 px apart along the fold.
-float profile_sample(ConstImageView<float> h, const Line& l, float across, int along_half) {
-  double sum = 0;
-  int count = 0;
-  for (int b = -along_half; b <= along_half; ++b) {
-    const float v = bilinear(h, l.x + across * l.nx - static_cast<float>(b) * l.ny,
-                             l.y + across * l.ny + static_cast<float>(b) * l.nx);
-    if (std::isnan(v)) continue;
-    sum += v;
-    ++count;
+// Heights on the line parallel to l's normal `along` px beside it along the fold, at the profile's
+// samples −half … half (step_px apart); NaN where a bilinear sample touches a NaN or leaves the image.
+std::vector<float> line_heights(ConstImageView<float> h, const Line& l, float along, int half, float step_px) {
+  std::vector<float> line(static_cast<std::size_t>(2 * half + 1));
+  for (int i = -half; i <= half; ++i) {
+    const float across = static_cast<float>(i) * step_px;
+    line[static_cast<std::size_t>(i + half)] =
+        bilinear(h, l.x + across * l.nx - along * l.ny, l.y + across * l.ny + along * l.nx);
   }
-  return count > 0 ? static_cast<float>(sum / count) : nan;
+  return line;
+}
+
+// Holes from the first cliff on either side of the middle sample outwards: a height step larger than
+// `cliff` between neighbouring finite samples (across holes, which a sensor leaves in the shadow of such an
+// edge) is taken for an occluding edge (a layer's edge over what lies below), not a fold's flank.
+struct Cuts {
+  bool before = false, after = false;  // whether a cliff was found before / after the middle sample
+};
+
+Cuts cut_at_cliffs(std::vector<float>& line, std::size_t middle, float cliff) {
+  Cuts cuts;
+  if (cliff == 0) return cuts;
+  std::optional<std::size_t> last;
+  for (std::size_t i = middle; i < line.size(); ++i) {
+    if (std::isnan(line[i])) continue;
+    if (last && std::fabs(line[i] - line[*last]) > cliff) {
+      std::fill(line.begin() + static_cast<long>(*last) + 1, line.end(), nan);
+      cuts.after = true;
+      break;
+    }
+    last = i;
+  }
+  last.reset();
+  for (std::size_t i = middle + 1; i-- > 0;) {
+    if (std::isnan(line[i])) continue;
+    if (last && std::fabs(line[i] - line[*last]) > cliff) {
+      std::fill(line.begin(), line.begin() + static_cast<long>(*last), nan);
+      cuts.before = true;
+      break;
+    }
+    last = i;
+  }
+  return cuts;
+}
+
+// The profile across the fold: each sample the mean of the finite heights on the lines 1 px apart along
+// the fold, each line cut at its own first cliffs. Cut line by line, a layer's edge that crosses the fold
+// obliquely stays one step on every line; cut after averaging, it would be smeared over several samples
+// into a slope no steeper than a flank.
+std::vector<float> profile_across(ConstImageView<float> height, const Line& l, int half, int along_half,
+                                  const CrestRefineParams& params) {
+  std::vector<double> sum(static_cast<std::size_t>(2 * half + 1), 0.0);
+  std::vector<int> count(sum.size(), 0);
+  for (int b = -along_half; b <= along_half; ++b) {
+    std::vector<float> line = line_heights(height, l, static_cast<float>(b), half, params.step_px);
+    cut_at_cliffs(line, static_cast<std::size_t>(half), params.cliff);
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      if (std::isnan(line[i])) continue;
+      sum[i] += line[i];
+      ++count[i];
+    }
+  }
+  std::vector<float> profile(sum.size(), nan);
+  for (std::size_t i = 0; i < sum.size(); ++i) {
+    if (count[i] > 0) profile[i] = static_cast<float>(sum[i] / count[i]);
+  }
+  return profile;
 }
 
 // Normalized Gaussian smoothing over the samples that are not holes (holes stay holes).
@@ -80,38 +135,34 @@ std::optional<float> interior_maximum(const std::vector<float>& p) {
   return static_cast<float>(best) + shift;
 }
 
-// Holes from the first cliff on either side of the middle sample outwards: a height step between
-// neighbouring samples larger than `cliff` is taken for an occluding edge (a layer's edge over what lies
-// below, usually smeared over a few samples by the averaging along the fold), not a fold's flank, and
-// smoothing across it would pull the maximum away from the edge.
-void cut_at_cliffs(std::vector<float>& p, std::size_t middle, float cliff) {
-  if (cliff == 0) return;
-  const auto is_cliff = [&](std::size_t a, std::size_t b) {
-    return !std::isnan(p[a]) && !std::isnan(p[b]) && std::fabs(p[a] - p[b]) > cliff;
-  };
-  for (std::size_t i = middle + 1; i < p.size(); ++i) {
-    if (!is_cliff(i - 1, i)) continue;
-    std::fill(p.begin() + static_cast<long>(i), p.end(), nan);
-    break;
+// Whether the profile's highest sample is its first or last finite one where that is a cliff's brink
+// (holes inside are bridged: a single line has the sensor's dropouts, which the mean along the fold fills).
+bool peaks_at_a_brink(const std::vector<float>& p, Cuts cuts) {
+  const auto finite = [](float v) { return !std::isnan(v); };
+  const auto first = std::find_if(p.begin(), p.end(), finite);
+  if (first == p.end()) return true;
+  const auto last = std::find_if(p.rbegin(), p.rend(), finite).base() - 1;
+  auto top = first;
+  for (auto it = first; it != p.end(); ++it) {
+    if (finite(*it) && *it > *top) top = it;
   }
-  for (std::size_t i = middle; i > 0; --i) {
-    if (!is_cliff(i, i - 1)) continue;
-    std::fill(p.begin(), p.begin() + static_cast<long>(i), nan);
-    break;
-  }
+  return (cuts.before && top == first) || (cuts.after && top == last);
 }
 
-// The crest's offset along the line's normal (px), when the profile there has an interior maximum.
+// The crest's offset along the line's normal (px), when the profile there has an interior maximum. The
+// line through the point itself must not peak at a cliff's brink: beside an oblique layer's edge, the
+// lines along the fold that start below the edge pull the mean down inside the brink as if over a top,
+// while the line through the point rises to the brink and is cut there.
 std::optional<float> crest_offset(ConstImageView<float> height, const Line& line, float sigma,
                                   const CrestRefineParams& params) {
   const int half = std::max(1, static_cast<int>(std::floor(params.half_window_sigmas * sigma / params.step_px)));
   const int along_half = static_cast<int>(std::floor(params.along_half_sigmas * sigma));
-  std::vector<float> profile(static_cast<std::size_t>(2 * half + 1));
-  for (int i = -half; i <= half; ++i) {
-    profile[static_cast<std::size_t>(i + half)] = profile_sample(height, line, static_cast<float>(i) * params.step_px, along_half);
-  }
-  cut_at_cliffs(profile, static_cast<std::size_t>(half), params.cliff);
-  const std::optional<float> top = interior_maximum(smoothed(profile, params.smoothing_px / params.step_px));
+  const float smoothing = params.smoothing_px / params.step_px;
+  std::vector<float> through = line_heights(height, line, 0.0f, half, params.step_px);
+  // Twice the cliff: a single line, unaveraged, has the Kinect's overshoots at steep flanks.
+  const Cuts cuts = cut_at_cliffs(through, static_cast<std::size_t>(half), 2 * params.cliff);
+  if (peaks_at_a_brink(smoothed(through, smoothing), cuts)) return std::nullopt;
+  const std::optional<float> top = interior_maximum(smoothed(profile_across(height, line, half, along_half, params), smoothing));
   if (!top) return std::nullopt;
   return (*top - static_cast<float>(half)) * params.step_px;
 }

@@ -33,6 +33,18 @@ Image<float> ramp_to_an_edge(double edge_x, double drop) {
   return h;
 }
 
+// As ramp_to_an_edge, but the edge runs obliquely across the image (x = edge_x + slant·(y − 20)), as a
+// garment's hem rarely lies along the fold's direction.
+Image<float> ramp_to_an_oblique_edge(double edge_x, double slant, double drop) {
+  Image<float> h(121, 41, 1, 0.0f);
+  for (int y = 0; y < h.height(); ++y) {
+    for (int x = 0; x < h.width(); ++x) {
+      h.at(x, y) = x < edge_x + slant * (y - 20) ? static_cast<float>(drop + 0.0006 * (x - 30)) : 0.0f;
+    }
+  }
+  return h;
+}
+
 // The pick-up pipeline's threshold (engine::PileGraspParams): 4 mm between samples half a pixel apart.
 ridge::CrestRefineParams metric() {
   ridge::CrestRefineParams params;
@@ -48,6 +60,14 @@ TEST(CrestCliff, ATopAtALayersEdgeIsDroppedUnlessCliffsAreOff) {
   const std::vector<ridge::RidgePoint> kept = ridge::refine_to_crest(h.view(), {near_edge});
   ASSERT_EQ(kept.size(), 1u);
   EXPECT_LT(kept[0].x + kept[0].offset_x, 62.0);
+}
+
+// Averaged ±σ along the fold, an edge at 45° to it falls 3 cm over 2σ across: no steeper between samples
+// than a flank. On the line through the point it is still one step, and the brink is still no fold top.
+TEST(CrestCliff, ATopAtAnObliqueLayersEdgeIsDroppedToo) {
+  const Image<float> h = ramp_to_an_oblique_edge(62.5, 1.0, 0.03);
+  const ridge::RidgePoint near_edge{60, 20, 0.01f, 6.0f, 1.0f, 0.0f};
+  EXPECT_TRUE(ridge::refine_to_crest(h.view(), {near_edge}, metric()).empty());
 }
 
 TEST(CrestCliff, AFoldBesideAnEdgeStillRefinesOntoItsCrest) {

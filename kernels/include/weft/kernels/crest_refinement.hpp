@@ -31,19 +31,22 @@ struct CrestRefineParams {
 
 // For each point: the height profile along its normal n through its position (pixel + sub-pixel offset),
 // samples step_px apart within ±half_window_sigmas·σ, each the mean of the bilinearly interpolated heights
-// along the fold (a bilinear sample touching a NaN or outside the image is skipped; a profile sample with
-// none is a hole), cut at the first cliff on either side of the point (a step larger than cliff between
-// neighbouring samples: the edge of a layer lying over what is below, whose samples beyond become holes),
-// then smoothed across with a Gaussian over the samples that are not holes, to keep the sensor's
-// millimetre steps and noise from moving the maximum over a rounded top. The point moves along n
+// on the lines 1 px apart along the fold (a bilinear sample touching a NaN or outside the image is skipped;
+// a profile sample with none is a hole). Each of those lines is first cut at its first cliff on either
+// side of the point (a step larger than cliff between neighbouring finite samples, holes bridged: the edge
+// of a layer lying over what is below, whose samples beyond become holes), so that an edge crossing the
+// fold obliquely is not smeared into a flank. The profile is then smoothed across with a Gaussian over the
+// samples that are not holes, to keep the sensor's millimetre steps and noise from moving the maximum
+// over a rounded top. The point moves along n
 // to the profile's highest sample, refined by the parabola through it and its two neighbours, and takes
 // the nearest pixel plus the sub-pixel offset. Its normal is then refined the same way: the crests found
 // by two more profiles max(2, σ) px along the fold on either side give the fold's direction (kept as it was
 // when either has no interior maximum; the normal's sign is kept). Its response and σ are kept.
 // A point whose maximum is not interior — it lies at the window's first or last sample, or next to a hole
-// — is dropped: the height keeps rising beyond the window (a slope or a wider fold's flank) or the top is
-// a layer's edge (a cliff's brink), so there is no fold top near it to close the gripper on. Order is
-// kept. Throws weft::Error (invalid_argument) for parameters that are not positive (cliff: negative) or
+// — is dropped, and so is one whose line through the point itself (cut and smoothed alike, not averaged
+// along the fold) has no interior maximum: the height keeps rising beyond the window (a slope or a wider
+// fold's flank) or the top is a layer's edge (a cliff's brink), so there is no fold top near it to close
+// the gripper on. Order is kept. Throws weft::Error (invalid_argument) for parameters that are not positive (cliff: negative) or
 // a point with σ ≤ 0, (size_mismatch) for a height map that is empty or has more than one plane.
 std::vector<RidgePoint> refine_to_crest(ConstImageView<float> height, const std::vector<RidgePoint>& points,
                                         const CrestRefineParams& params = {});
