@@ -162,7 +162,8 @@ std::optional<float> crest_offset(ConstImageView<float> height, const Line& line
   // Twice the cliff: a single line, unaveraged, has the Kinect's overshoots at steep flanks.
   const Cuts cuts = cut_at_cliffs(through, static_cast<std::size_t>(half), 2 * params.cliff);
   if (peaks_at_a_brink(smoothed(through, smoothing), cuts)) return std::nullopt;
-  const std::optional<float> top = interior_maximum(smoothed(profile_across(height, line, half, along_half, params), smoothing));
+  const std::vector<float> profile = profile_across(height, line, half, along_half, params);
+  const std::optional<float> top = interior_maximum(smoothed(profile, smoothing));
   if (!top) return std::nullopt;
   return (*top - static_cast<float>(half)) * params.step_px;
 }

@@ -43,11 +43,12 @@ struct CrestRefineParams {
 // by two more profiles max(2, σ) px along the fold on either side give the fold's direction (kept as it was
 // when either has no interior maximum; the normal's sign is kept). Its response and σ are kept.
 // A point whose maximum is not interior — it lies at the window's first or last sample, or next to a hole
-// — is dropped, and so is one whose line through the point itself (cut and smoothed alike, not averaged
-// along the fold) has no interior maximum: the height keeps rising beyond the window (a slope or a wider
-// fold's flank) or the top is a layer's edge (a cliff's brink), so there is no fold top near it to close
-// the gripper on. Order is kept. Throws weft::Error (invalid_argument) for parameters that are not positive (cliff: negative) or
-// a point with σ ≤ 0, (size_mismatch) for a height map that is empty or has more than one plane.
+// — is dropped, and so is one whose line through the point itself (not averaged along the fold, cut at
+// cliffs twice as high for the sensor's overshoots, smoothed alike) peaks at a cliff's brink: the height
+// keeps rising beyond the window (a slope or a wider fold's flank) or the top is a layer's edge, so there
+// is no fold top near it to close the gripper on. Order is kept. Throws weft::Error (invalid_argument) for
+// parameters that are not positive (cliff: negative) or a point with σ ≤ 0, (size_mismatch) for a height
+// map that is empty or has more than one plane.
 std::vector<RidgePoint> refine_to_crest(ConstImageView<float> height, const std::vector<RidgePoint>& points,
                                         const CrestRefineParams& params = {});
 
