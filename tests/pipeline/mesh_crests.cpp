@@ -4,29 +4,40 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 namespace weft::testing_crests {
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
+// The contiguous run of samples around the one at `top` that lie within `depth` of it: first and last index.
+std::pair<long, long> run_within(const std::vector<double>& h, long top, double depth) {
+  const double level = h[static_cast<std::size_t>(top)] - depth;
+  long lo = top, hi = top;
+  while (lo > 0 && h[static_cast<std::size_t>(lo - 1)] >= level) --lo;
+  while (hi + 1 < static_cast<long>(h.size()) && h[static_cast<std::size_t>(hi + 1)] >= level) ++hi;
+  return {lo, hi};
+}
+
 // A sampled height profile's crest: the middle of the contiguous run of samples around the highest one
-// that lie within cap_depth of it, as a fractional sample index. Also reports how far the profile falls on
-// each side of the top (for the prominence test of the pile probes).
+// that lie within cap_depth of it, as a fractional sample index; and the run within top_depth of it (the
+// top's own stretch). Also reports how far the profile falls on each side of the top (for the prominence
+// test of the pile probes).
 struct ProfileCrest {
   double centre = 0;
   double top = 0;
   double fall_before = 0, fall_after = 0;
+  long top_first = 0, top_last = 0;
 };
 
-ProfileCrest crest_of(const std::vector<double>& h, double cap_depth) {
+ProfileCrest crest_of(const std::vector<double>& h, double cap_depth, double top_depth = 0) {
   const auto top_it = std::max_element(h.begin(), h.end());
   const long top = top_it - h.begin();
-  const double level = *top_it - cap_depth;
-  long lo = top, hi = top;
-  while (lo > 0 && h[static_cast<std::size_t>(lo - 1)] >= level) --lo;
-  while (hi + 1 < static_cast<long>(h.size()) && h[static_cast<std::size_t>(hi + 1)] >= level) ++hi;
+  const auto [lo, hi] = run_within(h, top, cap_depth);
   ProfileCrest c;
+  std::tie(c.top_first, c.top_last) = run_within(h, top, top_depth);
   c.centre = 0.5 * static_cast<double>(lo + hi);
   c.top = *top_it;
   c.fall_before = *top_it - *std::min_element(h.begin(), top_it + 1);
@@ -91,20 +102,28 @@ double height_seen(const hw_emul::RayCaster& meshes, const View& view, const Eig
   return hit.found ? static_cast<double>((origin + hit.t * direction).z()) : std::numeric_limits<double>::quiet_NaN();
 }
 
-// The crest offset (px along `normal` from `pixel`) of the mesh profile, or NaN when there is no real crest.
-double probe_line(const hw_emul::RayCaster& meshes, const View& view, const Eigen::Vector2d& pixel,
+// Where the mesh profile's crest lies along the line (px along `normal` from `pixel`), and its top's own
+// stretch (first, last); all NaN when there is no real crest.
+struct LineCrest {
+  double offset = std::numeric_limits<double>::quiet_NaN();
+  double top_first = std::numeric_limits<double>::quiet_NaN(), top_last = top_first;
+};
+
+LineCrest probe_line(const hw_emul::RayCaster& meshes, const View& view, const Eigen::Vector2d& pixel,
                   const Eigen::Vector2d& normal, const ProbeParams& params) {
   const int n = static_cast<int>(std::lround(2 * params.half_length_px / params.step_px)) + 1;
   std::vector<double> h(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const double s = -params.half_length_px + params.step_px * i;
     h[static_cast<std::size_t>(i)] = height_seen(meshes, view, pixel + s * normal);
-    if (std::isnan(h[static_cast<std::size_t>(i)])) return std::numeric_limits<double>::quiet_NaN();
+    if (std::isnan(h[static_cast<std::size_t>(i)])) return {};
   }
-  const ProfileCrest crest = crest_of(h, params.cap_depth_m);
-  const double offset = -params.half_length_px + params.step_px * crest.centre;
+  const ProfileCrest crest = crest_of(h, params.cap_depth_m, params.top_depth_m);
+  const auto at = [&](double sample) { return -params.half_length_px + params.step_px * sample; };
+  const double offset = at(crest.centre);
   const bool real = crest.fall_before >= params.min_prominence_m && crest.fall_after >= params.min_prominence_m;
-  return real && std::fabs(offset) <= 0.5 * params.half_length_px ? offset : std::numeric_limits<double>::quiet_NaN();
+  if (!real || std::fabs(offset) > 0.5 * params.half_length_px) return {};
+  return {offset, at(static_cast<double>(crest.top_first)), at(static_cast<double>(crest.top_last))};
 }
 
 }  // namespace
@@ -163,13 +182,14 @@ Probe probe_mesh_crest(const hw_emul::RayCaster& meshes, const View& view, const
                        const Eigen::Vector2d& normal, const ProbeParams& params) {
   Probe probe;
   const Eigen::Vector2d fold(-normal.y(), normal.x());
-  const double centre = probe_line(meshes, view, pixel, normal, params);
+  const LineCrest centre = probe_line(meshes, view, pixel, normal, params);
   const Eigen::Vector2d before_at = pixel - params.side_offset_px * fold, after_at = pixel + params.side_offset_px * fold;
-  const double before = probe_line(meshes, view, before_at, normal, params);
-  const double after = probe_line(meshes, view, after_at, normal, params);
-  if (std::isnan(centre) || std::isnan(before) || std::isnan(after)) return probe;
+  const double before = probe_line(meshes, view, before_at, normal, params).offset;
+  const double after = probe_line(meshes, view, after_at, normal, params).offset;
+  if (std::isnan(centre.offset) || std::isnan(before) || std::isnan(after)) return probe;
   probe.on_crest = true;
-  probe.offset_px = std::fabs(centre);
+  probe.offset_px = std::fabs(centre.offset);
+  probe.from_top_px = std::max({0.0, centre.top_first, -centre.top_last});
   probe.angle_deg = line_angle_deg(fold, (after_at + after * normal) - (before_at + before * normal));
   return probe;
 }
@@ -183,6 +203,7 @@ ProbeCounts probe_points(const hw_emul::RayCaster& meshes, const View& view, con
     if (!probe.on_crest) continue;
     ++counts.on_crest;
     counts.within_1px += probe.offset_px <= 1;
+    counts.within_1px_of_top += probe.from_top_px <= 1;
     counts.within_3px += probe.offset_px <= 3;
     counts.within_10deg += probe.angle_deg <= 10;
   }

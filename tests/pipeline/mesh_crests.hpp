@@ -65,6 +65,12 @@ struct ProbeParams {
   // Measured on smooth pile-3 (seeds 1–3): with a 1 mm cap the refined points' share within 1 px moves by
   // −11 to +4 points, with the bare maximum it falls by 1–12; within 3 px both fall, by up to 13.
   double cap_depth_m = 0.002;
+  // The top's own stretch: the run within this of the top, where "the crest position" itself is uncertain.
+  // The camera's depth is whole millimetres (exact renders too), so no depth-based method can tell points
+  // within a quarter of that from the top; on broad tops (a 2 mm cap ≥ 8 px wide) this stretch is 4–6 px
+  // wide and the cap's middle moves by under 1 px between 0.5 and 3 mm caps. A second, looser figure only,
+  // always reported beside the strict cap-middle one (ProbeCounts).
+  double top_depth_m = 0.00025;
   double side_offset_px = 3;   // the crest is probed again this far along the fold on either side
 };
 
@@ -78,7 +84,8 @@ struct ProbeParams {
 // direction, compared with the point's.
 struct Probe {
   bool on_crest = false;
-  double offset_px = 0;
+  double offset_px = 0;     // from the cap's middle (the strict figure)
+  double from_top_px = 0;   // from the top's own stretch (ProbeParams::top_depth_m; 0 inside it)
   double angle_deg = 0;
 };
 
@@ -86,9 +93,10 @@ Probe probe_mesh_crest(const hw_emul::RayCaster& meshes, const View& view, const
                        const Eigen::Vector2d& normal, const ProbeParams& params = {});
 
 // Every point probed: how many lie on a mesh crest, and of those how many within 1 px, within 3 px and
-// within 10° of it.
+// within 10° of it (of the cap's middle), and how many within 1 px of the top's own stretch.
 struct ProbeCounts {
   int points = 0, on_crest = 0, within_1px = 0, within_3px = 0, within_10deg = 0;
+  int within_1px_of_top = 0;
 };
 
 ProbeCounts probe_points(const hw_emul::RayCaster& meshes, const View& view, const std::vector<ridge::RidgePoint>& points,

@@ -343,23 +343,27 @@ TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5PxAndRefi
 // pruned ridge points that `weft pickup` ranks, each probed against the meshes' own crest across it
 // (mesh_crests.hpp: exact ray heights on the same smooth surface every 0.05 px along the point's normal, a
 // crest that falls 4 mm on both sides within 14 px). Crumpled cloth is far from the rods' clean folds and
-// the camera looks down at 16°. Measured (exact depth, Kinect seed 1): 71–72 points, 86–87 % on a mesh
-// crest; of those 97–98 % within 3 px, 69–77 % within 1 px, 85–87 % within 10°. Rendered faceted, the same
-// pipeline gets 58–66 % within 1 px and 68–74 % within 10°. Most points beyond 1 px lie on broad tops (the
-// largest ridge scale), whose height maximum whole-millimetre depth cannot place within a pixel. Checked:
-// 80 % on a crest, 90 % within 3 px, 65 % within 1 px, 80 % within 10°.
+// the camera looks down at 16°. Measured (exact depth, Kinect seed 1): 60–64 points, 83–85 % on a mesh
+// crest; of those 98–100 % within 3 px, 77–88 % within 1 px of the cap's middle (the strict figure),
+// 89–94 % within 10°; within 1 px of the top's own stretch (the run within 0.25 mm of the top, below the
+// depth's whole millimetre: ProbeParams::top_depth_m) 94–98 %. Before the refinement cut each line along the
+// fold at its own cliffs (a layer's edge crossing the fold obliquely had passed for a fold top): 71–72
+// points, 69–77 % within 1 px, 85–87 % within 10°. Checked: 80 % on a crest, 95 % within 3 px, 75 % within
+// 1 px, 90 % within 1 px of the top's stretch, 85 % within 10°.
 TEST(RidgeOnPile, PrunedPointsOfSmoothPile3LieOnTheMeshCrests) {
   hw_emul::Scene scene = hw_emul::make_named_scene("pile-3", 2);
   hw_emul::smooth_garments(scene);
   for (const Shot& shot : both_shots) {
     const testing_crests::ProbeCounts c = testing_crests::probe_pile(scene, shot.sensor_model, shot.seed);
-    std::printf("pile-3 seed 2, %s: %d pruned points, %d on a mesh crest; within 1 px %d, within 3 px %d, within 10 deg %d\n",
-                shot.name, c.points, c.on_crest, c.within_1px, c.within_3px, c.within_10deg);
+    std::printf("pile-3 seed 2, %s: %d pruned points, %d on a mesh crest; within 1 px %d (of the top's own stretch %d), "
+                "within 3 px %d, within 10 deg %d\n",
+                shot.name, c.points, c.on_crest, c.within_1px, c.within_1px_of_top, c.within_3px, c.within_10deg);
     ASSERT_GE(c.points, 50) << shot.name;
     EXPECT_GE(c.on_crest, 0.8 * c.points) << shot.name;
-    EXPECT_GE(c.within_3px, 0.9 * c.on_crest) << shot.name;
-    EXPECT_GE(c.within_1px, 0.65 * c.on_crest) << shot.name;
-    EXPECT_GE(c.within_10deg, 0.8 * c.on_crest) << shot.name;
+    EXPECT_GE(c.within_3px, 0.95 * c.on_crest) << shot.name;
+    EXPECT_GE(c.within_1px, 0.75 * c.on_crest) << shot.name;
+    EXPECT_GE(c.within_1px_of_top, 0.9 * c.on_crest) << shot.name;
+    EXPECT_GE(c.within_10deg, 0.85 * c.on_crest) << shot.name;
   }
 }
 
