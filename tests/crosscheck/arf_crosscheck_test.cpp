@@ -3,7 +3,9 @@
 // An unusable backend is skipped visibly.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../usable_backend_test.hpp"
@@ -17,15 +19,36 @@
 namespace weft {
 namespace {
 
-class ArfCrosscheck : public UsableBackendTest<HotPath::arf> {
- protected:
-  ExecutionContext context(Backend backend, int threads) const {
-    ExecutionContext ctx;
-    ctx.backend = backend;
-    ctx.threads = threads;
-    return ctx;
-  }
+class ArfCrosscheck : public UsableBackendTest<HotPath::arf> {};
+
+ExecutionContext context(Backend backend, int threads) {
+  ExecutionContext ctx;
+  ctx.backend = backend;
+  ctx.threads = threads;
+  return ctx;
+}
+
+// A dense random forest of `trees` trees up to `max_depth` deep, a random garment view of width × height
+// drawn after it from the same seed, and the reference's leaves for them.
+struct DenseCase {
+  arf::ValidForest forest;
+  Image<float> view;
+  Image<std::int32_t> expected;
 };
+
+DenseCase dense_case(std::uint64_t seed, int trees, int max_depth, double split_chance, int width, int height) {
+  harness::CaseRandom random(seed);
+  harness::RandomForestShape shape;
+  shape.trees = trees;
+  shape.max_depth = max_depth;
+  shape.split_chance = split_chance;
+  shape.dense = true;
+  arf::ValidForest forest(harness::random_forest(random, shape));
+  arf::GarmentBox box;
+  Image<float> view = harness::random_view(random, width, height, box);
+  Image<std::int32_t> expected = arf::traverse_dense(forest, view.view(), context(Backend::reference, 1));
+  return {std::move(forest), std::move(view), std::move(expected)};
+}
 
 TEST_P(ArfCrosscheck, RandomCasesAreBitExact) {
   harness::CheckOptions options;
@@ -39,18 +62,10 @@ TEST_P(ArfCrosscheck, RandomCasesAreBitExact) {
 // Depth-20 trees over a garment view of odd size: vector tails, lanes finishing at different depths and
 // rows shared among threads.
 TEST_P(ArfCrosscheck, DeepForestAgreesAtEveryThreadCount) {
-  harness::CaseRandom random(77);
-  harness::RandomForestShape shape;
-  shape.trees = 12;
-  shape.max_depth = 20;
-  shape.split_chance = 0.9;
-  shape.dense = true;
-  const arf::ValidForest forest(harness::random_forest(random, shape));
-  arf::GarmentBox box;
-  const Image<float> view = harness::random_view(random, 97, 61, box);
-  const Image<std::int32_t> expected = arf::traverse_dense(forest, view.view(), context(Backend::reference, 1));
+  const DenseCase c = dense_case(77, 12, 20, 0.9, 97, 61);
   for (int threads : {1, 2, 3, 7}) {
-    EXPECT_EQ(arf::traverse_dense(forest, view.view(), context(GetParam(), threads)), expected) << threads << " threads";
+    EXPECT_EQ(arf::traverse_dense(c.forest, c.view.view(), context(GetParam(), threads)), c.expected)
+        << threads << " threads";
   }
 }
 
@@ -58,24 +73,15 @@ TEST_P(ArfCrosscheck, DeepForestAgreesAtEveryThreadCount) {
 // with more threads than trees, so that trees are split into pixel chunks: every value the reference
 // writes, and nothing between the rows.
 TEST_P(ArfCrosscheck, StridedLeafPlanesAndSplitTreesAgree) {
-  harness::CaseRandom random(91);
-  harness::RandomForestShape shape;
-  shape.trees = 2;
-  shape.max_depth = 14;
-  shape.split_chance = 0.85;
-  shape.dense = true;
-  const arf::ValidForest forest(harness::random_forest(random, shape));
-  arf::GarmentBox box;
-  const Image<float> view = harness::random_view(random, 131, 53, box);
-  const Image<std::int32_t> expected = arf::traverse_dense(forest, view.view(), context(Backend::reference, 1));
+  const DenseCase c = dense_case(91, 2, 14, 0.85, 131, 53);
   const int row_stride = 131 + 7, plane_stride = row_stride * 53 + 5;
   std::vector<std::int32_t> buffer(static_cast<std::size_t>(plane_stride) * 2, -7);
   const ImageView<std::int32_t> leaves{buffer.data(), 131, 53, 2, row_stride, plane_stride};
-  arf::traverse_dense(forest, view.view(), leaves, context(GetParam(), 5));
+  arf::traverse_dense(c.forest, c.view.view(), leaves, context(GetParam(), 5));
   for (int t = 0; t < 2; ++t) {
     for (int y = 0; y < 53; ++y) {
       for (int x = 0; x < 131; ++x) {
-        ASSERT_EQ(leaves.at(x, y, t), expected.at(x, y, t)) << x << "," << y << " tree " << t;
+        ASSERT_EQ(leaves.at(x, y, t), c.expected.at(x, y, t)) << x << "," << y << " tree " << t;
       }
       for (int x = 131; x < row_stride && y * row_stride + x < plane_stride; ++x) {
         ASSERT_EQ(buffer[static_cast<std::size_t>(t * plane_stride + y * row_stride + x)], -7) << "row gap written";
