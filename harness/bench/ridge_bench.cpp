@@ -52,11 +52,12 @@ void set_counters(benchmark::State& state, int scales) {
   state.counters["scales"] = scales;
 }
 
-void weft_backend(benchmark::State& state, Backend backend, const Image<float>* height, int threads) {
+void weft_backend(benchmark::State& state, Backend backend, const Image<float>* height, int pyramid_levels,
+                  int threads) {
   ExecutionContext ctx;
   ctx.backend = backend;
   ctx.threads = threads;
-  const ridge::Params params;
+  const ridge::Params params{ridge::Params{}.sigmas, pyramid_levels};
   Image<float> maps(height->width(), height->height(), ridge::plane_count);
   ridge::filter(height->view(), maps.view(), params, ctx);  // warm-up: OpenCL builds here
   for (auto _ : state) {
@@ -112,10 +113,15 @@ void register_ridge_benchmarks() {
   static const cv::Mat finite = finite_mat(height);
   const bool opencl_usable = backend_status(HotPath::ridge, Backend::opencl).usable;
   const int all_cores = resolved_threads(ExecutionContext{});
-  benchmark::RegisterBenchmark(name("reference", "scales:4", 1).c_str(), weft_backend, Backend::reference, &height, 1)
+  benchmark::RegisterBenchmark(name("reference", "scales:4", 1).c_str(), weft_backend, Backend::reference, &height, 0, 1)
       ->Unit(benchmark::kMillisecond)->UseRealTime();
   for (int threads : {1, 2}) {
-    benchmark::RegisterBenchmark(name("simd", "scales:4", threads).c_str(), weft_backend, Backend::simd, &height, threads)
+    benchmark::RegisterBenchmark(name("simd", "scales:4", threads).c_str(), weft_backend, Backend::simd, &height, 0,
+                                 threads)
+        ->Unit(benchmark::kMillisecond)->UseRealTime();
+    // The same scales on the pyramid's level 1 (ridge::Params::pyramid_levels).
+    benchmark::RegisterBenchmark(name("simd", "scales:4/levels:1", threads).c_str(), weft_backend, Backend::simd,
+                                 &height, 1, threads)
         ->Unit(benchmark::kMillisecond)->UseRealTime();
     benchmark::RegisterBenchmark(name("opencv_ridge_detection", "scales:1", threads).c_str(), opencv_ridge_filter,
                                  &finite, threads)
@@ -128,9 +134,12 @@ void register_ridge_benchmarks() {
   }
   // POCL's CPU device runs on every core; its thread count is fixed when the device starts.
   if (opencl_usable) {
-    benchmark::RegisterBenchmark(name("opencl", "scales:4", all_cores).c_str(), weft_backend, Backend::opencl, &height,
-                                 all_cores)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+    for (int levels : {0, 1}) {
+      const std::string variant = levels == 0 ? "scales:4" : "scales:4/levels:1";
+      benchmark::RegisterBenchmark(name("opencl", variant, all_cores).c_str(), weft_backend, Backend::opencl, &height,
+                                   levels, all_cores)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+    }
   }
 }
 

@@ -137,8 +137,10 @@ HeightCase random_height_case(CaseRandom& random, CaseSize size) {
   if (infinite) h.at(static_cast<int>(random.integer(0, size.width - 1)), static_cast<int>(random.integer(0, size.height - 1))) =
       std::numeric_limits<float>::infinity();
   c.sigmas = random_sigmas(random);
+  c.pyramid_levels = static_cast<int>(random.integer(0, 2));  // ridge::max_pyramid_levels
   c.description = std::to_string(size.width) + "x" + std::to_string(size.height) + " " + name(kind) +
-                  (holes ? " holes" : "") + (infinite ? " inf" : "") + " sigmas";
+                  (holes ? " holes" : "") + (infinite ? " inf" : "") + " levels " +
+                  std::to_string(c.pyramid_levels) + " sigmas";
   // Appended, not " " + std::string: GCC 12 warns a false -Wrestrict inside that operator+.
   for (float s : c.sigmas) c.description.append(" ").append(std::to_string(s));
   return c;

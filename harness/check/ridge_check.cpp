@@ -27,7 +27,7 @@ Outcome run(const HeightCase& input, Backend backend, int threads) {
   const ExecutionContext ctx = check_context(backend, threads);
   Outcome outcome;
   outcome.error = error_of([&] {
-    outcome.maps = ridge::filter(input.view, ridge::Params{input.sigmas}, ctx);
+    outcome.maps = ridge::filter(input.view, ridge::Params{input.sigmas, input.pyramid_levels}, ctx);
     outcome.ridges = ridge::suppress_non_maxima(outcome.maps.view());
     outcome.points = ridge::prune(outcome.maps.view(), outcome.ridges.view());
   });

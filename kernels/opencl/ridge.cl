@@ -89,3 +89,56 @@ __kernel void ridge_response(__global const float* gx, __global const float* gy,
   maps[2 * plane + at] = ny;
   maps[3 * plane + at] = sigma;
 }
+
+// Step P's column pass and decimation: out(i, j) from the row-smoothed level below, `in` (`width` ×
+// `height`), at its pixel (2i, 2j); out is `out_width` × `out_height`.
+__kernel void ridge_reduce_columns(__global const float* in, __global float* out, const int width, const int height,
+                                   const int out_width, const int out_height, __constant float* w, const int radius) {
+  const int i = get_global_id(0), j = get_global_id(1);
+  if (i >= out_width || j >= out_height) return;
+  __global const float* column = in + 2 * i;
+  const int y = 2 * j;
+  float sum = w[0] * column[(long)y * width];
+  for (int k = 1; k <= radius; ++k) {
+    sum = sum + w[k] * (column[(long)max(y - k, 0) * width] + column[(long)min(y + k, height - 1) * width]);
+  }
+  out[(long)j * out_width + i] = sum;
+}
+
+// Step M's interpolation halfway between b and c (the Catmull–Rom cubic at t = 1/2).
+float halfway(const float a, const float b, const float c, const float d) {
+  return 0.5625f * (b + c) - 0.0625f * (a + d);
+}
+
+float coarse_response(__global const float* coarse, const int width, const int height, const int i, const int j) {
+  return coarse[(long)clamp(j, 0, height - 1) * width + clamp(i, 0, width - 1)];
+}
+
+// The coarse response interpolated down column i to fine row y.
+float coarse_column(__global const float* coarse, const int width, const int height, const int i, const int y) {
+  const int j = y / 2;
+  if (y % 2 == 0) return coarse_response(coarse, width, height, i, j);
+  return halfway(coarse_response(coarse, width, height, i, j - 1), coarse_response(coarse, width, height, i, j),
+                 coarse_response(coarse, width, height, i, j + 1), coarse_response(coarse, width, height, i, j + 2));
+}
+
+// Step M: the coarse maps (`coarse_width` × `coarse_height`, 4 planes) merged into the finer level's.
+__kernel void ridge_merge(__global const float* coarse, __global float* maps, const int width, const int height,
+                          const int coarse_width, const int coarse_height) {
+  const int x = get_global_id(0), y = get_global_id(1);
+  if (x >= width || y >= height) return;
+  const int i = x / 2, j = y / 2;
+  const int cw = coarse_width, ch = coarse_height;
+  const float up = x % 2 == 0 ? coarse_column(coarse, cw, ch, i, y)
+                              : halfway(coarse_column(coarse, cw, ch, i - 1, y), coarse_column(coarse, cw, ch, i, y),
+                                        coarse_column(coarse, cw, ch, i + 1, y), coarse_column(coarse, cw, ch, i + 2, y));
+  const long cplane = (long)cw * ch, plane = (long)width * height;
+  const long at = (long)j * cw + i;
+  const float candidate = coarse[at] > 0.0f ? up : 0.0f;
+  const long out = (long)y * width + x;
+  if (!(candidate > maps[out])) return;
+  maps[out] = candidate;
+  maps[plane + out] = coarse[cplane + at];
+  maps[2 * plane + out] = coarse[2 * cplane + at];
+  maps[3 * plane + out] = 2.0f * coarse[3 * cplane + at];
+}

@@ -1,12 +1,16 @@
 // The simd ridge-filter schedule: the image is cut into one horizontal strip per thread, and each strip is
-// streamed row by row through every step of every scale (rows of heights smoothed, columns smoothed,
-// Sobel, products smoothed along rows, then down columns, response), each step keeping only the rows its
-// successor still reads in a small ring. Column passes make several rows at a time (8 with AVX-512, 4
-// otherwise), so that each ring row fetched from L2 serves all of them; ring rows start on cache lines.
-// Nothing waits for another thread: a strip recomputes the rows of its neighbours that its own rows depend
-// on (the halo, 2r + 1 rows of the cheap first steps and r of the rest), and the intermediate planes stay
-// in the core's cache instead of streaming through memory. The output rows are cleared by the first scale
-// and their holes by the last one, each while the row is in cache.
+// taken through the whole pyramid on its own (StripPyramid): it reduces the rows of each level that its
+// rows depend on (step P), streams those of each level row by row through every step of every scale there
+// (StripScale: rows of heights smoothed, columns smoothed, Sobel, products smoothed along rows, then down
+// columns, response), each step keeping only the rows its successor still reads in a small ring, and merges
+// each level's maps into the rows of the level below (step M), the coarsest first. Column passes make several
+// rows at a time (8 with AVX-512, 4 otherwise), so that each ring row fetched from L2 serves all of them;
+// ring rows start on cache lines. Nothing waits for another thread: a strip recomputes the rows of its
+// neighbours that its own rows depend on (the halo: at each level 2r + 1 rows of the cheap first steps and
+// r of the rest, and the coarse rows its merge and reductions read), keeping them in its own per-thread
+// buffers, and the intermediate planes stay in the core's cache instead of streaming through memory (an
+// omp barrier per level had cost a loaded machine whole scheduler slices). The output rows are cleared by
+// the first scale (or written whole by the merge when level 0 has no scale) and their holes by the last step.
 //
 // Every output pixel is computed by the same operations whichever strip holds it, so the result does not
 // depend on the thread count.
@@ -18,6 +22,7 @@
 
 #include "weft/core/error.hpp"
 #include "weft/core/gaussian_kernel.hpp"
+#include "weft/reference/ridge.hpp"
 
 namespace weft::simd {
 namespace {
@@ -200,22 +205,196 @@ class StripScale {
   int next_height_row_ = 0, next_smoothed_ = 0, next_gradient_ = 0;
 };
 
+// One scale of a level: its smoothing weights and eq. (1)'s offset in that level's pixels.
+struct LevelScale {
+  std::vector<float> weights;
+  float sigma;
+};
+
+// What every strip shares: the scales of each pyramid level (level 0 first).
+struct Plan {
+  std::vector<std::vector<LevelScale>> levels;
+  int top() const { return static_cast<int>(levels.size()) - 1; }
+};
+
+Plan plan_of(const std::vector<float>& sigmas, int width, int height, int pyramid_levels) {
+  Plan plan;
+  for (float sigma : sigmas) {
+    const int level = reference::ridge_level(sigma, width, height, pyramid_levels);
+    if (level >= static_cast<int>(plan.levels.size())) plan.levels.resize(static_cast<std::size_t>(level) + 1);
+    plan.levels[level].push_back({gaussian_half_kernel(reference::ridge_smoothing_sigma(sigma, level)),
+                                  sigma / static_cast<float>(1 << level)});
+  }
+  return plan;
+}
+
+// Rows [begin, end) of one level.
+struct Rows {
+  int begin;
+  int end;
+};
+
+// Rows of heights beyond a strip's own that its scales at a level may read: a StripScale recomputes 2r + 1
+// rows of the first steps and r of the others, and its column passes run up to 2·max_column_outputs ahead.
+int height_halo(const std::vector<LevelScale>& scales) {
+  int radius = 0;
+  for (const LevelScale& s : scales) radius = std::max(radius, static_cast<int>(s.weights.size()) - 1);
+  return 2 * radius + 2 + 2 * max_column_outputs;
+}
+
+void ensure_size(Image<float>& image, int width, int height, int planes) {
+  if (image.width() != width || image.height() != height || image.planes() != planes) {
+    image = Image<float>(width, height, planes);
+  }
+}
+
+// One thread's pyramid: the rows of each level above 0 that its strip needs, in images of the level's size
+// (rows outside the strip's reach are never written nor read). Kept per thread, like StripWorkspace.
+struct PyramidWorkspace {
+  std::vector<Image<float>> heights;  // [level], level ≥ 1
+  std::vector<Image<float>> maps;     // [level], level ≥ 1
+  Image<float> rows;                  // step P's row pass over the finer level, even pixels kept
+  std::vector<float> padded, smoothed, column, scratch;
+};
+
+// One strip through every level: the reductions its rows need (step P), each level's scales over the rows
+// that the level below reads (steps 1–6), merged from the coarsest down (step M). It depends on no other
+// strip, and each pixel it writes is computed as every other strip would compute it.
+class StripPyramid {
+ public:
+  StripPyramid(const RidgeKernels& k, ConstImageView<float> height, const Plan& plan, StripWorkspace& strip,
+               PyramidWorkspace& ws)
+      : k_(k), height_(height), plan_(plan), strip_(strip), ws_(ws) {
+    const std::size_t levels = plan.levels.size();
+    ws_.heights.resize(levels);
+    ws_.maps.resize(levels);
+    for (int level = 1; level <= plan.top(); ++level) {
+      const int w = reference::ridge_level_size(height.width, level), h = reference::ridge_level_size(height.height, level);
+      ensure_size(ws_.heights[level], w, h, 1);
+      ensure_size(ws_.maps[level], w, h, 4);
+    }
+  }
+
+  void run(ImageView<float> maps, int y0, int y1) {
+    const int top = plan_.top();
+    // The maps rows of each level: those the level below merges from (rows j − 1 to j + 2 of its rows' j = y / 2).
+    std::vector<Rows> map_rows{{y0, y1}};
+    for (int level = 1; level <= top; ++level) {
+      const Rows below = map_rows.back();
+      map_rows.push_back({std::max(0, below.begin / 2 - 1), std::min(level_view(level).height, (below.end - 1) / 2 + 3)});
+    }
+    // The heights rows of each level: its scales' reach around its maps rows, and what the level above
+    // reduces from (rows 2j − 2 to 2j + 2 of each of its rows j).
+    std::vector<Rows> height_rows(map_rows.size());
+    for (int level = top; level >= 1; --level) {
+      const int halo = height_halo(plan_.levels[level]);
+      Rows need{map_rows[level].begin - halo, map_rows[level].end + halo};
+      if (level < top) {
+        need.begin = std::min(need.begin, 2 * height_rows[level + 1].begin - 2);
+        need.end = std::max(need.end, 2 * height_rows[level + 1].end + 1);
+      }
+      height_rows[level] = {std::max(0, need.begin), std::min(level_view(level).height, need.end)};
+    }
+    for (int level = 1; level <= top; ++level) reduce(level, height_rows[level]);
+    for (int level = top; level >= 0; --level) {
+      const ImageView<float> out = level > 0 ? ws_.maps[level].view() : maps;
+      scales(level, out, map_rows[level]);
+      if (level < top) merge(ws_.maps[level + 1].view(), out, map_rows[level], level == 0, plan_.levels[level].empty());
+    }
+  }
+
+ private:
+  ConstImageView<float> level_view(int level) const { return level > 0 ? ws_.heights[level].view() : height_; }
+
+  // Steps 1–6 of the level's scales over `rows` of `out`; at level 0 without coarser levels the last scale
+  // clears the holes. A level without scales is left to the merge (the top one always has some).
+  void scales(int level, ImageView<float> out, Rows rows) {
+    const std::vector<LevelScale>& scales = plan_.levels[level];
+    if (scales.empty() && level == plan_.top()) {
+      for (int y = rows.begin; y < rows.end; ++y) {
+        for (int p = 0; p < 4; ++p) std::fill_n(out.row(y, p), out.width, 0.0f);
+      }
+    }
+    const bool clear_holes = level == 0 && plan_.top() == 0;
+    for (std::size_t i = 0; i < scales.size(); ++i) {
+      const ScaleRole role{i == 0, clear_holes && i + 1 == scales.size()};
+      StripScale(k_, level_view(level), scales[i].weights, scales[i].sigma, role, rows.begin, rows.end, strip_).run(out);
+    }
+  }
+
+  // Step P: `rows` of the level's heights from the level below (the input's holes taken as 0). The row
+  // pass runs at every pixel and keeps the even ones; the column pass makes the even rows.
+  void reduce(int level, Rows rows) {
+    const std::vector<float>& w = reference::ridge_pyramid_weights;
+    const int radius = static_cast<int>(w.size()) - 1;
+    const ConstImageView<float> in = level_view(level - 1);
+    const ImageView<float> out = ws_.heights[level].view();
+    ensure_size(ws_.rows, out.width, in.height, 1);
+    ws_.padded.resize(static_cast<std::size_t>(in.width) + 2 * radius);
+    ws_.smoothed.resize(in.width);
+    const int first = std::max(0, 2 * rows.begin - radius), last = std::min(in.height - 1, 2 * (rows.end - 1) + radius);
+    for (int y = first; y <= last; ++y) {
+      float* padded = ws_.padded.data();
+      k_.holes_to_zero(in.row(y), padded + radius, in.width);
+      std::fill_n(padded, radius, padded[radius]);
+      std::fill_n(padded + radius + in.width, radius, padded[radius + in.width - 1]);
+      k_.smooth_row(padded, ws_.smoothed.data(), in.width, w.data(), radius);
+      float* kept = ws_.rows.view().row(y);
+      for (int x = 0; x < out.width; ++x) kept[x] = ws_.smoothed[2 * static_cast<std::size_t>(x)];
+    }
+    for (int y = rows.begin; y < rows.end; ++y) {
+      const float* taps[5];
+      for (int j = 0; j <= 2 * radius; ++j) taps[j] = ws_.rows.view().row(std::clamp(2 * y - radius + j, 0, in.height - 1));
+      float* const row = out.row(y);
+      k_.smooth_columns(taps, &row, 1, out.width, w.data(), radius);
+    }
+  }
+
+  // Step M of the coarser level's complete maps into `rows` of `fine` (`fresh`: not yet written); at level 0
+  // the input's holes are cleared afterwards (the levels above have none).
+  void merge(ConstImageView<float> coarse, ImageView<float> fine, Rows rows, bool clear_holes, bool fresh) {
+    ws_.column.resize(static_cast<std::size_t>(coarse.width) + 3);
+    ws_.scratch.resize(5 * static_cast<std::size_t>(merge_scratch_floats(coarse.width)));
+    float* const column = ws_.column.data() + 1;
+    for (int y = rows.begin; y < rows.end; ++y) {
+      const int j = y / 2;
+      if (y % 2 == 0) {
+        std::copy_n(coarse.row(j, 0), coarse.width, column);
+      } else {
+        const float* taps[4];
+        for (int t = 0; t < 4; ++t) taps[t] = coarse.row(std::clamp(j - 1 + t, 0, coarse.height - 1), 0);
+        k_.merge_columns(taps, column, coarse.width);
+      }
+      column[-1] = column[0];
+      column[coarse.width] = column[coarse.width + 1] = column[coarse.width - 1];
+      float* const planes[4] = {fine.row(y, 0), fine.row(y, 1), fine.row(y, 2), fine.row(y, 3)};
+      k_.merge_row({column, coarse.row(j, 0), coarse.row(j, 1), coarse.row(j, 2), coarse.row(j, 3),
+                    coarse.width, ws_.scratch.data(), planes, fine.width, fresh});
+      if (clear_holes) k_.clear_holes(height_.row(y), planes, fine.width);
+    }
+  }
+
+  const RidgeKernels& k_;
+  ConstImageView<float> height_;
+  const Plan& plan_;
+  StripWorkspace& strip_;
+  PyramidWorkspace& ws_;
+};
+
 }  // namespace
 
-void ridge(ConstImageView<float> height, ImageView<float> maps, const std::vector<float>& sigmas, int threads) {
+void ridge(ConstImageView<float> height, ImageView<float> maps, const std::vector<float>& sigmas, int pyramid_levels,
+           int threads) {
   const RidgeKernels k = kernels_for_this_cpu();
-  std::vector<std::vector<float>> weights;
-  for (float sigma : sigmas) weights.push_back(gaussian_half_kernel(sigma));
+  const Plan plan = plan_of(sigmas, height.width, height.height, pyramid_levels);
   const int strips = std::max(1, std::min(threads, height.height / min_rows_per_strip));
 #pragma omp parallel for num_threads(strips) schedule(static, 1) if (strips > 1)
   for (int s = 0; s < strips; ++s) {
-    thread_local StripWorkspace ws;
+    thread_local StripWorkspace strip;
+    thread_local PyramidWorkspace pyramid;
     const int y0 = static_cast<int>(static_cast<long long>(height.height) * s / strips);
     const int y1 = static_cast<int>(static_cast<long long>(height.height) * (s + 1) / strips);
-    for (std::size_t i = 0; i < sigmas.size(); ++i) {
-      const ScaleRole role{i == 0, i + 1 == sigmas.size()};
-      StripScale(k, height, weights[i], sigmas[i], role, y0, y1, ws).run(maps);
-    }
+    StripPyramid(k, height, plan, strip, pyramid).run(maps, y0, y1);
   }
 }
 

@@ -38,6 +38,24 @@ struct RidgeResponseRow {
   float sigma;
 };
 
+// One fine row y of step M: the coarse level's row j = y / 2 merged into row y of the level below.
+struct RidgeMergeRow {
+  const float* column;       // the response interpolated down the columns to row y, for i ∈ [−1, coarse_width
+                             // + 1] (the end pixels repeated)
+  const float* response;     // row j of the coarse maps
+  const float* normal_x;
+  const float* normal_y;
+  const float* sigma;
+  int coarse_width;
+  float* scratch;            // 5·merge_scratch_floats(coarse_width) floats
+  float* const* fine;        // row y of the four fine planes, `width` ≤ 2·coarse_width pixels
+  int width;
+  bool fresh;                // the fine level has no scales: its maps are taken as 0, not read
+};
+
+// Floats per plane of RidgeMergeRow::scratch: the coarse row widened to fine pixels, padded for a vector.
+inline int merge_scratch_floats(int coarse_width) { return 2 * coarse_width + 32; }
+
 // The most rows one column pass of any target makes.
 inline constexpr int max_column_outputs = 8;
 
@@ -60,6 +78,11 @@ struct RidgeKernels {
   void (*sobel_row)(const float* above, const float* row, const float* below, int width, const RidgeSobelRow& out);
   // Steps 4–6 for one row.
   void (*response_row)(const RidgeResponseRow& row);
+  // Step M down the columns at an odd fine row: out[i] = halfway(rows[0][i], …, rows[3][i]) from the
+  // coarse rows j − 1 to j + 2 (already clamped).
+  void (*merge_columns)(const float* const* rows, float* out, int width);
+  // Step M for one fine row.
+  void (*merge_row)(const RidgeMergeRow& row);
 };
 
 // One definition per target, in ridge_simd_kernels.hpp.
@@ -74,6 +97,7 @@ RidgeKernels ridge_kernels();
 }
 
 // The backend entry: the function of kernels/include/weft/kernels/ridge.hpp on up to `threads` threads.
-void ridge(ConstImageView<float> height, ImageView<float> maps, const std::vector<float>& sigmas, int threads);
+void ridge(ConstImageView<float> height, ImageView<float> maps, const std::vector<float>& sigmas, int pyramid_levels,
+           int threads);
 
 }  // namespace weft::simd

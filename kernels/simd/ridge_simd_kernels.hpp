@@ -374,10 +374,76 @@ void response_row(const RidgeResponseRow& r) {
   for (int b = 0; b < 4; ++b) std::copy_n(buffers[3 + b], count, targets[b] + whole);
 }
 
+// Step M's halfway interpolation, as the reference writes it.
+template <class V>
+V halfway(V a, V b, V c, V d) {
+  return V(0.5625f) * (b + c) - V(0.0625f) * (a + d);
+}
+
+void merge_columns(const float* const* rows, float* out, int width) {
+  int x = 0;
+  for (; x + lanes <= width; x += lanes) {
+    halfway(Batch::load_unaligned(rows[0] + x), Batch::load_unaligned(rows[1] + x), Batch::load_unaligned(rows[2] + x),
+            Batch::load_unaligned(rows[3] + x))
+        .store_unaligned(out + x);
+  }
+  for (; x < width; ++x) out[x] = halfway(rows[0][x], rows[1][x], rows[2][x], rows[3][x]);
+}
+
+// The planes of step M's scratch: the coarse row widened to fine pixels.
+enum WidePlane : int { wide_response, wide_near, wide_normal_x, wide_normal_y, wide_sigma };
+
+// Widens the coarse pixels from i to fine pixels 2i (the column's value) and 2i + 1 (halfway to the next
+// one); the direction, scale and covering response repeated on both.
+template <class V>
+void widen_at(const RidgeMergeRow& m, int i, float* const* wide) {
+  const float* c = m.column + i;
+  const V b = load(c, V{});
+  store_pairs(wide[wide_response] + 2 * i, b, halfway(load(c - 1, V{}), b, load(c + 1, V{}), load(c + 2, V{})));
+  const V near = load(m.response + i, V{}), nx = load(m.normal_x + i, V{}), ny = load(m.normal_y + i, V{});
+  const V sigma = V(2.0f) * load(m.sigma + i, V{});
+  store_pairs(wide[wide_near] + 2 * i, near, near);
+  store_pairs(wide[wide_normal_x] + 2 * i, nx, nx);
+  store_pairs(wide[wide_normal_y] + 2 * i, ny, ny);
+  store_pairs(wide[wide_sigma] + 2 * i, sigma, sigma);
+}
+
+float choose(bool c, float a, float b) { return c ? a : b; }
+Batch choose(xsimd::batch_bool<float, WEFT_SIMD_ARCH> c, Batch a, Batch b) { return xsimd::select(c, a, b); }
+
+// Step 6 across levels at the fine pixels from x: the widened candidate where it is strictly better than
+// the fine maps (all 0 when `fresh`: those are not read then).
+template <class V>
+void merge_at(const float* const* wide, float* const* fine, bool fresh, int x) {
+  const auto store = [x](float* p, V v) {
+    if constexpr (std::is_same_v<V, float>) p[x] = v;
+    else v.store_unaligned(p + x);
+  };
+  const auto old = [&](int p) { return fresh ? V(0.0f) : load(fine[p] + x, V{}); };
+  const V candidate = choose(load(wide[wide_near] + x, V{}) > V(0.0f), load(wide[wide_response] + x, V{}), V(0.0f));
+  const V best = old(0);
+  const auto better = candidate > best;
+  store(fine[0], choose(better, candidate, best));
+  for (int p = 1; p < 4; ++p) store(fine[p], choose(better, load(wide[wide_normal_x + p - 1] + x, V{}), old(p)));
+}
+
+void merge_row(const RidgeMergeRow& m) {
+  const int stride = merge_scratch_floats(m.coarse_width);
+  float* const wide[5] = {m.scratch, m.scratch + stride, m.scratch + 2 * stride, m.scratch + 3 * stride,
+                          m.scratch + 4 * stride};
+  int i = 0;
+  for (; i + lanes <= m.coarse_width; i += lanes) widen_at<Batch>(m, i, wide);
+  for (; i < m.coarse_width; ++i) widen_at<float>(m, i, wide);
+  int x = 0;
+  for (; x + lanes <= m.width; x += lanes) merge_at<Batch>(wide, m.fine, m.fresh, x);
+  for (; x < m.width; ++x) merge_at<float>(wide, m.fine, m.fresh, x);
+}
+
 }  // namespace
 
 RidgeKernels ridge_kernels() {
-  return {&holes_to_zero, &clear_holes, &smooth_row, column_outputs, &smooth_columns, &sobel_row, &response_row};
+  return {&holes_to_zero, &clear_holes, &smooth_row,    column_outputs, &smooth_columns,
+          &sobel_row,     &response_row, &merge_columns, &merge_row};
 }
 
 }  // namespace weft::simd::WEFT_SIMD_NAMESPACE

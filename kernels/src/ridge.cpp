@@ -26,9 +26,12 @@ void validate_sigmas(const std::vector<float>& sigmas) {
 void validate_heights(ConstImageView<float> height) {
   for (int y = 0; y < height.height; ++y) {
     const float* row = height.row(y);
+    // NaN is a documented hole; anything else must be a finite height within the bound. The row is tested
+    // without branches (so that it vectorizes), the message built only for the offending pixel.
+    bool fine = true;
+    for (int x = 0; x < height.width; ++x) fine &= std::isnan(row[x]) | (std::fabs(row[x]) <= max_abs_height);
+    if (fine) continue;
     for (int x = 0; x < height.width; ++x) {
-      // NaN is a documented hole; anything else must be a finite height within the bound. The message is
-      // built only for the offending pixel.
       if (std::isnan(row[x]) || std::fabs(row[x]) <= max_abs_height) continue;
       throw Error(ErrorCode::invalid_argument, "ridge filter input (" + std::to_string(x) + "," + std::to_string(y) +
                                                    ") = " + std::to_string(row[x]) + " is infinite or beyond ±" +
@@ -52,6 +55,9 @@ void validate(ConstImageView<float> height, ImageView<float> maps, const Params&
   require(maps.row_stride >= maps.width && maps.plane_stride >= maps.row_stride * maps.height,
           ErrorCode::invalid_argument, "ridge maps view rows or planes overlap");
   validate_sigmas(params.sigmas);
+  require(params.pyramid_levels >= 0 && params.pyramid_levels <= max_pyramid_levels, ErrorCode::invalid_argument,
+          "ridge pyramid levels must be 0 to " + std::to_string(max_pyramid_levels) + ", not " +
+              std::to_string(params.pyramid_levels));
   validate_heights(height);
 }
 
@@ -62,9 +68,9 @@ void filter(ConstImageView<float> height, ImageView<float> maps, const Params& p
   const Backend backend = select_backend(HotPath::ridge, ctx);
   const trace::Scope scope("ridge", "kernel", to_string(backend));
   switch (backend) {
-    case Backend::reference: return reference::ridge(height, maps, params.sigmas);
-    case Backend::simd: return simd::ridge(height, maps, params.sigmas, resolved_threads(ctx));
-    case Backend::opencl: return opencl::ridge(height, maps, params.sigmas);
+    case Backend::reference: return reference::ridge(height, maps, params.sigmas, params.pyramid_levels);
+    case Backend::simd: return simd::ridge(height, maps, params.sigmas, params.pyramid_levels, resolved_threads(ctx));
+    case Backend::opencl: return opencl::ridge(height, maps, params.sigmas, params.pyramid_levels);
   }
   throw Error(ErrorCode::invalid_argument, "unknown backend");
 }

@@ -1,5 +1,6 @@
-// Reference multiscale ridge filter: seed 002 eq. (1), evaluated plane by plane exactly as the spec
-// (kernels/include/weft/kernels/ridge.hpp) states each float operation. Compiled with -ffp-contract=off.
+// Reference multiscale ridge filter: seed 002 eq. (1) on an octave pyramid, evaluated plane by plane exactly
+// as the spec (kernels/include/weft/kernels/ridge.hpp) states each float operation. Compiled with
+// -ffp-contract=off.
 #include "weft/reference/ridge.hpp"
 
 #include <algorithm>
@@ -109,8 +110,8 @@ float line_response(const Gradients& g, int x, int y, float sigma, float nx, flo
   return sigma * smaller(pos(sl), pos(-sr));
 }
 
-void scale_into(const Plane& h, float sigma, ImageView<float> maps) {
-  const std::vector<float> w = gaussian_half_kernel(sigma);
+// Steps 1–6 of one scale at one level: smoothing with `w`, eq. (1)'s flanks `sigma` pixels of this level away.
+void scale_into(const Plane& h, const std::vector<float>& w, float sigma, ImageView<float> maps) {
   const Gradients g = sobel(smooth(h, w));
   Plane products[3] = {Plane(h.width, h.height), Plane(h.width, h.height), Plane(h.width, h.height)};
   for (std::size_t i = 0; i < h.values.size(); ++i) {
@@ -130,6 +131,49 @@ void scale_into(const Plane& h, float sigma, ImageView<float> maps) {
       maps.at(x, y, 1) = nx;
       maps.at(x, y, 2) = ny;
       maps.at(x, y, 3) = sigma;
+    }
+  }
+}
+
+// Step P: the level below smoothed with the binomial pre-blur, every other pixel of every other row kept.
+Plane reduce(const Plane& in) {
+  const Plane blurred = smooth(in, ridge_pyramid_weights);
+  Plane out(ridge_level_size(in.width, 1), ridge_level_size(in.height, 1));
+  for (int y = 0; y < out.height; ++y) {
+    for (int x = 0; x < out.width; ++x) out.at(x, y) = blurred.clamped(2 * x, 2 * y);
+  }
+  return out;
+}
+
+// Step M's interpolation halfway between b and c: the Catmull–Rom cubic through a, b, c, d at t = 1/2,
+// (9(b + c) − (a + d)) / 16. Unlike the linear mean it can rise above b and c, so that a maximum between
+// two coarse pixels stays between them instead of snapping onto one of them.
+float halfway(float a, float b, float c, float d) { return 0.5625f * (b + c) - 0.0625f * (a + d); }
+
+// Step M: the maps of a level merged into those of the level below it. Coarse pixel (i, j) sits on fine
+// pixel (2i, 2j); the response is interpolated halfway between coarse pixels, the direction and scale are
+// the covering coarse pixel's (interpolating n would average n with −n).
+void merge(ConstImageView<float> coarse, ImageView<float> fine) {
+  const auto r = [&](int i, int j) {
+    return coarse.at(std::clamp(i, 0, coarse.width - 1), std::clamp(j, 0, coarse.height - 1), 0);
+  };
+  // Down the columns first, then along the row.
+  const auto column = [&](int i, int y) {
+    const int j = y / 2;
+    return y % 2 == 0 ? r(i, j) : halfway(r(i, j - 1), r(i, j), r(i, j + 1), r(i, j + 2));
+  };
+  for (int y = 0; y < fine.height; ++y) {
+    const int j = y / 2;
+    for (int x = 0; x < fine.width; ++x) {
+      const int i = x / 2;
+      const float up = x % 2 == 0 ? column(i, y)
+                                  : halfway(column(i - 1, y), column(i, y), column(i + 1, y), column(i + 2, y));
+      const float candidate = coarse.at(i, j, 0) > 0.0f ? up : 0.0f;
+      if (!(candidate > fine.at(x, y, 0))) continue;  // step 6 across levels: the finer one wins ties
+      fine.at(x, y, 0) = candidate;
+      fine.at(x, y, 1) = coarse.at(i, j, 1);
+      fine.at(x, y, 2) = coarse.at(i, j, 2);
+      fine.at(x, y, 3) = 2.0f * coarse.at(i, j, 3);
     }
   }
 }
@@ -158,18 +202,61 @@ void ridge_sobel(ConstImageView<float> smoothed, Image<float>& gx, Image<float>&
   gy = image_of(g.gy);
 }
 
-void ridge(ConstImageView<float> height, ImageView<float> maps, const std::vector<float>& sigmas) {
-  Plane h(height.width, height.height);
+Image<float> ridge_reduce(ConstImageView<float> in) { return image_of(reduce(plane_of(in))); }
+
+int ridge_level_size(int size, int level) {
+  for (int l = 0; l < level; ++l) size = (size + 1) / 2;
+  return size;
+}
+
+int ridge_level(float sigma, int width, int height, int pyramid_levels) {
+  // A level must stay as large as the smallest input (ridge::min_side), and σ at least
+  // ridge_min_level_sigma of its pixels, so that its Gaussian still smooths over what the decimation folds
+  // (see ridge.hpp, step P).
+  constexpr int min_level_side = 5;
+  for (int level = pyramid_levels; level > 0; --level) {
+    const bool large = ridge_level_size(width, level) >= min_level_side && ridge_level_size(height, level) >= min_level_side;
+    if (large && sigma >= ridge_min_level_sigma * static_cast<float>(1 << level)) return level;
+  }
+  return 0;
+}
+
+float ridge_smoothing_sigma(float sigma, int level) {
+  if (level == 0) return sigma;
+  // Each reduction's binomial adds variance 1 in its input's pixels, 4^l in full-resolution ones: after
+  // `level` of them (4^level − 1) / 3.
+  const float preblur_variance = static_cast<float>(((1 << (2 * level)) - 1) / 3);
+  return std::sqrt(sigma * sigma - preblur_variance) / static_cast<float>(1 << level);
+}
+
+void ridge(ConstImageView<float> height, ImageView<float> maps, const std::vector<float>& sigmas, int pyramid_levels) {
+  std::vector<Plane> levels{Plane(height.width, height.height)};
   for (int y = 0; y < height.height; ++y) {
     for (int x = 0; x < height.width; ++x) {
       const float v = height.at(x, y);
-      h.at(x, y) = std::isnan(v) ? 0.0f : v;
+      levels[0].at(x, y) = std::isnan(v) ? 0.0f : v;
     }
   }
+  int top = 0;
+  for (float sigma : sigmas) top = std::max(top, ridge_level(sigma, height.width, height.height, pyramid_levels));
+  while (static_cast<int>(levels.size()) <= top) levels.push_back(reduce(levels.back()));
   for (int p = 0; p < 4; ++p) {
     for (int y = 0; y < height.height; ++y) std::fill_n(maps.row(y, p), height.width, 0.0f);
   }
-  for (float sigma : sigmas) scale_into(h, sigma, maps);
+  // Coarsest first, so that each level's maps are merged into the next finer one once complete.
+  Image<float> coarser;
+  for (int level = top; level >= 0; --level) {
+    const Plane& h = levels[static_cast<std::size_t>(level)];
+    Image<float> level_maps = level > 0 ? Image<float>(h.width, h.height, 4, 0.0f) : Image<float>();
+    const ImageView<float> out = level > 0 ? level_maps.view() : maps;
+    for (float sigma : sigmas) {
+      if (ridge_level(sigma, height.width, height.height, pyramid_levels) != level) continue;
+      const std::vector<float> w = gaussian_half_kernel(ridge_smoothing_sigma(sigma, level));
+      scale_into(h, w, sigma / static_cast<float>(1 << level), out);
+    }
+    if (level < top) merge(coarser.view(), out);
+    coarser = std::move(level_maps);
+  }
   for (int y = 0; y < height.height; ++y) {
     for (int x = 0; x < height.width; ++x) {
       if (!std::isnan(height.at(x, y))) continue;

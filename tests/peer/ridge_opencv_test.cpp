@@ -1,5 +1,6 @@
-// The ridge filter's building blocks against OpenCV: the spec's Gaussian (step 1) against cv::GaussianBlur
-// and its Sobel slopes (step 2) against cv::Sobel, both with a replicate border. The fast backends equal the
+// The ridge filter's building blocks against OpenCV: the spec's Gaussian (step 1) against cv::GaussianBlur,
+// its Sobel slopes (step 2) against cv::Sobel and its pyramid reduction (step P) against cv::pyrDown, all with
+// a replicate border. The fast backends equal the
 // reference to the bit (weft check ridge), so the reference stands for all three here.
 #include <gtest/gtest.h>
 
@@ -59,6 +60,21 @@ TEST(RidgeOpenCv, SobelMatchesSobelOverEight) {
   cv::Sobel(to_mat(in), expected_y, CV_32F, 0, 1, 3, 0.125, 0, cv::BORDER_REPLICATE);
   EXPECT_LT(max_difference(gx, expected_x), 1e-6);
   EXPECT_LT(max_difference(gy, expected_y), 1e-6);
+}
+
+// Step P is pyrDown's [1 4 6 4 1] / 16 blur kept at the even pixels, into ceil(W / 2) × ceil(H / 2); odd
+// and even sizes both.
+TEST(RidgeOpenCv, ReductionMatchesPyrDown) {
+  for (const auto& [width, height] : {std::pair{97, 61}, std::pair{64, 48}, std::pair{5, 6}}) {
+    const Image<float> in = random_image(width, height, 23 + static_cast<std::uint64_t>(width));
+    cv::Mat expected;
+    cv::pyrDown(to_mat(in), expected, cv::Size((width + 1) / 2, (height + 1) / 2), cv::BORDER_REPLICATE);
+    const Image<float> reduced = reference::ridge_reduce(in.view());
+    ASSERT_EQ(reduced.width(), expected.cols);
+    ASSERT_EQ(reduced.height(), expected.rows);
+    // Inputs in [−1, 1]: five weighted terms, twice.
+    EXPECT_LT(max_difference(reduced, expected), 1e-6) << width << "x" << height;
+  }
 }
 
 }  // namespace

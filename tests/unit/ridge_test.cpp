@@ -46,6 +46,8 @@ TEST(Ridge, RejectsBadInput) {
   EXPECT_EQ(error_of(fine.view(), ridge::Params{{0.25f}}), ErrorCode::invalid_argument);
   EXPECT_EQ(error_of(fine.view(), ridge::Params{std::vector<float>(ridge::max_scales + 1, 2.0f)}),
             ErrorCode::invalid_argument);
+  EXPECT_EQ(error_of(fine.view(), ridge::Params{{2.0f}, -1}), ErrorCode::invalid_argument);
+  EXPECT_EQ(error_of(fine.view(), ridge::Params{{2.0f}, ridge::max_pyramid_levels + 1}), ErrorCode::invalid_argument);
   Image<float> wrong_maps(20, 19, ridge::plane_count);
   EXPECT_THROW(ridge::filter(fine.view(), wrong_maps.view()), Error);
 }
@@ -77,15 +79,15 @@ struct FoldCase {
 class SyntheticFold : public testing::TestWithParam<FoldCase> {};
 
 // Every ridge pixel away from the borders lies within 1 px of the crest, its normal within 10° of the
-// fold's, and the crest is covered; the pruned points keep the same accuracy and are sparse.
-TEST_P(SyntheticFold, RidgePointsLieOnTheCrestAlongTheFold) {
-  const FoldCase c = GetParam();
+// fold's, and the crest is covered; the pruned points keep the same accuracy and are sparse. So at full
+// resolution and with the scales on the pyramid's level 1.
+void expect_on_the_crest(const FoldCase& c, int pyramid_levels) {
   constexpr int width = 161, height = 121;
   const harness::Fold fold{80.3, 60.6, c.direction_deg, c.half_width_px, 0.03};
   Image<float> h(width, height, 1, 0.25f);
   harness::add_fold(h.view(), fold);
   harness::add_noise(h.view(), 0.0003, c.seed);
-  const Image<float> maps = ridge::filter(h.view());
+  const Image<float> maps = ridge::filter(h.view(), ridge::Params{ridge::Params{}.sigmas, pyramid_levels});
   const Image<std::uint8_t> ridges = ridge::suppress_non_maxima(maps.view(), 0.002f);
 
   const double a = c.direction_deg * pi / 180.0;
@@ -118,6 +120,10 @@ TEST_P(SyntheticFold, RidgePointsLieOnTheCrestAlongTheFold) {
   EXPECT_LE(inner_points, on_crest / 4);  // sparse: a kept point deletes its similar neighbours
 }
 
+TEST_P(SyntheticFold, RidgePointsLieOnTheCrestAlongTheFold) { expect_on_the_crest(GetParam(), 0); }
+
+TEST_P(SyntheticFold, RidgePointsOfThePyramidLieOnTheCrestAlongTheFold) { expect_on_the_crest(GetParam(), 1); }
+
 INSTANTIATE_TEST_SUITE_P(Folds, SyntheticFold,
                          testing::Values(FoldCase{0, 3, 1}, FoldCase{30, 4, 2}, FoldCase{77, 5, 3},
                                          FoldCase{90, 3, 4}, FoldCase{135, 6, 5}, FoldCase{161, 2.5, 6}),
@@ -127,8 +133,9 @@ INSTANTIATE_TEST_SUITE_P(Folds, SyntheticFold,
                          });
 
 // The simd schedule cuts the image into one strip per thread, each recomputing the rows of its neighbours
-// it depends on; with 1 to 7 threads on a 211-row image (strips down to 30 rows, less than the 2r + 1 = 49
-// rows σ = 8 reads) every plane must still be the reference's to the bit.
+// it depends on, at every pyramid level; with 1 to 7 threads on a 211-row image (strips down to 30 rows,
+// less than the 2r + 1 = 49 rows σ = 8 reads at full resolution) every plane must still be the reference's
+// to the bit, with 0, 1 and 2 pyramid levels (σ 1.5 at level 0, 3 at level 1, 8 at level 2 and 1).
 TEST(Ridge, SimdStripsMatchTheReferenceAtEveryThreadCount) {
   if (!backend_status(HotPath::ridge, Backend::simd).usable) GTEST_SKIP() << "simd backend not usable here";
   Image<float> h(83, 211, 1, 0.2f);
@@ -137,17 +144,19 @@ TEST(Ridge, SimdStripsMatchTheReferenceAtEveryThreadCount) {
   harness::add_fold(h.view(), {70, 205, 0, 6, 0.04});  // across the last rows
   harness::add_noise(h.view(), 0.002, 9);
   for (int y = 60; y < 64; ++y) h.at(10, y) = std::numeric_limits<float>::quiet_NaN();
-  const ridge::Params params{{1.5f, 3.0f, 8.0f}};
-  ExecutionContext reference;
-  reference.backend = Backend::reference;
-  const Image<float> expected = ridge::filter(h.view(), params, reference);
-  for (int threads = 1; threads <= 7; ++threads) {
-    ExecutionContext ctx;
-    ctx.backend = Backend::simd;
-    ctx.threads = threads;
-    const Image<float> maps = ridge::filter(h.view(), params, ctx);
-    EXPECT_EQ(std::memcmp(maps.data(), expected.data(), sizeof(float) * 83 * 211 * ridge::plane_count), 0)
-        << threads << " threads";
+  for (int levels = 0; levels <= ridge::max_pyramid_levels; ++levels) {
+    const ridge::Params params{{1.5f, 3.0f, 8.0f}, levels};
+    ExecutionContext reference;
+    reference.backend = Backend::reference;
+    const Image<float> expected = ridge::filter(h.view(), params, reference);
+    for (int threads = 1; threads <= 7; ++threads) {
+      ExecutionContext ctx;
+      ctx.backend = Backend::simd;
+      ctx.threads = threads;
+      const Image<float> maps = ridge::filter(h.view(), params, ctx);
+      EXPECT_EQ(std::memcmp(maps.data(), expected.data(), sizeof(float) * 83 * 211 * ridge::plane_count), 0)
+          << threads << " threads, " << levels << " levels";
+    }
   }
 }
 

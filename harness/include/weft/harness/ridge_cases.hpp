@@ -14,11 +14,12 @@ struct HeightCase {
   Image<float> storage;  // may be wider than the view: the padding columns hold garbage to ignore
   ConstImageView<float> view;
   std::vector<float> sigmas;
+  int pyramid_levels = 0;
   std::string description;
 };
 
 // A random height map of about `size` (large sizes are scaled down so the reference stays quick) with 1 to
-// 4 random scales, drawn from `random`.
+// 4 random scales and 0 to ridge::max_pyramid_levels pyramid levels, drawn from `random`.
 HeightCase random_height_case(CaseRandom& random, CaseSize size);
 
 // A straight fold: height = amplitude·exp(−d²/(2·half_width²)) with d the signed distance (px) from the crest
