@@ -75,7 +75,7 @@ struct Params {
   // Scales in pixels (Gaussian σ), each in [0.5, 32]; a fold of half-width ≈ σ responds best at σ.
   std::vector<float> sigmas{2.0f, 3.0f, 4.0f, 6.0f};
   // Pyramid levels above full resolution that scales may run at (step P), 0 to max_pyramid_levels. 1 runs
-  // the default scales at half resolution, about 2.5 times faster; 0 (every scale at full resolution) until
+  // the default scales at half resolution, about 4 times faster; 0 (every scale at full resolution) until
   // the pile pick-up's accuracy floors are reconciled with it (README "Tolerances").
   int pyramid_levels = 0;
 };
