@@ -24,6 +24,13 @@ std::vector<RankedGrasp> reachable_only(const std::vector<RankedGrasp>& ranked, 
 
 }  // namespace
 
+ridge::CrestRefineParams crest_params(const PileGraspParams& params, float metres_per_pixel) {
+  ridge::CrestRefineParams crest = params.crest;
+  crest.fold_half_length_px = 0.5f * params.graspability.gripper.jaw_width_m / metres_per_pixel;
+  crest.straight_within_px = params.crest_straight_m / metres_per_pixel;
+  return crest;
+}
+
 PileGraspSelection select_pile_grasps(const DepthFrame& frame, ConstImageView<float> texture,
                                       const PileGraspParams& params, const ExecutionContext& ctx) {
   const OrganizedCloud cloud = to_cloud(frame);
@@ -32,13 +39,15 @@ PileGraspSelection select_pile_grasps(const DepthFrame& frame, ConstImageView<fl
   s.height = height_map(cloud, s.table);
   s.ridge_maps = ridge::filter(s.height.view(), params.ridge, ctx);
   s.ridges = ridge::suppress_non_maxima(s.ridge_maps.view(), params.min_ridge_response_m);
-  // The gripper closes on the fold's top (§III), where eq. (1) peaks off it on asymmetric folds (§VII-B).
+  // A pixel on the table spans (distance to the table) / fx metres: d is that distance (|n| = 1).
+  const float metres_per_pixel = static_cast<float>(s.table.d / frame.camera.fx);
+  // The gripper closes on the fold's top (§III), where eq. (1) peaks off it on asymmetric folds (§VII-B),
+  // aligned with the fold over its jaws' width (§III-B).
   s.points = ridge::refine_to_crest(s.height.view(), ridge::prune(s.ridge_maps.view(), s.ridges.view(), params.prune),
-                                    params.crest);
+                                    crest_params(params, metres_per_pixel));
 
   GraspabilityParams graspability = params.graspability;
-  // A pixel on the table spans (distance to the table) / fx metres: d is that distance (|n| = 1).
-  graspability.metres_per_pixel = static_cast<float>(s.table.d / frame.camera.fx);
+  graspability.metres_per_pixel = metres_per_pixel;
   const std::vector<GraspCandidate> candidates = rank_by_graspability(s.height.view(), s.points, graspability);
 
   if (texture.empty()) {

@@ -118,9 +118,31 @@ std::vector<float> smoothed(const std::vector<float>& p, float sigma_samples) {
   return out;
 }
 
-// The profile's interior maximum, in samples from the first one, refined by the parabola through it and
-// its neighbours; none when the maximum is at an end or next to a hole.
-std::optional<float> interior_maximum(const std::vector<float>& p) {
+// The middle of the profile's cap: the contiguous stretch around its highest sample `top` that lies within
+// `depth` of it, its ends interpolated linearly where the profile crosses that level; none when the stretch
+// reaches the window's end or a hole (the cap is not all inside the window).
+std::optional<float> cap_middle(const std::vector<float>& p, int top, float depth) {
+  const float level = p[static_cast<std::size_t>(top)] - depth;
+  const auto crossing = [&](int step) -> std::optional<float> {
+    for (int i = top; i + step >= 0 && i + step < static_cast<int>(p.size()); i += step) {
+      const float next = p[static_cast<std::size_t>(i + step)];
+      if (std::isnan(next)) return std::nullopt;
+      if (next < level) {
+        const float here = p[static_cast<std::size_t>(i)];
+        return static_cast<float>(i) + static_cast<float>(step) * (here - level) / (here - next);
+      }
+    }
+    return std::nullopt;
+  };
+  const std::optional<float> first = crossing(-1), last = crossing(1);
+  if (!first || !last) return std::nullopt;
+  return 0.5f * (*first + *last);
+}
+
+// The profile's crest, in samples from the first one: the middle of its top cap_depth deep (cap_middle), or
+// without one the highest sample refined by the parabola through it and its neighbours; none when the
+// highest sample is at an end or next to a hole (no interior maximum).
+std::optional<float> profile_crest(const std::vector<float>& p, float cap_depth) {
   int best = -1;
   for (int i = 0; i < static_cast<int>(p.size()); ++i) {
     const float v = p[static_cast<std::size_t>(i)];
@@ -130,6 +152,10 @@ std::optional<float> interior_maximum(const std::vector<float>& p) {
   const float a = p[static_cast<std::size_t>(best - 1)], b = p[static_cast<std::size_t>(best)],
               c = p[static_cast<std::size_t>(best + 1)];
   if (std::isnan(a) || std::isnan(c)) return std::nullopt;
+  if (cap_depth > 0) {
+    const std::optional<float> middle = cap_middle(p, best, cap_depth);
+    if (middle) return middle;
+  }
   const float curvature = a - 2 * b + c;  // ≤ 0 at a maximum; 0 on a plateau of three
   const float shift = curvature < 0 ? 0.5f * (a - c) / curvature : 0.0f;
   return static_cast<float>(best) + shift;
@@ -163,27 +189,84 @@ std::optional<float> crest_offset(ConstImageView<float> height, const Line& line
   const Cuts cuts = cut_at_cliffs(through, static_cast<std::size_t>(half), 2 * params.cliff);
   if (peaks_at_a_brink(smoothed(through, smoothing), cuts)) return std::nullopt;
   const std::vector<float> profile = profile_across(height, line, half, along_half, params);
-  const std::optional<float> top = interior_maximum(smoothed(profile, smoothing));
+  const std::optional<float> top = profile_crest(smoothed(profile, smoothing), params.cap_depth);
   if (!top) return std::nullopt;
   return (*top - static_cast<float>(half)) * params.step_px;
 }
 
-// The fold's direction through the crests found max(2, σ) px along the fold on either side of the refined
-// position (x, y); the normal keeps p's sign, and p's normal when either side has no interior maximum.
-void refine_direction(ConstImageView<float> height, const RidgePoint& p, float x, float y,
+// The crests along the fold: their offsets across it (px) at the positions t (px) along it, every
+// ≈ 1 px within ±half_length of the refined position (x, y), where the profile has an interior maximum
+// (the refined position itself is the crest at t = 0).
+struct Track {
+  std::vector<double> t, offset;
+  int missing = 0;  // positions without an interior maximum
+  bool both_sides = false;  // whether a crest was found on either side of t = 0
+};
+
+Track crest_track(ConstImageView<float> height, const RidgePoint& p, float x, float y, float half_length,
+                  const CrestRefineParams& params) {
+  Track track{{0.0}, {0.0}};
+  const int k_max = std::max(1, static_cast<int>(std::lround(half_length)));
+  bool before = false, after = false;
+  for (int k = -k_max; k <= k_max; ++k) {
+    if (k == 0) continue;
+    const float t = half_length * static_cast<float>(k) / static_cast<float>(k_max);
+    const Line l{x - t * p.normal_y, y + t * p.normal_x, p.normal_x, p.normal_y};  // the fold runs along (−ny, nx)
+    const std::optional<float> o = crest_offset(height, l, p.sigma, params);
+    if (!o) {
+      ++track.missing;
+      continue;
+    }
+    track.t.push_back(t);
+    track.offset.push_back(*o);
+    (k < 0 ? before : after) = true;
+  }
+  track.both_sides = before && after;
+  return track;
+}
+
+// The least-squares line offset = a + slope·t through the track, and the largest distance of a crest from it.
+struct TrackFit {
+  double slope = 0, worst_px = 0;
+};
+
+TrackFit fit_straight(const Track& track) {
+  const double n = static_cast<double>(track.t.size());
+  double st = 0, so = 0, stt = 0, sto = 0;
+  for (std::size_t i = 0; i < track.t.size(); ++i) {
+    st += track.t[i];
+    so += track.offset[i];
+    stt += track.t[i] * track.t[i];
+    sto += track.t[i] * track.offset[i];
+  }
+  TrackFit fit;
+  fit.slope = (n * sto - st * so) / (n * stt - st * st);
+  const double a = (so - fit.slope * st) / n;
+  for (std::size_t i = 0; i < track.t.size(); ++i) {
+    fit.worst_px = std::max(fit.worst_px, std::fabs(track.offset[i] - a - fit.slope * track.t[i]));
+  }
+  return fit;
+}
+
+// The fold's direction, fitted through the crest track; the normal keeps p's sign, and p's normal when a
+// side has no crest. With straight_within_px set, false (the point is dropped) where the track is broken
+// or bends: a jaw gripper closes along a straight crest over its whole width (seed 002 §III-B).
+bool refine_direction(ConstImageView<float> height, const RidgePoint& p, float x, float y,
                       const CrestRefineParams& params, RidgePoint& q) {
-  const float reach = std::max(2.0f, p.sigma);
-  const Line before{x + reach * p.normal_y, y - reach * p.normal_x, p.normal_x, p.normal_y};
-  const Line after{x - reach * p.normal_y, y + reach * p.normal_x, p.normal_x, p.normal_y};
-  const std::optional<float> a = crest_offset(height, before, p.sigma, params);
-  const std::optional<float> b = crest_offset(height, after, p.sigma, params);
-  if (!a || !b) return;
-  const float fold_x = (after.x + *b * p.normal_x) - (before.x + *a * p.normal_x);
-  const float fold_y = (after.y + *b * p.normal_y) - (before.y + *a * p.normal_y);
-  const float sign = fold_y * p.normal_x - fold_x * p.normal_y < 0 ? -1.0f : 1.0f;  // the fold runs along (−ny, nx)
+  const float half_length = params.fold_half_length_px > 0 ? params.fold_half_length_px : std::max(2.0f, p.sigma);
+  const Track track = crest_track(height, p, x, y, half_length, params);
+  const bool judged = params.straight_within_px > 0;
+  if (judged && track.missing > 0) return false;
+  if (!track.both_sides) return true;
+  const TrackFit fit = fit_straight(track);
+  if (judged && fit.worst_px > params.straight_within_px) return false;
+  // The fold runs along (−ny, nx) + slope·(nx, ny); the normal is that turned by −90°.
+  const float fold_x = static_cast<float>(-p.normal_y + fit.slope * p.normal_x);
+  const float fold_y = static_cast<float>(p.normal_x + fit.slope * p.normal_y);
   const float length = std::hypot(fold_x, fold_y);
-  q.normal_x = sign * fold_y / length;
-  q.normal_y = -sign * fold_x / length;
+  q.normal_x = fold_y / length;
+  q.normal_y = -fold_x / length;
+  return true;
 }
 
 }  // namespace
@@ -193,9 +276,11 @@ std::vector<RidgePoint> refine_to_crest(ConstImageView<float> height, const std:
   require(!height.empty() && height.planes == 1, ErrorCode::size_mismatch,
           "crest refinement needs a one-plane height map, not " + describe_size(height));
   require(params.half_window_sigmas > 0 && params.along_half_sigmas >= 0 && params.smoothing_px > 0 &&
-              params.step_px > 0 && params.cliff >= 0,
+              params.step_px > 0 && params.cliff >= 0 && params.cap_depth >= 0 && params.fold_half_length_px >= 0 &&
+              params.straight_within_px >= 0,
           ErrorCode::invalid_argument,
-          "crest refinement needs a positive window, smoothing and step, and a cliff height of 0 or more");
+          "crest refinement needs a positive window, smoothing and step, and a cliff height, cap depth, fold "
+          "length and straightness of 0 or more");
   std::vector<RidgePoint> refined;
   for (const RidgePoint& p : points) {
     require(p.sigma > 0, ErrorCode::invalid_argument,
@@ -209,7 +294,7 @@ std::vector<RidgePoint> refine_to_crest(ConstImageView<float> height, const std:
     q.y = static_cast<int>(std::lround(y));
     q.offset_x = x - static_cast<float>(q.x);
     q.offset_y = y - static_cast<float>(q.y);
-    refine_direction(height, p, x, y, params, q);
+    if (!refine_direction(height, p, x, y, params, q)) continue;
     refined.push_back(q);
   }
   return refined;

@@ -3,14 +3,29 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "mesh_crests.hpp"
 #include "weft/hw_emul/scene.hpp"
 
 namespace weft::testing_crests {
 
+// The probed points, and how many points the refinement would keep without its straightness check
+// (CrestRefineParams::straight_within_px), so that what that check drops is reported beside the accuracy.
+struct PileProbe {
+  ProbeCounts counts;
+  int unjudged = 0;
+};
+
 // Renders `scene` with its camera (the Kinect sensor model with `seed`, or the exact depth), runs
 // engine::select_pile_grasps (what `weft pickup` runs) on the frame and probes every pruned ridge point.
-ProbeCounts probe_pile(const hw_emul::Scene& scene, bool sensor_model, std::uint64_t seed);
+PileProbe probe_pile(const hw_emul::Scene& scene, bool sensor_model, std::uint64_t seed);
+
+// Prints the probe's figures and checks them against the floors of the pile-3 checks (just under what was
+// measured on pile-3 seeds 1–3 × {exact depth, Kinect seeds 1–2}: ridge_pile_seeds_test.cpp): at least
+// min_points points, 90 % of them on a mesh crest; of those 98 % within 3 px, 94 % within 1 px of the cap's
+// middle, 92 % within 1 px of the top's own stretch, 96 % within 10°; and the straightness check keeps
+// 55 % of the refined points.
+void expect_on_the_mesh_crests(const PileProbe& probe, const std::string& what, int min_points);
 
 }  // namespace weft::testing_crests

@@ -219,7 +219,10 @@ std::vector<CrestAccuracy> measure(const engine::PileGraspSelection& s, const Cr
     ++a[static_cast<std::size_t>(m.crest)].points;
     if (within(m)) ++a[static_cast<std::size_t>(m.crest)].points_within;
   }
-  for (const ridge::RidgePoint& p : ridge::refine_to_crest(s.height.view(), every_ridge_pixel(s), engine::PileGraspParams{}.crest)) {
+  // As select_pile_grasps refines its pruned points.
+  const ridge::CrestRefineParams crest =
+      engine::crest_params({}, static_cast<float>(s.table.d / view.camera.fx));
+  for (const ridge::RidgePoint& p : ridge::refine_to_crest(s.height.view(), every_ridge_pixel(s), crest)) {
     const CrestMatch m = testing_crests::match_to_crest(crests, position(p), {p.normal_x, p.normal_y}, capture);
     if (m.crest < 0) continue;
     CrestAccuracy& c = a[static_cast<std::size_t>(m.crest)];
@@ -256,7 +259,7 @@ TEST(RidgeOnRenderedCloth, FoldsSeenFromAboveLieWithin1PxAnd10DegOfTheCrest) {
       EXPECT_GE(a.coverage, 0.9) << what;
       EXPECT_GE(a.points, 1) << what;
       EXPECT_EQ(a.points_within, a.points) << what;
-      // Refined, every ridge pixel stays: measured within 0.31 px (exact) and 0.79 px (Kinect).
+      // Refined, every ridge pixel stays: measured within 0.19 px (exact) and 0.69 px (Kinect).
       EXPECT_EQ(a.refined, a.matched) << what;
       EXPECT_EQ(a.refined_within, a.refined) << what;
       // The check can fail: against the crest moved 2 px sideways almost nothing is within 1 px.
@@ -272,10 +275,10 @@ TEST(RidgeOnRenderedCloth, FoldsSeenFromAboveLieWithin1PxAnd10DegOfTheCrest) {
 // The robot loop's base camera looks down at 18° from 0.9 m: a fold off the image's middle has its flank
 // facing the camera spread over more pixels than the other, and eq. (1) — the smaller of the two flank
 // slopes σ either side — peaks off the crest towards the gentler flank (seed 002 §VII-B: "biased fold
-// locations when folds were asymmetric"). Refined onto the height maximum, the points are back on the crest:
-// measured, 59–63 of 61–63 ridge pixels per rod within 1 px and 10° (worst 1.28 px, Kinect), and every
-// pruned point. Checked: 90 % of the refined pixels (the Kinect's disparity steps flatten the top of the
-// rounded fold, so a few land just beyond 1 px), all pruned points.
+// locations when folds were asymmetric"). Refined onto the middle of the top, the points are back on the
+// crest: measured, every ridge pixel within 1 px and 10° (worst 0.97 px, Kinect; 59–63 of 61–63 with the
+// parabola through the maximum, worst 1.28 px), and every pruned point. Checked: 95 % of the refined pixels
+// and 1.2 px, all pruned points.
 TEST(RidgeOnRenderedCloth, TheTiltedBaseCameraBiasesOffAxisFoldsTowardsItselfUntilRefined) {
   const RodPile& pile = draped_rods();
   const testing_crests::View view = base_view(pile);
@@ -291,8 +294,8 @@ TEST(RidgeOnRenderedCloth, TheTiltedBaseCameraBiasesOffAxisFoldsTowardsItselfUnt
       EXPECT_GE(a[r].points, 1) << what;
       EXPECT_EQ(a[r].points_within, a[r].points) << what;
       EXPECT_GE(a[r].refined, 0.95 * a[r].matched) << what;
-      EXPECT_GE(a[r].refined_within, 0.9 * a[r].refined) << what;
-      EXPECT_LE(a[r].refined_worst_px, 1.5) << what;
+      EXPECT_GE(a[r].refined_within, 0.95 * a[r].refined) << what;
+      EXPECT_LE(a[r].refined_worst_px, 1.2) << what;
     }
     // Rod 1 runs along the tilt, so the view is level across it: its fold stays on the crest.
     EXPECT_GE(a[1].within, 0.6 * a[1].matched) << shot.name;
@@ -307,11 +310,11 @@ TEST(RidgeOnRenderedCloth, TheTiltedBaseCameraBiasesOffAxisFoldsTowardsItselfUnt
 // towards the gentler flank stays even from straight above. Measured (fixed seeds): worst 2.4 px from above
 // and 3.7 px from the base camera, 0–80 % of the ridge pixels within 1 px; 89–100 % within 10°, but where
 // the T-shirt's edge crosses the middle fold the crest kinks and a few pixels reach 16°. Checked: 4.5 px,
-// 85 % within 10°, none beyond 20°. Refined: rods 0 and 2 have 87–100 % of their ridge pixels within 1 px
-// and 10° (worst 1.51 px, Kinect) and all pruned points but one (3 of 4); rod 1, two garments deep, only 31–33 %
-// (worst 2.86 px): its crest is the T-shirt's kinked edge lying on the towel's fold, a top 2 cm wide whose
-// height maximum is not the mesh crest's middle. Checked: rods 0 and 2, 85 % and all pruned points but one;
-// rod 1, 25 % and 3.5 px.
+// 85 % within 10°, none beyond 20°. Refined: 92–100 % of the ridge pixels within 1 px and 10° (worst 1.24 px,
+// Kinect) and all pruned points but one (3 of 4, 4 of 5). Rod 1, two garments deep, has the T-shirt's kinked
+// edge lying on the towel's fold, a top 2 cm wide: 94–97 % now that the crest is the middle of the top's 2 mm
+// (crest_refinement.hpp), 31–33 % (worst 2.86 px) with the parabola through its height maximum. Checked:
+// 90 %, 1.5 px, all pruned points but one.
 TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5PxAndRefineOntoTheCrest) {
   const RodPile& pile = towel_over_rods();
   for (int v = -1; v < 3; ++v) {
@@ -329,13 +332,9 @@ TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5PxAndRefi
         EXPECT_LE(a[r].worst_deg, 20) << what;
         EXPECT_GE(a[r].points, 1) << what;
         EXPECT_GE(a[r].refined, 0.95 * a[r].matched) << what;
-        if (r == 1) {
-          EXPECT_GE(a[r].refined_within, 0.25 * a[r].refined) << what;
-          EXPECT_LE(a[r].refined_worst_px, 3.5) << what;
-        } else {
-          EXPECT_GE(a[r].refined_within, 0.85 * a[r].refined) << what;
-          EXPECT_GE(a[r].points_within, a[r].points - 1) << what;
-        }
+        EXPECT_GE(a[r].refined_within, 0.9 * a[r].refined) << what;
+        EXPECT_LE(a[r].refined_worst_px, 1.5) << what;
+        EXPECT_GE(a[r].points_within, a[r].points - 1) << what;
       }
     }
   }
@@ -346,27 +345,19 @@ TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5PxAndRefi
 // pruned ridge points that `weft pickup` ranks, each probed against the meshes' own crest across it
 // (mesh_crests.hpp: exact ray heights on the same smooth surface every 0.05 px along the point's normal, a
 // crest that falls 4 mm on both sides within 14 px). Crumpled cloth is far from the rods' clean folds and
-// the camera looks down at 16°. Measured (exact depth, Kinect seed 1): 60–64 points, 83–85 % on a mesh
-// crest; of those 98–100 % within 3 px, 77–88 % within 1 px of the cap's middle (the strict figure),
-// 89–94 % within 10°; within 1 px of the top's own stretch (the run within 0.25 mm of the top, below the
-// depth's whole millimetre: ProbeParams::top_depth_m) 94–98 %. Before the refinement cut each line along the
-// fold at its own cliffs (a layer's edge crossing the fold obliquely had passed for a fold top): 71–72
-// points, 69–77 % within 1 px, 85–87 % within 10°. Checked: 80 % on a crest, 95 % within 3 px, 75 % within
-// 1 px, 90 % within 1 px of the top's stretch, 85 % within 10°.
+// the camera looks down at 16°. Measured (exact depth, Kinect seeds 1–2): 47 points (64–66 before the
+// refinement's straightness check), 94–98 % on a mesh crest; of those 100 % within 3 px, 98–100 % within
+// 1 px of the cap's middle (the strict figure), 98–100 % within 10°, 93–98 % within 1 px of the top's own
+// stretch (the run within 0.25 mm of the top, below the depth's whole millimetre: ProbeParams::top_depth_m).
+// Before the crest became the middle of the top's 2 mm and the direction a straight fit over the jaw's
+// width (exact, Kinect 1–2): 60–64 points, 77–88 % within 1 px, 89–94 % within 10°. Checked: the floors of
+// expect_on_the_mesh_crests (pile_ridge_probe.hpp), at least 40 points.
 TEST(RidgeOnPile, PrunedPointsOfSmoothPile3LieOnTheMeshCrests) {
   hw_emul::Scene scene = hw_emul::make_named_scene("pile-3", 2);
   hw_emul::smooth_garments(scene);
-  for (const Shot& shot : both_shots) {
-    const testing_crests::ProbeCounts c = testing_crests::probe_pile(scene, shot.sensor_model, shot.seed);
-    std::printf("pile-3 seed 2, %s: %d pruned points, %d on a mesh crest; within 1 px %d (of the top's own stretch %d), "
-                "within 3 px %d, within 10 deg %d\n",
-                shot.name, c.points, c.on_crest, c.within_1px, c.within_1px_of_top, c.within_3px, c.within_10deg);
-    ASSERT_GE(c.points, 50) << shot.name;
-    EXPECT_GE(c.on_crest, 0.8 * c.points) << shot.name;
-    EXPECT_GE(c.within_3px, 0.95 * c.on_crest) << shot.name;
-    EXPECT_GE(c.within_1px, 0.75 * c.on_crest) << shot.name;
-    EXPECT_GE(c.within_1px_of_top, 0.9 * c.on_crest) << shot.name;
-    EXPECT_GE(c.within_10deg, 0.85 * c.on_crest) << shot.name;
+  for (const Shot& shot : three_shots) {
+    testing_crests::expect_on_the_mesh_crests(testing_crests::probe_pile(scene, shot.sensor_model, shot.seed),
+                                              std::string("pile-3 seed 2, ") + shot.name, 40);
   }
 }
 

@@ -33,6 +33,7 @@ weft_add_test(depth_renderer_test LABEL unit SOURCES depth_renderer_test.cpp LIB
 weft_add_test(cloth_test LABEL unit SOURCES cloth_test.cpp LIBRARIES weft_hw_emul)
 weft_add_test(ridge_test LABEL unit SOURCES ridge_test.cpp LIBRARIES weft_kernels weft_harness)
 weft_add_test(crest_cliff_test LABEL unit SOURCES crest_cliff_test.cpp LIBRARIES weft_kernels)
+weft_add_test(crest_top_test LABEL unit SOURCES crest_top_test.cpp LIBRARIES weft_kernels)
 weft_add_test(pile_pickup_test LABEL unit SOURCES pile_pickup_test.cpp LIBRARIES weft_engine weft_harness)
 weft_add_test(icp_test LABEL unit SOURCES icp_test.cpp LIBRARIES weft_engine weft_harness)
 weft_add_test(regrasp_test LABEL unit SOURCES regrasp_test.cpp LIBRARIES weft_engine weft_hw_emul)

@@ -27,7 +27,11 @@ struct PileGraspParams {
   ridge::PruneParams prune;
   // Pruned points move to the fold's top on the height map (metres). A step over 4 mm between profile samples
   // half a pixel (≈ 1 mm at 1 m) apart is steeper than 75°: a layer's edge over the one below, not a flank.
-  ridge::CrestRefineParams crest{.cliff = 0.004f};
+  // The top is the middle of its 2 mm cap (two of the depth's whole-millimetre steps), which the profile must
+  // span ±3σ to hold on broad tops. Its fold_half_length_px and straight_within_px are set by
+  // crest_params.
+  ridge::CrestRefineParams crest{.half_window_sigmas = 3.0f, .smoothing_px = 1.0f, .cliff = 0.004f, .cap_depth = 0.002f};
+  float crest_straight_m = 0.001f;  // over the jaw's width, the crest stays within this of a straight line
   GraspabilityParams graspability;      // its metres_per_pixel is replaced by the table's (distance / fx)
   TextureSegmentationParams texture;
   int region_border_px = 6;
@@ -47,6 +51,10 @@ struct PileGraspSelection {
   std::vector<RankedGrasp> grasps;         // reachable, in the order to try them
   int unreachable = 0;                     // ranked candidates outside the workspace box (or not reachable)
 };
+
+// The crest refinement's parameters for a height map whose pixels span metres_per_pixel on the table:
+// params.crest with the fold's half length and straightness in pixels (the jaws' half width, crest_straight_m).
+ridge::CrestRefineParams crest_params(const PileGraspParams& params, float metres_per_pixel);
 
 // The whole selection on one frame. `texture` is the image to segment (grey levels of the RGB image, same
 // size as the depth); when it is empty the height map is segmented instead (a depth-only sensor).

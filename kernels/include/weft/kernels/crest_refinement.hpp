@@ -5,7 +5,7 @@
 // flanks differ (an asymmetric fold, or a symmetric one seen by a tilted camera) it peaks off the crest
 // towards the gentler flank — the "biased fold locations when folds were asymmetric" of seed 002 §VII-B.
 // This step removes that bias after pruning: it walks across each point's fold on the height map itself and
-// moves the point to the height maximum there, and turns its normal to the crest's direction there. It
+// moves the point to the middle of the top there, and turns its normal to the crest's direction there. It
 // runs over the sparse pruned points (not a hot path) and reads only the height map and the points, so
 // every backend's points refine to the same bits.
 #pragma once
@@ -27,6 +27,11 @@ struct CrestRefineParams {
   float cliff = 0.0f;               // a larger height step between neighbouring samples is an occluding edge
                                     // (height units; 0: none, as for unitless synthetic heights);
                                     // engine::PileGraspParams sets it for metric height maps
+  float cap_depth = 0.0f;           // the crest is the middle of the profile's top this deep (height units; 0:
+                                    // the parabola through the maximum, as for unitless synthetic heights)
+  float fold_half_length_px = 0.0f; // the direction is fitted through crests ±this along the fold (0: max(2, σ))
+  float straight_within_px = 0.0f;  // a point whose crests there leave their fitted line by more, or miss, is
+                                    // dropped (0: never)
 };
 
 // For each point: the height profile along its normal n through its position (pixel + sub-pixel offset),
@@ -37,18 +42,25 @@ struct CrestRefineParams {
 // of a layer lying over what is below, whose samples beyond become holes), so that an edge crossing the
 // fold obliquely is not smeared into a flank. The profile is then smoothed across with a Gaussian over the
 // samples that are not holes, to keep the sensor's millimetre steps and noise from moving the maximum
-// over a rounded top. The point moves along n
-// to the profile's highest sample, refined by the parabola through it and its two neighbours, and takes
-// the nearest pixel plus the sub-pixel offset. Its normal is then refined the same way: the crests found
-// by two more profiles max(2, σ) px along the fold on either side give the fold's direction (kept as it was
-// when either has no interior maximum; the normal's sign is kept). Its response and σ are kept.
+// over a rounded top. The point moves along n to the crest: with cap_depth set, the middle of the
+// contiguous stretch around the profile's highest sample that lies within cap_depth of it (its ends
+// interpolated where the profile crosses that level) — on a broad top the highest sample of whole-millimetre
+// depth wanders by pixels while the stretch's middle does not; otherwise, or where that stretch reaches the
+// window's end or a hole, the parabola through the highest sample and its two neighbours. It takes the
+// nearest pixel plus the sub-pixel offset. Its normal is then refined from the crests found the same way on
+// the profiles every ≈ 1 px along the fold within ±fold_half_length_px (0: max(2, σ)): the least-squares
+// line through them and the point's own crest gives the fold's direction (kept as it was when no crest is
+// found on one side; the normal's sign is kept). With straight_within_px set, the point is dropped when one
+// of those profiles has no crest or a crest lies farther than that from the line: the fold is not one
+// straight crest over that length, and a jaw gripper that long cannot close along it (seed 002 §III-B).
+// Its response and σ are kept.
 // A point whose maximum is not interior — it lies at the window's first or last sample, or next to a hole
 // — is dropped, and so is one whose line through the point itself (not averaged along the fold, cut at
 // cliffs twice as high for the sensor's overshoots, smoothed alike) peaks at a cliff's brink: the height
 // keeps rising beyond the window (a slope or a wider fold's flank) or the top is a layer's edge, so there
 // is no fold top near it to close the gripper on. Order is kept. Throws weft::Error (invalid_argument) for
-// parameters that are not positive (cliff: negative) or a point with σ ≤ 0, (size_mismatch) for a height
-// map that is empty or has more than one plane.
+// parameters that are not positive (cliff, cap_depth, fold_half_length_px, straight_within_px: negative) or
+// a point with σ ≤ 0, (size_mismatch) for a height map that is empty or has more than one plane.
 std::vector<RidgePoint> refine_to_crest(ConstImageView<float> height, const std::vector<RidgePoint>& points,
                                         const CrestRefineParams& params = {});
 
