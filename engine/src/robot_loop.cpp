@@ -352,6 +352,10 @@ void LoopRun::spread() {
       event("spreading stopped after " + std::to_string(step) + " strokes, still deformed");
       return;
     }
+    if ((stroke->end - stroke->start).norm() < params_.min_stroke_m) {
+      event("spreading stopped: the stroke has no length, still deformed");
+      return;
+    }
     robot_stage("robot_spreading_step", [&] {
       robot_.spreading_step({stroke->start.x(), stroke->start.y(), 0}, {stroke->end.x(), stroke->end.y(), 0});
       ++result_.spreading_steps;

@@ -110,9 +110,10 @@ TEST(RobotCli, CompletesTheLoopChargesEachStageItsDurationsAndTraces) {
     for (const char* field : {"ph", "ts", "pid", "tid", "name"}) ASSERT_TRUE(e.contains(field)) << e.dump();
     ++names[e["name"].get<std::string>()];
   }
-  for (const char* stage : {"robot_grasp_from_pile", "robot_two_grasp_points", "robot_place_flat", "robot_spreading_step"}) {
+  for (const char* stage : {"robot_grasp_from_pile", "robot_two_grasp_points", "robot_place_flat"}) {
     EXPECT_GT(names[stage], 0) << stage;
   }
+  EXPECT_EQ(names["robot_spreading_step"] > 0, strokes > 0);  // none when the first stroke has no length
 }
 
 TEST(RobotCli, AFaultRunReportsItsRetries) {

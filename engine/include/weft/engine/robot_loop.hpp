@@ -33,6 +33,7 @@ struct RobotLoopParams {
   TableContourParams spreading_contour;  // C_g of the laid garment (seed 002 §V)
   SpreadingParams spreading;             // Algorithm 2
   int max_spreading_steps = 3;           // seed 002 §VII-B: "the spreading process is executed at most three times"
+  double min_stroke_m = 0.01;  // a shorter stroke sweeps nothing: eqs. (8)–(9) give none when v_m points at p_g
 };
 
 // What the loop knows about garments: the trained forest and its class names, "type/lowest point".
