@@ -44,7 +44,7 @@ PileGraspSelection select_pile_grasps(const DepthFrame& frame, ConstImageView<fl
   // The gripper closes on the fold's top (§III), where eq. (1) peaks off it on asymmetric folds (§VII-B),
   // aligned with the fold over its jaws' width (§III-B).
   s.points = ridge::refine_to_crest(s.height.view(), ridge::prune(s.ridge_maps.view(), s.ridges.view(), params.prune),
-                                    crest_params(params, metres_per_pixel));
+                                    crest_params(params, metres_per_pixel), ctx);
 
   GraspabilityParams graspability = params.graspability;
   graspability.metres_per_pixel = metres_per_pixel;

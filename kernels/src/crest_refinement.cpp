@@ -101,6 +101,11 @@ std::vector<float> profile_across(ConstImageView<float> height, const Line& l, i
 std::vector<float> smoothed(const std::vector<float>& p, float sigma_samples) {
   const int radius = static_cast<int>(std::ceil(3 * sigma_samples));
   const int n = static_cast<int>(p.size());
+  std::vector<double> weights(static_cast<std::size_t>(radius) + 1);  // by |k − i|, once per profile
+  for (int j = 0; j <= radius; ++j) {
+    const double d = static_cast<double>(j) / sigma_samples;
+    weights[static_cast<std::size_t>(j)] = std::exp(-0.5 * d * d);
+  }
   std::vector<float> out(p.size(), nan);
   for (int i = 0; i < n; ++i) {
     if (std::isnan(p[static_cast<std::size_t>(i)])) continue;
@@ -108,8 +113,7 @@ std::vector<float> smoothed(const std::vector<float>& p, float sigma_samples) {
     for (int k = std::max(0, i - radius); k <= std::min(n - 1, i + radius); ++k) {
       const float v = p[static_cast<std::size_t>(k)];
       if (std::isnan(v)) continue;
-      const double d = static_cast<double>(k - i) / sigma_samples;
-      const double w = std::exp(-0.5 * d * d);
+      const double w = weights[static_cast<std::size_t>(std::abs(k - i))];
       sum += w * v;
       weight += w;
     }
@@ -269,10 +273,26 @@ bool refine_direction(ConstImageView<float> height, const RidgePoint& p, float x
   return true;
 }
 
+// p moved onto its crest with its normal along the crest's direction; none where it is dropped.
+std::optional<RidgePoint> refined_point(ConstImageView<float> height, const RidgePoint& p,
+                                        const CrestRefineParams& params) {
+  const Line line{static_cast<float>(p.x) + p.offset_x, static_cast<float>(p.y) + p.offset_y, p.normal_x, p.normal_y};
+  const std::optional<float> across = crest_offset(height, line, p.sigma, params);
+  if (!across) return std::nullopt;
+  const float x = line.x + *across * line.nx, y = line.y + *across * line.ny;
+  RidgePoint q = p;
+  q.x = static_cast<int>(std::lround(x));
+  q.y = static_cast<int>(std::lround(y));
+  q.offset_x = x - static_cast<float>(q.x);
+  q.offset_y = y - static_cast<float>(q.y);
+  if (!refine_direction(height, p, x, y, params, q)) return std::nullopt;
+  return q;
+}
+
 }  // namespace
 
 std::vector<RidgePoint> refine_to_crest(ConstImageView<float> height, const std::vector<RidgePoint>& points,
-                                        const CrestRefineParams& params) {
+                                        const CrestRefineParams& params, const ExecutionContext& ctx) {
   require(!height.empty() && height.planes == 1, ErrorCode::size_mismatch,
           "crest refinement needs a one-plane height map, not " + describe_size(height));
   require(params.half_window_sigmas > 0 && params.along_half_sigmas >= 0 && params.smoothing_px > 0 &&
@@ -281,21 +301,19 @@ std::vector<RidgePoint> refine_to_crest(ConstImageView<float> height, const std:
           ErrorCode::invalid_argument,
           "crest refinement needs a positive window, smoothing and step, and a cliff height, cap depth, fold "
           "length and straightness of 0 or more");
-  std::vector<RidgePoint> refined;
   for (const RidgePoint& p : points) {
     require(p.sigma > 0, ErrorCode::invalid_argument,
             "ridge point (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") has no positive scale");
-    const Line line{static_cast<float>(p.x) + p.offset_x, static_cast<float>(p.y) + p.offset_y, p.normal_x, p.normal_y};
-    const std::optional<float> across = crest_offset(height, line, p.sigma, params);
-    if (!across) continue;
-    const float x = line.x + *across * line.nx, y = line.y + *across * line.ny;
-    RidgePoint q = p;
-    q.x = static_cast<int>(std::lround(x));
-    q.y = static_cast<int>(std::lround(y));
-    q.offset_x = x - static_cast<float>(q.x);
-    q.offset_y = y - static_cast<float>(q.y);
-    if (!refine_direction(height, p, x, y, params, q)) continue;
-    refined.push_back(q);
+  }
+  // Each point refines on its own, so the threads' share of them cannot change a bit of the result.
+  std::vector<std::optional<RidgePoint>> each(points.size());
+  const int count = static_cast<int>(points.size());
+  const int threads = std::max(1, std::min(resolved_threads(ctx), count));
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 4) if (threads > 1)
+  for (int i = 0; i < count; ++i) each[static_cast<std::size_t>(i)] = refined_point(height, points[static_cast<std::size_t>(i)], params);
+  std::vector<RidgePoint> refined;
+  for (const std::optional<RidgePoint>& q : each) {
+    if (q) refined.push_back(*q);
   }
   return refined;
 }

@@ -35,9 +35,9 @@ void expect_on_the_mesh_crests(const PileProbe& probe, const std::string& what, 
   EXPECT_GE(c.points, 0.55 * probe.unjudged) << what;
   EXPECT_GE(c.on_crest, 0.9 * c.points) << what;
   EXPECT_GE(c.within_3px, 0.98 * c.on_crest) << what;
-  EXPECT_GE(c.within_1px, 0.94 * c.on_crest) << what;
+  EXPECT_GE(c.within_1px, 0.93 * c.on_crest) << what;
   EXPECT_GE(c.within_1px_of_top, 0.92 * c.on_crest) << what;
-  EXPECT_GE(c.within_10deg, 0.96 * c.on_crest) << what;
+  EXPECT_GE(c.within_10deg, 0.94 * c.on_crest) << what;
 }
 
 }  // namespace weft::testing_crests

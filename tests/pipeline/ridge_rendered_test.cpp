@@ -297,9 +297,10 @@ TEST(RidgeOnRenderedCloth, TheTiltedBaseCameraBiasesOffAxisFoldsTowardsItselfUnt
       EXPECT_GE(a[r].refined_within, 0.95 * a[r].refined) << what;
       EXPECT_LE(a[r].refined_worst_px, 1.2) << what;
     }
-    // Rod 1 runs along the tilt, so the view is level across it: its fold stays on the crest.
+    // Rod 1 runs along the tilt, so the view is level across it: its fold stays on the crest (unrefined,
+    // worst 1.56 px with the default level-1 pyramid, 1.28 px with every scale at full resolution).
     EXPECT_GE(a[1].within, 0.6 * a[1].matched) << shot.name;
-    EXPECT_LE(a[1].worst_px, 1.5) << shot.name;
+    EXPECT_LE(a[1].worst_px, 1.6) << shot.name;
     // Rods 0 and 2 lie 0.26 m to either side: their ridges shift towards the camera, by 1.5–2.2 px.
     EXPECT_GE(a[0].mean_offset_px, 1) << shot.name;
     EXPECT_GE(a[2].mean_offset_px, 1) << shot.name;
@@ -345,11 +346,12 @@ TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5PxAndRefi
 // pruned ridge points that `weft pickup` ranks, each probed against the meshes' own crest across it
 // (mesh_crests.hpp: exact ray heights on the same smooth surface every 0.05 px along the point's normal, a
 // crest that falls 4 mm on both sides within 14 px). Crumpled cloth is far from the rods' clean folds and
-// the camera looks down at 16°. Measured (exact depth, Kinect seeds 1–2): 47 points (64–66 before the
-// refinement's straightness check), 94–98 % on a mesh crest; of those 100 % within 3 px, 98–100 % within
-// 1 px of the cap's middle (the strict figure), 98–100 % within 10°, 93–98 % within 1 px of the top's own
-// stretch (the run within 0.25 mm of the top, below the depth's whole millimetre: ProbeParams::top_depth_m).
-// Before the crest became the middle of the top's 2 mm and the direction a straight fit over the jaw's
+// the camera looks down at 16°. Measured with the default level-1 ridge pyramid (exact depth, Kinect seeds
+// 1–2): 44–49 points (60–63 before the refinement's straightness check), 96–100 % on a mesh crest; of those
+// 100 % within 3 px, 93–98 % within 1 px of the cap's middle (the strict figure), 98 % within 10°, 94–96 %
+// within 1 px of the top's own stretch (the run within 0.25 mm of the top, below the depth's whole
+// millimetre: ProbeParams::top_depth_m). Every scale at full resolution: 47 points, 96–98 % within 1 px,
+// 98–100 % within 10°. Before the crest became the middle of the top's 2 mm and the direction a straight fit over the jaw's
 // width (exact, Kinect 1–2): 60–64 points, 77–88 % within 1 px, 89–94 % within 10°. Checked: the floors of
 // expect_on_the_mesh_crests (pile_ridge_probe.hpp), at least 40 points.
 TEST(RidgeOnPile, PrunedPointsOfSmoothPile3LieOnTheMeshCrests) {

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "weft/core/error.hpp"
 #include "weft/kernels/crest_refinement.hpp"
@@ -89,6 +91,30 @@ TEST(CrestTop, APointIsKeptWhereTheCrestRunsStraightOverTheJawsWidthOnly) {
   unjudged.straight_within_px = 0;
   EXPECT_EQ(ridge::refine_to_crest(h.view(), {at_bend}, unjudged).size(), 1u);
   EXPECT_EQ(ridge::refine_to_crest(ending.view(), {straight}, unjudged).size(), 1u);
+}
+
+// Points on both parts of the bent fold, some kept and some dropped: one thread and seven give the same
+// points to the bit, in the same order.
+TEST(CrestTop, TheRefinedPointsDoNotDependOnTheThreadCount) {
+  const Image<float> h = bent_fold(50);
+  std::vector<ridge::RidgePoint> points;
+  for (int y = 4; y < 48; y += 2) points.push_back({50 + std::max(0, y - 30) + y % 3 - 1, y, 0.01f, 3.0f, 1.0f, 0.0f});
+  ExecutionContext one, seven;
+  one.threads = 1;
+  seven.threads = 7;
+  const std::vector<ridge::RidgePoint> serial = ridge::refine_to_crest(h.view(), points, jaw(0.002f), one);
+  const std::vector<ridge::RidgePoint> parallel = ridge::refine_to_crest(h.view(), points, jaw(0.002f), seven);
+  ASSERT_GT(serial.size(), 4u);
+  ASSERT_LT(serial.size(), points.size());  // the bend drops some
+  ASSERT_EQ(parallel.size(), serial.size());
+  for (std::size_t i = 0; i < serial.size(); ++i) {
+    EXPECT_EQ(parallel[i].x, serial[i].x) << i;
+    EXPECT_EQ(parallel[i].y, serial[i].y) << i;
+    EXPECT_EQ(std::memcmp(&parallel[i].offset_x, &serial[i].offset_x, sizeof(float)), 0) << i;
+    EXPECT_EQ(std::memcmp(&parallel[i].offset_y, &serial[i].offset_y, sizeof(float)), 0) << i;
+    EXPECT_EQ(std::memcmp(&parallel[i].normal_x, &serial[i].normal_x, sizeof(float)), 0) << i;
+    EXPECT_EQ(std::memcmp(&parallel[i].normal_y, &serial[i].normal_y, sizeof(float)), 0) << i;
+  }
 }
 
 TEST(CrestTop, NegativeCapFoldLengthOrStraightnessIsRejected) {

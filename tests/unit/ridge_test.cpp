@@ -160,6 +160,9 @@ TEST(Ridge, SimdStripsMatchTheReferenceAtEveryThreadCount) {
   }
 }
 
+// The default scales with no pyramid level: eq. (1) exactly as the paper states it.
+const ridge::Params full_resolution{ridge::Params{}.sigmas, 0};
+
 // A straight tent along y, crest at x = crest_x, its left flank falling `ratio` times faster than its right.
 Image<float> asymmetric_tent(double crest_x, double ratio, double right_slope) {
   Image<float> h(161, 61, 1, 0.0f);
@@ -176,12 +179,13 @@ Image<float> asymmetric_tent(double crest_x, double ratio, double right_slope) {
 // px): eq. (1) takes the smaller flank slope σ to either side, so its maximum moves off the crest towards the
 // gentler flank — the "biased fold locations when folds were asymmetric" of seed 002 §VII-B, and the bias
 // the rendered folds of tests/pipeline/ridge_rendered_test.cpp show. Measured: 0.3, 1.7 and 2.7 px for
-// ratios 1, 2 and 3 (the crest lies at x = 80.3).
+// ratios 1, 2 and 3 (the crest lies at x = 80.3), every scale at full resolution, where the bias is whole
+// (the default level-1 pyramid's smoother coarse response halves it at ratio 3: 1.7 px).
 TEST(SyntheticFold, AsymmetricFlanksBiasTheRidgeTowardsTheGentlerOne) {
   constexpr double crest_x = 80.3, right_slope = 0.004;
   for (const double ratio : {1.0, 2.0, 3.0}) {
     const Image<float> h = asymmetric_tent(crest_x, ratio, right_slope);
-    const Image<float> maps = ridge::filter(h.view());
+    const Image<float> maps = ridge::filter(h.view(), full_resolution);
     const Image<std::uint8_t> ridges = ridge::suppress_non_maxima(maps.view(), 0.002f);
     for (int y = 20; y < 41; ++y) {
       int found = 0;
@@ -199,7 +203,7 @@ TEST(SyntheticFold, AsymmetricFlanksBiasTheRidgeTowardsTheGentlerOne) {
 }
 
 // The same tents after crest refinement (seed 002 §III: the grasp is at the fold's top): the pruned points,
-// biased by 1.7 and 2.7 px above, move back towards the crest. Measured: 0.0, 0.88 and 1.34 px for ratios
+// biased by 1.7 and 2.7 px above at full resolution, move back towards the crest. Measured: 0.0, 0.88 and 1.34 px for ratios
 // 1, 2 and 3, normals within 1° of the fold's; what is left is the 2 px smoothing of the profile
 // (crest_refinement.hpp) acting on the tent's sharp kink, which a rounded fold top does not have. Checked:
 // within 1 px for ratios 1 and 2, and for ratio 3 within 1.5 px and under half the unrefined bias.
@@ -207,7 +211,7 @@ TEST(SyntheticFold, CrestRefinementMovesTheBiasedPointsBackOntoTheCrest) {
   constexpr double crest_x = 80.3;
   for (const double ratio : {1.0, 2.0, 3.0}) {
     const Image<float> h = asymmetric_tent(crest_x, ratio, 0.004);
-    const Image<float> maps = ridge::filter(h.view());
+    const Image<float> maps = ridge::filter(h.view(), full_resolution);
     const std::vector<ridge::RidgePoint> pruned =
         ridge::prune(maps.view(), ridge::suppress_non_maxima(maps.view(), 0.002f).view());
     const std::vector<ridge::RidgePoint> refined = ridge::refine_to_crest(h.view(), pruned);

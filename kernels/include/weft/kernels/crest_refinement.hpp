@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "weft/core/image.hpp"
+#include "weft/kernels/backend.hpp"
 #include "weft/kernels/ridge_points.hpp"
 
 namespace weft::ridge {
@@ -61,7 +62,8 @@ struct CrestRefineParams {
 // is no fold top near it to close the gripper on. Order is kept. Throws weft::Error (invalid_argument) for
 // parameters that are not positive (cliff, cap_depth, fold_half_length_px, straight_within_px: negative) or
 // a point with σ ≤ 0, (size_mismatch) for a height map that is empty or has more than one plane.
+// The points are shared among ctx's threads; the result does not depend on how many.
 std::vector<RidgePoint> refine_to_crest(ConstImageView<float> height, const std::vector<RidgePoint>& points,
-                                        const CrestRefineParams& params = {});
+                                        const CrestRefineParams& params = {}, const ExecutionContext& ctx = {});
 
 }  // namespace weft::ridge

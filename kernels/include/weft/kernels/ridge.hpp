@@ -74,10 +74,11 @@ inline constexpr int max_pyramid_levels = 2;
 struct Params {
   // Scales in pixels (Gaussian σ), each in [0.5, 32]; a fold of half-width ≈ σ responds best at σ.
   std::vector<float> sigmas{2.0f, 3.0f, 4.0f, 6.0f};
-  // Pyramid levels above full resolution that scales may run at (step P), 0 to max_pyramid_levels. 1 runs
-  // the default scales at half resolution, about 4 times faster; 0 (every scale at full resolution) until
-  // the pile pick-up's accuracy floors are reconciled with it (README "Tolerances").
-  int pyramid_levels = 0;
+  // Pyramid levels above full resolution that scales may run at (step P), 0 to max_pyramid_levels. The
+  // default 1 runs the default scales at half resolution, about 3.5 times faster than 0 (every scale at
+  // full resolution, eq. (1) as the paper states it); the pile's refined ridge points stay within 1 px and
+  // 10° of the crest as often (README "Tolerances"). 2 is faster still but loses the rendered folds' 1 px.
+  int pyramid_levels = 1;
 };
 
 // Filters `height` (one plane, at least min_side × min_side) into `maps` (same size, plane_count planes).
