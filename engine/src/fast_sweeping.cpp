@@ -3,6 +3,9 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <barrier>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -15,20 +18,21 @@
 namespace weft::engine {
 namespace {
 
-// Rows of a sweep's wavefront below which a second thread costs more (a fork and a barrier) than it saves.
-constexpr int min_rows_per_thread = 16;
-
-// The working state: closest points and squared distances, NaN / +inf where nothing has arrived yet.
+// The working state: closest points, and squared distances kept in distance_m until the last step takes
+// their roots (one plane less to allocate and fault in); NaN / +inf where nothing has arrived yet. The
+// planes are written once, with their initial values (no zeroing first).
 struct SweepState {
-  explicit SweepState(const GridSpec& grid)
-      : field(grid), squared(grid.point_count(), std::numeric_limits<float>::infinity()) {
+  explicit SweepState(const GridSpec& grid) : squared(field.distance_m) {
+    const std::size_t n = grid.point_count();
     const float nan = std::numeric_limits<float>::quiet_NaN();
-    std::fill(field.closest_x.begin(), field.closest_x.end(), nan);
-    std::fill(field.closest_y.begin(), field.closest_y.end(), nan);
-    std::fill(field.closest_z.begin(), field.closest_z.end(), nan);
+    field.grid = grid;
+    field.closest_x.assign(n, nan);
+    field.closest_y.assign(n, nan);
+    field.closest_z.assign(n, nan);
+    squared.assign(n, std::numeric_limits<float>::infinity());
   }
   DistanceField field;
-  std::vector<float> squared;
+  std::vector<float>& squared;
 };
 
 void offer(SweepState& s, std::size_t i, const Eigen::Vector3f& grid_point, const Eigen::Vector3f& q) {
@@ -83,80 +87,190 @@ void seed_slices(SweepState& s, const TriangleMesh& mesh, int band, int z_begin,
   }
 }
 
-void seed(SweepState& s, const TriangleMesh& mesh, int band, int threads) {
-  const int nz = s.field.grid.nz;
-  const int used = std::clamp(threads, 1, nz);
-  std::vector<std::thread> workers;
-  for (int w = 1; w < used; ++w) {
-    workers.emplace_back(seed_slices, std::ref(s), std::cref(mesh), band, nz * w / used, nz * (w + 1) / used);
-  }
-  seed_slices(s, mesh, band, 0, nz / used);
-  for (std::thread& worker : workers) worker.join();
+// One of the 2³ orderings of a sweep: the step (±1) along each axis.
+struct SweepOrder {
+  int step_x, step_y, step_z;
+};
+
+// Grid row (y, z): its planes from x = 0 and its grid points' y and z.
+struct Row {
+  float* sq;
+  float* cx;
+  float* cy;
+  float* cz;
+  float py, pz;
+};
+
+Row row_at(SweepState& s, int y, int z) {
+  const GridSpec& g = s.field.grid;
+  const std::size_t i = g.index(0, y, z);
+  return {s.squared.data() + i, s.field.closest_x.data() + i, s.field.closest_y.data() + i,
+          s.field.closest_z.data() + i, g.origin.y() + g.spacing_m * static_cast<float>(y),
+          g.origin.z() + g.spacing_m * static_cast<float>(z)};
 }
 
-// One row (y, z) of a Gauss-Seidel sweep in one of the 8 orderings (step ±1 per axis): each grid point
-// looks at its three upwind neighbours, which this sweep has already updated, and takes a closest point
-// nearer than its own. The neighbours in the rows upwind in y and z are offered first (independent of one
-// another along the row, so the compiler vectorizes them), then the one upwind in x, which is sequential.
-void sweep_row(SweepState& s, int y, int z, int step_x, int step_y, int step_z) {
-  const GridSpec& g = s.field.grid;
-  DistanceField& f = s.field;
-  const std::size_t row = g.index(0, y, z);
-  const float py = g.origin.y() + g.spacing_m * static_cast<float>(y);
-  const float pz = g.origin.z() + g.spacing_m * static_cast<float>(z);
-  float* const sq = s.squared.data() + row;
-  float* const cx = f.closest_x.data() + row;
-  float* const cy = f.closest_y.data() + row;
-  float* const cz = f.closest_z.data() + row;
-  const auto offer_row = [&](std::ptrdiff_t offset) {
-    const float* ox = cx - offset;
-    const float* oy = cy - offset;
-    const float* oz = cz - offset;
-    for (int x = 0; x < g.nx; ++x) {
-      const float px = g.origin.x() + g.spacing_m * static_cast<float>(x);
-      const float ex = px - ox[x], ey = py - oy[x], ez = pz - oz[x];
-      const float d2 = ex * ex + ey * ey + ez * ez;  // NaN (nothing arrived there yet) never wins
-      const bool nearer = d2 < sq[x];
-      sq[x] = nearer ? d2 : sq[x];
-      cx[x] = nearer ? ox[x] : cx[x];
-      cy[x] = nearer ? oy[x] : cy[x];
-      cz[x] = nearer ? oz[x] : cz[x];
-    }
-  };
-  const bool has_y = step_y > 0 ? y > 0 : y < g.ny - 1;
-  const bool has_z = step_z > 0 ? z > 0 : z < g.nz - 1;
-  if (has_y) offer_row(static_cast<std::ptrdiff_t>(step_y) * g.nx);
-  if (has_z) offer_row(static_cast<std::ptrdiff_t>(step_z) * g.nx * g.ny);
-  const int first = step_x > 0 ? 1 : g.nx - 2, end = step_x > 0 ? g.nx : -1;
-  for (int x = first; x != end; x += step_x) {
-    const int from = x - step_x;
-    if (std::isnan(cx[from])) continue;
+// Every grid point of row r takes the closest point of its neighbour `offset` grid points upwind when it
+// is nearer. The neighbours are independent of one another along the row, so the compiler vectorizes it.
+void offer_row(const GridSpec& g, const Row& r, std::ptrdiff_t offset) {
+  const float* ox = r.cx - offset;
+  const float* oy = r.cy - offset;
+  const float* oz = r.cz - offset;
+  for (int x = 0; x < g.nx; ++x) {
     const float px = g.origin.x() + g.spacing_m * static_cast<float>(x);
-    const float ex = px - cx[from], ey = py - cy[from], ez = pz - cz[from];
-    const float d2 = ex * ex + ey * ey + ez * ez;
-    if (!(d2 < sq[x])) continue;
-    sq[x] = d2;
-    cx[x] = cx[from], cy[x] = cy[from], cz[x] = cz[from];
+    const float ex = px - ox[x], ey = r.py - oy[x], ez = r.pz - oz[x];
+    const float d2 = ex * ex + ey * ey + ez * ez;  // NaN (nothing arrived there yet) never wins
+    const bool nearer = d2 < r.sq[x];
+    r.sq[x] = nearer ? d2 : r.sq[x];
+    r.cx[x] = nearer ? ox[x] : r.cx[x];
+    r.cy[x] = nearer ? oy[x] : r.cy[x];
+    r.cz[x] = nearer ? oz[x] : r.cz[x];
   }
 }
 
-// A sweep as wavefronts: row (y, z) needs only rows (y − step_y, z) and (y, z − step_z), so the rows of
-// one anti-diagonal (a fixed count of steps from the first row) are independent and shared among
-// threads, and every row sees exactly what it would in the sequential order.
-void sweep(SweepState& s, int step_x, int step_y, int step_z, int threads) {
-  const GridSpec& g = s.field.grid;
-  for (int wave = 0; wave < g.ny + g.nz - 1; ++wave) {
-    const int z_low = std::max(0, wave - (g.ny - 1)), z_high = std::min(g.nz - 1, wave);
-    const int rows = z_high - z_low + 1;
-    const int used = std::clamp(rows / min_rows_per_thread, 1, threads);
-#pragma omp parallel for num_threads(used) if (used > 1) schedule(static)
-    for (int k = 0; k < rows; ++k) {
-      const int steps_z = z_low + k, steps_y = wave - steps_z;
-      const int z = step_z > 0 ? steps_z : g.nz - 1 - steps_z;
-      const int y = step_y > 0 ? steps_y : g.ny - 1 - steps_y;
-      sweep_row(s, y, z, step_x, step_y, step_z);
+// Both upwind neighbours at once (y's, then z's, as two offer_row passes would), reading and writing the
+// row once.
+void offer_two_rows(const GridSpec& g, const Row& r, std::ptrdiff_t first, std::ptrdiff_t second) {
+  for (int x = 0; x < g.nx; ++x) {
+    const float px = g.origin.x() + g.spacing_m * static_cast<float>(x);
+    float sq = r.sq[x], cx = r.cx[x], cy = r.cy[x], cz = r.cz[x];
+    for (const std::ptrdiff_t offset : {first, second}) {
+      const float ox = r.cx[x - offset], oy = r.cy[x - offset], oz = r.cz[x - offset];
+      const float ex = px - ox, ey = r.py - oy, ez = r.pz - oz;
+      const float d2 = ex * ex + ey * ey + ez * ez;
+      const bool nearer = d2 < sq;
+      sq = nearer ? d2 : sq;
+      cx = nearer ? ox : cx;
+      cy = nearer ? oy : cy;
+      cz = nearer ? oz : cz;
+    }
+    r.sq[x] = sq, r.cx[x] = cx, r.cy[x] = cy, r.cz[x] = cz;
+  }
+}
+
+// The neighbours of row (y, z) upwind in y and z, which this sweep has already updated.
+void offer_upwind_rows(const GridSpec& g, const Row& r, int y, int z, const SweepOrder& o) {
+  const bool has_y = o.step_y > 0 ? y > 0 : y < g.ny - 1;
+  const bool has_z = o.step_z > 0 ? z > 0 : z < g.nz - 1;
+  const std::ptrdiff_t offset_y = static_cast<std::ptrdiff_t>(o.step_y) * g.nx;
+  const std::ptrdiff_t offset_z = static_cast<std::ptrdiff_t>(o.step_z) * g.nx * g.ny;
+  if (has_y && has_z) {
+    offer_two_rows(g, r, offset_y, offset_z);
+  } else if (has_y) {
+    offer_row(g, r, offset_y);
+  } else if (has_z) {
+    offer_row(g, r, offset_z);
+  }
+}
+
+// The neighbour upwind in x, for `lanes` rows at once: along a row this is a chain (each grid point may
+// pass on what it just took), bound by the latency of a distance and a compare, so independent rows'
+// chains are interleaved to fill the pipeline. The closest point carried along stays in registers; a NaN
+// carry (nothing arrived yet) never wins, so the grid point's own passes on.
+template <int lanes>
+void carry_along_x(const GridSpec& g, const std::array<Row, lanes>& rows, int step_x) {
+  const int start = step_x > 0 ? 0 : g.nx - 1, end = step_x > 0 ? g.nx : -1;
+  std::array<float, lanes> carry_x, carry_y, carry_z;
+  for (int l = 0; l < lanes; ++l) {
+    carry_x[l] = rows[l].cx[start], carry_y[l] = rows[l].cy[start], carry_z[l] = rows[l].cz[start];
+  }
+  for (int x = start + step_x; x != end; x += step_x) {
+    const float px = g.origin.x() + g.spacing_m * static_cast<float>(x);
+    for (int l = 0; l < lanes; ++l) {
+      const Row& r = rows[l];
+      const float ex = px - carry_x[l], ey = r.py - carry_y[l], ez = r.pz - carry_z[l];
+      const float d2 = ex * ex + ey * ey + ez * ez;
+      const bool nearer = d2 < r.sq[x];
+      r.sq[x] = nearer ? d2 : r.sq[x];
+      carry_x[l] = nearer ? carry_x[l] : r.cx[x];
+      carry_y[l] = nearer ? carry_y[l] : r.cy[x];
+      carry_z[l] = nearer ? carry_z[l] : r.cz[x];
+      r.cx[x] = carry_x[l], r.cy[x] = carry_y[l], r.cz[x] = carry_z[l];
     }
   }
+}
+
+// Rows of `slices_per_group` consecutive slices (in sweep order) are swept together, slice g of the group
+// lagging g rows behind its first, so that each row's upwind rows in y and z are done before it.
+constexpr int slices_per_group = 4;
+// Spins on a neighbour's progress before yielding the core (the cores may be shared).
+constexpr int spins_before_yield = 64;
+
+// What the workers share: the state, the order, and how far each group of slices has got. Progress
+// counts steps of all sweeps so far (a sweep has ny + slices_per_group − 1 steps), so it never resets.
+struct Schedule {
+  SweepState& state;
+  std::vector<std::atomic<int>> progress;
+  int groups;
+  int steps;
+};
+
+void wait_for(const std::atomic<int>& progress, int needed) {
+  for (int spins = 0; progress.load(std::memory_order_acquire) < needed; ++spins) {
+    if (spins >= spins_before_yield) std::this_thread::yield();
+  }
+}
+
+// Sweep `number` (counting from 0 over all rounds) in order o, for group j. Rows that fall outside the
+// grid (before a slice's first row, after its last, or past the last slice) point at the worker's
+// scratch rows: NaN closest points, +inf distances, so they change nothing.
+void sweep_group(Schedule& sc, const SweepOrder& o, int number, int j, std::array<Row, slices_per_group>& scratch) {
+  const GridSpec& g = sc.state.field.grid;
+  const int base = number * (sc.steps + 1);
+  for (int k = 0; k < sc.steps; ++k) {
+    if (j > 0 && k < g.ny) wait_for(sc.progress[j - 1], base + k + slices_per_group);
+    std::array<Row, slices_per_group> rows = scratch;
+    for (int l = 0; l < slices_per_group; ++l) {
+      const int slice = j * slices_per_group + l, row = k - l;
+      if (slice >= g.nz || row < 0 || row >= g.ny) continue;
+      const int z = o.step_z > 0 ? slice : g.nz - 1 - slice;
+      const int y = o.step_y > 0 ? row : g.ny - 1 - row;
+      rows[l] = row_at(sc.state, y, z);
+      offer_upwind_rows(g, rows[l], y, z, o);
+    }
+    carry_along_x<slices_per_group>(g, rows, o.step_x);
+    sc.progress[j].store(base + k + 1, std::memory_order_release);
+  }
+}
+
+// Per-worker rows outside the grid for sweep_group's idle lanes.
+struct ScratchRows {
+  explicit ScratchRows(int nx)
+      : squared(static_cast<std::size_t>(nx) * slices_per_group, std::numeric_limits<float>::infinity()),
+        closest(3 * squared.size(), std::numeric_limits<float>::quiet_NaN()) {
+    for (int l = 0; l < slices_per_group; ++l) {
+      float* c = closest.data() + static_cast<std::size_t>(3 * l) * nx;
+      rows[l] = {squared.data() + static_cast<std::size_t>(l) * nx, c, c + nx, c + 2 * nx, 0, 0};
+    }
+  }
+  std::vector<float> squared, closest;
+  std::array<Row, slices_per_group> rows;
+};
+
+// One worker of `workers`: its share of the seeds (a z-range), then groups j ≡ worker (mod workers) of
+// every sweep, then the distances of its z-range. Each row sees exactly what it would in the sequential
+// order (its upwind rows finished, nothing downwind started), so the result does not depend on `workers`.
+void work(Schedule& sc, const TriangleMesh& mesh, const FastSweepingOptions& options, int worker, int workers,
+          std::barrier<>& sync) {
+  SweepState& s = sc.state;
+  const GridSpec& g = s.field.grid;
+  seed_slices(s, mesh, options.seed_band_cells, g.nz * worker / workers, g.nz * (worker + 1) / workers);
+  sync.arrive_and_wait();
+  ScratchRows scratch(g.nx);
+  int number = 0;
+  for (int round = 0; round < options.sweep_rounds; ++round) {
+    for (int sz : {1, -1}) {
+      for (int sy : {1, -1}) {
+        for (int sx : {1, -1}) {
+          for (int j = worker; j < sc.groups; j += workers) sweep_group(sc, {sx, sy, sz}, number, j, scratch.rows);
+          ++number;
+          sync.arrive_and_wait();
+        }
+      }
+    }
+  }
+  const std::size_t slice = static_cast<std::size_t>(g.nx) * g.ny;
+  const std::size_t first = slice * (g.nz * worker / workers), last = slice * (g.nz * (worker + 1) / workers);
+  for (std::size_t i = first; i < last; ++i) s.squared[i] = std::sqrt(s.squared[i]);
 }
 
 }  // namespace
@@ -170,16 +284,16 @@ DistanceField fast_sweeping_field(const TriangleMesh& target, const GridSpec& gr
   SweepState s(grid);
   validate(s.field, "fast-sweeping grid");
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const int threads = options.threads > 0 ? options.threads : static_cast<int>(cores);
-  seed(s, target, options.seed_band_cells, threads);
-  for (int round = 0; round < options.sweep_rounds; ++round) {
-    for (int sz : {1, -1}) {
-      for (int sy : {1, -1}) {
-        for (int sx : {1, -1}) sweep(s, sx, sy, sz, threads);
-      }
-    }
+  const int groups = (grid.nz + slices_per_group - 1) / slices_per_group;
+  const int workers = std::clamp(options.threads > 0 ? options.threads : static_cast<int>(cores), 1, groups);
+  Schedule schedule{s, std::vector<std::atomic<int>>(groups), groups, grid.ny + slices_per_group - 1};
+  std::barrier<> sync(workers);
+  std::vector<std::thread> threads;
+  for (int w = 1; w < workers; ++w) {
+    threads.emplace_back(work, std::ref(schedule), std::cref(target), std::cref(options), w, workers, std::ref(sync));
   }
-  for (std::size_t i = 0; i < s.squared.size(); ++i) s.field.distance_m[i] = std::sqrt(s.squared[i]);
+  work(schedule, target, options, 0, workers, sync);
+  for (std::thread& t : threads) t.join();
   return std::move(s.field);
 }
 
