@@ -7,6 +7,7 @@
 #include <atomic>
 #include <barrier>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <thread>
@@ -15,21 +16,38 @@
 #include "weft/core/closest_point_triangle.hpp"
 #include "weft/core/error.hpp"
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 namespace weft::engine {
 namespace {
 
+// A plane of n copies of `value`. Its pages are asked to be huge ones before they are first touched: the
+// planes are 4 × 4 bytes per grid point (32 MB at 128³), and faulting them in 4 KB pages cost about a
+// quarter of the whole field's time (perf, threads:1).
+void fill_plane(std::vector<float>& plane, std::size_t n, float value) {
+  plane.reserve(n);
+#ifdef __linux__
+  constexpr std::uintptr_t page = 4096;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(plane.data()) + page - 1) & ~(page - 1);
+  const auto end = reinterpret_cast<std::uintptr_t>(plane.data() + n) & ~(page - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // a hint; may fail
+#endif
+  plane.assign(n, value);
+}
+
 // The working state: closest points, and squared distances kept in distance_m until the last step takes
-// their roots (one plane less to allocate and fault in); NaN / +inf where nothing has arrived yet. The
-// planes are written once, with their initial values (no zeroing first).
+// their roots (one plane less to allocate and fault in); NaN / +inf where nothing has arrived yet.
 struct SweepState {
   explicit SweepState(const GridSpec& grid) : squared(field.distance_m) {
     const std::size_t n = grid.point_count();
     const float nan = std::numeric_limits<float>::quiet_NaN();
     field.grid = grid;
-    field.closest_x.assign(n, nan);
-    field.closest_y.assign(n, nan);
-    field.closest_z.assign(n, nan);
-    squared.assign(n, std::numeric_limits<float>::infinity());
+    fill_plane(field.closest_x, n, nan);
+    fill_plane(field.closest_y, n, nan);
+    fill_plane(field.closest_z, n, nan);
+    fill_plane(squared, n, std::numeric_limits<float>::infinity());
   }
   DistanceField field;
   std::vector<float>& squared;
