@@ -24,7 +24,9 @@ TEST(RidgeOnPile, PrunedPointsOfSmoothPile3SeedsOneAndThreeLieOnTheMeshCrests) {
     hw_emul::smooth_garments(scene);
     for (const std::uint64_t noise_seed : {0, 1, 2}) {  // 0: the exact depth
       const std::string what = "pile-3 seed " + std::to_string(seed) + ", noise seed " + std::to_string(noise_seed);
-      testing_crests::expect_on_the_mesh_crests(testing_crests::probe_pile(scene, noise_seed > 0, noise_seed), what, 12);
+      // A shot with too few points fails fatally inside the check; the other shots would say nothing more.
+      ASSERT_NO_FATAL_FAILURE(
+          testing_crests::expect_on_the_mesh_crests(testing_crests::probe_pile(scene, noise_seed > 0, noise_seed), what, 12));
     }
   }
 }
