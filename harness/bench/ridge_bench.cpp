@@ -115,6 +115,10 @@ void register_ridge_benchmarks() {
   const int all_cores = resolved_threads(ExecutionContext{});
   benchmark::RegisterBenchmark(name("reference", "scales:4", 1).c_str(), weft_backend, Backend::reference, &height, 0, 1)
       ->Unit(benchmark::kMillisecond)->UseRealTime();
+  // The default (ridge::Params::pyramid_levels = 1) needs its own reference row for its × reference ratio.
+  benchmark::RegisterBenchmark(name("reference", "scales:4/levels:1", 1).c_str(), weft_backend, Backend::reference,
+                               &height, 1, 1)
+      ->Unit(benchmark::kMillisecond)->UseRealTime();
   for (int threads : {1, 2}) {
     benchmark::RegisterBenchmark(name("simd", "scales:4", threads).c_str(), weft_backend, Backend::simd, &height, 0,
                                  threads)
