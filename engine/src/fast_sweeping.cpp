@@ -5,13 +5,14 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <barrier>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <thread>
 #include <utility>
+
+#include <omp.h>
 
 #include "weft/core/closest_point_triangle.hpp"
 #include "weft/core/error.hpp"
@@ -267,12 +268,11 @@ struct ScratchRows {
 // One worker of `workers`: its share of the seeds (a z-range), then groups j ≡ worker (mod workers) of
 // every sweep, then the distances of its z-range. Each row sees exactly what it would in the sequential
 // order (its upwind rows finished, nothing downwind started), so the result does not depend on `workers`.
-void work(Schedule& sc, const TriangleMesh& mesh, const FastSweepingOptions& options, int worker, int workers,
-          std::barrier<>& sync) {
+void work(Schedule& sc, const TriangleMesh& mesh, const FastSweepingOptions& options, int worker, int workers) {
   SweepState& s = sc.state;
   const GridSpec& g = s.field.grid;
   seed_slices(s, mesh, options.seed_band_cells, g.nz * worker / workers, g.nz * (worker + 1) / workers);
-  sync.arrive_and_wait();
+#pragma omp barrier
   ScratchRows scratch(g.nx);
   int number = 0;
   for (int round = 0; round < options.sweep_rounds; ++round) {
@@ -281,7 +281,7 @@ void work(Schedule& sc, const TriangleMesh& mesh, const FastSweepingOptions& opt
         for (int sx : {1, -1}) {
           for (int j = worker; j < sc.groups; j += workers) sweep_group(sc, {sx, sy, sz}, number, j, scratch.rows);
           ++number;
-          sync.arrive_and_wait();
+#pragma omp barrier
         }
       }
     }
@@ -305,13 +305,9 @@ DistanceField fast_sweeping_field(const TriangleMesh& target, const GridSpec& gr
   const int groups = (grid.nz + slices_per_group - 1) / slices_per_group;
   const int workers = std::clamp(options.threads > 0 ? options.threads : static_cast<int>(cores), 1, groups);
   Schedule schedule{s, std::vector<std::atomic<int>>(groups), groups, grid.ny + slices_per_group - 1};
-  std::barrier<> sync(workers);
-  std::vector<std::thread> threads;
-  for (int w = 1; w < workers; ++w) {
-    threads.emplace_back(work, std::ref(schedule), std::cref(target), std::cref(options), w, workers, std::ref(sync));
-  }
-  work(schedule, target, options, 0, workers, sync);
-  for (std::thread& t : threads) t.join();
+  // The team's real size decides the shares: groups wait on one another, so every share must have a thread.
+#pragma omp parallel num_threads(workers)
+  work(schedule, target, options, omp_get_thread_num(), omp_get_num_threads());
   return std::move(s.field);
 }
 
