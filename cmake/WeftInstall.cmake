@@ -12,7 +12,7 @@ install(TARGETS ${WEFT_EXPORTED_TARGETS} EXPORT weftTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-foreach(include_dir kernels/core/include kernels/io/include kernels/include reference/include engine/include)
+foreach(include_dir core/include io/include kernels/include reference/include engine/include)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${include_dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 if(WEFT_BUILD_HARNESS)

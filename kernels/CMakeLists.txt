@@ -1,21 +1,4 @@
-# kernels/: core types (weft_core), file I/O (weft_io) and the dispatched hot paths (weft_kernels).
-add_library(weft_core
-  core/src/arf_forest.cpp
-  core/src/camera.cpp
-  core/src/error.cpp
-  core/src/gaussian_kernel.cpp
-  core/src/orientation_bins.cpp
-  core/src/mesh.cpp
-  core/src/distance_field.cpp
-  core/src/closest_point_triangle.cpp
-  core/src/point_cloud.cpp
-  core/src/trace.cpp)
-add_library(weft::core ALIAS weft_core)
-target_include_directories(weft_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(weft_core PUBLIC Eigen3::Eigen)
-weft_set_warnings(weft_core)
-add_subdirectory(io)
+# kernels/: the dispatched hot paths (weft_kernels): API, dispatch and registry, simd/ and opencl/.
 
 add_library(weft_kernels
   src/backend.cpp
@@ -29,7 +12,6 @@ add_library(weft_kernels
   src/zhang_suen.cpp
   src/ridge.cpp
   src/ridge_points.cpp
-  src/crest_refinement.cpp
   src/normal_edges.cpp
   src/icp.cpp
   src/arf.cpp
@@ -63,7 +45,6 @@ weft_add_simd_kernels(weft_kernels integral)
 weft_add_simd_kernels(weft_kernels normals)
 # FINDDD's votes are defined by separate IEEE multiplies and adds (orientation_bins.hpp): no FMA contraction.
 weft_add_simd_kernels(weft_kernels finddd COMPILE_OPTIONS -ffp-contract=off -fno-math-errno)
-set_property(SOURCE core/src/orientation_bins.cpp APPEND PROPERTY COMPILE_OPTIONS -ffp-contract=off)
 weft_add_simd_kernels(weft_kernels zhang_suen)
 # The ridge filter, like FINDDD, is defined by separate IEEE multiplies and adds (ridge.hpp).
 weft_add_simd_kernels(weft_kernels ridge COMPILE_OPTIONS -ffp-contract=off -fno-math-errno)

@@ -21,3 +21,13 @@ add_subdirectory(crosscheck)
 add_subdirectory(peer)
 add_subdirectory(pipeline)
 add_subdirectory(install)
+
+# The layering and engine-group include rules (tests/layering/include_rules.cmake says which).
+add_test(NAME include_rules
+  COMMAND ${CMAKE_COMMAND} -DWEFT_SOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/include_rules.cmake)
+set_tests_properties(include_rules PROPERTIES LABELS unit)
+# ... and the rule can fail: a fixture tree whose pick-up source includes the folding group.
+add_test(NAME include_rules_reject_a_sibling_group
+  COMMAND ${CMAKE_COMMAND} -DWEFT_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/layering/sibling_fixture
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/include_rules.cmake)
+set_tests_properties(include_rules_reject_a_sibling_group PROPERTIES LABELS unit WILL_FAIL TRUE)

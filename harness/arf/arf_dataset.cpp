@@ -1,13 +1,13 @@
 // Procedural hanging garments for ARF training and evaluation (see arf_dataset.hpp).
-#include "weft/harness/arf_dataset.hpp"
+#include "weft/harness/arf/arf_dataset.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "weft/engine/mean_curvature.hpp"
-#include "weft/harness/random_cases.hpp"
+#include "weft/engine/recognition/mean_curvature.hpp"
+#include "weft/harness/check/random_cases.hpp"
 
 namespace weft::harness {
 namespace {

@@ -1,5 +1,5 @@
 // Table I of seed 002 on weft's data: train ARF and a plain forest, infer on held-out garments, score.
-#include "weft/harness/arf_evaluation.hpp"
+#include "weft/harness/arf/arf_evaluation.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <memory>
 #include <sstream>
 
-#include "weft/engine/arf_inference.hpp"
-#include "weft/harness/progress.hpp"
+#include "weft/engine/recognition/arf_inference.hpp"
+#include "weft/harness/common/progress.hpp"
 
 namespace weft::harness {
 namespace {

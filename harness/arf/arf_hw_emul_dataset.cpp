@@ -1,5 +1,5 @@
 // ARF data from hw_emul's hanging garments (see arf_hw_emul_dataset.hpp).
-#include "weft/harness/arf_hw_emul_dataset.hpp"
+#include "weft/harness/arf/arf_hw_emul_dataset.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -10,8 +10,8 @@
 #include <thread>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/mean_curvature.hpp"
-#include "weft/harness/random_cases.hpp"
+#include "weft/engine/recognition/mean_curvature.hpp"
+#include "weft/harness/check/random_cases.hpp"
 #include "weft/hw_emul/cloth_scenarios.hpp"
 #include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/garment.hpp"

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "weft/harness/arf_cases.hpp"
-#include "weft/harness/arf_rtrees.hpp"
-#include "weft/harness/bench.hpp"
+#include "weft/harness/check/arf_cases.hpp"
+#include "weft/harness/bench/arf_rtrees.hpp"
+#include "weft/harness/bench/bench.hpp"
 #include "weft/kernels/arf.hpp"
 #include "weft/kernels/registry.hpp"
 

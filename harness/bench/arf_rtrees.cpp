@@ -1,5 +1,5 @@
 // OpenCV RTrees as ARF's peer: features from a test pool, and the conversion into weft's flat layout.
-#include "weft/harness/arf_rtrees.hpp"
+#include "weft/harness/bench/arf_rtrees.hpp"
 
 #include <cmath>
 #include <deque>

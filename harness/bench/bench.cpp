@@ -1,5 +1,5 @@
 // Running the suites: weft's options become Google Benchmark flags, and the machine goes into the context.
-#include "weft/harness/bench.hpp"
+#include "weft/harness/bench/bench.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "progress_reporter.hpp"
-#include "weft/harness/cpu_affinity.hpp"
+#include "weft/harness/bench/cpu_affinity.hpp"
 #include "weft/kernels/registry.hpp"
 
 namespace weft::harness {

@@ -1,5 +1,5 @@
 // Benchmark JSON → medians → speed-up ratios. Only real time is used: it is what a robot waits for.
-#include "weft/harness/bench_results.hpp"
+#include "weft/harness/bench/bench_results.hpp"
 
 #include <algorithm>
 #include <cstdio>

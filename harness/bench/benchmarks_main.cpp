@@ -1,7 +1,7 @@
 // weft_benchmarks: every suite behind Google Benchmark's own command line, for users of its tools.
 #include <benchmark/benchmark.h>
 
-#include "weft/harness/bench.hpp"
+#include "weft/harness/bench/bench.hpp"
 
 int main(int argc, char** argv) {
   weft::harness::register_benchmarks();

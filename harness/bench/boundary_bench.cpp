@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
-#include "weft/engine/boundary_component.hpp"
-#include "weft/harness/bench.hpp"
+#include "weft/engine/boundary/boundary_component.hpp"
+#include "weft/harness/bench/bench.hpp"
 #include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/named_scenes.hpp"
 

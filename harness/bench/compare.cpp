@@ -1,5 +1,5 @@
 // Matching two benchmark runs by name and judging each change (compare.hpp).
-#include "weft/harness/compare.hpp"
+#include "weft/harness/bench/compare.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "weft/core/error.hpp"
-#include "weft/harness/mann_whitney.hpp"
+#include "weft/harness/bench/mann_whitney.hpp"
 
 namespace weft::harness {
 namespace {

@@ -1,5 +1,5 @@
 // CPU lists and sched_setaffinity (cpu_affinity.hpp).
-#include "weft/harness/cpu_affinity.hpp"
+#include "weft/harness/bench/cpu_affinity.hpp"
 
 #include <sched.h>
 #include <unistd.h>

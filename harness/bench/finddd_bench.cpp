@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "weft/harness/bench.hpp"
-#include "weft/harness/finddd_frame.hpp"
+#include "weft/harness/bench/bench.hpp"
+#include "weft/harness/common/finddd_frame.hpp"
 #include "weft/kernels/finddd.hpp"
 #include "weft/kernels/registry.hpp"
 

@@ -13,8 +13,8 @@
 #include <limits>
 #include <string>
 
-#include "weft/harness/bench.hpp"
-#include "weft/harness/finddd_frame.hpp"
+#include "weft/harness/bench/bench.hpp"
+#include "weft/harness/common/finddd_frame.hpp"
 #include "weft/kernels/normals.hpp"
 
 namespace weft::harness {

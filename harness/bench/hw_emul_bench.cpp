@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "weft/harness/bench.hpp"
+#include "weft/harness/bench/bench.hpp"
 #include "weft/hw_emul/cloth_scenarios.hpp"
 #include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/kinematic_arm.hpp"

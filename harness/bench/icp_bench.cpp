@@ -8,11 +8,11 @@
 #include <numbers>
 #include <string>
 
-#include "weft/engine/exact_closest_points.hpp"
-#include "weft/engine/fast_sweeping.hpp"
-#include "weft/engine/rigid_icp.hpp"
-#include "weft/harness/bench.hpp"
-#include "weft/harness/icp_workload.hpp"
+#include "weft/engine/registration/exact_closest_points.hpp"
+#include "weft/engine/registration/fast_sweeping.hpp"
+#include "weft/engine/registration/rigid_icp.hpp"
+#include "weft/harness/bench/bench.hpp"
+#include "weft/harness/bench/icp_workload.hpp"
 #include "weft/kernels/registry.hpp"
 
 namespace weft::harness {

@@ -1,5 +1,5 @@
 // The shared ICP workload and PCL's ICP as weft's peer.
-#include "weft/harness/icp_workload.hpp"
+#include "weft/harness/bench/icp_workload.hpp"
 
 // GCC 12 reports -Warray-bounds inside PCL's SVD estimation, whose SSE loads read a 16-byte vector from
 // an Eigen::Vector3f it padded itself; silenced for PCL's headers only.
@@ -10,7 +10,7 @@
 #include <pcl/registration/icp.h>
 #pragma GCC diagnostic pop
 
-#include "weft/harness/icp_cases.hpp"
+#include "weft/harness/check/icp_cases.hpp"
 
 namespace weft::harness {
 namespace {

@@ -1,5 +1,5 @@
 // Instruction counts with callgrind, one child process per benchmark (instructions.hpp).
-#include "weft/harness/instructions.hpp"
+#include "weft/harness/bench/instructions.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,9 +15,9 @@
 
 #include "weft/core/error.hpp"
 #include "weft/core/trace.hpp"
-#include "weft/harness/bench.hpp"
-#include "weft/harness/bench_results.hpp"
-#include "weft/harness/progress.hpp"
+#include "weft/harness/bench/bench.hpp"
+#include "weft/harness/bench/bench_results.hpp"
+#include "weft/harness/common/progress.hpp"
 
 namespace weft::harness {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "weft/harness/bench.hpp"
-#include "weft/harness/random_cases.hpp"
+#include "weft/harness/bench/bench.hpp"
+#include "weft/harness/check/random_cases.hpp"
 #include "weft/kernels/integral.hpp"
 #include "weft/kernels/registry.hpp"
 

@@ -1,5 +1,5 @@
 // Mann-Whitney U with mid-ranks for ties and the normal approximation (see mann_whitney.hpp).
-#include "weft/harness/mann_whitney.hpp"
+#include "weft/harness/bench/mann_whitney.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "weft/harness/bench.hpp"
-#include "weft/harness/depth_input.hpp"
-#include "weft/harness/random_cases.hpp"
+#include "weft/harness/bench/bench.hpp"
+#include "weft/harness/common/depth_input.hpp"
+#include "weft/harness/check/random_cases.hpp"
 #include "weft/kernels/normal_edges.hpp"
 #include "weft/kernels/registry.hpp"
 

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <string>
 
-#include "weft/harness/bench.hpp"
-#include "weft/harness/depth_input.hpp"
+#include "weft/harness/bench/bench.hpp"
+#include "weft/harness/common/depth_input.hpp"
 #include "weft/io/pcd_io.hpp"
 #include "weft/io/pcl_convert.hpp"
 #include "weft/kernels/normals.hpp"

@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "weft/engine/pile_pickup.hpp"
-#include "weft/harness/bench.hpp"
-#include "weft/harness/depth_input.hpp"
+#include "weft/engine/pickup/pile_pickup.hpp"
+#include "weft/harness/bench/bench.hpp"
+#include "weft/harness/common/depth_input.hpp"
 #include "weft/kernels/registry.hpp"
 
 namespace weft::harness {

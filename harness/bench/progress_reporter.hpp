@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "weft/harness/progress.hpp"
+#include "weft/harness/common/progress.hpp"
 
 namespace weft::harness {
 

@@ -12,8 +12,8 @@
 #include <opencv2/ximgproc.hpp>
 #include <string>
 
-#include "weft/harness/bench.hpp"
-#include "weft/harness/depth_input.hpp"
+#include "weft/harness/bench/bench.hpp"
+#include "weft/harness/common/depth_input.hpp"
 #include "weft/kernels/registry.hpp"
 #include "weft/kernels/ridge.hpp"
 

@@ -1,5 +1,5 @@
 // Random forests and depth views for the ARF cross-check, tests and benchmarks (see arf_cases.hpp).
-#include "weft/harness/arf_cases.hpp"
+#include "weft/harness/check/arf_cases.hpp"
 
 #include <algorithm>
 #include <cmath>

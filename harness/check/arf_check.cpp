@@ -9,9 +9,9 @@
 
 #include "check_support.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/arf_cases.hpp"
-#include "weft/harness/check.hpp"
-#include "weft/harness/random_cases.hpp"
+#include "weft/harness/check/arf_cases.hpp"
+#include "weft/harness/check/check.hpp"
+#include "weft/harness/check/random_cases.hpp"
 #include "weft/kernels/arf.hpp"
 
 namespace weft::harness {

@@ -1,5 +1,5 @@
 // Routes `weft check HOTPATH` to the hot path's own checker; an unusable backend is reported as skipped.
-#include "weft/harness/check.hpp"
+#include "weft/harness/check/check.hpp"
 
 #include "weft/core/error.hpp"
 #include "weft/kernels/registry.hpp"

@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "weft/core/error.hpp"
-#include "weft/harness/check.hpp"
+#include "weft/harness/check/check.hpp"
 #include "weft/kernels/backend.hpp"
 
 namespace weft::harness {

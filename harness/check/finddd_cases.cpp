@@ -1,5 +1,5 @@
 // Synthetic normal fields for FINDDD: analytic surfaces, random orientations, NaN holes and odd sizes.
-#include "weft/harness/finddd_cases.hpp"
+#include "weft/harness/check/finddd_cases.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,8 +10,8 @@
 
 #include "check_support.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/check.hpp"
-#include "weft/harness/finddd_cases.hpp"
+#include "weft/harness/check/check.hpp"
+#include "weft/harness/check/finddd_cases.hpp"
 #include "weft/kernels/finddd.hpp"
 
 namespace weft::harness {

@@ -1,12 +1,12 @@
 // Procedural ICP targets and random correspondence cases.
-#include "weft/harness/icp_cases.hpp"
+#include "weft/harness/check/icp_cases.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include "weft/engine/fast_sweeping.hpp"
+#include "weft/engine/registration/fast_sweeping.hpp"
 
 namespace weft::harness {
 namespace {

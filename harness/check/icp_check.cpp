@@ -7,8 +7,8 @@
 
 #include "check_support.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/check.hpp"
-#include "weft/harness/icp_cases.hpp"
+#include "weft/harness/check/check.hpp"
+#include "weft/harness/check/icp_cases.hpp"
 #include "weft/kernels/icp.hpp"
 
 namespace weft::harness {

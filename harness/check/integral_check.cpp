@@ -11,8 +11,8 @@
 
 #include "check_support.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/check.hpp"
-#include "weft/harness/random_cases.hpp"
+#include "weft/harness/check/check.hpp"
+#include "weft/harness/check/random_cases.hpp"
 #include "weft/kernels/integral.hpp"
 
 namespace weft::harness {

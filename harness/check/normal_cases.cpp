@@ -1,5 +1,5 @@
 // Synthetic clouds for the normals checks: pinhole views of smooth, wrinkled and stepped surfaces.
-#include "weft/harness/normal_cases.hpp"
+#include "weft/harness/check/normal_cases.hpp"
 
 #include <algorithm>
 #include <array>

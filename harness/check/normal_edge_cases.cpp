@@ -1,6 +1,6 @@
 // Depth sequences for the normal-based edge checks. A surface is drawn once, then every frame adds its own
 // noise, so the temporal mean has something to smooth; holes and extreme values are per frame too.
-#include "weft/harness/normal_edge_cases.hpp"
+#include "weft/harness/check/normal_edge_cases.hpp"
 
 #include <cmath>
 #include <limits>

@@ -6,9 +6,9 @@
 
 #include "check_support.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/check.hpp"
-#include "weft/harness/normal_edge_cases.hpp"
-#include "weft/harness/random_cases.hpp"
+#include "weft/harness/check/check.hpp"
+#include "weft/harness/check/normal_edge_cases.hpp"
+#include "weft/harness/check/random_cases.hpp"
 #include "weft/kernels/normal_edges.hpp"
 
 namespace weft::harness {

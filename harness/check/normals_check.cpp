@@ -24,8 +24,8 @@
 
 #include "check_support.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/check.hpp"
-#include "weft/harness/normal_cases.hpp"
+#include "weft/harness/check/check.hpp"
+#include "weft/harness/check/normal_cases.hpp"
 #include "weft/kernels/normals.hpp"
 #include "weft/reference/normals.hpp"
 

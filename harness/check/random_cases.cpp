@@ -1,5 +1,5 @@
 // Case sizes shared by every hot path's checker.
-#include "weft/harness/random_cases.hpp"
+#include "weft/harness/check/random_cases.hpp"
 
 #include <array>
 

@@ -1,5 +1,5 @@
 // Random height maps for the ridge cross-check and synthetic folds for tests (see ridge_cases.hpp).
-#include "weft/harness/ridge_cases.hpp"
+#include "weft/harness/check/ridge_cases.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -8,8 +8,8 @@
 
 #include "check_support.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/check.hpp"
-#include "weft/harness/ridge_cases.hpp"
+#include "weft/harness/check/check.hpp"
+#include "weft/harness/check/ridge_cases.hpp"
 #include "weft/kernels/ridge.hpp"
 #include "weft/kernels/ridge_points.hpp"
 

@@ -1,5 +1,5 @@
 // Random binary images for the Zhang-Suen cross-check and tests (see zhang_suen_cases.hpp).
-#include "weft/harness/zhang_suen_cases.hpp"
+#include "weft/harness/check/zhang_suen_cases.hpp"
 
 #include <algorithm>
 #include <cmath>

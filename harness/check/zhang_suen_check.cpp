@@ -8,9 +8,9 @@
 
 #include "check_support.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/check.hpp"
-#include "weft/harness/random_cases.hpp"
-#include "weft/harness/zhang_suen_cases.hpp"
+#include "weft/harness/check/check.hpp"
+#include "weft/harness/check/random_cases.hpp"
+#include "weft/harness/check/zhang_suen_cases.hpp"
 #include "weft/kernels/zhang_suen.hpp"
 
 namespace weft::harness {

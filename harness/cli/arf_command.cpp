@@ -11,7 +11,7 @@
 
 #include "commands.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/arf_evaluation.hpp"
+#include "weft/harness/arf/arf_evaluation.hpp"
 
 namespace weft::cli {
 namespace {

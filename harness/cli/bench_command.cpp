@@ -9,10 +9,10 @@
 #include "commands.hpp"
 #include "trace_option.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/cpu_affinity.hpp"
-#include "weft/harness/instructions.hpp"
-#include "weft/harness/bench.hpp"
-#include "weft/harness/bench_results.hpp"
+#include "weft/harness/bench/cpu_affinity.hpp"
+#include "weft/harness/bench/instructions.hpp"
+#include "weft/harness/bench/bench.hpp"
+#include "weft/harness/bench/bench_results.hpp"
 #include "weft/kernels/backend.hpp"
 
 namespace weft::cli {

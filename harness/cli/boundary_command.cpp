@@ -15,8 +15,8 @@
 
 #include "commands.hpp"
 #include "weft/core/error.hpp"
-#include "weft/engine/boundary_component.hpp"
-#include "weft/engine/boundary_grasp.hpp"
+#include "weft/engine/boundary/boundary_component.hpp"
+#include "weft/engine/boundary/boundary_grasp.hpp"
 #include "weft/io/image_io.hpp"
 
 namespace weft::cli {

@@ -8,7 +8,7 @@
 
 #include "commands.hpp"
 #include "trace_option.hpp"
-#include "weft/harness/check.hpp"
+#include "weft/harness/check/check.hpp"
 
 namespace weft::cli {
 namespace {

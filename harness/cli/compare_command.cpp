@@ -6,8 +6,8 @@
 #include "commands.hpp"
 #include "trace_option.hpp"
 #include "weft/core/trace.hpp"
-#include "weft/harness/bench_results.hpp"
-#include "weft/harness/compare.hpp"
+#include "weft/harness/bench/bench_results.hpp"
+#include "weft/harness/bench/compare.hpp"
 
 namespace weft::cli {
 namespace {

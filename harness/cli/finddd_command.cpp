@@ -8,8 +8,8 @@
 #include <string>
 
 #include "commands.hpp"
-#include "weft/engine/descriptor_clusters.hpp"
-#include "weft/harness/finddd_frame.hpp"
+#include "weft/engine/recognition/descriptor_clusters.hpp"
+#include "weft/harness/common/finddd_frame.hpp"
 #include "weft/io/image_io.hpp"
 #include "weft/kernels/finddd.hpp"
 

@@ -9,7 +9,7 @@
 #include "commands.hpp"
 #include "trace_option.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/perception_loop.hpp"
+#include "weft/harness/loop/perception_loop.hpp"
 
 namespace weft::cli {
 namespace {

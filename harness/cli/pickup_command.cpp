@@ -7,7 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "weft/harness/pickup_overlay.hpp"
+#include "weft/harness/common/pickup_overlay.hpp"
 #include "weft/io/image_io.hpp"
 
 namespace weft::cli {

@@ -7,8 +7,8 @@
 #include "commands.hpp"
 #include "trace_option.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/bandwidth.hpp"
-#include "weft/harness/profile.hpp"
+#include "weft/harness/profile/bandwidth.hpp"
+#include "weft/harness/profile/profile.hpp"
 
 namespace weft::cli {
 namespace {

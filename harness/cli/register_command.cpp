@@ -11,7 +11,7 @@
 #include "commands.hpp"
 #include "read_surface.hpp"
 #include "weft/core/error.hpp"
-#include "weft/engine/registration.hpp"
+#include "weft/engine/registration/registration.hpp"
 #include "weft/io/mesh_io.hpp"
 
 namespace weft::cli {

@@ -13,10 +13,10 @@
 #include "commands.hpp"
 #include "read_surface.hpp"
 #include "weft/core/error.hpp"
-#include "weft/engine/ir_scan_refinement.hpp"
-#include "weft/engine/registration.hpp"
-#include "weft/engine/regrasp_objective.hpp"
-#include "weft/engine/regrasp_point.hpp"
+#include "weft/engine/regrasp/ir_scan_refinement.hpp"
+#include "weft/engine/registration/registration.hpp"
+#include "weft/engine/regrasp/regrasp_objective.hpp"
+#include "weft/engine/regrasp/regrasp_point.hpp"
 
 namespace weft::cli {
 namespace {

@@ -9,7 +9,7 @@
 #include "commands.hpp"
 #include "trace_option.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/robot_run.hpp"
+#include "weft/harness/robot/robot_run.hpp"
 
 namespace weft::cli {
 namespace {

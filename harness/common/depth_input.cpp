@@ -1,12 +1,12 @@
 // Loading, generating and resampling depth frames (depth_input.hpp).
-#include "weft/harness/depth_input.hpp"
+#include "weft/harness/common/depth_input.hpp"
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
 #include "weft/core/error.hpp"
-#include "weft/harness/random_cases.hpp"
+#include "weft/harness/check/random_cases.hpp"
 #include "weft/io/image_io.hpp"
 
 namespace weft::harness {

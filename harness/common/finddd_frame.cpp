@@ -1,7 +1,7 @@
 // Loading the Table 2 frame and its normals (finddd_frame.hpp).
-#include "weft/harness/finddd_frame.hpp"
+#include "weft/harness/common/finddd_frame.hpp"
 
-#include "weft/harness/depth_input.hpp"
+#include "weft/harness/common/depth_input.hpp"
 #include "weft/kernels/normals.hpp"
 
 namespace weft::harness {

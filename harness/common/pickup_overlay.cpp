@@ -1,5 +1,5 @@
 // Drawing the pick-up selection (see pickup_overlay.hpp) with OpenCV.
-#include "weft/harness/pickup_overlay.hpp"
+#include "weft/harness/common/pickup_overlay.hpp"
 
 #include <algorithm>
 #include <cmath>

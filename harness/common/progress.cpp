@@ -1,5 +1,5 @@
 // One self-overwriting stderr line per long run (progress.hpp).
-#include "weft/harness/progress.hpp"
+#include "weft/harness/common/progress.hpp"
 
 #include <unistd.h>
 

@@ -1,5 +1,5 @@
 // Reading the latency-budget file (latency_budgets.hpp).
-#include "weft/harness/latency_budgets.hpp"
+#include "weft/harness/loop/latency_budgets.hpp"
 
 #include <nlohmann/json.hpp>
 

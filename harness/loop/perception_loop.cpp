@@ -1,5 +1,5 @@
 // Running the stages over a scene's frames and reporting them against their budgets (perception_loop.hpp).
-#include "weft/harness/perception_loop.hpp"
+#include "weft/harness/loop/perception_loop.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -8,9 +8,9 @@
 
 #include "weft/core/error.hpp"
 #include "weft/core/trace.hpp"
-#include "weft/harness/depth_input.hpp"
-#include "weft/harness/profile.hpp"
-#include "weft/harness/progress.hpp"
+#include "weft/harness/common/depth_input.hpp"
+#include "weft/harness/profile/profile.hpp"
+#include "weft/harness/common/progress.hpp"
 #include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/named_scenes.hpp"
 

@@ -3,13 +3,13 @@
 #include <cmath>
 #include <limits>
 
-#include "weft/engine/arf_inference.hpp"
-#include "weft/engine/boundary_component.hpp"
-#include "weft/engine/mean_curvature.hpp"
-#include "weft/harness/arf_dataset.hpp"
-#include "weft/harness/depth_input.hpp"
-#include "weft/engine/pile_pickup.hpp"
-#include "weft/harness/perception_loop.hpp"
+#include "weft/engine/recognition/arf_inference.hpp"
+#include "weft/engine/boundary/boundary_component.hpp"
+#include "weft/engine/recognition/mean_curvature.hpp"
+#include "weft/harness/arf/arf_dataset.hpp"
+#include "weft/harness/common/depth_input.hpp"
+#include "weft/engine/pickup/pile_pickup.hpp"
+#include "weft/harness/loop/perception_loop.hpp"
 #include "weft/kernels/finddd.hpp"
 #include "weft/kernels/integral.hpp"
 #include "weft/kernels/normals.hpp"

@@ -4,10 +4,10 @@
 #include <limits>
 #include <memory>
 
-#include "weft/engine/mean_curvature.hpp"
-#include "weft/harness/arf_cases.hpp"
-#include "weft/harness/depth_input.hpp"
-#include "weft/harness/profile.hpp"
+#include "weft/engine/recognition/mean_curvature.hpp"
+#include "weft/harness/check/arf_cases.hpp"
+#include "weft/harness/common/depth_input.hpp"
+#include "weft/harness/profile/profile.hpp"
 #include "weft/kernels/arf.hpp"
 
 namespace weft::harness {

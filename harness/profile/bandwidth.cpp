@@ -1,5 +1,5 @@
 // STREAM-like copy and triad over arrays larger than the caches (bandwidth.hpp).
-#include "weft/harness/bandwidth.hpp"
+#include "weft/harness/profile/bandwidth.hpp"
 
 #include <unistd.h>
 

@@ -1,6 +1,6 @@
 #include "frame_cloud.hpp"
 
-#include "weft/engine/depth_frame.hpp"
+#include "weft/engine/perception/depth_frame.hpp"
 
 namespace weft::harness {
 

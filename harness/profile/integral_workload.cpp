@@ -2,8 +2,8 @@
 // (seed 000 §5: integral images make every box sum of the normal estimate four lookups).
 #include <memory>
 
-#include "weft/harness/depth_input.hpp"
-#include "weft/harness/profile.hpp"
+#include "weft/harness/common/depth_input.hpp"
+#include "weft/harness/profile/profile.hpp"
 #include "weft/kernels/integral.hpp"
 
 namespace weft::harness {

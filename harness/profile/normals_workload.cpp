@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "frame_cloud.hpp"
-#include "weft/harness/profile.hpp"
+#include "weft/harness/profile/profile.hpp"
 #include "weft/kernels/normals.hpp"
 
 namespace weft::harness {

@@ -1,5 +1,5 @@
 // The steady profiling loop and its report (profile.hpp).
-#include "weft/harness/profile.hpp"
+#include "weft/harness/profile/profile.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,8 +9,8 @@
 
 #include "weft/core/error.hpp"
 #include "weft/core/trace.hpp"
-#include "weft/harness/depth_input.hpp"
-#include "weft/harness/progress.hpp"
+#include "weft/harness/common/depth_input.hpp"
+#include "weft/harness/common/progress.hpp"
 #include "weft/kernels/registry.hpp"
 
 namespace weft::harness {

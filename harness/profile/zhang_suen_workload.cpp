@@ -3,7 +3,7 @@
 #include <memory>
 #include <opencv2/imgproc.hpp>
 
-#include "weft/harness/profile.hpp"
+#include "weft/harness/profile/profile.hpp"
 #include "weft/kernels/zhang_suen.hpp"
 
 namespace weft::harness {

@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "weft/core/error.hpp"
-#include "weft/harness/compare.hpp"
-#include "weft/harness/gnuplot.hpp"
+#include "weft/harness/bench/compare.hpp"
+#include "weft/harness/report/gnuplot.hpp"
 
 namespace weft::harness {
 namespace {

@@ -1,5 +1,5 @@
 // Runs gnuplot on a script written beside the chart (gnuplot.hpp).
-#include "weft/harness/gnuplot.hpp"
+#include "weft/harness/report/gnuplot.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>

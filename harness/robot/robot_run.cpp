@@ -1,6 +1,6 @@
 // Building the emulated workcell and the forest, running the engine's robot loop, and reporting it
 // (robot_run.hpp).
-#include "weft/harness/robot_run.hpp"
+#include "weft/harness/robot/robot_run.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -8,10 +8,10 @@
 #include <set>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/robot_loop.hpp"
-#include "weft/harness/arf_dataset.hpp"
-#include "weft/harness/profile.hpp"
-#include "weft/harness/spread_templates.hpp"
+#include "weft/engine/tasks/robot_loop.hpp"
+#include "weft/harness/arf/arf_dataset.hpp"
+#include "weft/harness/profile/profile.hpp"
+#include "weft/harness/robot/spread_templates.hpp"
 #include "weft/hw_emul/cloth_scenarios.hpp"
 #include "weft/hw_emul/workcell.hpp"
 

@@ -1,5 +1,5 @@
 // Templates from flat procedural garments (spread_templates.hpp).
-#include "weft/harness/spread_templates.hpp"
+#include "weft/harness/robot/spread_templates.hpp"
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>

@@ -8,7 +8,7 @@
 #include <string>
 #include <tuple>
 
-#include "weft/harness/check.hpp"
+#include "weft/harness/check/check.hpp"
 #include "weft/kernels/registry.hpp"
 
 namespace weft {

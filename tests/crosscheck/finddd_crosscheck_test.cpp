@@ -8,8 +8,8 @@
 #include <string>
 
 #include "../usable_backend_test.hpp"
-#include "weft/harness/check.hpp"
-#include "weft/harness/finddd_cases.hpp"
+#include "weft/harness/check/check.hpp"
+#include "weft/harness/check/finddd_cases.hpp"
 #include "weft/kernels/finddd.hpp"
 #include "weft/kernels/registry.hpp"
 

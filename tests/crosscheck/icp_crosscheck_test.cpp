@@ -9,8 +9,8 @@
 #include <string>
 
 #include "../usable_backend_test.hpp"
-#include "weft/engine/fast_sweeping.hpp"
-#include "weft/harness/icp_cases.hpp"
+#include "weft/engine/registration/fast_sweeping.hpp"
+#include "weft/harness/check/icp_cases.hpp"
 #include "weft/kernels/icp.hpp"
 #include "weft/kernels/registry.hpp"
 

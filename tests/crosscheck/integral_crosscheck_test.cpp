@@ -7,8 +7,8 @@
 #include <string>
 
 #include "../usable_backend_test.hpp"
-#include "weft/harness/check.hpp"
-#include "weft/harness/random_cases.hpp"
+#include "weft/harness/check/check.hpp"
+#include "weft/harness/check/random_cases.hpp"
 #include "weft/kernels/integral.hpp"
 #include "weft/kernels/registry.hpp"
 

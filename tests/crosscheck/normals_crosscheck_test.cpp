@@ -7,7 +7,7 @@
 #include <string>
 
 #include "../usable_backend_test.hpp"
-#include "weft/harness/check.hpp"
+#include "weft/harness/check/check.hpp"
 #include "weft/kernels/registry.hpp"
 
 namespace weft {

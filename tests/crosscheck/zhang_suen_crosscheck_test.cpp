@@ -7,8 +7,8 @@
 #include <string>
 
 #include "../usable_backend_test.hpp"
-#include "weft/harness/check.hpp"
-#include "weft/harness/zhang_suen_cases.hpp"
+#include "weft/harness/check/check.hpp"
+#include "weft/harness/check/zhang_suen_cases.hpp"
 #include "weft/kernels/registry.hpp"
 #include "weft/kernels/zhang_suen.hpp"
 

@@ -7,9 +7,9 @@
 #include <numbers>
 
 #include "weft/core/distance_field.hpp"
-#include "weft/engine/fast_sweeping.hpp"
-#include "weft/engine/rigid_icp.hpp"
-#include "weft/harness/icp_workload.hpp"
+#include "weft/engine/registration/fast_sweeping.hpp"
+#include "weft/engine/registration/rigid_icp.hpp"
+#include "weft/harness/bench/icp_workload.hpp"
 
 namespace weft {
 namespace {

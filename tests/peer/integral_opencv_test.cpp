@@ -9,7 +9,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "weft/harness/random_cases.hpp"
+#include "weft/harness/check/random_cases.hpp"
 #include "weft/kernels/integral.hpp"
 
 namespace weft {

@@ -26,7 +26,7 @@
 #include <string>
 
 #include "weft/core/camera.hpp"
-#include "weft/harness/normal_cases.hpp"
+#include "weft/harness/check/normal_cases.hpp"
 #include "weft/io/image_io.hpp"
 #include "weft/io/pcd_io.hpp"
 #include "weft/io/pcl_convert.hpp"

@@ -9,7 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "weft/core/gaussian_kernel.hpp"
-#include "weft/harness/random_cases.hpp"
+#include "weft/harness/check/random_cases.hpp"
 #include "weft/reference/ridge.hpp"
 
 namespace weft {

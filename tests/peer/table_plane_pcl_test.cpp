@@ -12,8 +12,8 @@
 #include <cmath>
 
 #include "weft/core/camera.hpp"
-#include "weft/engine/table_plane.hpp"
-#include "weft/harness/depth_input.hpp"
+#include "weft/engine/perception/table_plane.hpp"
+#include "weft/harness/common/depth_input.hpp"
 #include "weft/io/pcl_convert.hpp"
 
 namespace weft::engine {

@@ -19,7 +19,7 @@
 #include <opencv2/ximgproc.hpp>
 #include <string>
 
-#include "weft/harness/zhang_suen_cases.hpp"
+#include "weft/harness/check/zhang_suen_cases.hpp"
 #include "weft/io/image_io.hpp"
 #include "weft/kernels/zhang_suen.hpp"
 

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <map>
 
-#include "weft/harness/arf_evaluation.hpp"
-#include "weft/harness/arf_hw_emul_dataset.hpp"
+#include "weft/harness/arf/arf_evaluation.hpp"
+#include "weft/harness/arf/arf_hw_emul_dataset.hpp"
 
 namespace {
 

@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "weft/engine/boundary_component.hpp"
-#include "weft/engine/boundary_grasp.hpp"
+#include "weft/engine/boundary/boundary_component.hpp"
+#include "weft/engine/boundary/boundary_grasp.hpp"
 #include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/named_scenes.hpp"
 

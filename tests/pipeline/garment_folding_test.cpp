@@ -5,7 +5,7 @@
 
 #include <cstdio>
 
-#include "weft/engine/garment_folding.hpp"
+#include "weft/engine/folding/garment_folding.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
 namespace weft {

@@ -5,7 +5,7 @@
 
 #include <cstdio>
 
-#include "weft/engine/pile_pickup.hpp"
+#include "weft/engine/pickup/pile_pickup.hpp"
 #include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/ray_caster.hpp"
 

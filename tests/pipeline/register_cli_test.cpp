@@ -9,8 +9,8 @@
 #include <string>
 
 #include "cli_runner.hpp"
-#include "weft/engine/mesh_scaling.hpp"
-#include "weft/harness/icp_cases.hpp"
+#include "weft/engine/registration/mesh_scaling.hpp"
+#include "weft/harness/check/icp_cases.hpp"
 #include "weft/io/mesh_io.hpp"
 
 namespace weft {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
-#include "weft/engine/regrasp_objective.hpp"
+#include "weft/engine/regrasp/regrasp_objective.hpp"
 #include "weft/hw_emul/garment.hpp"
 #include "weft/io/mesh_io.hpp"
 

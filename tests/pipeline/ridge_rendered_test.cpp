@@ -20,8 +20,8 @@
 
 #include "mesh_crests.hpp"
 #include "pile_ridge_probe.hpp"
-#include "weft/engine/pile_pickup.hpp"
-#include "weft/kernels/crest_refinement.hpp"
+#include "weft/engine/pickup/pile_pickup.hpp"
+#include "weft/engine/pickup/crest_refinement.hpp"
 #include "weft/hw_emul/named_scenes.hpp"
 #include "weft/hw_emul/workcell.hpp"
 

@@ -14,12 +14,12 @@
 #include <limits>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/arf_inference.hpp"
-#include "weft/engine/arf_model.hpp"
-#include "weft/engine/arf_training.hpp"
-#include "weft/engine/mean_curvature.hpp"
-#include "weft/harness/arf_cases.hpp"
-#include "weft/harness/arf_dataset.hpp"
+#include "weft/engine/recognition/arf_inference.hpp"
+#include "weft/engine/recognition/arf_model.hpp"
+#include "weft/engine/recognition/arf_training.hpp"
+#include "weft/engine/recognition/mean_curvature.hpp"
+#include "weft/harness/check/arf_cases.hpp"
+#include "weft/harness/arf/arf_dataset.hpp"
 #include "weft/kernels/arf.hpp"
 
 namespace weft {

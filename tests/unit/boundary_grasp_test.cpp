@@ -8,7 +8,7 @@
 #include <random>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/boundary_grasp.hpp"
+#include "weft/engine/boundary/boundary_grasp.hpp"
 
 namespace weft {
 namespace {

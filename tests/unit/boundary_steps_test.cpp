@@ -6,11 +6,11 @@
 #include <limits>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/boundary_component.hpp"
-#include "weft/engine/boundary_criteria.hpp"
-#include "weft/engine/contour_polygon.hpp"
-#include "weft/engine/edge_cleanup.hpp"
-#include "weft/engine/skeleton_cleanup.hpp"
+#include "weft/engine/boundary/boundary_component.hpp"
+#include "weft/engine/boundary/boundary_criteria.hpp"
+#include "weft/engine/boundary/contour_polygon.hpp"
+#include "weft/engine/boundary/edge_cleanup.hpp"
+#include "weft/engine/boundary/skeleton_cleanup.hpp"
 
 namespace weft {
 namespace {

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "weft/core/error.hpp"
-#include "weft/harness/compare.hpp"
-#include "weft/harness/random_cases.hpp"
+#include "weft/harness/bench/compare.hpp"
+#include "weft/harness/check/random_cases.hpp"
 
 namespace weft::harness {
 namespace {

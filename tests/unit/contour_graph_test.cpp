@@ -6,7 +6,7 @@
 #include <cstdlib>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/contour_graph.hpp"
+#include "weft/engine/boundary/contour_graph.hpp"
 
 namespace weft {
 namespace {

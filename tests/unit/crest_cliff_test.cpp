@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "weft/core/error.hpp"
-#include "weft/kernels/crest_refinement.hpp"
+#include "weft/engine/pickup/crest_refinement.hpp"
 
 namespace weft {
 namespace {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "weft/core/error.hpp"
-#include "weft/kernels/crest_refinement.hpp"
+#include "weft/engine/pickup/crest_refinement.hpp"
 
 namespace weft {
 namespace {

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/descriptor_clusters.hpp"
-#include "weft/harness/finddd_cases.hpp"
+#include "weft/engine/recognition/descriptor_clusters.hpp"
+#include "weft/harness/check/finddd_cases.hpp"
 
 namespace weft {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "weft/core/error.hpp"
-#include "weft/harness/finddd_cases.hpp"
+#include "weft/harness/check/finddd_cases.hpp"
 #include "weft/kernels/descriptor_pca.hpp"
 
 namespace weft {

@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "weft/core/error.hpp"
-#include "weft/harness/finddd_cases.hpp"
+#include "weft/harness/check/finddd_cases.hpp"
 #include "weft/kernels/finddd.hpp"
 
 namespace weft {

@@ -8,14 +8,14 @@
 #include <random>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/fold_geometry.hpp"
-#include "weft/engine/fold_plan.hpp"
-#include "weft/engine/garment_segmentation.hpp"
-#include "weft/engine/model_fit.hpp"
-#include "weft/engine/moore_contour.hpp"
-#include "weft/engine/polygon_model.hpp"
-#include "weft/engine/polyline_approximation.hpp"
-#include "weft/engine/robot_loop.hpp"
+#include "weft/engine/folding/fold_geometry.hpp"
+#include "weft/engine/folding/fold_plan.hpp"
+#include "weft/engine/folding/garment_segmentation.hpp"
+#include "weft/engine/folding/model_fit.hpp"
+#include "weft/engine/folding/moore_contour.hpp"
+#include "weft/engine/folding/polygon_model.hpp"
+#include "weft/engine/folding/polyline_approximation.hpp"
+#include "weft/engine/tasks/robot_loop.hpp"
 
 namespace weft::folding {
 namespace {

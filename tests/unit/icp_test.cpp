@@ -9,12 +9,12 @@
 #include <numbers>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/exact_closest_points.hpp"
-#include "weft/engine/fast_sweeping.hpp"
-#include "weft/engine/mesh_scaling.hpp"
-#include "weft/engine/nonrigid_registration.hpp"
-#include "weft/engine/rigid_icp.hpp"
-#include "weft/harness/icp_cases.hpp"
+#include "weft/engine/registration/exact_closest_points.hpp"
+#include "weft/engine/registration/fast_sweeping.hpp"
+#include "weft/engine/registration/mesh_scaling.hpp"
+#include "weft/engine/registration/nonrigid_registration.hpp"
+#include "weft/engine/registration/rigid_icp.hpp"
+#include "weft/harness/check/icp_cases.hpp"
 #include "weft/kernels/icp.hpp"
 
 namespace weft {

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "weft/core/error.hpp"
-#include "weft/harness/random_cases.hpp"
+#include "weft/harness/check/random_cases.hpp"
 #include "weft/kernels/integral.hpp"
 
 namespace weft {

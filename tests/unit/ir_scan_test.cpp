@@ -8,7 +8,7 @@
 #include <random>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/ir_scan_refinement.hpp"
+#include "weft/engine/regrasp/ir_scan_refinement.hpp"
 
 namespace weft {
 namespace {

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "weft/core/error.hpp"
-#include "weft/harness/mann_whitney.hpp"
+#include "weft/harness/bench/mann_whitney.hpp"
 
 namespace weft::harness {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "../usable_backend_test.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/normal_cases.hpp"
+#include "weft/harness/check/normal_cases.hpp"
 #include "weft/kernels/normals.hpp"
 #include "weft/kernels/registry.hpp"
 

@@ -9,7 +9,7 @@
 #include <random>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/pickup_grasp.hpp"
+#include "weft/engine/boundary/pickup_grasp.hpp"
 
 namespace weft {
 namespace {

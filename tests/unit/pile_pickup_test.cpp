@@ -6,14 +6,14 @@
 
 #include "weft/core/camera.hpp"
 #include "weft/core/error.hpp"
-#include "weft/engine/grasp_attempts.hpp"
-#include "weft/engine/graspability.hpp"
-#include "weft/engine/pile_pickup.hpp"
-#include "weft/engine/region_order.hpp"
-#include "weft/engine/table_plane.hpp"
-#include "weft/engine/workspace_box.hpp"
-#include "weft/harness/random_cases.hpp"
-#include "weft/harness/ridge_cases.hpp"
+#include "weft/engine/pickup/grasp_attempts.hpp"
+#include "weft/engine/pickup/graspability.hpp"
+#include "weft/engine/pickup/pile_pickup.hpp"
+#include "weft/engine/pickup/region_order.hpp"
+#include "weft/engine/perception/table_plane.hpp"
+#include "weft/engine/robot/workspace_box.hpp"
+#include "weft/harness/check/random_cases.hpp"
+#include "weft/harness/check/ridge_cases.hpp"
 
 namespace weft::engine {
 namespace {

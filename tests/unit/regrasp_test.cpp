@@ -9,9 +9,9 @@
 #include <string>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/regrasp_objective.hpp"
-#include "weft/engine/regrasp_point.hpp"
-#include "weft/engine/registration.hpp"
+#include "weft/engine/regrasp/regrasp_objective.hpp"
+#include "weft/engine/regrasp/regrasp_point.hpp"
+#include "weft/engine/registration/registration.hpp"
 #include "weft/hw_emul/garment.hpp"
 
 namespace weft {

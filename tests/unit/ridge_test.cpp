@@ -8,8 +8,8 @@
 #include <limits>
 
 #include "weft/core/error.hpp"
-#include "weft/harness/ridge_cases.hpp"
-#include "weft/kernels/crest_refinement.hpp"
+#include "weft/harness/check/ridge_cases.hpp"
+#include "weft/engine/pickup/crest_refinement.hpp"
 #include "weft/kernels/registry.hpp"
 #include "weft/kernels/ridge.hpp"
 #include "weft/kernels/ridge_points.hpp"

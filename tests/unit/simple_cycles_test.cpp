@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/simple_cycles.hpp"
+#include "weft/engine/boundary/simple_cycles.hpp"
 
 namespace weft {
 namespace {

@@ -8,10 +8,10 @@
 #include <omp.h>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/contour_matching.hpp"
-#include "weft/engine/idsc.hpp"
-#include "weft/engine/spreading_plan.hpp"
-#include "weft/engine/table_contour.hpp"
+#include "weft/engine/spreading/contour_matching.hpp"
+#include "weft/engine/spreading/idsc.hpp"
+#include "weft/engine/spreading/spreading_plan.hpp"
+#include "weft/engine/spreading/table_contour.hpp"
 
 namespace {
 

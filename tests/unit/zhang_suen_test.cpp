@@ -8,7 +8,7 @@
 
 #include "../usable_backend_test.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/zhang_suen_cases.hpp"
+#include "weft/harness/check/zhang_suen_cases.hpp"
 #include "weft/kernels/registry.hpp"
 #include "weft/kernels/zhang_suen.hpp"
 

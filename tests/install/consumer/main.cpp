@@ -1,7 +1,7 @@
 // Uses the installed weft: a depth frame becomes a cloud, and an integral image sums it.
 #include <cstdio>
 
-#include "weft/engine/depth_frame.hpp"
+#include "weft/engine/perception/depth_frame.hpp"
 #include "weft/kernels/integral.hpp"
 
 int main() {

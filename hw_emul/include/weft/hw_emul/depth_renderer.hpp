@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "weft/core/image.hpp"
-#include "weft/engine/rgbd_camera.hpp"
+#include "weft/engine/robot/rgbd_camera.hpp"
 #include "weft/hw_emul/scene.hpp"
 
 namespace weft::hw_emul {

@@ -4,8 +4,8 @@
 
 #include <cstdint>
 
-#include "weft/engine/range_sensor.hpp"
-#include "weft/engine/robot_clock.hpp"
+#include "weft/engine/robot/range_sensor.hpp"
+#include "weft/engine/robot/robot_clock.hpp"
 #include "weft/hw_emul/action_durations.hpp"
 #include "weft/hw_emul/cloth_world.hpp"
 

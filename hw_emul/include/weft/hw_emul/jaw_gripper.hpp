@@ -5,9 +5,9 @@
 
 #include <vector>
 
-#include "weft/engine/gripper.hpp"
-#include "weft/engine/robot_clock.hpp"
-#include "weft/engine/tactile_sensor.hpp"
+#include "weft/engine/robot/gripper.hpp"
+#include "weft/engine/robot/robot_clock.hpp"
+#include "weft/engine/robot/tactile_sensor.hpp"
 #include "weft/hw_emul/action_durations.hpp"
 #include "weft/hw_emul/cloth_world.hpp"
 #include "weft/hw_emul/fault_injector.hpp"

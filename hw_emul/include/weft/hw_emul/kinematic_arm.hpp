@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "weft/engine/arm.hpp"
-#include "weft/engine/robot_clock.hpp"
+#include "weft/engine/robot/arm.hpp"
+#include "weft/engine/robot/robot_clock.hpp"
 #include "weft/hw_emul/fault_injector.hpp"
 
 namespace weft::hw_emul {

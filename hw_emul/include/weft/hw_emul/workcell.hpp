@@ -8,8 +8,8 @@
 #include <memory>
 #include <vector>
 
-#include "weft/engine/garment_robot.hpp"
-#include "weft/engine/robot_clock.hpp"
+#include "weft/engine/robot/garment_robot.hpp"
+#include "weft/engine/robot/robot_clock.hpp"
 #include "weft/hw_emul/action_durations.hpp"
 #include "weft/hw_emul/cloth_world.hpp"
 #include "weft/hw_emul/fault_injector.hpp"

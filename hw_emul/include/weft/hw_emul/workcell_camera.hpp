@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <functional>
 
-#include "weft/engine/arm.hpp"
-#include "weft/engine/rgbd_camera.hpp"
+#include "weft/engine/robot/arm.hpp"
+#include "weft/engine/robot/rgbd_camera.hpp"
 #include "weft/hw_emul/cloth_world.hpp"
 #include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/fault_injector.hpp"

@@ -1,0 +1,85 @@
+// The robot loop for one garment from a pile (seed 002 §VII): capture the pile, select and try grasps with
+// the depth-difference check and at most 3 retries, show the lifted garment to the camera from the
+// viewpoints Active Random Forests ask for, regrasp at the estimated grasp point, lay the garment flat,
+// spread and fold it. Perception is timed in wall milliseconds; every robot motion is charged to the
+// robot's SimulatedClock, and the loop records which clock entries each robot stage charged.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "weft/engine/recognition/arf_model.hpp"
+#include "weft/engine/robot/garment_robot.hpp"
+#include "weft/engine/pickup/grasp_attempts.hpp"
+#include "weft/engine/pickup/pile_pickup.hpp"
+#include "weft/engine/spreading/spreading_plan.hpp"
+#include "weft/engine/spreading/table_contour.hpp"
+#include "weft/kernels/arf.hpp"
+
+namespace weft::engine {
+
+struct RobotLoopParams {
+  PileGraspParams pickup;      // its `reachable` is replaced by the pick arm's inverse kinematics
+  GraspCheckParams grasp_check;
+  int pick_arm = 0;            // picks from the pile; the other arm regrasps
+  double lift_m = 0.5;
+  int max_frame_retries = 5;   // captures after a dropped frame before giving up
+  int max_motion_retries = 3;  // an action interrupted by an IK failure is tried again this many times
+  int max_restarts = 3;        // times the loop goes back to the pile after the garment was lost
+  double lay_flat_height_m = 0.6;
+  double max_stretch_width_m = 0.7;  // as wide as the robot's folding area allows beside the pile
+  float cloth_min_height_m = 0.006f;  // the laid garment's extent: pixels this far above the table
+  TableContourParams spreading_contour;  // C_g of the laid garment (seed 002 §V)
+  SpreadingParams spreading;             // Algorithm 2
+  int max_spreading_steps = 3;           // seed 002 §VII-B: "the spreading process is executed at most three times"
+  double min_stroke_m = 0.01;  // a shorter stroke sweeps nothing: eqs. (8)–(9) give none when v_m points at p_g
+};
+
+// What the loop knows about garments: the trained forest and its class names, "type/lowest point".
+struct GarmentKnowledge {
+  const ArfModel* model = nullptr;
+  const arf::ValidForest* forest = nullptr;
+  std::vector<std::string> class_names;
+  // Seed 002 §V's templates: per garment type (the class name before '/'), the contour C_t of a spread-out
+  // garment of that type, closed and counter-clockwise, in metres and any pose. A type without one is not
+  // spread.
+  std::map<std::string, Contour2> spread_templates;
+};
+
+// Folds per garment type (seed 002 §VII-B: 2 for towels, shorts and trousers, 3 for T-shirts and shirts;
+// other types are folded as shirts, an assumption).
+int folds_for(const std::string& garment_type);
+
+struct RobotLoopEvent {
+  double robot_time_s = 0;
+  std::string what;
+};
+
+// The clock entries [first, end) of robot.clock().log() that one robot stage charged.
+struct RobotStageSpan {
+  std::string stage;  // the robot stage's name in bench_results/latency_budgets.json
+  std::size_t first = 0, end = 0;
+};
+
+struct RobotLoopResult {
+  bool completed = false;
+  std::string stopped;  // why it stopped, when it did not complete
+  std::map<std::string, std::vector<double>> perception_ms;  // per perception stage: wall ms of each call
+  std::vector<RobotStageSpan> spans;
+  std::vector<RobotLoopEvent> events;
+  std::string garment_class;  // the forest's estimate
+  int pick_attempts = 0, unreachable = 0, frames_dropped = 0, lost_garment = 0, ik_interruptions = 0;
+  int views = 0, spreading_steps = 0, folds = 0;
+
+  double robot_s(const std::string& stage, const SimulatedClock& clock) const;  // summed over its spans
+  int actions(const std::string& stage) const;  // spans of the stage that charged robot time
+};
+
+// Runs the loop on `robot` until the garment is folded, or until a stage cannot go on (the result says
+// which and why; faults beyond the retries end the loop this way rather than by throwing). Throws
+// weft::Error for bad parameters, a robot with fewer than two arms or knowledge without a forest.
+RobotLoopResult run_garment_loop(GarmentRobot& robot, const GarmentKnowledge& knowledge,
+                                 const RobotLoopParams& params = {}, const ExecutionContext& ctx = {});
+
+}  // namespace weft::engine

@@ -1,0 +1,484 @@
+// The robot loop of seed 002 §VII for one garment (robot_loop.hpp): one object per run keeps the robot,
+// the clock spans and the event log; each stage is a short member function.
+#include "weft/engine/tasks/robot_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <map>
+#include <optional>
+
+#include "weft/core/error.hpp"
+#include "weft/core/trace.hpp"
+#include "weft/engine/recognition/arf_inference.hpp"
+#include "weft/engine/folding/garment_folding.hpp"
+#include "weft/engine/recognition/mean_curvature.hpp"
+#include "weft/engine/perception/table_plane.hpp"
+
+namespace weft::engine {
+namespace {
+
+constexpr double pi = 3.141592653589793;
+constexpr float held_above_table_m = 0.12f;  // a held garment is what stands this far above the table
+constexpr double jaws_across_sheet_rad = pi / 2;  // a regrasp closes the jaws across the hanging sheet
+constexpr double retry_spacing_m = 0.03;  // a retry grasps at least this far from every point already tried
+
+double wall_ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The laid garment's extent on the folding area, in world x and y: whether a garment lies there at all.
+struct Extent {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  bool empty() const { return !(x1 > x0 && y1 > y0); }
+};
+
+class LoopRun {
+ public:
+  LoopRun(GarmentRobot& robot, const GarmentKnowledge& knowledge, const RobotLoopParams& params,
+          const ExecutionContext& ctx)
+      : robot_(robot), knowledge_(knowledge), params_(params), ctx_(ctx), area_(robot.folding_area()) {
+    params_.spreading_contour.area = area_;  // the garment is laid there; what lies elsewhere is the pile
+  }
+
+  RobotLoopResult run();
+  RobotLoopResult stages();
+
+ private:
+  void event(const std::string& what) { result_.events.push_back({robot_.clock().now_s(), what}); }
+  void robot_stage(const std::string& stage, const std::function<void()>& motions);
+  RgbdFrame capture();
+  bool pick_from_pile();
+  std::vector<RankedGrasp> pile_grasps(const DepthFrame& frame);
+  Eigen::Vector3d grasp_point(const RankedGrasp& grasp, const OrganizedCloud& cloud);
+  bool try_pick(const RankedGrasp& grasp, const OrganizedCloud& cloud, const DepthFrame& before, int attempt);
+  bool find_and_regrasp();
+  void turn(int arm, double angle_rad);
+  bool regrasp_near(const Eigen::Vector3f& estimate, const std::vector<Eigen::Vector3f>& cloth);
+  bool lay_flat();
+  Extent laid_extent();
+  void spread();
+  std::optional<SpreadingStroke> spreading_analysis(const Contour2& templ, int step);
+  void fold(const std::string& garment_type);
+  bool holding_both() { return robot_.gripper(0).holding() && robot_.gripper(1).holding(); }
+  void let_go();
+
+  GarmentRobot& robot_;
+  const GarmentKnowledge& knowledge_;
+  RobotLoopParams params_;
+  ExecutionContext ctx_;
+  RobotLoopResult result_;
+  TablePlane table_;
+  RgbdFrame before_laying_;  // the table without the laid garment: folding learns its colours from it
+  Eigen::AlignedBox2d area_;  // the robot's folding area, where the garment is laid
+  int other_arm() const { return params_.pick_arm == 0 ? 1 : 0; }
+};
+
+void LoopRun::robot_stage(const std::string& stage, const std::function<void()>& motions) {
+  const trace::Scope scope(stage, "robot");
+  const std::size_t first = robot_.clock().log().size();
+  motions();
+  result_.spans.push_back({stage, first, robot_.clock().log().size()});
+}
+
+RgbdFrame LoopRun::capture() {
+  for (int attempt = 0;; ++attempt) {
+    try {
+      return robot_.table_camera().capture();
+    } catch (const Error& e) {
+      if (e.code() != ErrorCode::device_failure || attempt >= params_.max_frame_retries) throw;
+      ++result_.frames_dropped;
+      event(std::string("dropped frame (") + e.what() + "): captured again");
+    }
+  }
+}
+
+void LoopRun::let_go() {
+  for (int a = 0; a < 2; ++a) {
+    if (robot_.gripper(a).holding()) robot_.gripper(a).open();
+  }
+}
+
+// Seed 002 §III-D: grasp, lift, and compare the depth image with the one before; a change under the
+// threshold (the garment did not come up, or slipped out) or an empty gripper means the next candidate.
+bool LoopRun::try_pick(const RankedGrasp& grasp, const OrganizedCloud& cloud, const DepthFrame& before, int attempt) {
+  const Eigen::Vector3d world = grasp_point(grasp, cloud);
+  // Jaws across the fold: along the ridge's normal, taken from the image (y down) to the table (y away
+  // from the table camera, which looks down at it).
+  const double yaw = std::atan2(-grasp.candidate.point.normal_y, grasp.candidate.point.normal_x);
+  ++result_.pick_attempts;
+  bool held = false;
+  // A motion that failed (an IK failure) is planned again from where the arm stopped, at most
+  // max_motion_retries times, before the candidate is given up: the failure may be the solver's, not the pose's.
+  for (int motion = 0;; ++motion) {
+    try {
+      held = robot_.grasp_from_pile(params_.pick_arm, world, yaw, params_.lift_m);
+      break;
+    } catch (const Error& e) {
+      ++result_.ik_interruptions;
+      let_go();
+      const bool again = motion < params_.max_motion_retries;
+      event("pick attempt " + std::to_string(attempt) + ": motion failed (" + e.what() + ")" +
+            (again ? ", tried again" : ", candidate skipped"));
+      if (!again) return false;
+    }
+  }
+  const RgbdFrame after = capture();
+  const auto start = std::chrono::steady_clock::now();
+  const double change = mean_depth_change_m(before.depth.view(), after.depth.depth.view(), params_.grasp_check.depth_scale_m);
+  result_.perception_ms["grasp_check"].push_back(wall_ms_since(start));
+  const bool picked = held && change >= params_.grasp_check.min_mean_change_m;
+  event("pick attempt " + std::to_string(attempt) + ": mean depth change " + std::to_string(change * 1000).substr(0, 5) +
+        " mm, gripper " + (held ? "holds cloth" : "empty") + (picked ? ": picked" : ": not picked, next candidate"));
+  if (!picked) let_go();
+  return picked;
+}
+
+// Each attempt looks at the pile afresh: a failed grasp and its lift disturb the pile, so grasps planned on
+// the first capture would close on cloth that has moved, and the depth check would compare against a scene
+// that no longer exists. Candidates near a point already tried are passed over.
+bool LoopRun::pick_from_pile() {
+  std::vector<Eigen::Vector3d> tried;
+  bool picked = false;
+  robot_stage("robot_grasp_from_pile", [&] {
+    for (int attempt = 1; attempt <= 1 + params_.grasp_check.max_retries && !picked; ++attempt) {
+      const RgbdFrame before = capture();
+      const std::vector<RankedGrasp> grasps = pile_grasps(before.depth);
+      const OrganizedCloud cloud = to_cloud(before.depth);
+      const auto fresh = std::find_if(grasps.begin(), grasps.end(), [&](const RankedGrasp& g) {
+        const Eigen::Vector3d w = grasp_point(g, cloud);
+        return std::none_of(tried.begin(), tried.end(), [&](const Eigen::Vector3d& t) { return (t - w).norm() < retry_spacing_m; });
+      });
+      if (fresh == grasps.end()) {
+        event("pick attempt " + std::to_string(attempt) + ": no untried grasp candidate left");
+        break;
+      }
+      tried.push_back(grasp_point(*fresh, cloud));
+      picked = try_pick(*fresh, cloud, before.depth, attempt);
+    }
+  });
+  return picked;
+}
+
+// Seed 002 §III's grasp candidates on the pile, reachable by the pick arm's inverse kinematics.
+std::vector<RankedGrasp> LoopRun::pile_grasps(const DepthFrame& frame) {
+  const Eigen::Isometry3d camera = robot_.table_camera_pose();
+  Arm& arm = robot_.arm(params_.pick_arm);
+  PileGraspParams pickup = params_.pickup;
+  // Seed 002 §III-B's reachability: the arm's inverse kinematics at the grasp pose, not a workspace box.
+  pickup.reachable = [&](const Eigen::Vector3f& p) {
+    return arm.reachable(pointing_down(camera * p.cast<double>(), 0.0));
+  };
+  const auto start = std::chrono::steady_clock::now();
+  const Image<float> grey;
+  const PileGraspSelection selection = select_pile_grasps(frame, grey.view(), pickup, ctx_);
+  result_.perception_ms["pile_grasp_point"].push_back(wall_ms_since(start));
+  table_ = selection.table;
+  result_.unreachable += selection.unreachable;
+  event("pile: " + std::to_string(selection.grasps.size()) + " reachable grasp candidates, " +
+        std::to_string(selection.unreachable) + " rejected by inverse kinematics");
+  return selection.grasps;
+}
+
+Eigen::Vector3d LoopRun::grasp_point(const RankedGrasp& grasp, const OrganizedCloud& cloud) {
+  const int u = grasp.candidate.point.x, v = grasp.candidate.point.y;
+  return robot_.table_camera_pose() * Eigen::Vector3d(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v));
+}
+
+// The garment's cloth points (camera frame) and its ARF view: depth and mean curvature where it stands
+// above the table, NaN elsewhere.
+struct HeldView {
+  Image<float> channels;
+  arf::GarmentBox box;
+  std::vector<Eigen::Vector3f> cloth;
+};
+
+HeldView held_view(const DepthFrame& frame, const TablePlane& table) {
+  const OrganizedCloud cloud = to_cloud(frame);
+  const Image<float> height = height_map(cloud, table);
+  Image<float> depth(cloud.width(), cloud.height(), 1);
+  HeldView view;
+  int x0 = cloud.width(), y0 = cloud.height(), x1 = -1, y1 = -1;
+  for (int y = 0; y < cloud.height(); ++y) {
+    for (int x = 0; x < cloud.width(); ++x) {
+      const bool held = height.at(x, y) > held_above_table_m;
+      depth.at(x, y) = held ? cloud.z.at(x, y) : std::numeric_limits<float>::quiet_NaN();
+      if (!held) continue;
+      view.cloth.emplace_back(cloud.x.at(x, y), cloud.y.at(x, y), cloud.z.at(x, y));
+      x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+    }
+  }
+  view.channels = arf_view_channels(depth.view(), static_cast<float>(frame.camera.fx));
+  view.box = x1 < 0 ? arf::GarmentBox{0, 0, 0, 0} : arf::GarmentBox{x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+  return view;
+}
+
+// Seed 002 §IV-C, Algorithm 1: the forest asks for viewpoints (rotations of the held garment about the
+// gripper axis), classifies it and estimates the desired grasp point in the start view's camera frame.
+bool LoopRun::find_and_regrasp() {
+  const int arm = params_.pick_arm, viewpoints = knowledge_.forest->viewpoints();
+  const double step = 2 * pi / viewpoints;
+  std::map<int, HeldView> views;
+  int at = 0;  // the relative viewpoint the garment is turned to
+  double emulation_ms = 0;
+  bool regrasped = false;
+  robot_stage("robot_two_grasp_points", [&] {
+    const ArfViewSource source = [&](int k) {
+      const auto start = std::chrono::steady_clock::now();
+      turn(arm, std::remainder(k * step, 2 * pi) - std::remainder(at * step, 2 * pi));
+      at = k;
+      const RgbdFrame frame = capture();
+      emulation_ms += wall_ms_since(start);
+      views[k] = held_view(frame.depth, table_);
+      if (views[k].box.width == 0) throw Error(ErrorCode::invalid_argument, "the held garment is not in view");
+      return arf::ViewInput{views[k].channels.view(), views[k].box};
+    };
+    const auto start = std::chrono::steady_clock::now();
+    ArfEstimate estimate;
+    try {
+      estimate = infer_active(*knowledge_.model, *knowledge_.forest, source, ctx_);
+    } catch (const Error& e) {  // a view the robot could not turn to, or one without the garment
+      ++result_.ik_interruptions;
+      event(std::string("views interrupted (") + e.what() + ")");
+      return;
+    }
+    const double per_view = (wall_ms_since(start) - emulation_ms) / std::max(1, estimate.views);
+    for (int v = 0; v < estimate.views; ++v) result_.perception_ms["arf_unfolding_view"].push_back(per_view);
+    result_.views += estimate.views;
+    result_.garment_class = knowledge_.class_names.at(static_cast<std::size_t>(estimate.garment_class));
+    event("ARF: " + std::to_string(estimate.views) + " views, class " + result_.garment_class);
+    turn(arm, -std::remainder(at * step, 2 * pi));  // back to the start view, where g was estimated
+    regrasped = regrasp_near(estimate.grasp, views.at(0).cloth);
+  });
+  return regrasped;
+}
+
+// Turns the held garment by `angle_rad`, or the other way round when the wrist joint's limits forbid it.
+void LoopRun::turn(int arm, double angle_rad) {
+  try {
+    robot_.rotate_for_viewpoint(arm, angle_rad);
+  } catch (const Error&) {
+    robot_.rotate_for_viewpoint(arm, angle_rad - std::copysign(2 * pi, angle_rad));
+  }
+}
+
+// The estimated point snapped to the nearest seen cloth point; when the other arm cannot get there (IK),
+// the next cloth points in order of distance are candidates.
+bool LoopRun::regrasp_near(const Eigen::Vector3f& estimate, const std::vector<Eigen::Vector3f>& cloth) {
+  std::vector<Eigen::Vector3f> order = cloth;
+  std::stable_sort(order.begin(), order.end(), [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
+    return (a - estimate).squaredNorm() < (b - estimate).squaredNorm();
+  });
+  const Eigen::Isometry3d camera = robot_.table_camera_pose();
+  const std::size_t stride = std::max<std::size_t>(1, order.size() / 16);  // candidates a few cm apart
+  for (int attempt = 0; attempt <= params_.max_motion_retries; ++attempt) {
+    const std::size_t i = static_cast<std::size_t>(attempt) * stride;
+    if (i >= order.size()) break;
+    const Eigen::Vector3d target = camera * order[i].cast<double>();
+    try {
+      if (robot_.regrasp(other_arm(), pointing_down(target, jaws_across_sheet_rad))) {
+        event("regrasp at the estimated grasp point (candidate " + std::to_string(attempt + 1) + ")");
+        return true;
+      }
+      event("regrasp candidate " + std::to_string(attempt + 1) + ": nothing between the jaws");
+    } catch (const Error& e) {
+      ++result_.ik_interruptions;
+      event("regrasp candidate " + std::to_string(attempt + 1) + " skipped (" + e.what() + ")");
+    }
+  }
+  return false;
+}
+
+// Seed 002 Fig. 1e–f: stretched between the two grasp points and laid on the table.
+bool LoopRun::lay_flat() {
+  const double apart = (robot_.arm(0).tool_pose().translation() - robot_.arm(1).tool_pose().translation()).norm();
+  const double width = std::clamp(apart, 0.25, params_.max_stretch_width_m);
+  bool laid = false;
+  before_laying_ = capture();
+  robot_stage("robot_place_flat", [&] {
+    for (int attempt = 0; attempt <= params_.max_motion_retries && !laid; ++attempt) {
+      try {
+        robot_.stretch_and_lay_flat(width, params_.lay_flat_height_m);
+        laid = true;
+      } catch (const Error& e) {
+        ++result_.ik_interruptions;
+        event("lay flat interrupted (" + std::string(e.what()) + "), tried again");
+        if (!holding_both()) break;
+      }
+    }
+  });
+  if (!laid) let_go();
+  return laid;
+}
+
+Extent LoopRun::laid_extent() {
+  const RgbdFrame frame = capture();
+  const auto start = std::chrono::steady_clock::now();
+  const OrganizedCloud cloud = to_cloud(frame.depth);
+  const TablePlane table = fit_table_plane(cloud);
+  const Image<float> height = height_map(cloud, table);
+  const Eigen::Isometry3d camera = robot_.table_camera_pose();
+  Extent e;
+  for (int y = 0; y < cloud.height(); ++y) {
+    for (int x = 0; x < cloud.width(); ++x) {
+      if (!(height.at(x, y) > params_.cloth_min_height_m)) continue;
+      const Eigen::Vector3d w = camera * Eigen::Vector3d(cloud.x.at(x, y), cloud.y.at(x, y), cloud.z.at(x, y));
+      if (!area_.contains(w.head<2>())) continue;  // the rest of the pile
+      e.x0 = std::min(e.x0, w.x()), e.x1 = std::max(e.x1, w.x()), e.y0 = std::min(e.y0, w.y()), e.y1 = std::max(e.y1, w.y());
+    }
+  }
+  result_.perception_ms["garment_extent"].push_back(wall_ms_since(start));
+  return e;
+}
+
+// Seed 002 §V: match the laid garment's contour to its type's template and brush out the largest
+// deformation (Algorithm 2), then look again, until nothing is deformed beyond d_thresh or after
+// max_spreading_steps strokes. The other arm's holding point p_h is reported, not pressed: the robot's
+// spreading step moves the brush only.
+void LoopRun::spread() {
+  const std::string type = result_.garment_class.substr(0, result_.garment_class.find('/'));
+  const auto templ = knowledge_.spread_templates.find(type);
+  if (templ == knowledge_.spread_templates.end()) {
+    event("spreading skipped: no spread-out template of a " + type);
+    return;
+  }
+  for (int step = 0;; ++step) {
+    const std::optional<SpreadingStroke> stroke = spreading_analysis(templ->second, step);
+    if (!stroke) return;
+    if (step == params_.max_spreading_steps) {
+      event("spreading stopped after " + std::to_string(step) + " strokes, still deformed");
+      return;
+    }
+    if ((stroke->end - stroke->start).norm() < params_.min_stroke_m) {
+      event("spreading stopped: the stroke has no length, still deformed");
+      return;
+    }
+    robot_stage("robot_spreading_step", [&] {
+      robot_.spreading_step({stroke->start.x(), stroke->start.y(), 0}, {stroke->end.x(), stroke->end.y(), 0});
+      ++result_.spreading_steps;
+    });
+  }
+}
+
+std::string centimetres(double m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", m * 100);
+  return text;
+}
+
+std::string table_point(const Eigen::Vector2d& p) { return "(" + centimetres(p.x()) + ", " + centimetres(p.y()) + ") cm"; }
+
+// One look at the table: C_g, Algorithm 2 against the template, each step timed; the stroke to make, or none
+// when the garment is spread enough or no contour is seen.
+std::optional<SpreadingStroke> LoopRun::spreading_analysis(const Contour2& templ, int step) {
+  const RgbdFrame frame = capture();
+  const auto start = std::chrono::steady_clock::now();
+  const OrganizedCloud cloud = to_cloud(frame.depth);
+  const Contour2 garment = table_contour(frame.depth, fit_table_plane(cloud), robot_.table_camera_pose(), params_.spreading_contour);
+  result_.perception_ms["spreading_table_contour"].push_back(wall_ms_since(start));
+  if (garment.empty()) {
+    event("spreading: no garment contour on the table");
+    return std::nullopt;
+  }
+  const SpreadingPlan plan = plan_spreading(garment, templ, params_.spreading);
+  result_.perception_ms["spreading_contour"].push_back(wall_ms_since(start));
+  for (const auto& [name, ms] : plan.stage_ms) result_.perception_ms["spreading_" + name].push_back(ms);
+  const std::string look = "spreading analysis " + std::to_string(step + 1) + ": largest deformation " +
+                           centimetres(plan.deformation.max_distance_m) + " cm";
+  if (!plan.stroke) {
+    event(look + ", within d_thresh " + centimetres(params_.spreading.deformation.threshold_m) + " cm: spread");
+    return std::nullopt;
+  }
+  event(look + " at " + table_point(plan.deformation.centroid) + ": brush " + table_point(plan.stroke->start) + " → " +
+        table_point(plan.stroke->end) + ", hold at " + table_point(plan.stroke->hold));
+  return plan.stroke;
+}
+
+// Seed 002 §VI: folding pose estimation, the type's folds, each checked by perception (garment_folding.hpp).
+void LoopRun::fold(const std::string& garment_type) {
+  FoldingHooks hooks;
+  hooks.capture = [&] { return capture(); };
+  hooks.event = [&](const std::string& what) { event(what); };
+  hooks.robot_stage = [&](const std::string& stage, const std::function<void()>& motions) { robot_stage(stage, motions); };
+  hooks.perception_ms = [&](const std::string& stage, double ms) { result_.perception_ms[stage].push_back(ms); };
+  FoldingParams folding;
+  folding.outline.area = area_;
+  const FoldingOutcome outcome = fold_laid_garment(robot_, garment_type, before_laying_, hooks, folding);
+  result_.folds = outcome.succeeded;
+  event("folding: " + std::to_string(outcome.succeeded) + " of " + std::to_string(outcome.planned) + " folds confirmed");
+}
+
+RobotLoopResult LoopRun::run() {
+  try {
+    return stages();
+  } catch (const Error& e) {
+    if (e.code() != ErrorCode::device_failure) throw;
+    result_.stopped = std::string("camera: ") + e.what() + " (after every retry)";
+    return result_;
+  }
+}
+
+RobotLoopResult LoopRun::stages() {
+  for (int restart = 0; restart <= params_.max_restarts; ++restart) {
+    if (!pick_from_pile()) {
+      result_.stopped = "pick-up: no candidate came up within the retries";
+      return result_;
+    }
+    if (find_and_regrasp() && holding_both() && lay_flat()) break;
+    ++result_.lost_garment;
+    event("garment lost or not regrasped: back to the pile");
+    let_go();
+    if (restart == params_.max_restarts) {
+      result_.stopped = "unfolding: the garment was lost more often than the restarts allow";
+      return result_;
+    }
+  }
+  const Extent laid = laid_extent();
+  if (laid.empty()) {
+    result_.stopped = "spreading: no garment seen on the table";
+    return result_;
+  }
+  spread();
+  const std::string type = result_.garment_class.substr(0, result_.garment_class.find('/'));
+  fold(type);
+  result_.completed = true;
+  return result_;
+}
+
+}  // namespace
+
+int folds_for(const std::string& garment_type) {
+  return garment_type == "towel" || garment_type == "shorts" || garment_type == "trousers" ? 2 : 3;
+}
+
+double RobotLoopResult::robot_s(const std::string& stage, const SimulatedClock& clock) const {
+  double s = 0;
+  for (const RobotStageSpan& span : spans) {
+    if (span.stage != stage) continue;
+    for (std::size_t i = span.first; i < span.end; ++i) s += clock.log()[i].duration_s;
+  }
+  return s;
+}
+
+int RobotLoopResult::actions(const std::string& stage) const {
+  return static_cast<int>(std::count_if(spans.begin(), spans.end(),
+                                        [&](const RobotStageSpan& s) { return s.stage == stage && s.end > s.first; }));
+}
+
+RobotLoopResult run_garment_loop(GarmentRobot& robot, const GarmentKnowledge& knowledge, const RobotLoopParams& params,
+                                 const ExecutionContext& ctx) {
+  require(robot.arm_count() >= 2, ErrorCode::invalid_argument, "robot loop: needs a dual-arm robot");
+  require(knowledge.model != nullptr && knowledge.forest != nullptr &&
+              knowledge.class_names.size() == static_cast<std::size_t>(knowledge.model->classes),
+          ErrorCode::invalid_argument, "robot loop: needs a trained forest and a name for each of its classes");
+  require(params.pick_arm == 0 || params.pick_arm == 1, ErrorCode::invalid_argument, "robot loop: pick_arm must be 0 or 1");
+  require(params.lift_m > 0 && params.max_frame_retries >= 0 && params.max_motion_retries >= 0 && params.max_restarts >= 0,
+          ErrorCode::invalid_argument, "robot loop: lift and retry counts must be positive");
+  LoopRun run(robot, knowledge, params, ctx);
+  return run.run();
+}
+
+}  // namespace weft::engine

@@ -1,0 +1,27 @@
+// `weft robot`: the engine's robot loop (engine/tasks/robot_loop.hpp) on hw_emul's emulated dual-arm workcell over
+// a pile, reported as `weft loop`'s latency table with the simulated robot time of every robot stage.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "weft/harness/loop/perception_loop.hpp"
+
+namespace weft::harness {
+
+struct RobotOptions {
+  std::string scene = "pile-3";  // pile-N: N garments (1–5) dropped into a pile
+  std::uint64_t seed = 1;        // the pile, sensor noise, faults and the forest
+  double fault_rate = 0;         // probability of a dropped frame, a grasp slip and an IK failure per event
+  float vertex_spacing_m = 0.02f;  // the garments' mesh resolution (coarser runs faster)
+};
+
+struct RobotRun {
+  LoopReport report;
+  std::string json;  // loop_json's fields and a "robot" object: outcome, counts, faults, events, clock log
+};
+
+// Throws weft::Error for an unknown scene or a rate outside [0, 1].
+RobotRun run_robot(const RobotOptions& options);
+
+}  // namespace weft::harness
