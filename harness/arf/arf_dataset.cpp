@@ -5,14 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "weft/engine/recognition/mean_curvature.hpp"
 #include "weft/harness/check/random_cases.hpp"
 
 namespace weft::harness {
 namespace {
-
-constexpr float pi = 3.14159265358979f;
 constexpr int section_points = 96;  // points on each cross-section's outline
 
 // One class's shape, in metres and radians about the hanging axis (t = 0 at the gripper, 1 at the hem).
@@ -54,7 +53,7 @@ Eigen::Vector2f outline(const Instance& g, float t, float phi) {
   const float a = g.scale * (s.width_top + (s.width_bottom - s.width_top) * std::pow(t, g.sag));
   const float b = g.scale * s.thickness * (0.5f + t);
   float r_x = a * std::cos(phi), r_z = b * std::sin(phi);
-  const float da = std::remainder(phi - s.protrusion_angle, 2 * pi), dt = t - s.protrusion_t;
+  const float da = std::remainder(phi - s.protrusion_angle, 2 * std::numbers::pi_v<float>), dt = t - s.protrusion_t;
   const float bulge = g.scale * s.protrusion_size * std::exp(-(da * da) / 0.15f - (dt * dt) / 0.02f);
   const float norm = std::max(1e-6f, std::hypot(std::cos(phi), std::sin(phi)));
   r_x += bulge * std::cos(phi) / norm;
@@ -85,7 +84,7 @@ Rendered render(const Instance& g, const Eigen::Vector3f& gripper, float angle, 
     const float t = (y_m - gripper.y()) / (g.scale * g.shape->length);
     if (t < 0 || t > 1) continue;
     std::vector<Eigen::Vector3f> ring;
-    for (int k = 0; k < section_points; ++k) ring.push_back(camera_point(g, gripper, t, 2 * pi * k / section_points, angle));
+    for (int k = 0; k < section_points; ++k) ring.push_back(camera_point(g, gripper, t, 2 * std::numbers::pi_v<float> * k / section_points, angle));
     for (int k = 0; k < section_points; ++k) {
       const Eigen::Vector3f& a = ring[k];
       const Eigen::Vector3f& b = ring[(k + 1) % section_points];
@@ -117,7 +116,7 @@ engine::ArfGarmentViews garment_views(const Instance& g, int cls, const Eigen::V
   out.garment_class = cls;
   const ClassShape& s = *g.shape;
   for (int v = 0; v < o.viewpoints; ++v) {
-    const float angle = 2 * pi * v / o.viewpoints;
+    const float angle = 2 * std::numbers::pi_v<float> * v / o.viewpoints;
     Rendered r = render(g, gripper, angle, o, random);
     out.views.push_back(engine::arf_view_channels(r.depth.view(), o.focal_px));
     out.boxes.push_back(r.box);
@@ -159,7 +158,7 @@ ArfDataset synthetic_hanging_garments(const ArfDatasetOptions& options) {
   for (int i = 0; i < options.instances_per_class; ++i) {
     for (int c = 0; c < data.classes; ++c) {
       const Instance g{&shapes()[c], static_cast<float>(random.uniform(0.92, 1.08)),
-                       static_cast<float>(random.uniform(0, 2 * pi)), static_cast<float>(random.uniform(0.7, 1.4))};
+                       static_cast<float>(random.uniform(0, 2 * std::numbers::pi_v<float>)), static_cast<float>(random.uniform(0.7, 1.4))};
       data.garments.push_back(garment_views(g, c, data.gripper, options, random));
       for (int v = 0; v < options.viewpoints; ++v) {
         data.samples.push_back({static_cast<int>(data.garments.size()) - 1, v});
@@ -172,7 +171,7 @@ ArfDataset synthetic_hanging_garments(const ArfDatasetOptions& options) {
 Eigen::Vector3f to_start_frame(const ArfDataset& data, const Eigen::Vector3f& value, int relative_viewpoint,
                                bool direction) {
   // View k saw the garment turned by a further k·2π/|V|; undo it about the gripper's vertical axis.
-  const float angle = 2 * pi * static_cast<float>(relative_viewpoint) / static_cast<float>(data.viewpoints);
+  const float angle = 2 * std::numbers::pi_v<float> * static_cast<float>(relative_viewpoint) / static_cast<float>(data.viewpoints);
   const float c = std::cos(angle), s = std::sin(angle);
   const Eigen::Vector3f v = direction ? value : Eigen::Vector3f(value - data.gripper);
   // camera_point rotates (x, z) by R = [c s; −s c]; its inverse is the transpose.

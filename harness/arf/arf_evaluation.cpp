@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <memory>
 #include <sstream>
+#include <numbers>
 
 #include "weft/engine/recognition/arf_inference.hpp"
 #include "weft/harness/common/progress.hpp"
@@ -39,7 +40,7 @@ struct Tally {
     correct_class += e.garment_class == g.garment_class ? 1 : 0;
     correct_grasp += (e.grasp - g.grasp[start]).norm() <= grasp_tolerance_m ? 1 : 0;
     const double cosine = std::clamp(static_cast<double>(e.pose.dot(g.pose[start])), -1.0, 1.0);
-    correct_pose += std::acos(cosine) * 180.0 / 3.14159265358979 <= pose_tolerance_deg ? 1 : 0;
+    correct_pose += std::acos(cosine) * 180.0 / std::numbers::pi <= pose_tolerance_deg ? 1 : 0;
   }
   ArfMethodScore score(std::string name) const {
     const double n = std::max(1, samples);

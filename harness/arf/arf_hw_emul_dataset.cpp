@@ -8,6 +8,7 @@
 #include <exception>
 #include <limits>
 #include <thread>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/engine/recognition/mean_curvature.hpp"
@@ -19,8 +20,6 @@
 
 namespace weft::harness {
 namespace {
-
-constexpr float pi = 3.14159265358979f;
 constexpr float visible_within_m = 0.02f;  // a grasp point is seen when the surface at its pixel is this close
 constexpr float plane_radius_m = 0.06f;    // the surface plane around the grasp point: vertices this close
 constexpr float inside_radius_m = 0.15f;   // which side is the garment's inside: vertices this close
@@ -61,14 +60,14 @@ Configuration settle(const HwEmulArfOptions& o, int c, int i) {
   out.garment_class = c;
   out.hanging = hw_emul::hang(flat, {k.held_landmarks[held]}, {o.gripper}, cloth, o.crumple_m, random.bits());
   out.grasp_vertex = flat.landmarks.at(k.grasp_landmarks[held]);
-  out.turn_rad = static_cast<float>(random.uniform(0, 2 * pi));
+  out.turn_rad = static_cast<float>(random.uniform(0, 2 * std::numbers::pi_v<float>));
   out.sensor_seed = random.bits();
   return out;
 }
 
 // The turn of view v: the gripper turns the garment about the vertical through it.
 Eigen::Isometry3f view_turn(const HwEmulArfOptions& o, const Configuration& g, int v) {
-  const float angle = g.turn_rad + 2 * pi * static_cast<float>(v) / static_cast<float>(o.viewpoints);
+  const float angle = g.turn_rad + 2 * std::numbers::pi_v<float> * static_cast<float>(v) / static_cast<float>(o.viewpoints);
   return Eigen::Translation3f(o.gripper) * Eigen::AngleAxisf(angle, world_down) * Eigen::Translation3f(-o.gripper);
 }
 

@@ -93,12 +93,11 @@ Eigen::Vector3f awkward_vertex(CaseRandom& random, const GridSpec& g) {
 TriangleMesh bumpy_blob(int rings, int segments, std::uint64_t seed) {
   const std::vector<Bump> bs = bumps(seed);
   TriangleMesh mesh;
-  const double pi = std::numbers::pi;
   mesh.vertices.push_back(surface_point(Eigen::Vector3d::UnitZ(), bs));
   for (int r = 1; r <= rings; ++r) {
-    const double polar = pi * r / (rings + 1);
+    const double polar = std::numbers::pi * r / (rings + 1);
     for (int s = 0; s < segments; ++s) {
-      const double azimuth = 2 * pi * s / segments;
+      const double azimuth = 2 * std::numbers::pi * s / segments;
       const Eigen::Vector3d d(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth), std::cos(polar));
       mesh.vertices.push_back(surface_point(d, bs));
     }

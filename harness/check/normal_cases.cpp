@@ -6,12 +6,12 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+#include <numbers>
 
 namespace weft::harness {
 namespace {
 
 constexpr double nan_d = std::numeric_limits<double>::quiet_NaN();
-constexpr double pi = 3.14159265358979323846;
 
 CameraIntrinsics scaled_kinect(int width, int height) {
   CameraIntrinsics camera;
@@ -31,7 +31,7 @@ struct Ridge {
 std::vector<Ridge> random_ridges(CaseRandom& random, int count, int width, int height) {
   std::vector<Ridge> ridges;
   for (int i = 0; i < count; ++i) {
-    ridges.push_back({random.uniform(0, width), random.uniform(0, height), random.uniform(0, pi),
+    ridges.push_back({random.uniform(0, width), random.uniform(0, height), random.uniform(0, std::numbers::pi),
                       random.uniform(3, 12 + 0.05 * width), random.uniform(-0.03, 0.03)});
   }
   return ridges;
@@ -108,7 +108,7 @@ NormalCase random_normal_case(CaseRandom& random, int index) {
   const std::vector<Ridge> ridges = random_ridges(random, static_cast<int>(random.integer(1, 8)), w, h);
   const double tilt_u = random.uniform(-1.0, 1.0) / std::max(w, 1);
   const double tilt_v = random.uniform(-1.0, 1.0) / std::max(h, 1);
-  const double step_angle = random.uniform(0, pi);
+  const double step_angle = random.uniform(0, std::numbers::pi);
   const double step_m = random.uniform(0.1, 1.0);
   CaseRandom noise_random(random.bits());
   const auto depth = [&](int u, int v) -> double {

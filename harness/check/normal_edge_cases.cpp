@@ -4,11 +4,10 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace weft::harness {
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
 
 struct Surface {
   int kind;  // 0 tilted plane, 1 waves, 2 a step, 3 a box on a plane
@@ -50,7 +49,7 @@ NormalEdgeCase random_normal_edge_case(CaseRandom& random, int index) {
   const double t = random.unit();
   c.params.threshold = t < 0.1 ? 1.0f : t < 0.15 ? -1.0f : t < 0.2 ? 0.0f : static_cast<float>(random.uniform(0.5, 0.9999));
   const Surface s{static_cast<int>(random.integer(0, 3)), random.uniform(0.3, 5.0), random.uniform(-2, 2) / w,
-                  random.uniform(-2, 2) / h, random.uniform(0, 0.2), random.uniform(0, pi), random.uniform(0.05, 1.0)};
+                  random.uniform(-2, 2) / h, random.uniform(0, 0.2), random.uniform(0, std::numbers::pi), random.uniform(0.05, 1.0)};
   const double sigma = random.chance(0.3) ? 0.0 : random.uniform(0.0005, 0.01);
   const double odd_rate = random.chance(0.5) ? 0.0 : random.uniform(0.0, 0.1);
   for (int i = 0; i < frames; ++i)

@@ -4,11 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace weft::harness {
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
 // Pixels a case may have: the reference filters about a hundred thousand pixels a second per scale.
 constexpr double max_case_pixels = 60000;
 
@@ -102,7 +101,7 @@ void fill(CaseRandom& random, Kind kind, ImageView<float> h) {
 }  // namespace
 
 double crest_distance(const Fold& fold, double x, double y) {
-  const double a = fold.direction_deg * pi / 180.0;
+  const double a = fold.direction_deg * std::numbers::pi / 180.0;
   return -(x - fold.crest_x) * std::sin(a) + (y - fold.crest_y) * std::cos(a);
 }
 

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include <numbers>
 
 #include "commands.hpp"
 #include "weft/core/error.hpp"
@@ -97,7 +98,7 @@ void print_grasp(const boundary::BoundaryGrasp& g) {
   std::printf("  position      %.3f %.3f %.3f m (7 cm along the approach)\n", g.position.x(), g.position.y(),
               g.position.z());
   std::printf("  approach      %.3f %.3f %.3f (%.1f deg from the table)\n", g.approach.x(), g.approach.y(),
-              g.approach.z(), std::asin(std::abs(g.approach.z())) * 180 / 3.14159265358979323846);
+              g.approach.z(), std::asin(std::abs(g.approach.z())) * 180 / std::numbers::pi);
   std::printf("  orientation   %.3f %.3f %.3f\n", g.orientation.x(), g.orientation.y(), g.orientation.z());
 }
 

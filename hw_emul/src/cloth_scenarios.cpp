@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 
@@ -97,7 +98,7 @@ Garment hang(const Garment& garment, const std::vector<std::string>& grasped, co
   centre /= static_cast<float>(garment.mesh.vertices.size());
   const Eigen::Vector2f down = (centre - anchor).head<2>();
   const Eigen::Matrix2f turn =
-      Eigen::Rotation2Df(-1.5707963f - std::atan2(down.y(), down.x())).toRotationMatrix();
+      Eigen::Rotation2Df(-std::numbers::pi_v<float> / 2 - std::atan2(down.y(), down.x())).toRotationMatrix();
   std::mt19937_64 random(crumple_seed);
   float phase[3], kx[3], ky[3];
   for (int k = 0; k < 3; ++k) phase[k] = uniform(random, 0, 6.28f), kx[k] = uniform(random, -12, 12), ky[k] = uniform(random, -12, 12);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/hw_emul/ray_caster.hpp"
@@ -22,7 +23,7 @@ std::uint64_t mix(std::uint64_t x) {
 double standard_normal(std::uint64_t seed, std::uint64_t pixel) {
   const double u1 = (static_cast<double>(mix(seed ^ mix(2 * pixel)) >> 11) + 0.5) * 0x1.0p-53;
   const double u2 = static_cast<double>(mix(seed ^ mix(2 * pixel + 1)) >> 11) * 0x1.0p-53;
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.141592653589793 * u2);  // Box–Muller
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);  // Box–Muller
 }
 
 std::uint8_t to_srgb8(float linear) {
@@ -56,7 +57,7 @@ RenderedFrame DepthRenderer::render(std::uint64_t seed, const SensorModel& model
   const Eigen::Vector3f eye = scene.camera_to_world.translation();
   const Eigen::Vector3f projector = scene.camera_to_world * Eigen::Vector3f(static_cast<float>(model.baseline_m), 0, 0);
   const double focal_baseline = cam.fx * model.baseline_m;  // disparity (px) = f·b / z
-  const float cos_grazing = static_cast<float>(std::cos(model.grazing_limit_deg * 3.141592653589793 / 180.0));
+  const float cos_grazing = static_cast<float>(std::cos(model.grazing_limit_deg * std::numbers::pi / 180.0));
   const Eigen::Vector3f light_direction = rotation.col(2);  // a lamp beside the camera
 
 #pragma omp parallel for schedule(dynamic, 8)

@@ -9,14 +9,13 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <random>
+#include <numbers>
 
 #include "garment_outline.hpp"
 #include "weft/core/error.hpp"
 
 namespace weft::hw_emul {
 namespace {
-
-constexpr float pi = 3.14159265358979f;
 
 struct Sample {
   Eigen::Vector2f p;
@@ -142,9 +141,9 @@ void build_layers(const GarmentOutline& o, GarmentType type, const GarmentOption
 // A knit cap: a tube of radius r and height h (open at the rim, z = 0) closed by a dome on top.
 void build_cap(float scale, const GarmentOptions& options, Garment& g) {
   const float radius = 0.09f * scale, height = 0.10f * scale;
-  const int around = std::max(12, static_cast<int>(2 * pi * radius / options.vertex_spacing_m));
+  const int around = std::max(12, static_cast<int>(2 * std::numbers::pi_v<float> * radius / options.vertex_spacing_m));
   const int rings_tube = std::max(2, static_cast<int>(height / options.vertex_spacing_m));
-  const int rings_dome = std::max(3, static_cast<int>(0.5f * pi * radius / options.vertex_spacing_m));
+  const int rings_dome = std::max(3, static_cast<int>(0.5f * std::numbers::pi_v<float> * radius / options.vertex_spacing_m));
   const int rings = rings_tube + rings_dome;
   for (int r = 0; r <= rings; ++r) {
     float ring_radius, z;
@@ -152,13 +151,13 @@ void build_cap(float scale, const GarmentOptions& options, Garment& g) {
       ring_radius = radius;
       z = height * r / rings_tube;
     } else {
-      const float phi = 0.5f * pi * (r - rings_tube) / rings_dome;
+      const float phi = 0.5f * std::numbers::pi_v<float> * (r - rings_tube) / rings_dome;
       ring_radius = radius * std::cos(phi);
       z = height + radius * std::sin(phi);
     }
     const int count = r == rings ? 1 : around;  // the dome's apex is one vertex
     for (int a = 0; a < count; ++a) {
-      const float theta = 2 * pi * a / around;
+      const float theta = 2 * std::numbers::pi_v<float> * a / around;
       g.mesh.vertices.emplace_back(ring_radius * std::cos(theta), ring_radius * std::sin(theta), z);
       g.mesh.uv.emplace_back(static_cast<float>(a) / around, static_cast<float>(r) / rings);
     }

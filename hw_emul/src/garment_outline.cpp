@@ -3,6 +3,7 @@
 #include "garment_outline.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 
@@ -21,7 +22,7 @@ void add(GarmentOutline& o, const char* name, Vector2f corner, bool next_edge_is
 GarmentOutline top(float sleeve_length, float sleeve_angle_deg, bool collar) {
   const float half_width = 0.25f, length = 0.70f, shoulder_half = 0.22f, neck_half = 0.09f;
   const float cuff_width = sleeve_length > 0.4f ? 0.10f : 0.15f;
-  const float angle = sleeve_angle_deg * 3.14159265f / 180.0f;
+  const float angle = sleeve_angle_deg * std::numbers::pi_v<float> / 180.0f;
   const Vector2f dir(std::cos(angle), -std::sin(angle));
   const Vector2f across(-dir.y(), dir.x());  // perpendicular, pointing up-and-out of the sleeve's lower edge
   const Vector2f shoulder(shoulder_half, length);

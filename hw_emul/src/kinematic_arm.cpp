@@ -9,14 +9,13 @@
 
 #include <cmath>
 #include <random>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 
 namespace weft::hw_emul {
 namespace {
-
-constexpr double pi = 3.141592653589793;
-constexpr double deg = pi / 180;
+constexpr double deg = std::numbers::pi / 180;
 constexpr int ik_attempts = 24;
 constexpr double position_tolerance_m = 1e-4, rotation_tolerance_rad = 1e-3;
 
@@ -52,9 +51,9 @@ ArmModel wam_arm(const Eigen::Isometry3d& base) {
   ArmModel m;
   m.name = "wam";
   m.base = base;
-  m.joints = {joint(0, -pi / 2, 0, -150, 150),     joint(0, pi / 2, 0, -113, 113),
-              joint(0.045, -pi / 2, 0.55, -157, 157), joint(-0.045, pi / 2, 0, -50, 180),
-              joint(0, -pi / 2, 0.3, -273, 71),     joint(0, pi / 2, 0, -90, 90),
+  m.joints = {joint(0, -std::numbers::pi / 2, 0, -150, 150),     joint(0, std::numbers::pi / 2, 0, -113, 113),
+              joint(0.045, -std::numbers::pi / 2, 0.55, -157, 157), joint(-0.045, std::numbers::pi / 2, 0, -50, 180),
+              joint(0, -std::numbers::pi / 2, 0.3, -273, 71),     joint(0, std::numbers::pi / 2, 0, -90, 90),
               joint(0, 0, 0.06, -172, 172)};
   m.tool = gripper_tool(0.12);
   m.home = (Eigen::VectorXd(7) << 0, 0.6, 0, 1.6, 0, 0.9, 0).finished();
@@ -65,10 +64,10 @@ ArmModel motoman_arm(const std::string& name, const Eigen::Isometry3d& base) {
   ArmModel m;
   m.name = name;
   m.base = base;
-  m.joints = {joint(0.15, -pi / 2, 0.45, -170, 170), joint(0.614, 0, 0, -90, 155),
-              joint(0.2, -pi / 2, 0, -175, 190),     joint(0, pi / 2, 0.64, -150, 150),
-              joint(0, -pi / 2, 0, -45, 180),        joint(0, 0, 0.1, -200, 200)};
-  m.joints[1].theta_offset_rad = -pi / 2;  // the lower arm stands upright at zero
+  m.joints = {joint(0.15, -std::numbers::pi / 2, 0.45, -170, 170), joint(0.614, 0, 0, -90, 155),
+              joint(0.2, -std::numbers::pi / 2, 0, -175, 190),     joint(0, std::numbers::pi / 2, 0.64, -150, 150),
+              joint(0, -std::numbers::pi / 2, 0, -45, 180),        joint(0, 0, 0.1, -200, 200)};
+  m.joints[1].theta_offset_rad = -std::numbers::pi / 2;  // the lower arm stands upright at zero
   m.tool = gripper_tool(0.15);
   m.home = (Eigen::VectorXd(6) << 0, 0.3, -0.3, 0, 1.2, 0).finished();
   return m;
@@ -149,8 +148,8 @@ std::optional<Eigen::VectorXd> KinematicArm::solve_ik(const Eigen::Isometry3d& p
     Eigen::VectorXd q = solution.data;
     for (Eigen::Index i = 0; i < q.size(); ++i) {  // a revolute joint may reach the same angle a turn away
       const auto& l = model_.joints[static_cast<std::size_t>(i)].limits;
-      while (q[i] > l.upper_rad) q[i] -= 2 * pi;
-      while (q[i] < l.lower_rad) q[i] += 2 * pi;
+      while (q[i] > l.upper_rad) q[i] -= 2 * std::numbers::pi;
+      while (q[i] < l.lower_rad) q[i] += 2 * std::numbers::pi;
     }
     if (!within_limits(q)) continue;
     const Eigen::Isometry3d reached = forward_kinematics(q);
@@ -193,7 +192,7 @@ DualArmRobot make_dual_arm_robot(engine::SimulatedClock& clock, FaultInjector* f
   const auto base = [](double x) {
     Eigen::Isometry3d b = Eigen::Isometry3d::Identity();
     b.translation() = Eigen::Vector3d(x, -0.8, 0.0);
-    b.rotate(Eigen::AngleAxisd(pi / 2, Eigen::Vector3d::UnitZ()));
+    b.rotate(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()));
     return b;
   };
   DualArmRobot robot;
@@ -205,7 +204,7 @@ DualArmRobot make_dual_arm_robot(engine::SimulatedClock& clock, FaultInjector* f
 std::unique_ptr<KinematicArm> make_single_arm(engine::SimulatedClock& clock, FaultInjector* faults) {
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation() = Eigen::Vector3d(0, -0.8, -0.1);
-  base.rotate(Eigen::AngleAxisd(pi / 2, Eigen::Vector3d::UnitZ()));
+  base.rotate(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()));
   return std::make_unique<KinematicArm>(wam_arm(base), clock, faults);
 }
 

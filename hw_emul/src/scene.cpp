@@ -2,6 +2,7 @@
 #include "weft/hw_emul/scene.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 
@@ -59,7 +60,7 @@ void add_capsule(Scene& scene, const Capsule& capsule, const Eigen::Vector3f& co
   const Eigen::Vector3f side = unit.unitOrthogonal(), other = unit.cross(side);
   SceneObject drum;
   for (int k = 0; k < sides; ++k) {
-    const float angle = 6.2831853f * static_cast<float>(k) / static_cast<float>(sides);
+    const float angle = 2 * std::numbers::pi_v<float> * static_cast<float>(k) / static_cast<float>(sides);
     const Eigen::Vector3f radial = capsule.radius_m * (std::cos(angle) * side + std::sin(angle) * other);
     drum.mesh.vertices.push_back(start + radial);
     drum.mesh.vertices.push_back(end + radial);

@@ -5,13 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 
 namespace weft::hw_emul {
 namespace {
-
-constexpr double pi = 3.141592653589793;
 constexpr double joint_step_m = 0.05;  // arms moving together take turns every 5 cm
 constexpr float brush_radius_m = 0.015f, brush_half_length_m = 0.1f;
 
@@ -113,7 +112,7 @@ bool Workcell::regrasp(int a, const Eigen::Isometry3d& pose) {
 }
 
 void Workcell::rotate_for_viewpoint(int a, double angle_rad) {
-  arm(a).rotate_gripper(angle_rad, std::abs(angle_rad) / (2 * pi) * options_.durations.rotation_per_turn_s);
+  arm(a).rotate_gripper(angle_rad, std::abs(angle_rad) / (2 * std::numbers::pi) * options_.durations.rotation_per_turn_s);
 }
 
 void Workcell::stretch_and_lay_flat(double width_m, double height) {

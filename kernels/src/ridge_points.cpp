@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/kernels/ridge.hpp"
@@ -13,7 +14,6 @@ namespace weft::ridge {
 namespace {
 
 constexpr float tan_22_5 = 0.41421356f;
-constexpr double pi = 3.14159265358979323846;
 
 struct Step {
   int dx, dy;
@@ -89,7 +89,7 @@ std::vector<RidgePoint> prune(ConstImageView<float> maps, ConstImageView<std::ui
                    [](const RidgePoint& a, const RidgePoint& b) { return a.response > b.response; });
   for (std::size_t i = 0; i < candidates.size(); ++i) index.at(candidates[i].x, candidates[i].y) = static_cast<int>(i);
 
-  const float min_cos = static_cast<float>(std::cos(params.max_angle_deg * pi / 180.0));
+  const float min_cos = static_cast<float>(std::cos(params.max_angle_deg * std::numbers::pi / 180.0));
   std::vector<std::uint8_t> deleted(candidates.size(), 0);
   std::vector<RidgePoint> kept;
   for (std::size_t i = 0; i < candidates.size(); ++i) {

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <numbers>
 
 #include "weft/core/camera.hpp"
 #include "weft/harness/check/normal_cases.hpp"
@@ -85,7 +86,7 @@ Agreement compare(const OrganizedCloud& cloud, normals::Method method) {
   const Image<float> ours = normals::compute(cloud, params);
   const pcl::PointCloud<pcl::Normal> theirs = pcl_normals(cloud, method);
   const Image<std::int32_t> sides = reference::normal_window_sides(cloud, params);
-  const double one_degree = M_PI / 180.0;
+  const double one_degree = std::numbers::pi / 180.0;
   Agreement a;
   for (int v = 0; v < cloud.height(); ++v) {
     for (int u = 0; u < cloud.width(); ++u) {

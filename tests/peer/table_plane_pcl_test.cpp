@@ -10,6 +10,7 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "weft/core/camera.hpp"
 #include "weft/engine/perception/table_plane.hpp"
@@ -40,7 +41,7 @@ TEST(TablePlanePcl, SamePlaneAsSacSegmentation) {
   const float sign = coefficients.values[3] < 0 ? -1.0f : 1.0f;
   const double dot = sign * (coefficients.values[0] * weft_plane.nx + coefficients.values[1] * weft_plane.ny +
                              coefficients.values[2] * weft_plane.nz);
-  EXPECT_GT(dot, std::cos(1.0 * 3.14159265358979 / 180.0)) << input.description;
+  EXPECT_GT(dot, std::cos(1.0 * std::numbers::pi / 180.0)) << input.description;
   EXPECT_NEAR(sign * coefficients.values[3], weft_plane.d, 0.005);
   const double inlier_ratio = static_cast<double>(weft_plane.inliers) / static_cast<double>(inliers.indices.size());
   EXPECT_NEAR(inlier_ratio, 1.0, 0.05) << weft_plane.inliers << " against PCL's " << inliers.indices.size();

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <numbers>
 
 #include "weft/harness/arf/arf_evaluation.hpp"
 #include "weft/harness/arf/arf_hw_emul_dataset.hpp"
@@ -119,7 +120,7 @@ std::pair<double, double> constant_guess(const harness::ArfDataset& train, const
     const Eigen::Vector3f mean_g = g[x.garment_class] / static_cast<float>(train.samples.size() / 7);
     grasp += (mean_g - x.grasp[s.start]).norm() <= harness::grasp_tolerance_m ? 1 : 0;
     const double cosine = p[x.garment_class].normalized().dot(x.pose[s.start]);
-    pose += std::acos(std::clamp(cosine, -1.0, 1.0)) * 180 / 3.14159265358979 <= harness::pose_tolerance_deg ? 1 : 0;
+    pose += std::acos(std::clamp(cosine, -1.0, 1.0)) * 180 / std::numbers::pi <= harness::pose_tolerance_deg ? 1 : 0;
   }
   const double n = static_cast<double>(test.samples.size());
   return {grasp / n, pose / n};

@@ -11,6 +11,7 @@
 #include <opencv2/imgproc.hpp>
 #include <utility>
 #include <vector>
+#include <numbers>
 
 #include "weft/engine/boundary/boundary_component.hpp"
 #include "weft/engine/boundary/boundary_grasp.hpp"
@@ -182,7 +183,7 @@ TEST_P(CapOpening, BoundaryGraspHoldsTheRim) {
   ASSERT_TRUE(g.has_value());
   const Eigen::Vector3d held = 0.5 * (g->segment.points.front() + g->segment.points.back());
   const double off_rim = distance_to_rim(cap.scene, held);
-  const double elevation_deg = std::asin(std::abs(g->approach.z())) * 180 / 3.14159265358979323846;
+  const double elevation_deg = std::asin(std::abs(g->approach.z())) * 180 / std::numbers::pi;
   std::printf("seed %lu: grasped point %.1f mm from the rim, approach %.1f° from the table, %zu polygon points\n",
               static_cast<unsigned long>(GetParam()), 1000 * off_rim, elevation_deg, d.polygon_3d.size());
   RecordProperty("grasp_off_rim_mm", std::to_string(1000 * off_rim));

@@ -6,11 +6,10 @@
 #include <limits>
 #include <tuple>
 #include <utility>
+#include <numbers>
 
 namespace weft::testing_crests {
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
 
 // The contiguous run of samples around the one at `top` that lie within `depth` of it: first and last index.
 std::pair<long, long> run_within(const std::vector<double>& h, long top, double depth) {
@@ -89,7 +88,7 @@ Eigen::Vector2d nearest_on_segment(const Eigen::Vector2d& p, const Eigen::Vector
 
 double line_angle_deg(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const double c = std::fabs(a.normalized().dot(b.normalized()));
-  return std::acos(std::min(1.0, c)) * 180.0 / pi;
+  return std::acos(std::min(1.0, c)) * 180.0 / std::numbers::pi;
 }
 
 // Height above the table (z) of the first mesh surface seen through the fractional pixel, or NaN.

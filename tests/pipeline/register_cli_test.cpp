@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <numbers>
 
 #include "cli_runner.hpp"
 #include "weft/engine/registration/mesh_scaling.hpp"
@@ -31,7 +32,7 @@ struct Files {
     truth = harness::bumpy_blob(source_rings, source_rings + 4, 21);
     TriangleMesh moved = engine::scaled_about_centre(truth, engine::mesh_size(truth), 0.8);
     harness::CaseRandom random(9);
-    const RigidTransform motion = harness::random_motion(random, 15 * 3.14159265358979 / 180, 0.05);
+    const RigidTransform motion = harness::random_motion(random, 15 * std::numbers::pi / 180, 0.05);
     for (Eigen::Vector3f& v : moved.vertices) v = motion.rotation * v + motion.translation;
     io::write_ply(source, moved);
     io::write_ply(target, target_mesh);

@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <numbers>
 
 #include "mesh_crests.hpp"
 #include "pile_ridge_probe.hpp"
@@ -35,7 +36,7 @@ using Crests = std::vector<std::vector<Eigen::Vector2d>>;
 constexpr double capture_px = 4;
 
 hw_emul::Capsule rod(float x, float y, float direction_deg, float length, float radius) {
-  const float a = direction_deg * 3.14159265f / 180.0f;
+  const float a = direction_deg * std::numbers::pi_v<float> / 180.0f;
   const Eigen::Vector3f half(0.5f * length * std::cos(a), 0.5f * length * std::sin(a), 0);
   const Eigen::Vector3f centre(x, y, radius);
   return hw_emul::Capsule{centre - half, centre + half, radius};
@@ -60,7 +61,7 @@ void place(hw_emul::Garment& g, const Eigen::Vector3f& centre, float yaw_deg) {
   Eigen::Vector3f mid = Eigen::Vector3f::Zero();
   for (const Eigen::Vector3f& v : g.mesh.vertices) mid += v;
   mid /= static_cast<float>(g.mesh.vertices.size());
-  const Eigen::Matrix3f turn = Eigen::AngleAxisf(yaw_deg * 3.14159265f / 180.0f, Eigen::Vector3f::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3f turn = Eigen::AngleAxisf(yaw_deg * std::numbers::pi_v<float> / 180.0f, Eigen::Vector3f::UnitZ()).toRotationMatrix();
   for (Eigen::Vector3f& v : g.mesh.vertices) v = centre + turn * (v - mid);
 }
 
@@ -86,7 +87,7 @@ const RodPile& draped_rods() {
       hw_emul::Garment g = towel(0.5f, 11 + i);
       const Eigen::Vector3f mid = 0.5f * (rods[i].a + rods[i].b);
       const Eigen::Vector3f d = rods[i].b - rods[i].a;
-      place(g, mid + Eigen::Vector3f(0, 0, rods[i].radius_m + 0.02f), std::atan2(d.y(), d.x()) * 180.0f / 3.14159265f);
+      place(g, mid + Eigen::Vector3f(0, 0, rods[i].radius_m + 0.02f), std::atan2(d.y(), d.x()) * 180.0f / std::numbers::pi_v<float>);
       garments.push_back(std::move(g));
     }
     return settle(std::move(rods), std::move(garments));

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/engine/boundary/boundary_grasp.hpp"
@@ -13,14 +14,12 @@
 namespace weft {
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-
 // A circle of radius r around `centre` in the plane spanned by u and v, counter-clockwise from u to v.
 std::vector<Eigen::Vector3d> circle(const Eigen::Vector3d& centre, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
                                     double r, int n) {
   std::vector<Eigen::Vector3d> points;
   for (int i = 0; i < n; ++i) {
-    const double a = 2 * pi * i / n;
+    const double a = 2 * std::numbers::pi * i / n;
     points.push_back(centre + r * (std::cos(a) * u + std::sin(a) * v));
   }
   return points;
@@ -68,7 +67,7 @@ TEST(BoundaryGrasp, StabilityKeepsLastFramesSegmentWhenOthersTie) {
 
 TEST(BoundaryGrasp, PoseFromRansacPlaneWithOutliers) {
   // A rim in a plane tilted 40° up from the table, facing +y (into the opening), with 20 % outliers.
-  const double tilt = 40 * pi / 180;
+  const double tilt = 40 * std::numbers::pi / 180;
   const Eigen::Vector3d normal(0, std::cos(tilt), std::sin(tilt));
   const Eigen::Vector3d u = Eigen::Vector3d::UnitX(), v = normal.cross(u).normalized();
   std::vector<Eigen::Vector3d> rim = circle({0.5, 0.4, 1}, u, v, 0.09, 100);
@@ -81,7 +80,7 @@ TEST(BoundaryGrasp, PoseFromRansacPlaneWithOutliers) {
   const std::optional<boundary::BoundaryGrasp> g = boundary::boundary_grasp(rim, std::nullopt, {0, 1, 0}, params);
   ASSERT_TRUE(g.has_value());
   EXPECT_GT(g->approach.y(), 0);  // into the opening
-  EXPECT_NEAR(std::asin(g->approach.z()) * 180 / pi, 20, 1e-6);  // 40° limited to 20°
+  EXPECT_NEAR(std::asin(g->approach.z()) * 180 / std::numbers::pi, 20, 1e-6);  // 40° limited to 20°
   EXPECT_NEAR(g->orientation.dot(g->approach), 0, 1e-9);
   EXPECT_NEAR(g->orientation.norm(), 1, 1e-9);
   const Eigen::Vector3d mid = 0.5 * (g->segment.points.front() + g->segment.points.back());
@@ -105,13 +104,13 @@ TEST(BoundaryGrasp, SegmentsAvoidPointsOffThePlane) {
 TEST(BoundaryGrasp, HorizontalOpeningIsApproachedFromWhereItIsSeen) {
   // An opening facing down, tilted 3° toward −y, seen from −y below: the limited approach keeps the upward
   // elevation but heads along the line of sight (+y), not along the tilt.
-  const double tilt = 3 * pi / 180;
+  const double tilt = 3 * std::numbers::pi / 180;
   const Eigen::Vector3d u = Eigen::Vector3d::UnitX(), v(0, std::cos(tilt), std::sin(tilt));
   const auto rim = circle({0, 0, 1}, u, v, 0.09, 100);
   const boundary::GraspParams params;
   const std::optional<boundary::BoundaryGrasp> g = boundary::boundary_grasp(rim, std::nullopt, {0, 0.75, 0.2}, params);
   ASSERT_TRUE(g.has_value());
-  EXPECT_NEAR(std::asin(g->approach.z()) * 180 / pi, 20, 1e-6);
+  EXPECT_NEAR(std::asin(g->approach.z()) * 180 / std::numbers::pi, 20, 1e-6);
   EXPECT_NEAR(g->approach.x(), 0, 1e-9);
   EXPECT_GT(g->approach.y(), 0.9);
 }

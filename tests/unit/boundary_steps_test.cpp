@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/engine/boundary/boundary_component.hpp"
@@ -93,7 +94,7 @@ TEST(PolygonCorners, SquareContourHasItsFourCorners) {
 TEST(PolygonCorners, SmoothCircleGetsAPolygonWithinTheDeviation) {
   std::vector<contour::Pixel> circle;
   for (int i = 0; i < 200; ++i) {
-    const double a = 2 * 3.14159265358979 * i / 200;
+    const double a = 2 * std::numbers::pi * i / 200;
     circle.push_back({static_cast<int>(std::lround(50 + 30 * std::cos(a))), static_cast<int>(std::lround(50 + 30 * std::sin(a)))});
   }
   const std::vector<int> corners = contour::polygon_corners(circle, {});

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <numbers>
 
 #include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/named_scenes.hpp"
@@ -48,9 +49,9 @@ TEST(DepthRenderer, SphereDepthMatchesTheAnalyticIntersection) {
   scene.camera = small_camera();
   SceneObject sphere;
   for (int r = 0; r <= rings; ++r) {
-    const float phi = 3.14159265f * r / rings;
+    const float phi = std::numbers::pi_v<float> * r / rings;
     for (int s = 0; s < segments; ++s) {
-      const float theta = 2 * 3.14159265f * s / segments;
+      const float theta = 2 * std::numbers::pi_v<float> * s / segments;
       sphere.mesh.vertices.emplace_back(radius * std::sin(phi) * std::cos(theta), radius * std::sin(phi) * std::sin(theta),
                                         distance + radius * std::cos(phi));
     }
@@ -65,7 +66,7 @@ TEST(DepthRenderer, SphereDepthMatchesTheAnalyticIntersection) {
   sphere.triangle_parts.assign(sphere.mesh.triangles.size(), 0);
   scene.objects.push_back(sphere);
   const RenderedFrame f = DepthRenderer(scene).render(1, exact());
-  const float sagitta = radius * (1 - std::cos(3.14159265f / rings));  // worst distance of a facet below the sphere
+  const float sagitta = radius * (1 - std::cos(std::numbers::pi_v<float> / rings));  // worst distance of a facet below the sphere
   int hits = 0;
   const CameraIntrinsics c = scene.camera;
   for (int v = 0; v < c.height; ++v) {

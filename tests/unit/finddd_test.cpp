@@ -90,7 +90,7 @@ TEST(FindddSoftVote, MatchesEquation12) {
   const OrientationBins bins = finddd::orientation_bins(41);
   harness::CaseRandom random(5);
   for (int trial = 0; trial < 500; ++trial) {
-    const double z = -random.uniform(0.0, 1.0), phi = random.uniform(0, 6.283185307179586);
+    const double z = -random.uniform(0.0, 1.0), phi = random.uniform(0, 2 * std::numbers::pi);
     const double r = std::sqrt(1 - z * z);
     const std::array<float, 3> n{static_cast<float>(r * std::cos(phi)), static_cast<float>(r * std::sin(phi)),
                                  static_cast<float>(z)};

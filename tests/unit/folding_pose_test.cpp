@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/engine/folding/fold_geometry.hpp"
@@ -19,8 +20,6 @@
 
 namespace weft::folding {
 namespace {
-
-constexpr double pi = 3.141592653589793;
 
 Image<std::uint8_t> rectangle_mask(int w, int h, int x0, int y0, int x1, int y1) {
   Image<std::uint8_t> mask(w, h, 1, 0);
@@ -84,13 +83,13 @@ TEST(PolylineApproximation, FindsARectanglesCornersAndIsSeeded) {
 }
 
 TEST(PolygonModel, InnerAnglesOfConvexAndReflexCorners) {
-  EXPECT_NEAR(inner_angle({0, 1}, {0, 0}, {1, 0}), pi / 2, 1e-12);      // a counter-clockwise square's corner
-  EXPECT_NEAR(inner_angle({1, 0}, {0, 0}, {0, 1}), 3 * pi / 2, 1e-12);  // the same corner seen clockwise
+  EXPECT_NEAR(inner_angle({0, 1}, {0, 0}, {1, 0}), std::numbers::pi / 2, 1e-12);      // a counter-clockwise square's corner
+  EXPECT_NEAR(inner_angle({1, 0}, {0, 0}, {0, 1}), 3 * std::numbers::pi / 2, 1e-12);  // the same corner seen clockwise
   for (const char* type : {"towel", "tshirt", "shirt", "shorts", "trousers"}) {
     const PolygonModel m = polygon_model(type);
     double sum = 0, lengths = 0;
     for (int v = 0; v < m.vertices(); ++v) sum += m.angle_mean_rad[static_cast<std::size_t>(v)], lengths += m.length_mean[static_cast<std::size_t>(v)];
-    EXPECT_NEAR(sum, (m.vertices() - 2) * pi, 1e-9) << type;  // a simple polygon's inner angles
+    EXPECT_NEAR(sum, (m.vertices() - 2) * std::numbers::pi, 1e-9) << type;  // a simple polygon's inner angles
     EXPECT_NEAR(lengths, 1.0, 1e-12) << type;
   }
   EXPECT_THROW(polygon_model("cap"), Error);
@@ -107,7 +106,7 @@ struct Synthetic {
 Synthetic synthetic_contour(const PolygonModel& model, std::uint64_t seed, double jitter_m, double noise_m) {
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(-1, 1);
-  const Eigen::Rotation2Dd turn(pi * unit(random));
+  const Eigen::Rotation2Dd turn(std::numbers::pi * unit(random));
   const double scale = 1 + 0.1 * unit(random);
   const Eigen::Vector2d shift(0.3 * unit(random), 0.3 * unit(random));
   Synthetic s;

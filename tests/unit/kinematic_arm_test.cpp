@@ -4,14 +4,13 @@
 
 #include <cmath>
 #include <random>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/hw_emul/kinematic_arm.hpp"
 
 namespace weft::hw_emul {
 namespace {
-
-constexpr double pi = 3.141592653589793;
 
 Eigen::VectorXd random_joints(const engine::Arm& arm, std::mt19937_64& random) {
   const auto limits = arm.joint_limits();
@@ -77,7 +76,7 @@ TEST(KinematicArm, BothArmsReachDownOntoTheTable) {
   engine::SimulatedClock clock;
   DualArmRobot robot = make_dual_arm_robot(clock);
   Eigen::Isometry3d down = Eigen::Isometry3d::Identity();
-  down.linear() = Eigen::AngleAxisd(pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  down.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
   for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, 0.01), Eigen::Vector3d(-0.3, 0.3, 0.01), Eigen::Vector3d(0.3, -0.3, 0.9)}) {
     down.translation() = p;
     EXPECT_TRUE(robot.left->reachable(down)) << p.transpose();
@@ -89,7 +88,7 @@ TEST(KinematicArm, MotionAdvancesTheClockAndMovesTheTool) {
   engine::SimulatedClock clock;
   DualArmRobot robot = make_dual_arm_robot(clock);
   Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
-  target.linear() = Eigen::AngleAxisd(pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  target.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
   target.translation() = Eigen::Vector3d(-0.2, 0.1, 0.3);
   Eigen::Isometry3d followed_to = Eigen::Isometry3d::Identity();
   robot.left->set_follower([&](const Eigen::Isometry3d&, const Eigen::Isometry3d& to) { followed_to = to; });
@@ -105,12 +104,12 @@ TEST(KinematicArm, RotatingTheGripperTurnsAboutItsAxisOnly) {
   engine::SimulatedClock clock;
   DualArmRobot robot = make_dual_arm_robot(clock);
   const Eigen::Isometry3d before = robot.right->tool_pose();
-  robot.right->rotate_gripper(pi / 2, 2.25);
+  robot.right->rotate_gripper(std::numbers::pi / 2, 2.25);
   const Eigen::Isometry3d after = robot.right->tool_pose();
   EXPECT_LT((after.translation() - before.translation()).norm(), 1e-9);  // the tool point stays put
   EXPECT_LT((after.linear().col(2) - before.linear().col(2)).norm(), 1e-9);  // about the gripper's own axis
   EXPECT_NEAR(after.linear().col(0).dot(before.linear().col(1)), 1, 1e-9);
-  EXPECT_THROW(robot.right->rotate_gripper(4 * pi, 1), Error);  // beyond the last joint's ±200°
+  EXPECT_THROW(robot.right->rotate_gripper(4 * std::numbers::pi, 1), Error);  // beyond the last joint's ±200°
 }
 
 TEST(KinematicArm, BadJointsAreRefused) {
@@ -118,7 +117,7 @@ TEST(KinematicArm, BadJointsAreRefused) {
   KinematicArm arm(motoman_arm("m", Eigen::Isometry3d::Identity()), clock);
   EXPECT_THROW(arm.forward_kinematics(Eigen::VectorXd::Zero(5)), Error);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
-  q[4] = -pi / 2;  // the B axis stops at −45°
+  q[4] = -std::numbers::pi / 2;  // the B axis stops at −45°
   EXPECT_THROW(arm.forward_kinematics(q), Error);
   ArmModel broken = motoman_arm("b", Eigen::Isometry3d::Identity());
   broken.home[1] = 3.0;

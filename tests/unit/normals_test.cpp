@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <numbers>
 
 #include "../usable_backend_test.hpp"
 #include "weft/core/error.hpp"
@@ -40,7 +41,7 @@ CameraIntrinsics small_camera(int w, int h) {
 double angle_deg(const Image<float>& n, int u, int v, double ex, double ey, double ez) {
   const double nx = n.at(u, v, 0), ny = n.at(u, v, 1), nz = n.at(u, v, 2);
   const double cx = ny * ez - nz * ey, cy = nz * ex - nx * ez, cz = nx * ey - ny * ex;
-  return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), nx * ex + ny * ey + nz * ez) * 180.0 / M_PI;
+  return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), nx * ex + ny * ey + nz * ez) * 180.0 / std::numbers::pi;
 }
 
 // The plane n·p = d with n = (0.2, −0.3, −1): every normal is n normalized, towards the camera, curvature ≈ 0.

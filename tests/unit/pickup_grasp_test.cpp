@@ -7,14 +7,13 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/engine/boundary/pickup_grasp.hpp"
 
 namespace weft {
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
 constexpr double a = 0.12, b = 0.07, height = 0.05;
 
 struct TableScene {
@@ -46,7 +45,7 @@ TableScene cap_on_table(const Eigen::Vector2d& centre, double heading, std::uint
 
 TEST(PickupGrasp, GraspsTheDomeOnEquationSixsLine) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
-    for (double heading : {-pi / 2, 0.3, 2.0}) {
+    for (double heading : {-std::numbers::pi / 2, 0.3, 2.0}) {
       const TableScene scene = cap_on_table({0.05, -0.02}, heading, seed);
       boundary::PickupParams params;
       params.opening_heading = Eigen::Vector2d(std::cos(heading), std::sin(heading));

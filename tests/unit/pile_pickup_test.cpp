@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "weft/core/camera.hpp"
 #include "weft/core/error.hpp"
@@ -17,8 +18,6 @@
 
 namespace weft::engine {
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
 
 // A depth frame of a table `table_m` ahead of the camera with `height` (metres) standing on it, measured
 // along the optical axis (good enough near the image centre), in millimetres.
@@ -49,7 +48,7 @@ TEST(TablePlane, FindsTheTableUnderAPileWithOutliers) {
   const TablePlane a = fit_table_plane(to_cloud(f));
   const TablePlane b = fit_table_plane(to_cloud(f));
   EXPECT_EQ(a.d, b.d);  // same seed, same bits
-  EXPECT_LT(a.nz, -std::cos(0.5 * pi / 180));  // the normal points back at the camera…
+  EXPECT_LT(a.nz, -std::cos(0.5 * std::numbers::pi / 180));  // the normal points back at the camera…
   EXPECT_NEAR(a.d, 1.0, 0.002);                // …1 m away
   const Image<float> heights = height_map(to_cloud(f), a);
   EXPECT_NEAR(heights.at(80, 60), 0.08, 0.003);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/harness/check/ridge_cases.hpp"
@@ -16,8 +17,6 @@
 
 namespace weft {
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
 
 ErrorCode error_of(ConstImageView<float> height, const ridge::Params& params = {}) {
   try {
@@ -90,9 +89,9 @@ void expect_on_the_crest(const FoldCase& c, int pyramid_levels) {
   const Image<float> maps = ridge::filter(h.view(), ridge::Params{ridge::Params{}.sigmas, pyramid_levels});
   const Image<std::uint8_t> ridges = ridge::suppress_non_maxima(maps.view(), 0.002f);
 
-  const double a = c.direction_deg * pi / 180.0;
+  const double a = c.direction_deg * std::numbers::pi / 180.0;
   const double normal_x = -std::sin(a), normal_y = std::cos(a);
-  const double cos_10 = std::cos(10 * pi / 180.0);
+  const double cos_10 = std::cos(10 * std::numbers::pi / 180.0);
   constexpr int margin = 20;
   int on_crest = 0;
   const auto inside = [&](int x, int y) { return x >= margin && y >= margin && x < width - margin && y < height - margin; };
@@ -195,7 +194,7 @@ TEST(SyntheticFold, AsymmetricFlanksBiasTheRidgeTowardsTheGentlerOne) {
         const double shift = x - crest_x;  // positive: towards the gentler right flank
         if (ratio == 1.0) EXPECT_LE(std::fabs(shift), 1.0) << "ratio 1, (" << x << "," << y << ")";
         else EXPECT_TRUE(shift >= 1.0 && shift <= ratio) << "ratio " << ratio << ": shift " << shift;
-        EXPECT_GE(std::fabs(maps.at(x, y, ridge::normal_x_plane)), std::cos(10 * pi / 180.0));
+        EXPECT_GE(std::fabs(maps.at(x, y, ridge::normal_x_plane)), std::cos(10 * std::numbers::pi / 180.0));
       }
       EXPECT_EQ(found, 1) << "ratio " << ratio << ", row " << y;
     }
@@ -225,7 +224,7 @@ TEST(SyntheticFold, CrestRefinementMovesTheBiasedPointsBackOntoTheCrest) {
       EXPECT_LE(std::fabs(p.offset_y), 0.5f);
       if (p.y < 10 || p.y > 50) continue;  // away from the image's top and bottom rows
       ++inner;
-      EXPECT_GE(std::fabs(p.normal_x), std::cos(pi / 180.0)) << "ratio " << ratio << ": the fold runs along y";
+      EXPECT_GE(std::fabs(p.normal_x), std::cos(std::numbers::pi / 180.0)) << "ratio " << ratio << ": the fold runs along y";
       worst_after = std::max(worst_after, std::fabs(p.x + p.offset_x - crest_x));
     }
     EXPECT_GE(inner, 1) << "ratio " << ratio;

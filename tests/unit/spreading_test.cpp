@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 #include <omp.h>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/engine/spreading/contour_matching.hpp"
@@ -17,8 +18,6 @@ namespace {
 
 using weft::engine::Contour2;
 using Eigen::Vector2d;
-
-constexpr double pi = 3.141592653589793;
 
 // A T-shirt's flat outline, counter-clockwise (metres): hem, sides, sleeves, shoulders, neck.
 Contour2 tshirt_corners() {
@@ -131,7 +130,7 @@ TEST(SpreadingPlan, AFoldedCornerGetsAStrokeTowardsIt) {
   EXPECT_LT((plan.deformation.centroid - fold_middle).norm(), 0.05);
   const Vector2d sweep = plan.stroke->end - plan.stroke->start;
   const Vector2d towards = corner - plan.stroke->start;
-  EXPECT_GT(sweep.normalized().dot(towards.normalized()), std::cos(pi / 6));
+  EXPECT_GT(sweep.normalized().dot(towards.normalized()), std::cos(std::numbers::pi / 6));
   EXPECT_LT((plan.stroke->end - corner).norm(), (plan.stroke->start - corner).norm());
   // Eq. (10): the holding arm behind the start on the same line, d_h away.
   EXPECT_NEAR((plan.stroke->hold - plan.stroke->start).norm(), 0.15, 1e-9);

@@ -4,14 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
 namespace weft::hw_emul {
 namespace {
-
-constexpr double pi = 3.141592653589793;
 
 // A coarse towel (0.6 × 0.4 m) lying flat on the table, centred at `centre`, `lift_m` above the top.
 Garment towel_on_table(std::uint64_t seed, const Eigen::Vector2f& centre = {0, 0}, float lift_m = 0.002f,
@@ -124,12 +123,12 @@ TEST(Workcell, RotationAboutTheGripperAxisTakesItsShareOfATurn) {
   cell.world().settle(240);
   const double before = cell.clock().now_s();
   const double facing_before = facing(cell.world().simulation().positions());
-  cell.rotate_for_viewpoint(0, pi / 2);
+  cell.rotate_for_viewpoint(0, std::numbers::pi / 2);
   EXPECT_DOUBLE_EQ(cell.clock().now_s() - before, cell.durations().rotation_per_turn_s / 4);
   cell.world().settle(240);
   // The hanging towel turned with the gripper by about 90° (its facing is defined modulo 180°).
-  const double turned = std::remainder(facing(cell.world().simulation().positions()) - facing_before, pi);
-  EXPECT_NEAR(std::abs(turned), pi / 2, 0.35) << turned;
+  const double turned = std::remainder(facing(cell.world().simulation().positions()) - facing_before, std::numbers::pi);
+  EXPECT_NEAR(std::abs(turned), std::numbers::pi / 2, 0.35) << turned;
   EXPECT_TRUE(cell.gripper(0).holding());
 }
 

@@ -7,13 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 
 namespace weft::boundary {
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
 
 // The point at arc length s along the closed polyline (s taken modulo its length).
 Eigen::Vector3d at_arc_length(const std::vector<Eigen::Vector3d>& b, const std::vector<double>& cumulative, double s) {
@@ -50,7 +49,7 @@ double energy(const std::vector<Eigen::Vector3d>& p, const std::optional<Segment
 Eigen::Vector3d limit_elevation(const Eigen::Vector3d& v, const Eigen::Vector3d& into_opening, double max_deg) {
   const Eigen::Vector3d flat(v.x(), v.y(), 0);
   const double elevation = std::atan2(v.z(), flat.norm());
-  const double max_rad = max_deg * pi / 180;
+  const double max_rad = max_deg * std::numbers::pi / 180;
   if (std::abs(elevation) <= max_rad) return v.normalized();
   const Eigen::Vector3d seen(into_opening.x(), into_opening.y(), 0);
   const Eigen::Vector3d heading = seen.norm() > 0 ? seen.normalized() : flat.normalized();

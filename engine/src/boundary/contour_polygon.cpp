@@ -3,11 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace weft::contour {
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
 
 const Pixel& at(const std::vector<Pixel>& c, int i) {
   const int n = static_cast<int>(c.size());
@@ -20,7 +19,7 @@ double turn_deg(const std::vector<Pixel>& c, int i, int k) {
   const double ux = p.x - a.x, uy = p.y - a.y, vx = b.x - p.x, vy = b.y - p.y;
   const double nu = std::hypot(ux, uy), nv = std::hypot(vx, vy);
   if (nu == 0 || nv == 0) return 0;
-  return std::acos(std::clamp((ux * vx + uy * vy) / (nu * nv), -1.0, 1.0)) * 180.0 / pi;
+  return std::acos(std::clamp((ux * vx + uy * vy) / (nu * nv), -1.0, 1.0)) * 180.0 / std::numbers::pi;
 }
 
 double distance_to_chord(Pixel p, Pixel a, Pixel b) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/engine/folding/fold_plan.hpp"
@@ -192,7 +193,7 @@ void FoldingRun::fold(const std::string& type, FoldingOutcome& outcome) {
     outcome.succeeded += confirmed;
     hooks_.event(name + ": garment region against the folded model IoU " + std::to_string(iou).substr(0, 5) +
                  " (the garment moved " + std::to_string(static_cast<int>(std::lround(1000 * moved.translation().norm()))) + " mm, turned " +
-                 std::to_string(static_cast<int>(std::lround(std::atan2(moved.linear()(1, 0), moved.linear()(0, 0)) * 180 / 3.141592653589793))) +
+                 std::to_string(static_cast<int>(std::lround(std::atan2(moved.linear()(1, 0), moved.linear()(0, 0)) * 180 / std::numbers::pi))) +
                  "°)" + (confirmed ? ": folded" : done ? ": not folded as planned" : ": not carried out"));
     if (!after) break;
     for (std::size_t j = k + 1; j < lines.size(); ++j) lines[j] = folding::transformed(lines[j], moved);  // the plan moves with the garment

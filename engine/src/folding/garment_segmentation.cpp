@@ -6,13 +6,12 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ml.hpp>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 
 namespace weft::folding {
 namespace {
-
-constexpr double pi = 3.141592653589793;
 
 Eigen::Vector3d pixel(ConstImageView<std::uint8_t> rgb, int x, int y) {
   return {static_cast<double>(rgb.at(x, y, 0)), static_cast<double>(rgb.at(x, y, 1)), static_cast<double>(rgb.at(x, y, 2))};
@@ -88,7 +87,7 @@ ColourMixture train_colour_mixture(ConstImageView<std::uint8_t> rgb, ConstImageV
     cov += Eigen::Matrix3d::Identity() * 0.25;  // at least the quantization's variance
     mixture.covariances.push_back(cov);
     mixture.inverses.push_back(cov.inverse());
-    mixture.log_normalizers.push_back(std::log(mixture.weights.back()) - 0.5 * std::log(std::pow(2 * pi, 3) * cov.determinant()));
+    mixture.log_normalizers.push_back(std::log(mixture.weights.back()) - 0.5 * std::log(std::pow(2 * std::numbers::pi, 3) * cov.determinant()));
   }
   std::vector<double> likelihoods;
   for (std::size_t i = 0; i < all.size(); i += stride) likelihoods.push_back(mixture.log_likelihood(all[i]));

@@ -4,18 +4,17 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 
 namespace weft::folding {
 namespace {
-
-constexpr double pi = 3.141592653589793;
 constexpr double none = std::numeric_limits<double>::infinity();
 
 double minus_log_normal(double x, double mean, double sd) {
   const double z = (x - mean) / sd;
-  return 0.5 * z * z + std::log(sd * std::sqrt(2 * pi));
+  return 0.5 * z * z + std::log(sd * std::sqrt(2 * std::numbers::pi));
 }
 
 // The local costs of eqs. (11)–(13) over the unshifted points.
@@ -57,7 +56,7 @@ LocalCosts local_costs(const std::vector<Eigen::Vector2d>& p, const PolygonModel
   std::vector<double> straight(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const double angle = inner_angle(p[static_cast<std::size_t>((i + n - 1) % n)], p[static_cast<std::size_t>(i)], p[static_cast<std::size_t>((i + 1) % n)]);
-    straight[static_cast<std::size_t>(i)] = weights.segment * minus_log_normal(angle, pi, pi / 4);
+    straight[static_cast<std::size_t>(i)] = weights.segment * minus_log_normal(angle, std::numbers::pi, std::numbers::pi / 4);
   }
   for (int j = 0; j < n; ++j) {
     double sum = 0;

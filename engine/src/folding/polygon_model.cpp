@@ -3,17 +3,16 @@
 #include "weft/engine/folding/polygon_model.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 
 namespace weft::folding {
 namespace {
-
-constexpr double pi = 3.141592653589793;
 // Stated deviations: 15° for every inner angle, 25 % of each relative edge length. Wide enough for the
 // garments' ±8 % proportions and a laid garment's imperfect spread, narrow enough to tell a sleeve from
 // the body (seed 002 learns these; it gives no values).
-constexpr double angle_sd = 15 * pi / 180, length_share = 0.25;
+constexpr double angle_sd = 15 * std::numbers::pi / 180, length_share = 0.25;
 
 PolygonModel towel() {
   return model_from_shape("towel", {"corner_bottom_left", "corner_bottom_right", "corner_top_right", "corner_top_left"},
@@ -47,7 +46,7 @@ PolygonModel lower_body(const std::string& garment, double leg_m) {
 double inner_angle(const Eigen::Vector2d& previous, const Eigen::Vector2d& at, const Eigen::Vector2d& next) {
   const Eigen::Vector2d u = next - at, v = previous - at;
   const double a = std::atan2(u.x() * v.y() - u.y() * v.x(), u.dot(v));  // from u to v, counter-clockwise
-  return a < 0 ? a + 2 * pi : a;
+  return a < 0 ? a + 2 * std::numbers::pi : a;
 }
 
 double signed_area(const std::vector<Eigen::Vector2d>& polygon) {

@@ -5,13 +5,12 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc/segmentation.hpp>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 
 namespace weft::engine {
 namespace {
-
-constexpr double pi = 3.14159265358979323846;
 
 cv::Mat normalized(ConstImageView<float> intensity) {
   cv::Mat mat(intensity.height, intensity.width, CV_32F);
@@ -36,7 +35,7 @@ struct GaborFilter {
 std::vector<GaborFilter> gabor_bank(const TextureSegmentationParams& p) {
   std::vector<GaborFilter> bank;
   for (double wavelength : p.wavelengths_px) {
-    for (int o = 0; o < p.orientations; ++o) bank.push_back({wavelength, pi * o / p.orientations});
+    for (int o = 0; o < p.orientations; ++o) bank.push_back({wavelength, std::numbers::pi * o / p.orientations});
   }
   return bank;
 }
@@ -48,7 +47,7 @@ cv::Mat gabor_magnitude(const cv::Mat& image, const GaborFilter& f) {
   const cv::Size size(2 * half + 1, 2 * half + 1);
   cv::Mat even, odd;
   cv::filter2D(image, even, CV_32F, cv::getGaborKernel(size, sigma, f.theta, f.wavelength_px, 0.5, 0, CV_32F));
-  cv::filter2D(image, odd, CV_32F, cv::getGaborKernel(size, sigma, f.theta, f.wavelength_px, 0.5, pi / 2, CV_32F));
+  cv::filter2D(image, odd, CV_32F, cv::getGaborKernel(size, sigma, f.theta, f.wavelength_px, 0.5, std::numbers::pi / 2, CV_32F));
   cv::Mat magnitude;
   cv::magnitude(even, odd, magnitude);
   return magnitude;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 
@@ -13,7 +14,7 @@ namespace {
 // Hough neighbourhoods: votes closer than these to a candidate support it. Half the evaluation criteria
 // of §VII-B (10 cm, 18°), so the winning cluster is tighter than what counts as correct.
 constexpr float grasp_vote_radius_m = 0.05f;
-const float pose_vote_cosine = std::cos(9.0f * 3.14159265f / 180.0f);
+const float pose_vote_cosine = std::cos(9.0f * std::numbers::pi_v<float> / 180.0f);
 
 struct Vote {
   Eigen::Vector3f value;

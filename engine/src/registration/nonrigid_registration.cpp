@@ -46,9 +46,8 @@ T hinge_angle(const Vec3<T>& a, const Vec3<T>& b, const Vec3<T>& c, const Vec3<T
 }
 
 double wrapped(double angle) {
-  constexpr double pi = std::numbers::pi;
-  while (angle > pi) angle -= 2 * pi;
-  while (angle <= -pi) angle += 2 * pi;
+  while (angle > std::numbers::pi) angle -= 2 * std::numbers::pi;
+  while (angle <= -std::numbers::pi) angle += 2 * std::numbers::pi;
   return angle;
 }
 

@@ -3,13 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 
 namespace weft::engine {
 namespace {
-
-constexpr double pi = 3.141592653589793;
 
 // The inner angle at i towards j, in [0, 2π).
 double inner_angle(const Contour2& c, const InnerDistances& d, int i, int j) {
@@ -17,7 +16,7 @@ double inner_angle(const Contour2& c, const InnerDistances& d, int i, int j) {
   const Eigen::Vector2d tangent = c[static_cast<std::size_t>((i + 1) % n)] - c[static_cast<std::size_t>((i + n - 1) % n)];
   const Eigen::Vector2d towards = c[static_cast<std::size_t>(d.step(i, j))] - c[static_cast<std::size_t>(i)];
   const double a = std::atan2(tangent.x() * towards.y() - tangent.y() * towards.x(), tangent.dot(towards));
-  return a < 0 ? a + 2 * pi : a;
+  return a < 0 ? a + 2 * std::numbers::pi : a;
 }
 
 double mean_inner_distance(const InnerDistances& d) {
@@ -54,7 +53,7 @@ IdscDescriptors idsc(const Contour2& contour, const IdscParams& params) {
       const int rb = std::clamp(static_cast<int>(std::floor(r)), 0, params.distance_bins - 1);
       // Angle bins centred on the tangent: points along a straight stretch of contour lie at exactly 0 or π,
       // which must not sit on a bin edge where rounding would toss them between two bins.
-      const double turns = inner_angle(contour, d, i, j) / (2 * pi) * params.angle_bins + 0.5;
+      const double turns = inner_angle(contour, d, i, j) / (2 * std::numbers::pi) * params.angle_bins + 0.5;
       const int ab = static_cast<int>(std::floor(turns)) % params.angle_bins;
       h[rb * params.angle_bins + ab] += 1.0f;
       ++counted;

@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/core/trace.hpp"
@@ -20,10 +21,8 @@
 
 namespace weft::engine {
 namespace {
-
-constexpr double pi = 3.141592653589793;
 constexpr float held_above_table_m = 0.12f;  // a held garment is what stands this far above the table
-constexpr double jaws_across_sheet_rad = pi / 2;  // a regrasp closes the jaws across the hanging sheet
+constexpr double jaws_across_sheet_rad = std::numbers::pi / 2;  // a regrasp closes the jaws across the hanging sheet
 constexpr double retry_spacing_m = 0.03;  // a retry grasps at least this far from every point already tried
 
 double wall_ms_since(std::chrono::steady_clock::time_point start) {
@@ -220,7 +219,7 @@ HeldView held_view(const DepthFrame& frame, const TablePlane& table) {
 // gripper axis), classifies it and estimates the desired grasp point in the start view's camera frame.
 bool LoopRun::find_and_regrasp() {
   const int arm = params_.pick_arm, viewpoints = knowledge_.forest->viewpoints();
-  const double step = 2 * pi / viewpoints;
+  const double step = 2 * std::numbers::pi / viewpoints;
   std::map<int, HeldView> views;
   int at = 0;  // the relative viewpoint the garment is turned to
   double emulation_ms = 0;
@@ -228,7 +227,7 @@ bool LoopRun::find_and_regrasp() {
   robot_stage("robot_two_grasp_points", [&] {
     const ArfViewSource source = [&](int k) {
       const auto start = std::chrono::steady_clock::now();
-      turn(arm, std::remainder(k * step, 2 * pi) - std::remainder(at * step, 2 * pi));
+      turn(arm, std::remainder(k * step, 2 * std::numbers::pi) - std::remainder(at * step, 2 * std::numbers::pi));
       at = k;
       const RgbdFrame frame = capture();
       emulation_ms += wall_ms_since(start);
@@ -250,7 +249,7 @@ bool LoopRun::find_and_regrasp() {
     result_.views += estimate.views;
     result_.garment_class = knowledge_.class_names.at(static_cast<std::size_t>(estimate.garment_class));
     event("ARF: " + std::to_string(estimate.views) + " views, class " + result_.garment_class);
-    turn(arm, -std::remainder(at * step, 2 * pi));  // back to the start view, where g was estimated
+    turn(arm, -std::remainder(at * step, 2 * std::numbers::pi));  // back to the start view, where g was estimated
     regrasped = regrasp_near(estimate.grasp, views.at(0).cloth);
   });
   return regrasped;
@@ -261,7 +260,7 @@ void LoopRun::turn(int arm, double angle_rad) {
   try {
     robot_.rotate_for_viewpoint(arm, angle_rad);
   } catch (const Error&) {
-    robot_.rotate_for_viewpoint(arm, angle_rad - std::copysign(2 * pi, angle_rad));
+    robot_.rotate_for_viewpoint(arm, angle_rad - std::copysign(2 * std::numbers::pi, angle_rad));
   }
 }
 
