@@ -28,6 +28,7 @@ add_library(weft_harness
   bench/instructions.cpp
   bench/progress_reporter.cpp
   common/depth_input.cpp
+  common/exit_codes.cpp
   common/finddd_frame.cpp
   common/pickup_overlay.cpp
   common/progress.cpp

@@ -4,12 +4,15 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
+#include "weft/harness/common/exit_codes.hpp"
+
 namespace weft::cli {
 
-// Exit codes, stable for scripts: 0 ok; 1 a check or comparison failed; 2 bad usage or bad input.
-inline constexpr int exit_ok = 0;
-inline constexpr int exit_failed = 1;
-inline constexpr int exit_bad_input = 2;
+// Exit codes, stable for scripts (weft/harness/common/exit_codes.hpp says which is which).
+using harness::exit_bad_input;
+using harness::exit_failed;
+using harness::exit_internal;
+using harness::exit_ok;
 
 struct Command {
   CLI::App* app;

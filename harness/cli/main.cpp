@@ -38,12 +38,14 @@ int main(int argc, char** argv) {
     for (const auto& command : commands) {
       if (command.app->parsed()) return command.run();
     }
-  } catch (const weft::Error& e) {
-    std::fprintf(stderr, "weft: %s\n", e.what());
-    return weft::cli::exit_bad_input;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "weft: internal error: %s\n", e.what());
-    return weft::cli::exit_bad_input;
+    const int code = weft::harness::exit_code_for(e);
+    std::fprintf(stderr, "weft: %s%s\n", code == weft::cli::exit_internal ? "internal error: " : "", e.what());
+    return code;
+  } catch (...) {
+    std::fprintf(stderr, "weft: internal error: an exception of unknown type\n");
+    return weft::cli::exit_internal;
   }
-  return weft::cli::exit_bad_input;
+  std::fprintf(stderr, "weft: internal error: no subcommand ran\n");
+  return weft::cli::exit_internal;
 }

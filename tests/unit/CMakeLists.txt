@@ -17,6 +17,7 @@ weft_add_test(descriptor_clusters_test LABEL unit SOURCES descriptor_clusters_te
 weft_add_test(backend_test LABEL unit SOURCES backend_test.cpp LIBRARIES weft_kernels)
 weft_add_test(mann_whitney_test LABEL unit SOURCES mann_whitney_test.cpp LIBRARIES weft_harness)
 weft_add_test(compare_test LABEL unit SOURCES compare_test.cpp LIBRARIES weft_harness)
+weft_add_test(exit_codes_test LABEL unit SOURCES exit_codes_test.cpp LIBRARIES weft_harness)
 weft_add_test(trace_test LABEL unit SOURCES trace_test.cpp LIBRARIES weft_kernels nlohmann_json::nlohmann_json)
 
 # The same process with no OpenCL platform at all: the ICD loader is pointed at an empty vendor folder.
