@@ -37,7 +37,9 @@ add_library(weft_kernels
 add_library(weft::kernels ALIAS weft_kernels)
 target_include_directories(weft_kernels
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/simd ${CMAKE_CURRENT_SOURCE_DIR}/opencl ${WEFT_XSIMD_INCLUDE_DIRS})
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/simd ${CMAKE_CURRENT_SOURCE_DIR}/opencl ${CMAKE_CURRENT_BINARY_DIR}/simd
+          ${WEFT_XSIMD_INCLUDE_DIRS})
+weft_write_simd_features(${CMAKE_CURRENT_BINARY_DIR}/simd/simd_target_features.hpp)
 target_link_libraries(weft_kernels
   PUBLIC weft_core
   PRIVATE weft_reference OpenCL::OpenCL OpenMP::OpenMP_CXX)

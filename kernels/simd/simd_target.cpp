@@ -1,6 +1,8 @@
 // CPU feature detection for the simd backend (GCC/Clang's __builtin_cpu_supports, which also checks that
-// the OS saves the wide registers).
+// the OS saves the wide registers): every ISA extension a target's copies are compiled with is checked.
 #include "simd_target.hpp"
+
+#include "simd_target_features.hpp"
 
 #include <cstdlib>
 #include <string>
@@ -21,14 +23,20 @@ std::string_view to_string(SimdTarget target) {
 bool cpu_supports(SimdTarget target) {
   __builtin_cpu_init();
   switch (target) {
-    case SimdTarget::sse4_2: return __builtin_cpu_supports("sse4.2");
-    case SimdTarget::avx2: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    case SimdTarget::avx512:
-      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-             __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512cd") &&
-             __builtin_cpu_supports("avx512vl");
+    case SimdTarget::sse4_2: return WEFT_SIMD_CPU_SUPPORTS_sse4_2;
+    case SimdTarget::avx2: return WEFT_SIMD_CPU_SUPPORTS_avx2;
+    case SimdTarget::avx512: return WEFT_SIMD_CPU_SUPPORTS_avx512;
   }
   return false;
+}
+
+std::string_view required_features(SimdTarget target) {
+  switch (target) {
+    case SimdTarget::sse4_2: return WEFT_SIMD_FEATURES_sse4_2;
+    case SimdTarget::avx2: return WEFT_SIMD_FEATURES_avx2;
+    case SimdTarget::avx512: return WEFT_SIMD_FEATURES_avx512;
+  }
+  return "";
 }
 
 namespace {
@@ -55,7 +63,7 @@ bool active_target(SimdTarget& target, std::string_view* why) {
       return true;
     }
   }
-  if (why != nullptr) *why = "this CPU lacks SSE4.2, the narrowest SIMD target weft is built for";
+  if (why != nullptr) *why = "this CPU lacks SSE4.2 or POPCNT, the narrowest SIMD target weft is built for";
   return false;
 }
 

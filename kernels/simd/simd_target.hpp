@@ -15,8 +15,11 @@ enum class SimdTarget { sse4_2, avx2, avx512 };  // in increasing order of width
 
 std::string_view to_string(SimdTarget target);
 
-// True when this CPU (and its OS) can execute the target's instructions.
+// True when this CPU (and its OS) has every ISA extension the target's copies are compiled with.
 bool cpu_supports(SimdTarget target);
+
+// Those extensions, in GCC's names ("avx2 fma bmi2 popcnt"): cmake/WeftSimd.cmake's one list.
+std::string_view required_features(SimdTarget target);
 
 // The widest target this CPU supports, unless WEFT_SIMD_TARGET names a narrower one (for testing every
 // target on one machine). Returns false when the CPU lacks even SSE4.2; `why` then says so. An unknown or

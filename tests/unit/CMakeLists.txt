@@ -15,6 +15,8 @@ weft_add_test(finddd_test LABEL unit SOURCES finddd_test.cpp LIBRARIES weft_kern
 weft_add_test(descriptor_pca_test LABEL unit SOURCES descriptor_pca_test.cpp LIBRARIES weft_kernels weft_harness)
 weft_add_test(descriptor_clusters_test LABEL unit SOURCES descriptor_clusters_test.cpp LIBRARIES weft_engine weft_harness)
 weft_add_test(backend_test LABEL unit SOURCES backend_test.cpp LIBRARIES weft_kernels)
+# simd_target.hpp is private to kernels/; the test reads which extensions each target checks.
+target_include_directories(backend_test PRIVATE ${PROJECT_SOURCE_DIR}/kernels/simd)
 weft_add_test(mann_whitney_test LABEL unit SOURCES mann_whitney_test.cpp LIBRARIES weft_harness)
 weft_add_test(compare_test LABEL unit SOURCES compare_test.cpp LIBRARIES weft_harness)
 weft_add_test(exit_codes_test LABEL unit SOURCES exit_codes_test.cpp LIBRARIES weft_harness)

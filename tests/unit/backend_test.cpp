@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <initializer_list>
 #include <string>
 
 #include "weft/core/error.hpp"
 #include "weft/kernels/registry.hpp"
+#include "simd_target.hpp"
 
 namespace weft {
 namespace {
@@ -73,6 +75,21 @@ TEST(Registry, SimdTargetCanBeForcedNarrowerAndBogusTargetsFail) {
   unsetenv("WEFT_SIMD_TARGET");
   const std::string best = backend_status(HotPath::integral, Backend::simd).detail;
   EXPECT_TRUE(best == "sse4.2" || best == "avx2" || best == "avx512") << best;
+}
+
+// The dispatcher must check every extension a target's copies are compiled with, or a copy built with
+// -mbmi2 could run on a CPU that has AVX2 but not BMI2 (cmake/WeftSimd.cmake keeps the one list).
+TEST(SimdTarget, EachTargetRequiresEveryExtensionItIsCompiledWith) {
+  const auto requires_all = [](simd::SimdTarget t, std::initializer_list<std::string_view> extensions) {
+    const std::string features(simd::required_features(t));
+    for (std::string_view e : extensions) {
+      EXPECT_NE((" " + features + " ").find(" " + std::string(e) + " "), std::string::npos)
+          << simd::to_string(t) << " does not check " << e << " (checks: " << features << ")";
+    }
+  };
+  requires_all(simd::SimdTarget::sse4_2, {"sse4.2", "popcnt"});
+  requires_all(simd::SimdTarget::avx2, {"avx2", "fma", "bmi2", "popcnt"});
+  requires_all(simd::SimdTarget::avx512, {"avx512f", "avx512bw", "avx512dq", "avx512cd", "avx512vl", "fma", "bmi2", "popcnt"});
 }
 
 }  // namespace
