@@ -9,7 +9,8 @@ add_library(weft_core
   src/distance_field.cpp
   src/closest_point_triangle.cpp
   src/point_cloud.cpp
-  src/trace.cpp)
+  src/trace.cpp
+  src/stage_timer.cpp)
 add_library(weft::core ALIAS weft_core)
 target_include_directories(weft_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -21,6 +21,7 @@ weft_add_test(mann_whitney_test LABEL unit SOURCES mann_whitney_test.cpp LIBRARI
 weft_add_test(compare_test LABEL unit SOURCES compare_test.cpp LIBRARIES weft_harness)
 weft_add_test(exit_codes_test LABEL unit SOURCES exit_codes_test.cpp LIBRARIES weft_harness)
 weft_add_test(trace_test LABEL unit SOURCES trace_test.cpp LIBRARIES weft_kernels nlohmann_json::nlohmann_json)
+weft_add_test(stage_timer_test LABEL unit SOURCES stage_timer_test.cpp LIBRARIES weft_core)
 
 # The same process with no OpenCL platform at all: the ICD loader is pointed at an empty vendor folder.
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/no_opencl_vendors)

@@ -2,12 +2,12 @@
 #include "weft/engine/folding/garment_folding.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <optional>
 #include <numbers>
 
 #include "weft/core/error.hpp"
+#include "weft/core/stage_timer.hpp"
 #include "weft/engine/folding/fold_plan.hpp"
 #include "weft/engine/folding/model_fit.hpp"
 
@@ -70,11 +70,11 @@ class FoldingRun {
 // Seed 002 §VI-A–B, timed as the "folding_pose" perception stage: segmentation, contour, polygon, Algorithm 3.
 std::optional<PoseEstimate> FoldingRun::estimate(const folding::PolygonModel& model) {
   PoseEstimate e{hooks_.capture(), {}, {}};
-  const auto start = std::chrono::steady_clock::now();
+  StageTimer timer(nullptr, "folding_pose");
   e.outline = folding::garment_outline(e.frame, background_, camera_, params_.outline);
   if (static_cast<int>(e.outline.polygon.size()) <= model.vertices()) return std::nullopt;
   e.fit = folding::fit_model(e.outline.polygon, model);
-  hooks_.perception_ms("folding_pose", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  hooks_.perception_ms("folding_pose", timer.stop());
   return e;
 }
 

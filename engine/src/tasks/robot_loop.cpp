@@ -3,7 +3,6 @@
 #include "weft/engine/tasks/robot_loop.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -13,6 +12,7 @@
 #include <numbers>
 
 #include "weft/core/error.hpp"
+#include "weft/core/stage_timer.hpp"
 #include "weft/core/trace.hpp"
 #include "weft/engine/recognition/arf_inference.hpp"
 #include "weft/engine/folding/garment_folding.hpp"
@@ -24,10 +24,6 @@ namespace {
 constexpr float held_above_table_m = 0.12f;  // a held garment is what stands this far above the table
 constexpr double jaws_across_sheet_rad = std::numbers::pi / 2;  // a regrasp closes the jaws across the hanging sheet
 constexpr double retry_spacing_m = 0.03;  // a retry grasps at least this far from every point already tried
-
-double wall_ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 // The laid garment's extent on the folding area, in world x and y: whether a garment lies there at all.
 struct Extent {
@@ -126,9 +122,9 @@ bool LoopRun::try_pick(const RankedGrasp& grasp, const OrganizedCloud& cloud, co
     }
   }
   const RgbdFrame after = capture();
-  const auto start = std::chrono::steady_clock::now();
+  StageTimer check_timer(&result_.perception_ms["grasp_check"], "grasp_check");
   const double change = mean_depth_change_m(before.depth.view(), after.depth.depth.view(), params_.grasp_check.depth_scale_m);
-  result_.perception_ms["grasp_check"].push_back(wall_ms_since(start));
+  check_timer.stop();
   const bool picked = held && change >= params_.grasp_check.min_mean_change_m;
   event("pick attempt " + std::to_string(attempt) + ": mean depth change " + std::to_string(change * 1000).substr(0, 5) +
         " mm, gripper " + (held ? "holds cloth" : "empty") + (picked ? ": picked" : ": not picked, next candidate"));
@@ -171,10 +167,10 @@ std::vector<RankedGrasp> LoopRun::pile_grasps(const DepthFrame& frame) {
   pickup.reachable = [&](const Eigen::Vector3f& p) {
     return arm.reachable(pointing_down(camera * p.cast<double>(), 0.0));
   };
-  const auto start = std::chrono::steady_clock::now();
+  StageTimer selection_timer(&result_.perception_ms["pile_grasp_point"], "pile_grasp_point");
   const Image<float> grey;
   const PileGraspSelection selection = select_pile_grasps(frame, grey.view(), pickup, ctx_);
-  result_.perception_ms["pile_grasp_point"].push_back(wall_ms_since(start));
+  selection_timer.stop();
   table_ = selection.table;
   result_.unreachable += selection.unreachable;
   event("pile: " + std::to_string(selection.grasps.size()) + " reachable grasp candidates, " +
@@ -226,16 +222,16 @@ bool LoopRun::find_and_regrasp() {
   bool regrasped = false;
   robot_stage("robot_two_grasp_points", [&] {
     const ArfViewSource source = [&](int k) {
-      const auto start = std::chrono::steady_clock::now();
+      StageTimer emulation_timer(nullptr, "arf_view_emulation", "emulation");
       turn(arm, std::remainder(k * step, 2 * std::numbers::pi) - std::remainder(at * step, 2 * std::numbers::pi));
       at = k;
       const RgbdFrame frame = capture();
-      emulation_ms += wall_ms_since(start);
+      emulation_ms += emulation_timer.stop();
       views[k] = held_view(frame.depth, table_);
       if (views[k].box.width == 0) throw Error(ErrorCode::invalid_argument, "the held garment is not in view");
       return arf::ViewInput{views[k].channels.view(), views[k].box};
     };
-    const auto start = std::chrono::steady_clock::now();
+    StageTimer views_timer(nullptr, "arf_unfolding");
     ArfEstimate estimate;
     try {
       estimate = infer_active(*knowledge_.model, *knowledge_.forest, source, ctx_);
@@ -244,7 +240,7 @@ bool LoopRun::find_and_regrasp() {
       event(std::string("views interrupted (") + e.what() + ")");
       return;
     }
-    const double per_view = (wall_ms_since(start) - emulation_ms) / std::max(1, estimate.views);
+    const double per_view = (views_timer.stop() - emulation_ms) / std::max(1, estimate.views);
     for (int v = 0; v < estimate.views; ++v) result_.perception_ms["arf_unfolding_view"].push_back(per_view);
     result_.views += estimate.views;
     result_.garment_class = knowledge_.class_names.at(static_cast<std::size_t>(estimate.garment_class));
@@ -315,7 +311,7 @@ bool LoopRun::lay_flat() {
 
 Extent LoopRun::laid_extent() {
   const RgbdFrame frame = capture();
-  const auto start = std::chrono::steady_clock::now();
+  StageTimer extent_timer(&result_.perception_ms["garment_extent"], "garment_extent");
   const OrganizedCloud cloud = to_cloud(frame.depth);
   const TablePlane table = fit_table_plane(cloud);
   const Image<float> height = height_map(cloud, table);
@@ -329,7 +325,7 @@ Extent LoopRun::laid_extent() {
       e.x0 = std::min(e.x0, w.x()), e.x1 = std::max(e.x1, w.x()), e.y0 = std::min(e.y0, w.y()), e.y1 = std::max(e.y1, w.y());
     }
   }
-  result_.perception_ms["garment_extent"].push_back(wall_ms_since(start));
+  extent_timer.stop();
   return e;
 }
 
@@ -374,16 +370,17 @@ std::string table_point(const Eigen::Vector2d& p) { return "(" + centimetres(p.x
 // when the garment is spread enough or no contour is seen.
 std::optional<SpreadingStroke> LoopRun::spreading_analysis(const Contour2& templ, int step) {
   const RgbdFrame frame = capture();
-  const auto start = std::chrono::steady_clock::now();
+  StageTimer contour_timer(&result_.perception_ms["spreading_table_contour"], "spreading_table_contour");
   const OrganizedCloud cloud = to_cloud(frame.depth);
   const Contour2 garment = table_contour(frame.depth, fit_table_plane(cloud), robot_.table_camera_pose(), params_.spreading_contour);
-  result_.perception_ms["spreading_table_contour"].push_back(wall_ms_since(start));
+  const double contour_ms = contour_timer.stop();
   if (garment.empty()) {
     event("spreading: no garment contour on the table");
     return std::nullopt;
   }
+  StageTimer plan_timer(nullptr, "spreading_plan");
   const SpreadingPlan plan = plan_spreading(garment, templ, params_.spreading);
-  result_.perception_ms["spreading_contour"].push_back(wall_ms_since(start));
+  result_.perception_ms["spreading_contour"].push_back(contour_ms + plan_timer.stop());
   for (const auto& [name, ms] : plan.stage_ms) result_.perception_ms["spreading_" + name].push_back(ms);
   const std::string look = "spreading analysis " + std::to_string(step + 1) + ": largest deformation " +
                            centimetres(plan.deformation.max_distance_m) + " cm";
