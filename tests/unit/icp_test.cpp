@@ -65,7 +65,7 @@ TEST(DistanceField, FastSweepingIsWithinBoundOfExact) {
   const double mean = sum / static_cast<double>(grid.point_count());
   RecordProperty("max_excess_mm", std::to_string(worst * 1e3));
   RecordProperty("mean_excess_mm", std::to_string(mean * 1e3));
-  // Bound: a third of the spacing at worst, a fiftieth on average (measured: see the README).
+  // Bound: a third of the spacing at worst, a fiftieth on average (measured 0.22 h and 0.017 h: docs/hotpaths/icp.md).
   EXPECT_LE(worst, grid.spacing_m / 3) << "spacing " << grid.spacing_m;
   EXPECT_LE(mean, grid.spacing_m / 50);
 }

@@ -6,7 +6,7 @@
 //
 // The function, exactly (every backend performs these IEEE float operations in this order, without fused
 // multiply-adds, so all four output planes are bit-identical across backends, SIMD targets and thread
-// counts; see README "Tolerances"). `height` is a W×H height map (larger = closer to the camera, e.g. metres
+// counts; see docs/hotpaths/ridge.md, "Tolerance"). `height` is a W×H height map (larger = closer to the camera, e.g. metres
 // above the table); a NaN pixel means "no measurement".
 //   0. h = height with every NaN replaced by 0 (the table plane); pixel coordinates outside an image are
 //      clamped to the nearest edge (replicate border) in every step below.
@@ -77,7 +77,7 @@ struct Params {
   // Pyramid levels above full resolution that scales may run at (step P), 0 to max_pyramid_levels. The
   // default 1 runs the default scales at half resolution, about 3.5 times faster than 0 (every scale at
   // full resolution, eq. (1) as the paper states it); the pile's refined ridge points stay within 1 px and
-  // 10° of the crest as often (README "Tolerances"). 2 is faster still but loses the rendered folds' 1 px.
+  // 10° of the crest as often (docs/hotpaths/ridge.md). 2 is faster still but loses the rendered folds' 1 px.
   int pyramid_levels = 1;
 };
 
