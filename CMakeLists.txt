@@ -21,6 +21,7 @@ include(WeftDependencies)
 include(WeftWarnings)
 include(WeftSimd)
 include(WeftEmbedOpenCL)
+include(WeftHotPaths)
 
 add_subdirectory(core)
 add_subdirectory(io)

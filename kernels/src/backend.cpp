@@ -21,14 +21,10 @@ std::string_view to_string(Backend backend) {
 
 std::string_view to_string(HotPath hot_path) {
   switch (hot_path) {
-    case HotPath::integral: return "integral";
-    case HotPath::normals: return "normals";
-    case HotPath::finddd: return "finddd";
-    case HotPath::zhang_suen: return "zhang_suen";
-    case HotPath::ridge: return "ridge";
-    case HotPath::normal_edges: return "normal_edges";
-    case HotPath::icp: return "icp";
-    case HotPath::arf: return "arf";
+#define WEFT_HOT_PATH(name, strict_fp) \
+  case HotPath::name: return #name;
+#include "weft/kernels/hot_paths.def"
+#undef WEFT_HOT_PATH
   }
   return "?";
 }

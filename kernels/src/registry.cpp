@@ -8,14 +8,7 @@
 #include <set>
 #include <utility>
 
-#include "../opencl/arf_opencl.hpp"
-#include "../opencl/finddd_opencl.hpp"
-#include "../opencl/icp_opencl.hpp"
-#include "../opencl/integral_opencl.hpp"
-#include "../opencl/normal_edges_opencl.hpp"
-#include "../opencl/normals_opencl.hpp"
-#include "../opencl/ridge_opencl.hpp"
-#include "../opencl/zhang_suen_opencl.hpp"
+#include "../opencl/opencl_support.hpp"
 #include "../simd/simd_target.hpp"
 #include "weft/core/error.hpp"
 
@@ -37,14 +30,10 @@ BackendStatus opencl_status(HotPath hot_path) {
   std::string detail;
   bool usable = false;
   switch (hot_path) {
-    case HotPath::integral: usable = opencl::integral_supported(detail); break;
-    case HotPath::normals: usable = opencl::normals_supported(detail); break;
-    case HotPath::finddd: usable = opencl::finddd_supported(detail); break;
-    case HotPath::zhang_suen: usable = opencl::zhang_suen_supported(detail); break;
-    case HotPath::ridge: usable = opencl::ridge_supported(detail); break;
-    case HotPath::normal_edges: usable = opencl::normal_edges_supported(detail); break;
-    case HotPath::icp: usable = opencl::icp_supported(detail); break;
-    case HotPath::arf: usable = opencl::arf_supported(detail); break;
+#define WEFT_HOT_PATH(name, strict_fp) \
+  case HotPath::name: usable = opencl::name##_supported(detail); break;
+#include "weft/kernels/hot_paths.def"
+#undef WEFT_HOT_PATH
   }
   return {hot_path, Backend::opencl, usable, detail};
 }

@@ -13,11 +13,17 @@ namespace weft {
 enum class Backend { reference, simd, opencl };
 inline constexpr std::array<Backend, 3> all_backends{Backend::reference, Backend::simd, Backend::opencl};
 
-// Every hot path weft accelerates. Adding one: a value here, its name in backend.cpp, its needs in registry.cpp.
-enum class HotPath { integral, zhang_suen, finddd, normals, ridge, normal_edges, icp, arf };
-inline constexpr std::array<HotPath, 8> all_hot_paths{HotPath::integral, HotPath::zhang_suen, HotPath::finddd,
-                                                      HotPath::normals, HotPath::ridge, HotPath::normal_edges,
-                                                      HotPath::icp, HotPath::arf};
+// Every hot path weft accelerates, in hot_paths.def's order; adding one is a line there.
+enum class HotPath {
+#define WEFT_HOT_PATH(name, strict_fp) name,
+#include "weft/kernels/hot_paths.def"
+#undef WEFT_HOT_PATH
+};
+inline constexpr std::array all_hot_paths{
+#define WEFT_HOT_PATH(name, strict_fp) HotPath::name,
+#include "weft/kernels/hot_paths.def"
+#undef WEFT_HOT_PATH
+};
 
 std::string_view to_string(Backend backend);
 std::string_view to_string(HotPath hot_path);

@@ -1,0 +1,33 @@
+# The hot paths, read from kernels/include/weft/kernels/hot_paths.def, the list the C++ code is generated
+# from too: WEFT_HOT_PATHS (their names, in order) and WEFT_HOT_PATH_STRICT_FP_<name> (ON or OFF).
+set(WEFT_HOT_PATHS_DEF ${PROJECT_SOURCE_DIR}/kernels/include/weft/kernels/hot_paths.def)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${WEFT_HOT_PATHS_DEF})
+file(STRINGS ${WEFT_HOT_PATHS_DEF} weft_hot_path_lines REGEX "^WEFT_HOT_PATH\\(")
+set(WEFT_HOT_PATHS)
+foreach(line IN LISTS weft_hot_path_lines)
+  if(NOT line MATCHES "^WEFT_HOT_PATH\\(([a-z_0-9]+), *(true|false)\\)$")
+    message(FATAL_ERROR "${WEFT_HOT_PATHS_DEF}: cannot read '${line}' (expected WEFT_HOT_PATH(name, true|false))")
+  endif()
+  list(APPEND WEFT_HOT_PATHS ${CMAKE_MATCH_1})
+  if(CMAKE_MATCH_2 STREQUAL "true")
+    set(WEFT_HOT_PATH_STRICT_FP_${CMAKE_MATCH_1} ON)
+  else()
+    set(WEFT_HOT_PATH_STRICT_FP_${CMAKE_MATCH_1} OFF)
+  endif()
+endforeach()
+
+# weft_hot_path_sources(out pattern...): each pattern with <name> replaced by every hot path's name, relative
+# to the current source directory; a missing file stops the configuration, naming it.
+function(weft_hot_path_sources out)
+  set(sources)
+  foreach(hot_path IN LISTS WEFT_HOT_PATHS)
+    foreach(pattern IN LISTS ARGN)
+      string(REPLACE "<name>" ${hot_path} source ${pattern})
+      if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+        message(FATAL_ERROR "hot path '${hot_path}' (hot_paths.def) needs ${CMAKE_CURRENT_SOURCE_DIR}/${source}")
+      endif()
+      list(APPEND sources ${source})
+    endforeach()
+  endforeach()
+  set(${out} ${sources} PARENT_SCOPE)
+endfunction()
