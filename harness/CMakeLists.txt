@@ -63,7 +63,7 @@ add_library(weft_harness
   bench/arf_bench.cpp
   bench/arf_rtrees.cpp
   bench/hw_emul_bench.cpp
-  bench/icp_workload.cpp
+  bench/icp_registration_case.cpp
   bench/icp_bench.cpp)
 add_library(weft::harness ALIAS weft_harness)
 target_include_directories(weft_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -107,7 +107,7 @@ target_link_libraries(weft_benchmarks PRIVATE weft_harness benchmark::benchmark)
 weft_set_warnings(weft_benchmarks)
 # cv::ximgproc::thinning, the peer of the Zhang-Suen benchmarks (zhang_suen_bench.cpp).
 target_link_libraries(weft_harness PRIVATE ${WEFT_OPENCV_XIMGPROC})
-# pcl::IterativeClosestPoint, the peer of the ICP benchmarks (icp_bench.cpp, icp_workload.cpp).
+# pcl::IterativeClosestPoint, the peer of the ICP benchmarks (icp_bench.cpp, icp_registration_case.cpp).
 target_link_libraries(weft_harness PRIVATE pcl_registration)
 # cv::ml::RTrees, the peer of the ARF benchmarks (arf_bench.cpp, arf_rtrees.cpp).
 target_link_libraries(weft_harness PUBLIC ${WEFT_OPENCV_ML})

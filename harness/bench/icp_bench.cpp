@@ -12,7 +12,7 @@
 #include "weft/engine/registration/fast_sweeping.hpp"
 #include "weft/engine/registration/rigid_icp.hpp"
 #include "weft/harness/bench/bench.hpp"
-#include "weft/harness/bench/icp_workload.hpp"
+#include "weft/harness/bench/icp_registration_case.hpp"
 #include "weft/kernels/registry.hpp"
 
 namespace weft::harness {
@@ -24,7 +24,7 @@ constexpr float field_padding_m = 0.1f;
 constexpr double max_correspondence_m = 1.0;  // every pair counts, for PCL as for weft
 
 struct Setup {
-  IcpWorkload workload = icp_workload(7, 10 * std::numbers::pi / 180, 0.03);
+  IcpRegistrationCase workload = icp_registration_case(7, 10 * std::numbers::pi / 180, 0.03);
   DistanceField field = engine::fast_sweeping_field(workload.target, grid_around(workload.target, field_resolution, field_padding_m));
   engine::ExactClosestPoints exact{workload.target};
   RigidTransform exact_pose = engine::rigid_icp(exact, workload.source, RigidTransform{}, options()).transform;

@@ -9,7 +9,7 @@
 #include "weft/core/distance_field.hpp"
 #include "weft/engine/registration/fast_sweeping.hpp"
 #include "weft/engine/registration/rigid_icp.hpp"
-#include "weft/harness/bench/icp_workload.hpp"
+#include "weft/harness/bench/icp_registration_case.hpp"
 
 namespace weft {
 namespace {
@@ -17,7 +17,7 @@ namespace {
 constexpr double degree = std::numbers::pi / 180;
 
 TEST(IcpPeer, AgreesWithPclIterativeClosestPoint) {
-  const harness::IcpWorkload w = harness::icp_workload(7, 5 * degree, 0.02);
+  const harness::IcpRegistrationCase w = harness::icp_registration_case(7, 5 * degree, 0.02);
   const RigidTransform truth{w.motion.rotation.transpose(), -(w.motion.rotation.transpose() * w.motion.translation)};
   const DistanceField field = engine::fast_sweeping_field(w.target, grid_around(w.target, 96, 0.1f));
   engine::IcpOptions options;

@@ -10,14 +10,14 @@
 
 namespace weft::harness {
 
-struct IcpWorkload {
+struct IcpRegistrationCase {
   TriangleMesh target;                   // 20 000 triangles (bumpy_blob 100 × 100)
   std::vector<Eigen::Vector3f> source;   // 10 001 vertices of another tessellation, moved by `motion`
   RigidTransform motion;                 // what was applied: ICP should find its inverse
 };
 
 // Seeded; `angle_rad` and `offset_m` size the motion.
-IcpWorkload icp_workload(std::uint64_t seed, double angle_rad, double offset_m);
+IcpRegistrationCase icp_registration_case(std::uint64_t seed, double angle_rad, double offset_m);
 
 // PCL 1.13's pcl::IterativeClosestPoint (kd-tree correspondences, SVD motion) from the source vertices to
 // the target vertices, exactly `iterations` iterations (its convergence tests disabled), from the identity.

@@ -1,5 +1,5 @@
 // The shared ICP workload and PCL's ICP as weft's peer.
-#include "weft/harness/bench/icp_workload.hpp"
+#include "weft/harness/bench/icp_registration_case.hpp"
 
 // GCC 12 reports -Warray-bounds inside PCL's SVD estimation, whose SSE loads read a 16-byte vector from
 // an Eigen::Vector3f it padded itself; silenced for PCL's headers only.
@@ -23,8 +23,8 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const std::vector<Eigen::Vector3f>& p
 
 }  // namespace
 
-IcpWorkload icp_workload(std::uint64_t seed, double angle_rad, double offset_m) {
-  IcpWorkload w;
+IcpRegistrationCase icp_registration_case(std::uint64_t seed, double angle_rad, double offset_m) {
+  IcpRegistrationCase w;
   w.target = bumpy_blob(100, 100, seed);
   CaseRandom random(seed + 1);
   w.motion = random_motion(random, angle_rad, offset_m);
