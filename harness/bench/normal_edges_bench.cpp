@@ -7,7 +7,6 @@
 
 #include "weft/harness/bench/bench.hpp"
 #include "weft/harness/common/depth_input.hpp"
-#include "weft/harness/check/random_cases.hpp"
 #include "weft/kernels/normal_edges.hpp"
 #include "weft/kernels/registry.hpp"
 
@@ -18,19 +17,8 @@ constexpr int bench_width = 640;
 constexpr int bench_height = 480;
 constexpr int bench_frames = 3;
 
-// The frame k times, each with ±1 mm of uniform noise where there is a reading (0 stays a hole).
 Image<float> depth_sequence() {
-  const DepthInput input = load_depth_input("", bench_width, bench_height, 1);
-  const Image<float> metres = depth_metres(input.depth.view());
-  Image<float> frames(metres.width(), metres.height(), bench_frames);
-  CaseRandom random(4);
-  for (int i = 0; i < bench_frames; ++i)
-    for (int y = 0; y < metres.height(); ++y)
-      for (int x = 0; x < metres.width(); ++x) {
-        const float z = metres.at(x, y);
-        frames.at(x, y, i) = z > 0 ? z + static_cast<float>(random.uniform(-0.001, 0.001)) : 0.0f;
-      }
-  return frames;
+  return noisy_depth_sequence(load_depth_input("", bench_width, bench_height, 1).depth.view(), bench_frames, 4);
 }
 
 CameraIntrinsics bench_camera() {

@@ -4,9 +4,7 @@
 // down (height = deepest reading − depth, metres; missing readings NaN), as the pick-up stage sees a pile.
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
@@ -23,20 +21,7 @@ namespace {
 constexpr int bench_width = 640;
 constexpr int bench_height = 480;
 
-Image<float> height_map() {
-  const DepthInput input = load_depth_input("", bench_width, bench_height, 1);
-  const ConstImageView<std::uint16_t> depth = input.depth.view();
-  std::uint16_t deepest = 0;
-  for (int y = 0; y < depth.height; ++y) deepest = std::max(deepest, *std::max_element(depth.row(y), depth.row(y) + depth.width));
-  Image<float> height(depth.width, depth.height);
-  for (int y = 0; y < depth.height; ++y) {
-    for (int x = 0; x < depth.width; ++x) {
-      const std::uint16_t d = depth.at(x, y);
-      height.at(x, y) = d == 0 ? std::numeric_limits<float>::quiet_NaN() : 0.001f * static_cast<float>(deepest - d);
-    }
-  }
-  return height;
-}
+Image<float> height_map() { return depth_heights(load_depth_input("", bench_width, bench_height, 1).depth.view()); }
 
 cv::Mat finite_mat(const Image<float>& height) {
   cv::Mat mat(height.height(), height.width(), CV_32F);

@@ -1,9 +1,11 @@
 // Loading, generating and resampling depth frames (depth_input.hpp).
 #include "weft/harness/common/depth_input.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 
 #include "weft/core/error.hpp"
 #include "weft/harness/check/random_cases.hpp"
@@ -79,6 +81,32 @@ Image<float> depth_metres(ConstImageView<std::uint16_t> depth, double depth_scal
     for (int x = 0; x < depth.width; ++x) metres.at(x, y) = static_cast<float>(depth.at(x, y) * depth_scale_m);
   }
   return metres;
+}
+
+Image<float> depth_heights(ConstImageView<std::uint16_t> depth) {
+  std::uint16_t deepest = 0;
+  for (int y = 0; y < depth.height; ++y) deepest = std::max(deepest, *std::max_element(depth.row(y), depth.row(y) + depth.width));
+  Image<float> height(depth.width, depth.height);
+  for (int y = 0; y < depth.height; ++y) {
+    for (int x = 0; x < depth.width; ++x) {
+      const std::uint16_t d = depth.at(x, y);
+      height.at(x, y) = d == 0 ? std::numeric_limits<float>::quiet_NaN() : 0.001f * static_cast<float>(deepest - d);
+    }
+  }
+  return height;
+}
+
+Image<float> noisy_depth_sequence(ConstImageView<std::uint16_t> depth, int frames, std::uint64_t seed) {
+  const Image<float> metres = depth_metres(depth);
+  Image<float> sequence(metres.width(), metres.height(), frames);
+  CaseRandom random(seed);
+  for (int i = 0; i < frames; ++i)
+    for (int y = 0; y < metres.height(); ++y)
+      for (int x = 0; x < metres.width(); ++x) {
+        const float z = metres.at(x, y);
+        sequence.at(x, y, i) = z > 0 ? z + static_cast<float>(random.uniform(-0.001, 0.001)) : 0.0f;
+      }
+  return sequence;
 }
 
 }  // namespace weft::harness

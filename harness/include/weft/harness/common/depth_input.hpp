@@ -29,4 +29,12 @@ Image<std::uint16_t> synthetic_depth(int width, int height, std::uint64_t seed);
 // Depth in metres as one float plane, missing readings as 0 (float input to integral images must be finite).
 Image<float> depth_metres(ConstImageView<std::uint16_t> depth, double depth_scale_m = 0.001);
 
+// The frame turned upside down, as the pick-up stage sees a pile: height above the deepest reading (metres,
+// deepest reading − depth), missing readings NaN. The ridge filter's input.
+Image<float> depth_heights(ConstImageView<std::uint16_t> depth);
+
+// The frame in metres `frames` times, one plane each, each with its own ±1 mm of uniform noise (seeded) where
+// there is a reading (0 stays a hole): what normal-based edges smooth over time.
+Image<float> noisy_depth_sequence(ConstImageView<std::uint16_t> depth, int frames, std::uint64_t seed);
+
 }  // namespace weft::harness
