@@ -48,6 +48,9 @@ add_library(weft_harness
   profile/normals_workload.cpp
   profile/zhang_suen_workload.cpp
   profile/arf_workload.cpp
+  profile/ridge_workload.cpp
+  profile/normal_edges_workload.cpp
+  profile/icp_workload.cpp
   profile/profile.cpp
   bench/mann_whitney.cpp
   bench/integral_bench.cpp

@@ -16,11 +16,11 @@
 namespace weft::harness {
 namespace {
 
-constexpr std::array<ProfiledHotPath, 5> hot_paths{{{"integral", integral_workload},
-                                                    {"normals", normals_workload},
-                                                    {"finddd", finddd_workload},
-                                                    {"zhang_suen", zhang_suen_workload},
-                                                    {"arf", arf_workload}}};
+constexpr std::array hot_paths{
+#define WEFT_HOT_PATH(name, strict_fp) ProfiledHotPath{#name, name##_workload},
+#include "weft/kernels/hot_paths.def"
+#undef WEFT_HOT_PATH
+};
 
 const ProfiledHotPath& find_hot_path(const std::string& name) {
   std::string known;

@@ -21,19 +21,18 @@ struct Workload {
   double bytes = 0;   // input read once plus output written once
 };
 
-// Adding a hot path to `weft profile` is one function: it prepares its input from a depth frame (mm) and
-// returns the workload. Each lives in profile/<hot path>_workload.cpp.
+// Every hot path of hot_paths.def has a workload, <name>_workload in profile/<name>_workload.cpp: it prepares
+// its input from a depth frame (mm) and returns the workload.
 using WorkloadFactory = Workload (*)(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
 struct ProfiledHotPath {
   const char* name;
   WorkloadFactory prepare;
 };
 std::span<const ProfiledHotPath> profiled_hot_paths();
-Workload integral_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
-Workload normals_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
-Workload finddd_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
-Workload zhang_suen_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
-Workload arf_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
+#define WEFT_HOT_PATH(name, strict_fp) \
+  Workload name##_workload(ConstImageView<std::uint16_t> depth, const ExecutionContext& ctx);
+#include "weft/kernels/hot_paths.def"
+#undef WEFT_HOT_PATH
 
 struct ProfileOptions {
   std::string hot_path = "integral";
