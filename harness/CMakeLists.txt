@@ -1,22 +1,18 @@
 # harness/: cross-checks, benchmark suites and their reports (weft_harness), and the `weft` CLI.
+# Each hot path of hot_paths.def brings its checker, its benchmark suite and its profile workload.
+weft_hot_path_sources(WEFT_HARNESS_HOT_PATH_SOURCES check/<name>_check.cpp bench/<name>_bench.cpp
+  profile/<name>_workload.cpp)
 add_library(weft_harness
+  ${WEFT_HARNESS_HOT_PATH_SOURCES}
   check/check.cpp
   check/check_support.cpp
-  check/integral_check.cpp
   check/finddd_cases.cpp
-  check/finddd_check.cpp
   check/normal_cases.cpp
-  check/normals_check.cpp
   check/zhang_suen_cases.cpp
-  check/zhang_suen_check.cpp
   check/ridge_cases.cpp
-  check/ridge_check.cpp
   check/normal_edge_cases.cpp
-  check/normal_edges_check.cpp
   check/icp_cases.cpp
-  check/icp_check.cpp
   check/arf_cases.cpp
-  check/arf_check.cpp
   arf/arf_dataset.cpp
   arf/arf_evaluation.cpp
   arf/arf_hw_emul_dataset.cpp
@@ -42,32 +38,16 @@ add_library(weft_harness
   report/gnuplot.cpp
   report/speedup_chart.cpp
   profile/bandwidth.cpp
-  profile/finddd_workload.cpp
   profile/frame_cloud.cpp
-  profile/integral_workload.cpp
-  profile/normals_workload.cpp
-  profile/zhang_suen_workload.cpp
-  profile/arf_workload.cpp
-  profile/ridge_workload.cpp
-  profile/normal_edges_workload.cpp
-  profile/icp_workload.cpp
   profile/profile.cpp
   bench/mann_whitney.cpp
-  bench/integral_bench.cpp
-  bench/normals_bench.cpp
-  bench/zhang_suen_bench.cpp
-  bench/ridge_bench.cpp
   bench/pile_pickup_bench.cpp
-  bench/normal_edges_bench.cpp
   bench/boundary_bench.cpp
-  bench/finddd_bench.cpp
   bench/finddd_peers_bench.cpp
   bench/finddd_pca_bench.cpp
-  bench/arf_bench.cpp
   bench/arf_rtrees.cpp
   bench/hw_emul_bench.cpp
-  bench/icp_registration_case.cpp
-  bench/icp_bench.cpp)
+  bench/icp_registration_case.cpp)
 add_library(weft::harness ALIAS weft_harness)
 target_include_directories(weft_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(weft_harness

@@ -18,17 +18,12 @@ void register_benchmarks() {
   static bool registered = false;
   if (registered) return;
   registered = true;
-  register_integral_benchmarks();
-  register_normals_benchmarks();
-  register_zhang_suen_benchmarks();
-  register_ridge_benchmarks();
+#define WEFT_HOT_PATH(name, strict_fp) register_##name##_benchmarks();
+#include "weft/kernels/hot_paths.def"
+#undef WEFT_HOT_PATH
   register_pile_pickup_benchmarks();
-  register_normal_edges_benchmarks();
   register_boundary_benchmarks();
-  register_finddd_benchmarks();
-  register_arf_benchmarks();
   register_hw_emul_benchmarks();
-  register_icp_benchmarks();
 }
 
 void add_benchmark_context() {

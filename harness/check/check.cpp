@@ -17,14 +17,10 @@ CheckResult check(HotPath hot_path, Backend backend, const CheckOptions& options
     return skipped;
   }
   switch (hot_path) {
-    case HotPath::integral: return check_integral(backend, options);
-    case HotPath::finddd: return check_finddd(backend, options);
-    case HotPath::normals: return check_normals(backend, options);
-    case HotPath::zhang_suen: return check_zhang_suen(backend, options);
-    case HotPath::ridge: return check_ridge(backend, options);
-    case HotPath::normal_edges: return check_normal_edges(backend, options);
-    case HotPath::icp: return check_icp(backend, options);
-    case HotPath::arf: return check_arf(backend, options);
+#define WEFT_HOT_PATH(name, strict_fp) \
+  case HotPath::name: return check_##name(backend, options);
+#include "weft/kernels/hot_paths.def"
+#undef WEFT_HOT_PATH
   }
   throw Error(ErrorCode::invalid_argument, "no checker for hot path " + std::string(to_string(hot_path)));
 }

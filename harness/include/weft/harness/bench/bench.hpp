@@ -9,19 +9,16 @@ namespace weft::harness {
 // Registers every suite with Google Benchmark (explicitly, so a static library's suites are never dropped
 // by the linker). Safe to call once per process.
 void register_benchmarks();
-void register_integral_benchmarks();
-void register_normals_benchmarks();
-void register_zhang_suen_benchmarks();
-void register_finddd_benchmarks();  // with PCA and PCL peers (register_finddd_{pca,peer}_benchmarks)
+// Per hot path of hot_paths.def: register_<name>_benchmarks (bench/<name>_bench.cpp), names "<name>/...".
+#define WEFT_HOT_PATH(name, strict_fp) void register_##name##_benchmarks();
+#include "weft/kernels/hot_paths.def"
+#undef WEFT_HOT_PATH
+// FINDDD's PCA and PCL peers (register_finddd_benchmarks calls them), and the suites that are no hot path.
 void register_finddd_pca_benchmarks();
 void register_finddd_peer_benchmarks();
-void register_ridge_benchmarks();
 void register_pile_pickup_benchmarks();
-void register_normal_edges_benchmarks();
 void register_boundary_benchmarks();
-void register_arf_benchmarks();
 void register_hw_emul_benchmarks();
-void register_icp_benchmarks();
 
 // Records the machine and library versions in the benchmark JSON's "context" (bench_results/ relies on it).
 void add_benchmark_context();

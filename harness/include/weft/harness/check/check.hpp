@@ -31,14 +31,10 @@ struct CheckResult {
 // Checks one backend of one hot path; the reference itself is checked against properties instead.
 CheckResult check(HotPath hot_path, Backend backend, const CheckOptions& options);
 
-// Per hot path: the function that knows its cases and comparison (integral_check.cpp, ...).
-CheckResult check_integral(Backend backend, const CheckOptions& options);
-CheckResult check_finddd(Backend backend, const CheckOptions& options);
-CheckResult check_normals(Backend backend, const CheckOptions& options);
-CheckResult check_zhang_suen(Backend backend, const CheckOptions& options);
-CheckResult check_ridge(Backend backend, const CheckOptions& options);
-CheckResult check_normal_edges(Backend backend, const CheckOptions& options);
-CheckResult check_icp(Backend backend, const CheckOptions& options);
-CheckResult check_arf(Backend backend, const CheckOptions& options);
+// Per hot path of hot_paths.def: check_<name>, the function that knows its cases and comparison
+// (check/<name>_check.cpp).
+#define WEFT_HOT_PATH(name, strict_fp) CheckResult check_##name(Backend backend, const CheckOptions& options);
+#include "weft/kernels/hot_paths.def"
+#undef WEFT_HOT_PATH
 
 }  // namespace weft::harness
