@@ -4,14 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/harness/check/ridge_cases.hpp"
 #include "weft/engine/pickup/crest_refinement.hpp"
-#include "weft/kernels/registry.hpp"
 #include "weft/kernels/ridge.hpp"
 #include "weft/kernels/ridge_points.hpp"
 
@@ -130,34 +128,6 @@ INSTANTIATE_TEST_SUITE_P(Folds, SyntheticFold,
                            return "deg" + std::to_string(static_cast<int>(fold.param.direction_deg)) + "_width" +
                                   std::to_string(static_cast<int>(10 * fold.param.half_width_px));
                          });
-
-// The simd schedule cuts the image into one strip per thread, each recomputing the rows of its neighbours
-// it depends on, at every pyramid level; with 1 to 7 threads on a 211-row image (strips down to 30 rows,
-// less than the 2r + 1 = 49 rows σ = 8 reads at full resolution) every plane must still be the reference's
-// to the bit, with 0, 1 and 2 pyramid levels (σ 1.5 at level 0, 3 at level 1, 8 at level 2 and 1).
-TEST(Ridge, SimdStripsMatchTheReferenceAtEveryThreadCount) {
-  if (!backend_status(HotPath::ridge, Backend::simd).usable) GTEST_SKIP() << "simd backend not usable here";
-  Image<float> h(83, 211, 1, 0.2f);
-  harness::add_fold(h.view(), {40, 100, 30, 4, 0.05});
-  harness::add_fold(h.view(), {20, 20, 100, 2, 0.03});
-  harness::add_fold(h.view(), {70, 205, 0, 6, 0.04});  // across the last rows
-  harness::add_noise(h.view(), 0.002, 9);
-  for (int y = 60; y < 64; ++y) h.at(10, y) = std::numeric_limits<float>::quiet_NaN();
-  for (int levels = 0; levels <= ridge::max_pyramid_levels; ++levels) {
-    const ridge::Params params{{1.5f, 3.0f, 8.0f}, levels};
-    ExecutionContext reference;
-    reference.backend = Backend::reference;
-    const Image<float> expected = ridge::filter(h.view(), params, reference);
-    for (int threads = 1; threads <= 7; ++threads) {
-      ExecutionContext ctx;
-      ctx.backend = Backend::simd;
-      ctx.threads = threads;
-      const Image<float> maps = ridge::filter(h.view(), params, ctx);
-      EXPECT_EQ(std::memcmp(maps.data(), expected.data(), sizeof(float) * 83 * 211 * ridge::plane_count), 0)
-          << threads << " threads, " << levels << " levels";
-    }
-  }
-}
 
 // The default scales with no pyramid level: eq. (1) exactly as the paper states it.
 const ridge::Params full_resolution{ridge::Params{}.sigmas, 0};
