@@ -17,6 +17,7 @@ weft_add_test(descriptor_clusters_test LABEL unit SOURCES descriptor_clusters_te
 weft_add_test(backend_test LABEL unit SOURCES backend_test.cpp LIBRARIES weft_kernels)
 # simd_target.hpp is private to kernels/; the test reads which extensions each target checks.
 target_include_directories(backend_test PRIVATE ${PROJECT_SOURCE_DIR}/kernels/simd)
+weft_add_test(hot_path_entries_test LABEL unit SOURCES hot_path_entries_test.cpp LIBRARIES weft_harness)
 weft_add_test(mann_whitney_test LABEL unit SOURCES mann_whitney_test.cpp LIBRARIES weft_harness)
 weft_add_test(compare_test LABEL unit SOURCES compare_test.cpp LIBRARIES weft_harness)
 weft_add_test(exit_codes_test LABEL unit SOURCES exit_codes_test.cpp LIBRARIES weft_harness)
