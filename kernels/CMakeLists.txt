@@ -26,6 +26,7 @@ add_library(weft_kernels
   simd/icp_simd.cpp
   simd/arf_simd.cpp
   opencl/opencl_runtime.cpp
+  opencl/opencl_image_transfer.cpp
   opencl/integral_opencl.cpp
   opencl/normals_opencl.cpp
   opencl/finddd_opencl.cpp

@@ -1,5 +1,5 @@
-// Host side of OpenCL FINDDD: pack the inputs, run finddd_votes or finddd_totals + finddd_cells, unpack the
-// outputs.
+// Host side of OpenCL FINDDD: upload the inputs, run finddd_votes or finddd_totals + finddd_cells, download
+// the outputs.
 #include "finddd_opencl.hpp"
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "integral_opencl.hpp"
+#include "opencl_image_transfer.hpp"
 #include "opencl_runtime.hpp"
 #include "weft/core/compact_descriptor.hpp"
 #include "weft/core/error.hpp"
@@ -27,35 +28,6 @@ const cl::Program& finddd_program() {
 // (its per-group overhead dominates tiny groups). Global sizes are rounded up; kernels skip the excess.
 constexpr int group_width = 64;
 
-template <class T>
-std::vector<T> packed(ConstImageView<T> view) {
-  std::vector<T> out(view.pixel_count() * view.planes);
-  auto it = out.begin();
-  for (int p = 0; p < view.planes; ++p) {
-    for (int y = 0; y < view.height; ++y) it = std::copy_n(view.row(y, p), view.width, it);
-  }
-  return out;
-}
-
-template <class T>
-void unpack(const std::vector<T>& in, ImageView<T> view) {
-  auto it = in.begin();
-  for (int p = 0; p < view.planes; ++p) {
-    for (int y = 0; y < view.height; ++y, it += view.width) std::copy_n(it, view.width, view.row(y, p));
-  }
-}
-
-template <class T>
-cl::Buffer input_buffer(std::vector<T>& host) {
-  return cl::Buffer(Runtime::instance().context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, host.size() * sizeof(T),
-                    host.data());
-}
-
-template <class T>
-void read_back(const cl::Buffer& buffer, std::vector<T>& host) {
-  Runtime::instance().queue().enqueueReadBuffer(buffer, CL_TRUE, 0, host.size() * sizeof(T), host.data());
-}
-
 }  // namespace
 
 bool finddd_supported(std::string& why) { return integral_supported(why); }
@@ -63,25 +35,22 @@ bool finddd_supported(std::string& why) { return integral_supported(why); }
 void finddd_votes(ConstImageView<float> normals, const finddd::OrientationBins& bins, bool soft_voting,
                   ImageView<std::uint8_t> votes) {
   Runtime& rt = Runtime::instance();
-  std::vector<float> input = packed(normals);
   std::vector<float> centres;
   for (const auto& c : bins.centres) centres.insert(centres.end(), c.begin(), c.end());
-  std::vector<std::uint8_t> output(normals.pixel_count() * bins.count());
   try {
-    cl::Buffer normal_buffer = input_buffer(input);
-    cl::Buffer centre_buffer = input_buffer(centres);
-    cl::Buffer vote_buffer(rt.context(), CL_MEM_WRITE_ONLY, output.size());
+    cl::Buffer normal_buffer = upload(normals);
+    cl::Buffer centre_buffer = upload(centres);
+    cl::Buffer vote_buffer = image_buffer(votes, CL_MEM_WRITE_ONLY);
     cl::Kernel kernel(finddd_program(), "finddd_votes");
     set_args(kernel, normal_buffer, normals.width, normals.height, centre_buffer, bins.spacing, bins.count(),
              soft_voting ? 1 : 0, vote_buffer);
     rt.queue().enqueueNDRangeKernel(kernel, cl::NullRange,
                                     cl::NDRange(round_up(normals.width, group_width), normals.height),
                                     cl::NDRange(group_width, 1));
-    read_back(vote_buffer, output);
+    download(vote_buffer, votes);
   } catch (const cl::Error& e) {
     rethrow_as_weft_error(e, "running OpenCL kernel finddd_votes");
   }
-  unpack(output, votes);
 }
 
 namespace {
@@ -105,27 +74,18 @@ void describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
               int origin_x, int origin_y, ImageView<T> descriptors, ImageView<std::uint8_t> valid) {
   using Output = OutputOf<T>;
   Runtime& rt = Runtime::instance();
-  std::vector<std::int32_t> sums = packed(table);
-  std::vector<float> input = packed(normals);
   std::vector<int> edges;
   for (int i = 0; i <= grid.cells_per_side; ++i) edges.push_back(grid.edge(i));
-  // A packed descriptor image (the usual case) is the device buffer itself (CL_MEM_USE_HOST_PTR, mapped
-  // back at the end): no 255 MB staging copy, and no fresh 255 MB allocation to fault in on every call,
-  // which measured 2 s of a 2.3 s call on this 2-core machine.
-  const std::size_t value_count = descriptors.pixel_count() * descriptors.planes;
-  const bool packed_output = descriptors.row_stride == descriptors.width &&
-                             descriptors.plane_stride == descriptors.row_stride * descriptors.height;
-  std::vector<T> values(packed_output ? 0 : value_count);
-  std::vector<std::uint8_t> flags(descriptors.pixel_count());
   try {
-    cl::Buffer table_buffer = input_buffer(sums);
-    cl::Buffer normal_buffer = input_buffer(input);
-    cl::Buffer edge_buffer = input_buffer(edges);
-    cl::Buffer inverse_buffer(rt.context(), CL_MEM_READ_WRITE, flags.size() * sizeof(float));
-    cl::Buffer valid_buffer(rt.context(), CL_MEM_WRITE_ONLY, flags.size());
-    cl::Buffer value_buffer = packed_output ? cl::Buffer(rt.context(), CL_MEM_READ_WRITE | CL_MEM_USE_HOST_PTR,
-                                                         value_count * sizeof(T), descriptors.data)
-                                            : cl::Buffer(rt.context(), CL_MEM_READ_WRITE, value_count * sizeof(T));
+    cl::Buffer table_buffer = upload(table);
+    cl::Buffer normal_buffer = upload(normals);
+    cl::Buffer edge_buffer = upload(edges);
+    cl::Buffer inverse_buffer(rt.context(), CL_MEM_READ_WRITE, descriptors.pixel_count() * sizeof(float));
+    cl::Buffer valid_buffer = image_buffer(valid, CL_MEM_WRITE_ONLY);
+    // A packed descriptor image (the usual case) is the device buffer itself: no 255 MB staging copy, and
+    // no fresh 255 MB allocation to fault in on every call, which measured 2 s of a 2.3 s call on this
+    // 2-core machine.
+    cl::Buffer value_buffer = in_place_buffer(descriptors, CL_MEM_READ_WRITE);
     const cl::NDRange pixels(round_up(descriptors.width, group_width), descriptors.height);
 
     cl::Kernel totals(finddd_program(), "finddd_totals");
@@ -142,19 +102,11 @@ void describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
              origin_x, origin_y, first, last, descriptors.width, descriptors.height, inverse_buffer, value_buffer);
     rt.queue().enqueueNDRangeKernel(cells, cl::NullRange,
                                     cl::NDRange(grid.cells(), table.planes, descriptors.height));
-    if (packed_output) {
-      void* mapped = rt.queue().enqueueMapBuffer(value_buffer, CL_TRUE, CL_MAP_READ, 0, value_count * sizeof(T));
-      rt.queue().enqueueUnmapMemObject(value_buffer, mapped);
-      rt.queue().finish();
-    } else {
-      read_back(value_buffer, values);
-    }
-    read_back(valid_buffer, flags);
+    download(value_buffer, descriptors);
+    download(valid_buffer, valid);
   } catch (const cl::Error& e) {
     rethrow_as_weft_error(e, std::string("running OpenCL kernels finddd_totals/") + Output::cells_kernel);
   }
-  if (!packed_output) unpack(values, descriptors);
-  unpack(flags, valid);
 }
 
 }  // namespace

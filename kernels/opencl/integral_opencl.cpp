@@ -1,11 +1,11 @@
-// Host side of the OpenCL integral image: pack the input, run the row and column kernels, unpack.
+// Host side of the OpenCL integral image: upload the input, run the row and column kernels, download.
 #include "integral_opencl.hpp"
 
 #include <cstdint>
 #include <string>
 #include <type_traits>
-#include <vector>
 
+#include "opencl_image_transfer.hpp"
 #include "opencl_runtime.hpp"
 #include "weft/core/error.hpp"
 #include "weft/core/integral_types.hpp"
@@ -21,25 +21,6 @@ constexpr const char* cl_type_name() {
   if constexpr (std::is_same_v<T, std::uint32_t>) return "uint";
   if constexpr (std::is_same_v<T, std::int32_t>) return "int";
   if constexpr (std::is_same_v<T, std::int64_t>) return "long";
-}
-
-// Copies a (possibly strided) view into one packed buffer, planes one after another.
-template <class T>
-std::vector<T> pack(ConstImageView<T> view) {
-  std::vector<T> packed(view.pixel_count() * view.planes);
-  T* out = packed.data();
-  for (int p = 0; p < view.planes; ++p) {
-    for (int y = 0; y < view.height; ++y, out += view.width) std::copy_n(view.row(y, p), view.width, out);
-  }
-  return packed;
-}
-
-template <class T>
-void unpack(const std::vector<T>& packed, ImageView<T> view) {
-  const T* in = packed.data();
-  for (int p = 0; p < view.planes; ++p) {
-    for (int y = 0; y < view.height; ++y, in += view.width) std::copy_n(in, view.width, view.row(y, p));
-  }
 }
 
 }  // namespace
@@ -64,12 +45,9 @@ void integral(ConstImageView<In> src, ImageView<Sum> table) {
   if (sum_is_double) options += " -D SUM_IS_DOUBLE";
   const cl::Program& program = rt.program("integral", options);
 
-  std::vector<In> input = pack(src);
-  std::vector<Sum> output(table.pixel_count() * table.planes);
   try {
-    cl::Buffer src_buffer(rt.context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, input.size() * sizeof(In),
-                          input.data());
-    cl::Buffer table_buffer(rt.context(), CL_MEM_READ_WRITE, output.size() * sizeof(Sum));
+    cl::Buffer src_buffer = upload(src);
+    cl::Buffer table_buffer = image_buffer(table, CL_MEM_READ_WRITE);
 
     cl::Kernel rows(program, "integral_rows");
     set_args(rows, src_buffer, src.width, src.height, table_buffer);
@@ -79,11 +57,10 @@ void integral(ConstImageView<In> src, ImageView<Sum> table) {
     set_args(columns, table_buffer, src.width, src.height);
     rt.queue().enqueueNDRangeKernel(columns, cl::NullRange, cl::NDRange(src.width + 1, src.planes));
 
-    rt.queue().enqueueReadBuffer(table_buffer, CL_TRUE, 0, output.size() * sizeof(Sum), output.data());
+    download(table_buffer, table);
   } catch (const cl::Error& e) {
     rethrow_as_weft_error(e, "running OpenCL kernels integral_rows/integral_columns [" + options + "]");
   }
-  unpack(output, table);
 }
 
 #define WEFT_INSTANTIATE(In, Sum) template void integral<In, Sum>(ConstImageView<In>, ImageView<Sum>);
