@@ -2,9 +2,9 @@
 // (a work-item per pixel, a launch per tree) or arf_views (a work-item per tree), read the node indices back.
 #include "arf_opencl.hpp"
 
-#include <algorithm>
 #include <vector>
 
+#include "opencl_image_transfer.hpp"
 #include "opencl_runtime.hpp"
 #include "weft/core/error.hpp"
 
@@ -22,29 +22,6 @@ constexpr int group_width = 16;
 constexpr int group_height = 4;
 constexpr int trees_per_group = 8;
 
-void append_planes(ConstImageView<float> view, std::vector<float>& out) {
-  for (int c = 0; c < arf::channel_count; ++c) {
-    for (int y = 0; y < view.height; ++y) out.insert(out.end(), view.row(y, c), view.row(y, c) + view.width);
-  }
-}
-
-template <class T>
-cl::Buffer read_only(const std::vector<T>& host) {
-  // An empty vector still needs a valid buffer: OpenCL forbids zero-sized ones.
-  const std::size_t bytes = std::max<std::size_t>(1, host.size()) * sizeof(T);
-  cl::Buffer buffer(Runtime::instance().context(), CL_MEM_READ_ONLY, bytes);
-  if (!host.empty()) Runtime::instance().queue().enqueueWriteBuffer(buffer, CL_FALSE, 0, host.size() * sizeof(T), host.data());
-  return buffer;
-}
-
-cl::Buffer upload_nodes(const arf::Forest& forest) {
-  Runtime& rt = Runtime::instance();
-  const std::size_t bytes = forest.nodes.size() * sizeof(arf::Node);
-  cl::Buffer nodes(rt.context(), CL_MEM_READ_ONLY, bytes);
-  rt.queue().enqueueWriteBuffer(nodes, CL_FALSE, 0, bytes, forest.nodes.data());
-  return nodes;
-}
-
 }  // namespace
 
 bool arf_supported(std::string& why) { return Runtime::usable(why); }
@@ -52,13 +29,10 @@ bool arf_supported(std::string& why) { return Runtime::usable(why); }
 void arf_traverse_dense(const arf::Forest& forest, ConstImageView<float> view, ImageView<std::int32_t> leaves) {
   Runtime& rt = Runtime::instance();
   const int trees = forest.trees();
-  std::vector<float> pixels;
-  append_planes(view, pixels);
-  std::vector<std::int32_t> out(view.pixel_count() * static_cast<std::size_t>(trees));
   try {
-    const cl::Buffer nodes = upload_nodes(forest);
-    const cl::Buffer image = read_only(pixels);
-    const cl::Buffer result(rt.context(), CL_MEM_WRITE_ONLY, out.size() * sizeof(std::int32_t));
+    const cl::Buffer nodes = upload(forest.nodes);
+    const cl::Buffer image = upload(view);
+    const cl::Buffer result = image_buffer(leaves, CL_MEM_WRITE_ONLY);
     cl::Kernel kernel(arf_program(), "arf_dense");
     kernel.setArg(0, nodes);
     kernel.setArg(3, image);
@@ -73,13 +47,9 @@ void arf_traverse_dense(const arf::Forest& forest, ConstImageView<float> view, I
           kernel, cl::NullRange, cl::NDRange(round_up(view.width, group_width), round_up(view.height, group_height)),
           cl::NDRange(group_width, group_height));
     }
-    rt.queue().enqueueReadBuffer(result, CL_TRUE, 0, out.size() * sizeof(std::int32_t), out.data());
+    download(result, leaves);
   } catch (const cl::Error& e) {
     rethrow_as_weft_error(e, "running OpenCL ARF dense traversal");
-  }
-  auto it = out.cbegin();
-  for (int t = 0; t < trees; ++t) {
-    for (int y = 0; y < view.height; ++y, it += view.width) std::copy_n(it, view.width, leaves.row(y, t));
   }
 }
 
@@ -93,12 +63,11 @@ void arf_traverse_views(const arf::Forest& forest, std::span<const reference::Ar
     offset.push_back(v.image.empty() ? -1 : static_cast<std::int32_t>(pixels.size()));
     size.insert(size.end(), {v.image.width, v.image.height});
     box.insert(box.end(), {v.garment.x, v.garment.y, v.garment.width, v.garment.height});
-    if (!v.image.empty()) append_planes(v.image, pixels);
+    if (!v.image.empty()) append_packed(v.image, pixels);
   }
   try {
-    const cl::Buffer nodes = upload_nodes(forest), roots = read_only(forest.tree_first);
-    const cl::Buffer images = read_only(pixels), offsets = read_only(offset), sizes = read_only(size),
-                     boxes = read_only(box);
+    const cl::Buffer nodes = upload(forest.nodes), roots = upload(forest.tree_first);
+    const cl::Buffer images = upload(pixels), offsets = upload(offset), sizes = upload(size), boxes = upload(box);
     const cl::Buffer result(rt.context(), CL_MEM_WRITE_ONLY, static_cast<std::size_t>(trees) * sizeof(std::int32_t));
     cl::Kernel kernel(arf_program(), "arf_views");
     set_args(kernel, nodes, roots, trees, images, offsets, sizes, boxes, result);

@@ -3,6 +3,7 @@
 // closest points) is not copied on every ICP iteration.
 #include "icp_opencl.hpp"
 
+#include "opencl_image_transfer.hpp"
 #include "opencl_runtime.hpp"
 #include "weft/core/error.hpp"
 
@@ -16,9 +17,9 @@ const cl::Program& icp_program() {
 
 constexpr int group_size = 64;
 
-cl::Buffer read_only(Runtime& rt, const float* data, std::size_t count) {
-  return cl::Buffer(rt.context(), CL_MEM_READ_ONLY | CL_MEM_USE_HOST_PTR, count * sizeof(float),
-                    const_cast<float*>(data));  // read-only for the device: the kernel never writes it
+cl::Buffer read_only(const float* data, std::size_t count) {
+  // The kernel never writes the source or the field, so sharing their memory is safe.
+  return host_memory_bytes(const_cast<float*>(data), count * sizeof(float), CL_MEM_READ_ONLY);
 }
 
 }  // namespace
@@ -38,11 +39,11 @@ void icp_correspond(const DistanceField& field, const std::vector<Eigen::Vector3
   }
   try {
     cl::Kernel kernel(icp_program(), "icp_correspond");
-    cl::Buffer source_buffer = read_only(rt, source.front().data(), 3 * n);
-    cl::Buffer x = read_only(rt, field.closest_x.data(), g.point_count());
-    cl::Buffer y = read_only(rt, field.closest_y.data(), g.point_count());
-    cl::Buffer z = read_only(rt, field.closest_z.data(), g.point_count());
-    cl::Buffer transform_buffer(rt.context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(rt_values), rt_values);
+    cl::Buffer source_buffer = read_only(source.front().data(), 3 * n);
+    cl::Buffer x = read_only(field.closest_x.data(), g.point_count());
+    cl::Buffer y = read_only(field.closest_y.data(), g.point_count());
+    cl::Buffer z = read_only(field.closest_z.data(), g.point_count());
+    cl::Buffer transform_buffer = upload_bytes(rt_values, sizeof(rt_values), CL_MEM_READ_ONLY);
     cl::Buffer grid_buffer(rt.context(), CL_MEM_WRITE_ONLY, n * sizeof(cl_int));
     cl::Buffer closest_buffer(rt.context(), CL_MEM_WRITE_ONLY, 3 * n * sizeof(cl_float));
     cl::Buffer distance_buffer(rt.context(), CL_MEM_WRITE_ONLY, n * sizeof(cl_float));

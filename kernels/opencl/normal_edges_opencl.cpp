@@ -2,9 +2,7 @@
 // back to back on device buffers, read the edge image.
 #include "normal_edges_opencl.hpp"
 
-#include <algorithm>
-#include <vector>
-
+#include "opencl_image_transfer.hpp"
 #include "opencl_runtime.hpp"
 #include "weft/core/error.hpp"
 
@@ -15,14 +13,6 @@ namespace {
 // kernel once per work-group size, so a size left to the runtime would mean a compilation per image size.
 constexpr int group_width = 32;
 constexpr int group_height = 4;
-
-std::vector<float> packed_frames(ConstImageView<float> frames) {
-  std::vector<float> packed(frames.pixel_count() * static_cast<std::size_t>(frames.planes));
-  float* out = packed.data();
-  for (int i = 0; i < frames.planes; ++i)
-    for (int y = 0; y < frames.height; ++y, out += frames.width) std::copy_n(frames.row(y, i), frames.width, out);
-  return packed;
-}
 
 // Runs kernel `name` of `program` over the width × height pixels with `args`, in order.
 template <class... Args>
@@ -44,27 +34,23 @@ void normal_edges(ConstImageView<float> frames, const float (&camera)[4], int sp
   const cl::Program& program = rt.program("normal_edges", "-cl-fp32-correctly-rounded-divide-sqrt");
   const int width = frames.width, height = frames.height;
   const std::size_t plane_bytes = sizeof(float) * frames.pixel_count();
-  std::vector<float> input = packed_frames(frames);
-  std::vector<std::uint8_t> output(frames.pixel_count());
   try {
     const cl::Context& c = rt.context();
-    cl::Buffer frame_buffer(c, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(float) * input.size(), input.data());
+    cl::Buffer frame_buffer = upload(frames);
     cl::Buffer t(c, CL_MEM_READ_WRITE, plane_bytes), s(c, CL_MEM_READ_WRITE, plane_bytes);
     cl::Buffer nx(c, CL_MEM_READ_WRITE, plane_bytes), ny(c, CL_MEM_READ_WRITE, plane_bytes),
         nz(c, CL_MEM_READ_WRITE, plane_bytes);
-    cl::Buffer edge_buffer(c, CL_MEM_WRITE_ONLY, output.size());
+    cl::Buffer edge_buffer = image_buffer(edges, CL_MEM_WRITE_ONLY);
 
     run(program, "ne_temporal", width, height, frame_buffer, width, height, frames.planes, t);
     run(program, "ne_spatial", width, height, t, width, height, spatial_radius, s);
     const cl_float4 intrinsics{{camera[0], camera[1], camera[2], camera[3]}};
     run(program, "ne_normals", width, height, s, width, height, intrinsics, nx, ny, nz);
     run(program, "ne_edges", width, height, nx, ny, nz, width, height, threshold, edge_buffer);
-    rt.queue().enqueueReadBuffer(edge_buffer, CL_TRUE, 0, output.size(), output.data());
+    download(edge_buffer, edges);
   } catch (const cl::Error& e) {
     rethrow_as_weft_error(e, "running OpenCL normal-based edge detection");
   }
-  for (int y = 0; y < height; ++y)
-    std::copy_n(output.data() + static_cast<std::size_t>(y) * width, width, edges.row(y));
 }
 
 }  // namespace weft::opencl

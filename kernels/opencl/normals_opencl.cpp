@@ -2,10 +2,9 @@
 // OpenCL integral image, then one work-item per pixel for the normal.
 #include "normals_opencl.hpp"
 
-#include <vector>
-
 #include "../src/normals_frame.hpp"
 #include "integral_opencl.hpp"
+#include "opencl_image_transfer.hpp"
 #include "opencl_runtime.hpp"
 #include "weft/core/error.hpp"
 
@@ -13,11 +12,6 @@ namespace weft::opencl {
 namespace {
 
 constexpr const char* fp64_missing = "the OpenCL device has no cl_khr_fp64, needed for the normals' double sums";
-
-cl::Buffer input_buffer(const Runtime& rt, const Image<float>& plane) {
-  return cl::Buffer(rt.context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, plane.view().pixel_count() * sizeof(float),
-                    const_cast<float*>(plane.data()));
-}
 
 // Steps 1–3 on the device: the window side of every pixel.
 cl::Buffer window_sides(const Runtime& rt, const cl::Program& program, const OrganizedCloud& cloud,
@@ -43,7 +37,7 @@ Image<float> planes(const Runtime& rt, const cl::Program& program, const Organiz
   const int w = cloud.width();
   const int h = cloud.height();
   Image<float> result(w, h, covariance ? normals::covariance_planes : 6);
-  cl::Buffer buffer(rt.context(), CL_MEM_WRITE_ONLY, result.view().pixel_count() * result.planes() * sizeof(float));
+  cl::Buffer buffer = image_buffer(result.view(), CL_MEM_WRITE_ONLY);
   cl::Kernel kernel(program, covariance ? "normal_covariance_planes" : "normal_gradient_planes");
   if (covariance) {
     const normals::PlaneFrame frame = normals::plane_frame(cloud, 0, h);
@@ -52,8 +46,7 @@ Image<float> planes(const Runtime& rt, const cl::Program& program, const Organiz
     set_args(kernel, x, y, z, w, h, buffer);
   }
   rt.queue().enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(w, h));
-  rt.queue().enqueueReadBuffer(buffer, CL_TRUE, 0, result.view().pixel_count() * result.planes() * sizeof(float),
-                               result.data());
+  download(buffer, result.view());
   return result;
 }
 
@@ -75,28 +68,22 @@ void normals(const OrganizedCloud& cloud, const normals::NormalParams& params, I
   const bool covariance = params.method == normals::Method::covariance;
   const int w = cloud.width();
   const int h = cloud.height();
-  std::vector<float> result(cloud.size() * normals::normal_planes);
   try {
-    const cl::Buffer x = input_buffer(rt, cloud.x);
-    const cl::Buffer y = input_buffer(rt, cloud.y);
-    const cl::Buffer z = input_buffer(rt, cloud.z);
+    const cl::Buffer x = upload(cloud.x.view());
+    const cl::Buffer y = upload(cloud.y.view());
+    const cl::Buffer z = upload(cloud.z.view());
     const cl::Buffer sides = window_sides(rt, program, cloud, params, z);
     const Image<float> plane_images = planes(rt, program, cloud, covariance, x, y, z);
     Image<double> tables(w + 1, h + 1, plane_images.planes());
     integral(plane_images.view(), tables.view());
-    cl::Buffer table_buffer(rt.context(), CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                            tables.view().pixel_count() * tables.planes() * sizeof(double), tables.data());
-    cl::Buffer out_buffer(rt.context(), CL_MEM_WRITE_ONLY, result.size() * sizeof(float));
+    cl::Buffer table_buffer = upload(tables.view());
+    cl::Buffer out_buffer = image_buffer(out, CL_MEM_WRITE_ONLY);
     cl::Kernel estimate(program, "normal_estimate");
     set_args(estimate, table_buffer, sides, x, y, z, w, h, covariance ? 1 : 0, out_buffer);
     rt.queue().enqueueNDRangeKernel(estimate, cl::NullRange, cl::NDRange(w, h));
-    rt.queue().enqueueReadBuffer(out_buffer, CL_TRUE, 0, result.size() * sizeof(float), result.data());
+    download(out_buffer, out);
   } catch (const cl::Error& e) {
     rethrow_as_weft_error(e, "running the OpenCL normals kernels");
-  }
-  const float* in = result.data();
-  for (int p = 0; p < normals::normal_planes; ++p) {
-    for (int v = 0; v < h; ++v, in += w) std::copy_n(in, w, out.row(v, p));
   }
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "opencl_image_transfer.hpp"
 #include "opencl_runtime.hpp"
 #include "weft/core/error.hpp"
 #include "weft/core/gaussian_kernel.hpp"
@@ -39,11 +40,6 @@ DeviceBuffers allocate(const cl::Context& context, std::size_t pixels) {
   b.structure = cl::Buffer(context, CL_MEM_READ_WRITE, 3 * plane);
   b.maps = cl::Buffer(context, CL_MEM_READ_WRITE, 4 * plane);
   return b;
-}
-
-cl::Buffer weights_buffer(const cl::Context& context, const std::vector<float>& w) {
-  return cl::Buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, sizeof(float) * w.size(),
-                    const_cast<float*>(w.data()));
 }
 
 // The passes over one pyramid level.
@@ -111,7 +107,7 @@ void run_scales(Runtime& rt, Level& l, int level, const std::vector<float>& sigm
   for (std::size_t i = 0; i < sigmas.size(); ++i) {
     if (level_of[i] != level) continue;
     const std::vector<float> w = gaussian_half_kernel(reference::ridge_smoothing_sigma(sigmas[i], level));
-    const cl::Buffer weights = weights_buffer(rt.context(), w);
+    const cl::Buffer weights = upload(w);
     const int radius = static_cast<int>(w.size()) - 1;
     passes.smooth(l.buffers.height, l.buffers.rows, l.buffers.smoothed, 1, weights, radius);
     passes.sobel(l.buffers);
@@ -125,7 +121,7 @@ void run_scales(Runtime& rt, Level& l, int level, const std::vector<float>& sigm
 void run_levels(Runtime& rt, std::vector<Level>& levels, const std::vector<float>& sigmas,
                 const std::vector<int>& level_of) {
   const std::vector<float>& pyramid = reference::ridge_pyramid_weights;
-  const cl::Buffer pyramid_weights = weights_buffer(rt.context(), pyramid);
+  const cl::Buffer pyramid_weights = upload(pyramid);
   const int pyramid_radius = static_cast<int>(pyramid.size()) - 1;
   for (std::size_t l = 1; l < levels.size(); ++l) {
     Level& finer = levels[l - 1];
@@ -144,6 +140,19 @@ void run_levels(Runtime& rt, std::vector<Level>& levels, const std::vector<float
   }
 }
 
+// Zeroes the maps at the holes (NaN heights).
+void clear_holes(ConstImageView<float> height, ImageView<float> maps) {
+  for (int p = 0; p < maps.planes; ++p) {
+    for (int y = 0; y < height.height; ++y) {
+      const float* in = height.row(y);
+      float* out = maps.row(y, p);
+      for (int x = 0; x < height.width; ++x) {
+        if (std::isnan(in[x])) out[x] = 0.0f;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 bool ridge_supported(std::string& why) { return Runtime::usable(why); }
@@ -151,39 +160,28 @@ bool ridge_supported(std::string& why) { return Runtime::usable(why); }
 void ridge(ConstImageView<float> height, ImageView<float> maps, const std::vector<float>& sigmas, int pyramid_levels) {
   Runtime& rt = Runtime::instance();
   const int width = height.width, rows = height.height;
-  const std::size_t pixels = height.pixel_count();
-  std::vector<float> packed(pixels);
-  for (int y = 0; y < rows; ++y) {
-    const float* in = height.row(y);
-    for (int x = 0; x < width; ++x) packed[static_cast<std::size_t>(y) * width + x] = std::isnan(in[x]) ? 0.0f : in[x];
-  }
+  std::vector<float> heights = packed(height);
+  std::replace_if(heights.begin(), heights.end(), [](float h) { return std::isnan(h); }, 0.0f);
   std::vector<int> level_of;
   int top = 0;
   for (float sigma : sigmas) {
     level_of.push_back(reference::ridge_level(sigma, width, rows, pyramid_levels));
     top = std::max(top, level_of.back());
   }
-  std::vector<float> result(4 * pixels);
   try {
     std::vector<Level> levels;
     for (int level = 0; level <= top; ++level) {
       const int w = reference::ridge_level_size(width, level), h = reference::ridge_level_size(rows, level);
       levels.push_back({w, h, allocate(rt.context(), static_cast<std::size_t>(w) * h)});
     }
-    rt.queue().enqueueWriteBuffer(levels[0].buffers.height, CL_FALSE, 0, sizeof(float) * pixels, packed.data());
+    rt.queue().enqueueWriteBuffer(levels[0].buffers.height, CL_FALSE, 0, sizeof(float) * heights.size(),
+                                  heights.data());
     run_levels(rt, levels, sigmas, level_of);
-    rt.queue().enqueueReadBuffer(levels[0].buffers.maps, CL_TRUE, 0, sizeof(float) * result.size(), result.data());
+    download(levels[0].buffers.maps, maps);
   } catch (const cl::Error& e) {
     rethrow_as_weft_error(e, "running the OpenCL ridge filter");
   }
-  for (int p = 0; p < 4; ++p) {
-    for (int y = 0; y < rows; ++y) {
-      const float* in = height.row(y);
-      float* out = maps.row(y, p);
-      const float* from = result.data() + p * pixels + static_cast<std::size_t>(y) * width;
-      for (int x = 0; x < width; ++x) out[x] = std::isnan(in[x]) ? 0.0f : from[x];
-    }
-  }
+  clear_holes(height, maps);
 }
 
 }  // namespace weft::opencl

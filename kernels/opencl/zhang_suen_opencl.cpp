@@ -1,15 +1,14 @@
-// Host side of the OpenCL Zhang-Suen thinning: pack into bits on the device, run the sub-iterations in
-// batches, unpack.
+// Host side of the OpenCL Zhang-Suen thinning: upload, pack into bits on the device, run the sub-iterations
+// in batches, unpack on the device, download.
 //
 // Sub-iterations are enqueued in batches and the host reads their changed-flags once per batch: a pair
 // of sub-iterations after the one that deleted nothing is a no-op (the image is already thin), so running
 // a few too many changes no bit and saves a round trip per sub-iteration.
 #include "zhang_suen_opencl.hpp"
 
-#include <algorithm>
 #include <array>
-#include <vector>
 
+#include "opencl_image_transfer.hpp"
 #include "opencl_runtime.hpp"
 #include "weft/core/error.hpp"
 
@@ -24,12 +23,6 @@ constexpr int subiterations_per_batch = 2 * iterations_per_batch;
 // kernel once per work-group size; left to the runtime, every new image size meant a new compilation.
 constexpr int rows_per_group = 8;
 constexpr int pixels_per_group = 64;
-
-std::vector<std::uint8_t> packed_pixels(ConstImageView<std::uint8_t> view) {
-  std::vector<std::uint8_t> packed(view.pixel_count());
-  for (int y = 0; y < view.height; ++y) std::copy_n(view.row(y), view.width, packed.data() + static_cast<std::size_t>(y) * view.width);
-  return packed;
-}
 
 struct DeviceImages {
   int words;
@@ -82,11 +75,10 @@ int zhang_suen(ConstImageView<std::uint8_t> binary, ImageView<std::uint8_t> skel
   const cl::Program& program = rt.program("zhang_suen", "");
   const int width = binary.width;
   const int rows = binary.height;
-  std::vector<std::uint8_t> pixels = packed_pixels(binary);
   int iterations = 0;
   try {
     DeviceImages d = allocate(rt, width, rows);
-    cl::Buffer pixel_buffer(rt.context(), CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, pixels.size(), pixels.data());
+    cl::Buffer pixel_buffer = upload(binary, CL_MEM_READ_WRITE);  // zs_unpack writes the skeleton back into it
 
     cl::Kernel pack(program, "zs_pack");
     set_args(pack, pixel_buffer, width, rows, d.stride, d.bits[0]);
@@ -109,11 +101,10 @@ int zhang_suen(ConstImageView<std::uint8_t> binary, ImageView<std::uint8_t> skel
     set_args(unpack, d.bits[step % 2], width, rows, d.stride, pixel_buffer);
     rt.queue().enqueueNDRangeKernel(unpack, cl::NullRange, cl::NDRange(round_up(width, pixels_per_group), rows),
                                     cl::NDRange(pixels_per_group, 1));
-    rt.queue().enqueueReadBuffer(pixel_buffer, CL_TRUE, 0, pixels.size(), pixels.data());
+    download(pixel_buffer, skeleton);
   } catch (const cl::Error& e) {
     rethrow_as_weft_error(e, "running OpenCL Zhang-Suen thinning");
   }
-  for (int y = 0; y < rows; ++y) std::copy_n(pixels.data() + static_cast<std::size_t>(y) * width, width, skeleton.row(y));
   return iterations;
 }
 
