@@ -5,7 +5,9 @@
 
 #include "simd_kernels_prologue.hpp"
 
-#include <cmath>
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
 #include <limits>
 
 #include "icp_simd.hpp"
@@ -22,54 +24,6 @@ Ints cell(Floats p, float origin, float inverse_spacing, int n) {
   const Floats u = xsimd::min(xsimd::max((p - Floats(origin)) * Floats(inverse_spacing), Floats(0.0f)),
                               Floats(static_cast<float>(n - 2)));
   return xsimd::to_int(u);  // truncation, exact for the non-negative u
-}
-
-// The scalar form, for the tail of the vertex range: exactly the reference.
-void correspond_one(const IcpFieldView& f, const float* v, const float* r, const float* t, std::int32_t* grid_point,
-                    float* closest, float* distance) {
-  float p[3];
-  for (int k = 0; k < 3; ++k) p[k] = ((r[3 * k] * v[0] + r[3 * k + 1] * v[1]) + r[3 * k + 2] * v[2]) + t[k];
-  if (std::isnan(p[0]) || std::isnan(p[1]) || std::isnan(p[2])) {
-    const float nan = std::numeric_limits<float>::quiet_NaN();
-    *grid_point = -1;
-    closest[0] = closest[1] = closest[2] = *distance = nan;
-    return;
-  }
-  const int points[3] = {f.nx, f.ny, f.nz};
-  int c[3];
-  for (int k = 0; k < 3; ++k) {
-    const float u = std::min(std::max((p[k] - f.origin[k]) * f.inverse_spacing, 0.0f), static_cast<float>(points[k] - 2));
-    c[k] = static_cast<int>(u);
-  }
-  const int base = (c[2] * f.ny + c[1]) * f.nx + c[0];
-  int chosen_corner = 0;
-  float best = 0;
-  for (int corner = 0; corner < 8; ++corner) {
-    const int i = base + (corner & 1) + ((corner >> 1) & 1) * f.nx + (corner >> 2) * f.nx * f.ny;
-    const float ex = p[0] - f.closest_x[i], ey = p[1] - f.closest_y[i], ez = p[2] - f.closest_z[i];
-    const float d2 = (ex * ex + ey * ey) + ez * ez;
-    if (corner == 0 || d2 < best) {
-      best = d2;
-      chosen_corner = corner;
-    }
-  }
-  const int at[3] = {c[0] + (chosen_corner & 1), c[1] + ((chosen_corner >> 1) & 1), c[2] + (chosen_corner >> 2)};
-  const int chosen = (at[2] * f.ny + at[1]) * f.nx + at[0];
-  *grid_point = chosen;
-  const float q[3] = {f.closest_x[chosen], f.closest_y[chosen], f.closest_z[chosen]};
-  float e[3];
-  for (int k = 0; k < 3; ++k) e[k] = (f.origin[k] + f.spacing * static_cast<float>(at[k])) - q[k];
-  const float l2 = (e[0] * e[0] + e[1] * e[1]) + e[2] * e[2];
-  if (!(l2 > f.min_normal_squared)) {  // a grid point on the surface: no tangent plane
-    for (int k = 0; k < 3; ++k) closest[k] = q[k];
-    *distance = std::sqrt(best);
-    return;
-  }
-  const float l = std::sqrt(l2);
-  const float n[3] = {e[0] / l, e[1] / l, e[2] / l};
-  const float s = ((p[0] - q[0]) * n[0] + (p[1] - q[1]) * n[1]) + (p[2] - q[2]) * n[2];
-  for (int k = 0; k < 3; ++k) closest[k] = p[k] - s * n[k];
-  *distance = std::abs(s);
 }
 
 // `lanes` vertices from j on: gathers of the interleaved source, eight corners each gathered from the
@@ -144,15 +98,27 @@ void correspond_batch(const IcpFieldView& f, const float* source, const float* r
   }
 }
 
+// The last `count` < lanes vertices from j: correspond_batch on copies, the lanes past the end repeating
+// the last vertex, only the real lanes' results kept (each lane depends on its own vertex alone).
+void correspond_tail(const IcpFieldView& f, const float* source, const float* r, const float* t, int j, int count,
+                     std::int32_t* grid_point, float* closest, float* distance) {
+  alignas(64) float vertices[3 * lanes], lane_closest[3 * lanes], lane_distance[lanes];
+  alignas(64) std::int32_t lane_grid_point[lanes];
+  for (int l = 0; l < lanes; ++l) {
+    std::copy_n(source + 3 * static_cast<std::ptrdiff_t>(j + std::min(l, count - 1)), 3, vertices + 3 * l);
+  }
+  correspond_batch(f, vertices, r, t, 0, lane_grid_point, lane_closest, lane_distance);
+  std::copy_n(lane_grid_point, count, grid_point + j);
+  std::copy_n(lane_closest, 3 * count, closest + 3 * static_cast<std::ptrdiff_t>(j));
+  std::copy_n(lane_distance, count, distance + j);
+}
+
 void correspond(const IcpFieldView& field, const float* source, const float* r, const float* t, int first, int count,
                 std::int32_t* grid_point, float* closest, float* distance) {
   const int end = first + count;
   int j = first;
   for (; j + lanes <= end; j += lanes) correspond_batch(field, source, r, t, j, grid_point, closest, distance);
-  for (; j < end; ++j) {
-    correspond_one(field, source + 3 * static_cast<std::ptrdiff_t>(j), r, t, grid_point + j,
-                   closest + 3 * static_cast<std::ptrdiff_t>(j), distance + j);
-  }
+  if (j < end) correspond_tail(field, source, r, t, j, end - j, grid_point, closest, distance);
 }
 
 }  // namespace
