@@ -25,29 +25,29 @@ constexpr float inf = std::numeric_limits<float>::infinity();
 Batch load(const float* p) { return Batch::load_unaligned(p); }
 Mask is_valid(Batch v) { return v == v; }  // planes after step 1 hold a value or NaN
 
+// Loads and selects of a scalar or of a vector of consecutive pixels, so a row's tail runs the vector code.
+float load(const float* p, float) { return *p; }
+Batch load(const float* p, Batch) { return load(p); }
+float choose(bool c, float a, float b) { return c ? a : b; }
+Batch choose(Mask c, Batch a, Batch b) { return xsimd::select(c, a, b); }
+
+// Step 1 at the pixels from `frame` on: the mean of the frames' valid depths, NaN where there is none.
+template <class V>
+V temporal_at(const float* frame, std::ptrdiff_t plane_stride, int frames) {
+  V sum(0.0f), n(0.0f);
+  for (int i = 0; i < frames; ++i) {
+    const V z = load(frame + i * plane_stride, V{});
+    const auto valid = (z > V(0.0f)) && (z < V(inf));
+    sum = sum + choose(valid, z, V(0.0f));
+    n = n + choose(valid, V(1.0f), V(0.0f));
+  }
+  return choose(n > V(0.0f), sum / n, V(nan));
+}
+
 void temporal_row(const float* frame, std::ptrdiff_t plane_stride, int frames, int width, float* out) {
   int x = 0;
-  for (; x + lanes <= width; x += lanes) {
-    Batch sum(0.0f), n(0.0f);
-    for (int i = 0; i < frames; ++i) {
-      const Batch z = load(frame + i * plane_stride + x);
-      const Mask valid = (z > Batch(0.0f)) & (z < Batch(inf));
-      sum += xsimd::select(valid, z, Batch(0.0f));
-      n += xsimd::select(valid, Batch(1.0f), Batch(0.0f));
-    }
-    xsimd::select(n > Batch(0.0f), sum / n, Batch(nan)).store_unaligned(out + x);
-  }
-  for (; x < width; ++x) {
-    float sum = 0.0f;
-    int n = 0;
-    for (int i = 0; i < frames; ++i) {
-      const float z = frame[i * plane_stride + x];
-      if (!(z > 0.0f && z < inf)) continue;
-      sum += z;
-      ++n;
-    }
-    out[x] = n > 0 ? sum / static_cast<float>(n) : nan;
-  }
+  for (; x + lanes <= width; x += lanes) temporal_at<Batch>(frame + x, plane_stride, frames).store_unaligned(out + x);
+  for (; x < width; ++x) out[x] = temporal_at<float>(frame + x, plane_stride, frames);
 }
 
 void spatial_row(const float* t, std::ptrdiff_t stride, int radius, int columns, float* out) {
