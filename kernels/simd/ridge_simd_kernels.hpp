@@ -1,6 +1,6 @@
 // Ridge-filter row kernels, written once and compiled per SIMD target (see cmake/WeftSimd.cmake), each into
 // its own namespace. Every lane performs exactly the float operations of the spec in the spec's order
-// (compiled with -ffp-contract=off), and tails run the same operations on scalars, so the output is the
+// (compiled with -ffp-contract=off), and tails run the same code on scalars, so the output is the
 // reference's to the bit.
 #pragma once
 
@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <type_traits>
 
 #include "ridge_simd.hpp"
 
@@ -21,38 +20,46 @@ using IntBatch = xsimd::batch<std::int32_t, WEFT_SIMD_ARCH>;
 constexpr int lanes = static_cast<int>(Batch::size);
 static_assert(lanes % 4 == 0, "the bilinear loads fill whole 128-bit lanes");
 
-// Loads of a scalar or of a vector of consecutive pixels, and the spec's comparisons (as the reference
-// writes them: v > 0 ? v : 0 and b < a ? b : a).
+// Loads, stores and selects of a scalar or of a vector of consecutive pixels, and the spec's comparisons
+// (as the reference writes them: v > 0 ? v : 0 and b < a ? b : a).
 float load(const float* p, float) { return *p; }
 Batch load(const float* p, Batch) { return Batch::load_unaligned(p); }
+void store(float* p, float v) { *p = v; }
+void store(float* p, Batch v) { v.store_unaligned(p); }
+bool is_nan(float v) { return std::isnan(v); }
+auto is_nan(Batch v) { return xsimd::isnan(v); }
+bool any(bool c) { return c; }
+bool any(xsimd::batch_bool<float, WEFT_SIMD_ARCH> c) { return xsimd::any(c); }
+float choose(bool c, float a, float b) { return c ? a : b; }
+Batch choose(xsimd::batch_bool<float, WEFT_SIMD_ARCH> c, Batch a, Batch b) { return xsimd::select(c, a, b); }
 Batch pos(Batch v) { return xsimd::select(v > Batch(0.0f), v, Batch(0.0f)); }
 Batch smaller(Batch a, Batch b) { return xsimd::select(b < a, b, a); }
 
-// Step 0 for one row: out[x] = in[x], or 0 where in[x] is NaN.
-void holes_to_zero(const float* in, float* out, int width) {
-  int x = 0;
-  for (; x + lanes <= width; x += lanes) {
-    const Batch v = Batch::load_unaligned(in + x);
-    xsimd::select(xsimd::isnan(v), Batch(0.0f), v).store_unaligned(out + x);
-  }
-  for (; x < width; ++x) out[x] = std::isnan(in[x]) ? 0.0f : in[x];
+// Step 0 at the pixels from x: out = in, or 0 where in is NaN.
+template <class V>
+void hole_to_zero_at(const float* in, float* out, int x) {
+  const V v = load(in + x, V{});
+  store(out + x, choose(is_nan(v), V(0.0f), v));
 }
 
-// Zeroes the four output planes' pixels of one row where its height is NaN.
+void holes_to_zero(const float* in, float* out, int width) {
+  int x = 0;
+  for (; x + lanes <= width; x += lanes) hole_to_zero_at<Batch>(in, out, x);
+  for (; x < width; ++x) hole_to_zero_at<float>(in, out, x);
+}
+
+// Zeroes the four output planes at the pixels from x where the height is NaN.
+template <class V>
+void clear_holes_at(const float* height, float* const* planes, int x) {
+  const auto hole = is_nan(load(height + x, V{}));
+  if (!any(hole)) return;
+  for (int p = 0; p < 4; ++p) store(planes[p] + x, choose(hole, V(0.0f), load(planes[p] + x, V{})));
+}
+
 void clear_holes(const float* height, float* const* planes, int width) {
   int x = 0;
-  for (; x + lanes <= width; x += lanes) {
-    const Batch v = Batch::load_unaligned(height + x);
-    const auto hole = xsimd::isnan(v);
-    if (xsimd::none(hole)) continue;
-    for (int p = 0; p < 4; ++p) {
-      xsimd::select(hole, Batch(0.0f), Batch::load_unaligned(planes[p] + x)).store_unaligned(planes[p] + x);
-    }
-  }
-  for (; x < width; ++x) {
-    if (!std::isnan(height[x])) continue;
-    for (int p = 0; p < 4; ++p) planes[p][x] = 0.0f;
-  }
+  for (; x + lanes <= width; x += lanes) clear_holes_at<Batch>(height, planes, x);
+  for (; x < width; ++x) clear_holes_at<float>(height, planes, x);
 }
 
 template <class V>
@@ -116,10 +123,7 @@ void tap_sum_columns(const float* const* rows, int x, float* const* out, const f
     }
   }
   for (int o = 0; o < outputs; ++o) {
-    for (int i = 0; i < count; ++i) {
-      if constexpr (std::is_same_v<V, float>) out[o][x + i] = sum[o][i];
-      else sum[o][i].store_unaligned(out[o] + x + i * lanes);
-    }
+    for (int i = 0; i < count; ++i) store(out[o] + x + i * lanes, sum[o][i]);
   }
 }
 
@@ -181,14 +185,10 @@ void sobel_at(const float* above, const float* row, const float* below, int west
   const V sx = ((ae - aw) + V(2.0f) * (re - rw)) + (be - bw);
   const V sy = ((bw - aw) + V(2.0f) * (bc - ac)) + (be - ae);
   const V dx = sx * V(0.125f), dy = sy * V(0.125f);
-  const auto store = [x](float* p, V v) {
-    if constexpr (std::is_same_v<V, float>) p[x] = v;
-    else v.store_unaligned(p + x);
-  };
   store_pairs(out.pairs + 2 * x, dx, dy);
-  store(out.gxx, dx * dx);
-  store(out.gxy, dx * dy);
-  store(out.gyy, dy * dy);
+  store(out.gxx + x, dx * dx);
+  store(out.gxy + x, dx * dy);
+  store(out.gyy + x, dy * dy);
 }
 
 void sobel_row(const float* above, const float* row, const float* below, int width, const RidgeSobelRow& out) {
@@ -408,23 +408,16 @@ void widen_at(const RidgeMergeRow& m, int i, float* const* wide) {
   store_pairs(wide[wide_sigma] + 2 * i, sigma, sigma);
 }
 
-float choose(bool c, float a, float b) { return c ? a : b; }
-Batch choose(xsimd::batch_bool<float, WEFT_SIMD_ARCH> c, Batch a, Batch b) { return xsimd::select(c, a, b); }
-
 // Step 6 across levels at the fine pixels from x: the widened candidate where it is strictly better than
 // the fine maps (all 0 when `fresh`: those are not read then).
 template <class V>
 void merge_at(const float* const* wide, float* const* fine, bool fresh, int x) {
-  const auto store = [x](float* p, V v) {
-    if constexpr (std::is_same_v<V, float>) p[x] = v;
-    else v.store_unaligned(p + x);
-  };
   const auto old = [&](int p) { return fresh ? V(0.0f) : load(fine[p] + x, V{}); };
   const V candidate = choose(load(wide[wide_near] + x, V{}) > V(0.0f), load(wide[wide_response] + x, V{}), V(0.0f));
   const V best = old(0);
   const auto better = candidate > best;
-  store(fine[0], choose(better, candidate, best));
-  for (int p = 1; p < 4; ++p) store(fine[p], choose(better, load(wide[wide_normal_x + p - 1] + x, V{}), old(p)));
+  store(fine[0] + x, choose(better, candidate, best));
+  for (int p = 1; p < 4; ++p) store(fine[p] + x, choose(better, load(wide[wide_normal_x + p - 1] + x, V{}), old(p)));
 }
 
 void merge_row(const RidgeMergeRow& m) {
