@@ -12,7 +12,8 @@ add_library(weft_kernels
   src/ridge_points.cpp
   src/registry.cpp
   simd/simd_target.cpp
-  opencl/opencl_runtime.cpp)
+  opencl/opencl_runtime.cpp
+  opencl/opencl_image_transfer.cpp)
 add_library(weft::kernels ALIAS weft_kernels)
 target_include_directories(weft_kernels
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
