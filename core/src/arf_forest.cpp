@@ -30,9 +30,8 @@ void validate_node(const Forest& forest, int tree, std::size_t i, std::size_t en
           where(tree, i) + ": unknown channel " + std::to_string(n.channel));
   require(n.viewpoint < forest.viewpoints, ErrorCode::invalid_argument,
           where(tree, i) + ": viewpoint " + std::to_string(n.viewpoint) + " of " + std::to_string(forest.viewpoints));
-  require(std::isfinite(n.threshold) && std::all_of(std::begin(n.u), std::end(n.u), [](float u) {
-            return std::isfinite(u);
-          }),
+  require(std::isfinite(n.threshold) &&
+              std::all_of(std::begin(n.u), std::end(n.u), [](float u) { return std::isfinite(u); }),
           ErrorCode::invalid_argument, where(tree, i) + ": non-finite threshold or offset");
 }
 
@@ -42,10 +41,9 @@ void validate(const Forest& forest) {
   require(forest.viewpoints >= 1 && forest.viewpoints <= 256, ErrorCode::invalid_argument,
           "forest with " + std::to_string(forest.viewpoints) + " viewpoints (1 to 256)");
   require(forest.trees() >= 1, ErrorCode::invalid_argument, "forest without trees");
-  require(forest.tree_first.front() == 0 &&
-              static_cast<std::size_t>(forest.tree_first.back()) == forest.nodes.size(),
-          ErrorCode::invalid_argument, "forest tree offsets do not cover its " +
-                                           std::to_string(forest.nodes.size()) + " nodes");
+  require(forest.tree_first.front() == 0 && static_cast<std::size_t>(forest.tree_first.back()) == forest.nodes.size(),
+          ErrorCode::invalid_argument,
+          "forest tree offsets do not cover its " + std::to_string(forest.nodes.size()) + " nodes");
   for (int t = 0; t < forest.trees(); ++t) {
     const std::int32_t first = forest.tree_first[t], end = forest.tree_first[t + 1];
     require(first < end, ErrorCode::invalid_argument, "forest tree " + std::to_string(t) + " has no nodes");

@@ -8,8 +8,8 @@
 namespace weft {
 
 void validate(const CameraIntrinsics& camera) {
-  const bool finite = std::isfinite(camera.fx) && std::isfinite(camera.fy) && std::isfinite(camera.cx) &&
-                      std::isfinite(camera.cy);
+  const bool finite =
+      std::isfinite(camera.fx) && std::isfinite(camera.fy) && std::isfinite(camera.cx) && std::isfinite(camera.cy);
   require(finite && camera.fx > 0 && camera.fy > 0, ErrorCode::invalid_argument,
           "camera intrinsics need finite, positive focal lengths (fx=" + std::to_string(camera.fx) +
               ", fy=" + std::to_string(camera.fy) + ")");
@@ -17,13 +17,12 @@ void validate(const CameraIntrinsics& camera) {
           "camera size " + std::to_string(camera.width) + "x" + std::to_string(camera.height));
 }
 
-OrganizedCloud backproject(ConstImageView<std::uint16_t> depth, const CameraIntrinsics& camera,
-                           double depth_scale_m) {
+OrganizedCloud backproject(ConstImageView<std::uint16_t> depth, const CameraIntrinsics& camera, double depth_scale_m) {
   validate(camera);
   require(!depth.empty(), ErrorCode::invalid_argument, "depth image is empty");
   require(depth.width == camera.width && depth.height == camera.height, ErrorCode::size_mismatch,
-          "depth image " + describe_size(depth) + " does not match the camera's " +
-              std::to_string(camera.width) + "x" + std::to_string(camera.height));
+          "depth image " + describe_size(depth) + " does not match the camera's " + std::to_string(camera.width) + "x" +
+              std::to_string(camera.height));
   require(std::isfinite(depth_scale_m) && depth_scale_m > 0, ErrorCode::invalid_argument,
           "depth scale must be positive, got " + std::to_string(depth_scale_m));
 

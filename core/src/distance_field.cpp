@@ -52,10 +52,11 @@ void validate(const DistanceField& field, const char* what) {
               " is not positive and finite with its inverse stored");
   require(g.origin.allFinite(), ErrorCode::invalid_argument, std::string(what) + ": grid origin is not finite");
   const std::size_t n = g.point_count();
-  require(field.closest_x.size() == n && field.closest_y.size() == n && field.closest_z.size() == n &&
-              field.distance_m.size() == n,
-          ErrorCode::size_mismatch,
-          std::string(what) + ": closest-point planes do not hold one value per grid point (" + std::to_string(n) + ")");
+  require(
+      field.closest_x.size() == n && field.closest_y.size() == n && field.closest_z.size() == n &&
+          field.distance_m.size() == n,
+      ErrorCode::size_mismatch,
+      std::string(what) + ": closest-point planes do not hold one value per grid point (" + std::to_string(n) + ")");
 }
 
 }  // namespace weft

@@ -48,8 +48,7 @@ double mean_edge_chord(const std::vector<LatticePoint>& points) {
       if (!are_neighbours(points[i], points[j])) continue;
       const auto u = on_sphere(points[i]);
       const auto v = on_sphere(points[j]);
-      total += std::sqrt((u[0] - v[0]) * (u[0] - v[0]) + (u[1] - v[1]) * (u[1] - v[1]) +
-                         (u[2] - v[2]) * (u[2] - v[2]));
+      total += std::sqrt((u[0] - v[0]) * (u[0] - v[0]) + (u[1] - v[1]) * (u[1] - v[1]) + (u[2] - v[2]) * (u[2] - v[2]));
       ++edges;
     }
   }
@@ -105,8 +104,7 @@ std::uint8_t quantize_vote(float u) {
   return static_cast<std::uint8_t>(static_cast<int>(scaled + 0.5f));
 }
 
-void normal_votes(const OrientationBins& bins, bool soft_voting, float nx, float ny, float nz,
-                  std::uint8_t* votes) {
+void normal_votes(const OrientationBins& bins, bool soft_voting, float nx, float ny, float nz, std::uint8_t* votes) {
   const int o = bins.count();
   if (soft_voting) {
     for (int b = 0; b < o; ++b) votes[b] = quantize_vote(soft_vote(bins.centres[b], bins.spacing, nx, ny, nz));

@@ -103,8 +103,8 @@ std::string chrome_json() {
                 pid);
   out += numbers;
   for (const Event& e : all) {
-    std::snprintf(numbers, sizeof numbers, "\"ph\":\"X\",\"ts\":%.3f,\"dur\":%.3f,\"pid\":%ld,\"tid\":%d}",
-                  e.begin_us, e.duration_us, pid, e.thread);
+    std::snprintf(numbers, sizeof numbers, "\"ph\":\"X\",\"ts\":%.3f,\"dur\":%.3f,\"pid\":%ld,\"tid\":%d}", e.begin_us,
+                  e.duration_us, pid, e.thread);
     out += ",\n{\"name\":\"" + escaped(e.name) + "\",\"cat\":\"" + escaped(e.category) + "\"," + numbers;
   }
   out += "\n]}\n";

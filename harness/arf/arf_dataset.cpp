@@ -18,10 +18,10 @@ constexpr int section_points = 96;  // points on each cross-section's outline
 struct ClassShape {
   const char* name;
   float length;
-  float width_top, width_bottom;  // half widths of the cross-section
-  float thickness;                // half thickness
+  float width_top, width_bottom;                          // half widths of the cross-section
+  float thickness;                                        // half thickness
   float protrusion_angle, protrusion_t, protrusion_size;  // a sleeve or leg: a bulge of the outline
-  float grasp_angle, grasp_t;                              // the desired grasp point on the outline
+  float grasp_angle, grasp_t;                             // the desired grasp point on the outline
 };
 
 // Fig. 3c's lowest points: towel corner; T-shirt sleeve and hem; shirt sleeve; shorts leg and waist
@@ -84,7 +84,8 @@ Rendered render(const Instance& g, const Eigen::Vector3f& gripper, float angle, 
     const float t = (y_m - gripper.y()) / (g.scale * g.shape->length);
     if (t < 0 || t > 1) continue;
     std::vector<Eigen::Vector3f> ring;
-    for (int k = 0; k < section_points; ++k) ring.push_back(camera_point(g, gripper, t, 2 * std::numbers::pi_v<float> * k / section_points, angle));
+    for (int k = 0; k < section_points; ++k)
+      ring.push_back(camera_point(g, gripper, t, 2 * std::numbers::pi_v<float> * k / section_points, angle));
     for (int k = 0; k < section_points; ++k) {
       const Eigen::Vector3f& a = ring[k];
       const Eigen::Vector3f& b = ring[(k + 1) % section_points];
@@ -158,7 +159,8 @@ ArfDataset synthetic_hanging_garments(const ArfDatasetOptions& options) {
   for (int i = 0; i < options.instances_per_class; ++i) {
     for (int c = 0; c < data.classes; ++c) {
       const Instance g{&shapes()[c], static_cast<float>(random.uniform(0.92, 1.08)),
-                       static_cast<float>(random.uniform(0, 2 * std::numbers::pi_v<float>)), static_cast<float>(random.uniform(0.7, 1.4))};
+                       static_cast<float>(random.uniform(0, 2 * std::numbers::pi_v<float>)),
+                       static_cast<float>(random.uniform(0.7, 1.4))};
       data.garments.push_back(garment_views(g, c, data.gripper, options, random));
       for (int v = 0; v < options.viewpoints; ++v) {
         data.samples.push_back({static_cast<int>(data.garments.size()) - 1, v});
@@ -171,7 +173,8 @@ ArfDataset synthetic_hanging_garments(const ArfDatasetOptions& options) {
 Eigen::Vector3f to_start_frame(const ArfDataset& data, const Eigen::Vector3f& value, int relative_viewpoint,
                                bool direction) {
   // View k saw the garment turned by a further k·2π/|V|; undo it about the gripper's vertical axis.
-  const float angle = 2 * std::numbers::pi_v<float> * static_cast<float>(relative_viewpoint) / static_cast<float>(data.viewpoints);
+  const float angle =
+      2 * std::numbers::pi_v<float> * static_cast<float>(relative_viewpoint) / static_cast<float>(data.viewpoints);
   const float c = std::cos(angle), s = std::sin(angle);
   const Eigen::Vector3f v = direction ? value : Eigen::Vector3f(value - data.gripper);
   // camera_point rotates (x, z) by R = [c s; −s c]; its inverse is the transpose.

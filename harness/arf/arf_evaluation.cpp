@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <sstream>
 #include <numbers>
+#include <sstream>
 
 #include "weft/engine/recognition/arf_inference.hpp"
 #include "weft/harness/common/progress.hpp"
@@ -16,9 +16,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 engine::ArfModel train(const ArfDataset& data, const engine::ArfTrainingParameters& p, const std::string& what,
                        bool progress) {
@@ -44,8 +42,8 @@ struct Tally {
   }
   ArfMethodScore score(std::string name) const {
     const double n = std::max(1, samples);
-    return {std::move(name), correct_class / n, correct_grasp / n, correct_pose / n, views / n,
-            1e3 * seconds / std::max(1, views)};
+    return {std::move(name),  correct_class / n, correct_grasp / n,
+            correct_pose / n, views / n,         1e3 * seconds / std::max(1, views)};
   }
 };
 
@@ -82,7 +80,8 @@ double grasp_visible_share(const ArfDataset& data) {
 }  // namespace
 
 ArfDataset arf_dataset(const ArfEvaluationOptions& options, bool test) {
-  if (options.data == ArfDataSource::hw_emul) return hw_emul_hanging_garments(test ? options.hw_emul_test : options.hw_emul_train);
+  if (options.data == ArfDataSource::hw_emul)
+    return hw_emul_hanging_garments(test ? options.hw_emul_test : options.hw_emul_train);
   return synthetic_hanging_garments(test ? options.test : options.train);
 }
 
@@ -96,7 +95,8 @@ ArfEvaluation evaluate_arf(const ArfEvaluationOptions& options) {
   return out;
 }
 
-ArfEvaluation evaluate_arf(const ArfDataset& train_data, const ArfDataset& test_data, const ArfEvaluationOptions& options) {
+ArfEvaluation evaluate_arf(const ArfDataset& train_data, const ArfDataset& test_data,
+                           const ArfEvaluationOptions& options) {
   require(train_data.viewpoints == test_data.viewpoints, ErrorCode::invalid_argument,
           "training and test data need the same viewpoints");
   ArfEvaluation out;
@@ -120,10 +120,11 @@ ArfEvaluation evaluate_arf(const ArfDataset& train_data, const ArfDataset& test_
   });
   const ArfMethodScore active = active_run.all.score("ARF");
   const std::vector<std::string> names = arf_class_names();
-  for (std::size_t c = 0; c < active_run.per_class.size(); ++c) out.arf_per_class.push_back(active_run.per_class[c].score(names.at(c)));
+  for (std::size_t c = 0; c < active_run.per_class.size(); ++c)
+    out.arf_per_class.push_back(active_run.per_class[c].score(names.at(c)));
   out.methods.push_back(run_method(test_data, [&](const engine::ArfViewSource& source) {
-    return engine::infer_single_view(rf_model, rf_forest, source, ctx);
-  }).all.score("Single RF"));
+                          return engine::infer_single_view(rf_model, rf_forest, source, ctx);
+                        }).all.score("Single RF"));
   // The random strategy gets as many views as ARF used on average.
   const int extra = std::clamp(static_cast<int>(std::lround(active.mean_views)) - 1, 0, test_data.viewpoints - 1);
   std::uint64_t seed = options.data == ArfDataSource::hw_emul ? options.hw_emul_test.seed : options.test.seed;
@@ -131,8 +132,8 @@ ArfEvaluation evaluate_arf(const ArfDataset& train_data, const ArfDataset& test_
     return to_start_frame(test_data, v, k, direction);
   };
   out.methods.push_back(run_method(test_data, [&](const engine::ArfViewSource& source) {
-    return engine::infer_random_views(rf_model, rf_forest, source, to_start, extra, seed++, ctx);
-  }).all.score("Random RF"));
+                          return engine::infer_random_views(rf_model, rf_forest, source, to_start, extra, seed++, ctx);
+                        }).all.score("Random RF"));
   out.methods.push_back(active);
   return out;
 }
@@ -207,10 +208,12 @@ std::string with_arf_table1_section(const std::string& existing, const std::stri
   if (existing.rfind(table1_title, 0) != 0 || first == std::string::npos) {
     // A new file, or one written before the sections: start over with the title and the criteria.
     std::ostringstream intro;
-    intro << table1_title << "\nEach section is written by `weft arf evaluate --data <source> --out` (harness/arf/arf_evaluation.cpp),\n"
-          << "which keeps the others. Accuracies in percent on held-out garments; grasp point correct within "
-          << grasp_tolerance_m * 100 << " cm,\npose within " << pose_tolerance_deg
-          << "° (§VII-B). ms per view: one view's traversal and voting, one thread, on the machine that wrote it.\n";
+    intro
+        << table1_title
+        << "\nEach section is written by `weft arf evaluate --data <source> --out` (harness/arf/arf_evaluation.cpp),\n"
+        << "which keeps the others. Accuracies in percent on held-out garments; grasp point correct within "
+        << grasp_tolerance_m * 100 << " cm,\npose within " << pose_tolerance_deg
+        << "° (§VII-B). ms per view: one view's traversal and voting, one thread, on the machine that wrote it.\n";
     return intro.str() + "\n" + section;
   }
   // Sections start at "## "; keep every one but this section's.

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <exception>
 #include <limits>
-#include <thread>
 #include <numbers>
+#include <thread>
 
 #include "weft/core/error.hpp"
 #include "weft/engine/recognition/mean_curvature.hpp"
@@ -31,7 +31,7 @@ struct Configuration {
   int garment_class = 0;
   hw_emul::Garment hanging;  // world frame, settled
   int grasp_vertex = 0;
-  float turn_rad = 0;        // how it came to hang turned on the gripper
+  float turn_rad = 0;  // how it came to hang turned on the gripper
   std::uint64_t sensor_seed = 0;
 };
 
@@ -50,7 +50,8 @@ Configuration settle(const HwEmulArfOptions& o, int c, int i) {
   hw_emul::GarmentOptions shape;
   shape.vertex_spacing_m = o.vertex_spacing_m;
   shape.size_scale = static_cast<float>(random.uniform(0.9, 1.1));
-  const hw_emul::Garment flat = hw_emul::make_garment(hw_emul::parse_garment_type(k.garment_type), random.bits(), shape);
+  const hw_emul::Garment flat =
+      hw_emul::make_garment(hw_emul::parse_garment_type(k.garment_type), random.bits(), shape);
   // Limp to stiff fabric. (The areal density would change nothing: XPBD's hanging shape does not depend
   // on a uniform mass scale.)
   hw_emul::ClothParameters cloth;
@@ -67,7 +68,8 @@ Configuration settle(const HwEmulArfOptions& o, int c, int i) {
 
 // The turn of view v: the gripper turns the garment about the vertical through it.
 Eigen::Isometry3f view_turn(const HwEmulArfOptions& o, const Configuration& g, int v) {
-  const float angle = g.turn_rad + 2 * std::numbers::pi_v<float> * static_cast<float>(v) / static_cast<float>(o.viewpoints);
+  const float angle =
+      g.turn_rad + 2 * std::numbers::pi_v<float> * static_cast<float>(v) / static_cast<float>(o.viewpoints);
   return Eigen::Translation3f(o.gripper) * Eigen::AngleAxisf(angle, world_down) * Eigen::Translation3f(-o.gripper);
 }
 
@@ -178,7 +180,10 @@ void for_each_parallel(int count, int threads, const Job& job) {
 // without naming them; these are weft's reading of it.
 const std::vector<HwEmulArfClass>& hw_emul_arf_classes() {
   static const std::vector<HwEmulArfClass> classes{
-      {"towel/corner", "towel", {"corner_a", "corner_b", "corner_c", "corner_d"}, {"corner_d", "corner_c", "corner_b", "corner_a"}},
+      {"towel/corner",
+       "towel",
+       {"corner_a", "corner_b", "corner_c", "corner_d"},
+       {"corner_d", "corner_c", "corner_b", "corner_a"}},
       {"tshirt/sleeve", "tshirt", {"right_sleeve_end", "left_sleeve_end"}, {"left_shoulder", "right_shoulder"}},
       {"tshirt/hem", "tshirt", {"right_bottom_corner", "left_bottom_corner"}, {"right_shoulder", "left_shoulder"}},
       {"shirt/sleeve", "shirt", {"right_sleeve_end", "left_sleeve_end"}, {"left_shoulder", "right_shoulder"}},

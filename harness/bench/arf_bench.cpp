@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "weft/harness/check/arf_cases.hpp"
 #include "weft/harness/bench/arf_rtrees.hpp"
 #include "weft/harness/bench/bench.hpp"
+#include "weft/harness/check/arf_cases.hpp"
 #include "weft/kernels/arf.hpp"
 #include "weft/kernels/registry.hpp"
 
@@ -179,28 +179,35 @@ void register_arf_benchmarks() {
   const bool opencl_usable = backend_status(HotPath::arf, Backend::opencl).usable;
   const int all_cores = resolved_threads(ExecutionContext{});
   benchmark::RegisterBenchmark(name("reference", "", 1).c_str(), weft_dense, Backend::reference, 1)
-      ->Unit(benchmark::kMillisecond)->UseRealTime();
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   for (int threads : {1, 2}) {
     benchmark::RegisterBenchmark(name("simd", "", threads).c_str(), weft_dense, Backend::simd, threads)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
     benchmark::RegisterBenchmark(name("opencv_rtrees", "", threads).c_str(), rtrees_predict, threads, false)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
   // POCL's CPU device runs on every core; its thread count is fixed when the device starts.
   if (opencl_usable) {
     benchmark::RegisterBenchmark(name("opencl", "", all_cores).c_str(), weft_dense, Backend::opencl, all_cores)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
   for (Backend b : {Backend::reference, Backend::simd}) {
     benchmark::RegisterBenchmark(name(std::string(to_string(b)), "/one_view", 1).c_str(), weft_one_view, b)
-        ->Unit(benchmark::kMicrosecond)->UseRealTime();
+        ->Unit(benchmark::kMicrosecond)
+        ->UseRealTime();
   }
   if (opencl_usable) {
     benchmark::RegisterBenchmark(name("opencl", "/one_view", all_cores).c_str(), weft_one_view, Backend::opencl)
-        ->Unit(benchmark::kMicrosecond)->UseRealTime();
+        ->Unit(benchmark::kMicrosecond)
+        ->UseRealTime();
   }
   benchmark::RegisterBenchmark(name("opencv_rtrees", "/one_view", 1).c_str(), rtrees_predict, 1, true)
-      ->Unit(benchmark::kMicrosecond)->UseRealTime();
+      ->Unit(benchmark::kMicrosecond)
+      ->UseRealTime();
 }
 
 }  // namespace weft::harness

@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <iterator>
 #include <regex>
 #include <sstream>
 
@@ -128,8 +128,8 @@ std::string summarize_benchmarks(const std::vector<BenchmarkSamples>& runs) {
   out << "|---|---:|---:|---:|---:|---|\n";
   for (const auto& run : runs) {
     const auto [lo, hi] = std::minmax_element(run.real_time_ms.begin(), run.real_time_ms.end());
-    out << "| " << run.name << " | " << format_ms(run.median_ms()) << " | " << format_ms(*lo) << "–"
-        << format_ms(*hi) << " | " << run.real_time_ms.size() << " | ";
+    out << "| " << run.name << " | " << format_ms(run.median_ms()) << " | " << format_ms(*lo) << "–" << format_ms(*hi)
+        << " | " << run.real_time_ms.size() << " | ";
     const auto s = by_name.find(run.name);
     if (s != by_name.end()) {
       if (s->second.over_reference) out << format_ratio(*s->second.over_reference);

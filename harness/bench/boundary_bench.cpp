@@ -37,7 +37,8 @@ CapInput cap_input() {
     if (o.garment_id != 0) continue;
     Eigen::Vector3f mean = Eigen::Vector3f::Zero();
     for (const Eigen::Vector3f& v : o.mesh.vertices) mean += v;
-    const Eigen::Vector3f camera_m = scene.camera_to_world.inverse() * (mean / static_cast<float>(o.mesh.vertices.size()));
+    const Eigen::Vector3f camera_m =
+        scene.camera_to_world.inverse() * (mean / static_cast<float>(o.mesh.vertices.size()));
     in.roi = boundary::roi_around(camera_m.cast<double>(), 0.3, scene.camera);
   }
   return in;
@@ -71,10 +72,12 @@ std::string name(const std::string& backend, int threads) {
 
 void register_boundary_benchmarks() {
   benchmark::RegisterBenchmark(name("reference", 1).c_str(), detect, Backend::reference, 1)
-      ->Unit(benchmark::kMillisecond)->UseRealTime();
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   for (int threads : {1, 2})
     benchmark::RegisterBenchmark(name("simd", threads).c_str(), detect, Backend::simd, threads)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
 }
 
 }  // namespace weft::harness

@@ -128,10 +128,10 @@ std::string comparison_json(const Comparison& comparison, const CompareOptions& 
                        {"new_repetitions", c.new_repetitions},
                        {"verdict", to_string(c.verdict)}});
   }
-  const nlohmann::json out = {{"threshold", options.threshold},   {"alpha", options.alpha},
-                              {"min_repetitions", options.min_repetitions},
-                              {"regressed", comparison.regressed()}, {"changes", changes},
-                              {"vanished", comparison.vanished},   {"appeared", comparison.appeared}};
+  const nlohmann::json out = {
+      {"threshold", options.threshold},      {"alpha", options.alpha}, {"min_repetitions", options.min_repetitions},
+      {"regressed", comparison.regressed()}, {"changes", changes},     {"vanished", comparison.vanished},
+      {"appeared", comparison.appeared}};
   return out.dump(2) + "\n";
 }
 

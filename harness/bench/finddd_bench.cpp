@@ -35,8 +35,8 @@ std::size_t valid_count(const Image<std::uint8_t>& valid) {
 std::string name(const std::string& backend, const Variant& v, int threads) {
   std::string n = "finddd/" + backend + "/" + std::to_string(frame_width) + "x" + std::to_string(frame_height);
   if (!v.dense) n += "/box:" + std::to_string(v.box.width()) + "x" + std::to_string(v.box.height());
-  return n + "/o:" + std::to_string(v.bins) + "/s:43" + (v.compact ? "/out:u8" : "") + "/threads:" +
-         std::to_string(threads);
+  return n + "/o:" + std::to_string(v.bins) + "/s:43" + (v.compact ? "/out:u8" : "") +
+         "/threads:" + std::to_string(threads);
 }
 
 template <class T>
@@ -67,8 +67,8 @@ void run(benchmark::State& state, Backend backend, Variant v, int threads) {
   state.counters["frame_s"] = C(1.0, C::kIsIterationInvariantRate | C::kInvert);
   // The floor: the descriptor image written once.
   state.counters["bytes_per_second"] =
-      benchmark::Counter(pixels * params.descriptor_length() * sizeof(T),
-                         benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::OneK::kIs1024);
+      benchmark::Counter(pixels * params.descriptor_length() * sizeof(T), benchmark::Counter::kIsIterationInvariantRate,
+                         benchmark::Counter::OneK::kIs1024);
 }
 
 void add(const std::string& backend_name, Backend backend, const Variant& v, int threads) {

@@ -40,9 +40,9 @@ void project(benchmark::State& state, Backend backend, int threads) {
   }
   const double pixels = static_cast<double>(out.width()) * out.height();
   // Read the descriptor image once, write the projection once.
-  state.counters["bytes_per_second"] = benchmark::Counter(
-      pixels * (in.pca.input_length() + in.pca.dimensions) * sizeof(float),
-      benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::OneK::kIs1024);
+  state.counters["bytes_per_second"] =
+      benchmark::Counter(pixels * (in.pca.input_length() + in.pca.dimensions) * sizeof(float),
+                         benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::OneK::kIs1024);
 }
 
 void add(const std::string& path, Backend backend, int threads) {

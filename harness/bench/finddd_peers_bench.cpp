@@ -50,8 +50,8 @@ PclFrame pcl_frame() {
       const bool described = normals::has_normal(f.normals.view(), u, v);
       (*out.points)[i] = described ? pcl::PointXYZ(f.cloud.x.at(u, v), f.cloud.y.at(u, v), f.cloud.z.at(u, v))
                                    : pcl::PointXYZ(nan, nan, nan);
-      (*out.normals)[i] = pcl::Normal(f.normals.at(u, v, 0), f.normals.at(u, v, 1), f.normals.at(u, v, 2),
-                                      f.normals.at(u, v, 3));
+      (*out.normals)[i] =
+          pcl::Normal(f.normals.at(u, v, 0), f.normals.at(u, v, 1), f.normals.at(u, v, 2), f.normals.at(u, v, 3));
       if (described) out.described->push_back(static_cast<pcl::index_t>(i));
     }
   }
@@ -59,8 +59,8 @@ PclFrame pcl_frame() {
 }
 
 std::string name(const std::string& peer, const std::string& variant) {
-  return "finddd/" + peer + "/" + std::to_string(table2_width) + "x" + std::to_string(table2_height) +
-         "/r:5cm" + variant + "/threads:" + std::to_string(peer_threads);
+  return "finddd/" + peer + "/" + std::to_string(table2_width) + "x" + std::to_string(table2_height) + "/r:5cm" +
+         variant + "/threads:" + std::to_string(peer_threads);
 }
 
 // descriptors: the frame's; timed: those computed per iteration. frame_s extrapolates to the whole frame.
@@ -76,8 +76,8 @@ template <typename Estimation>
 void configure(Estimation& estimation, const PclFrame& frame) {
   estimation.setInputCloud(frame.points);
   estimation.setInputNormals(frame.normals);
-  estimation.setSearchMethod(pcl::search::OrganizedNeighbor<pcl::PointXYZ>::Ptr(
-      new pcl::search::OrganizedNeighbor<pcl::PointXYZ>));
+  estimation.setSearchMethod(
+      pcl::search::OrganizedNeighbor<pcl::PointXYZ>::Ptr(new pcl::search::OrganizedNeighbor<pcl::PointXYZ>));
   estimation.setRadiusSearch(support_radius_m);
   estimation.setNumberOfThreads(peer_threads);
 }
@@ -117,11 +117,10 @@ void shot_subset(benchmark::State& state) {
 
 // A dense FPFH frame takes about a minute: past --min-time after one iteration, so one per repetition.
 void register_finddd_peer_benchmarks() {
-  benchmark::RegisterBenchmark(name("pcl-fpfh", "").c_str(), fpfh_dense)
-      ->Unit(benchmark::kSecond)->UseRealTime();
-  benchmark::RegisterBenchmark(name("pcl-shot", "/subset:1of" + std::to_string(shot_subset_step)).c_str(),
-                               shot_subset)
-      ->Unit(benchmark::kSecond)->UseRealTime();
+  benchmark::RegisterBenchmark(name("pcl-fpfh", "").c_str(), fpfh_dense)->Unit(benchmark::kSecond)->UseRealTime();
+  benchmark::RegisterBenchmark(name("pcl-shot", "/subset:1of" + std::to_string(shot_subset_step)).c_str(), shot_subset)
+      ->Unit(benchmark::kSecond)
+      ->UseRealTime();
 }
 
 }  // namespace weft::harness

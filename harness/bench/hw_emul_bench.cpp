@@ -41,7 +41,8 @@ void render(benchmark::State& state, float spacing_m) {
   const hw_emul::DepthRenderer renderer(scene);
   std::uint64_t seed = 0;
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(++seed).depth_mm.data());
-  state.counters["pixels_per_second"] = benchmark::Counter(640.0 * 480.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["pixels_per_second"] =
+      benchmark::Counter(640.0 * 480.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // pile-3 seed 2, settled once per process (a few seconds of cloth simulation), its garments smooth or not.
@@ -56,7 +57,8 @@ void render_pile(benchmark::State& state, bool smooth) {
   const hw_emul::DepthRenderer renderer(pile_scene(smooth));
   std::uint64_t seed = 0;
   for (auto _ : state) benchmark::DoNotOptimize(renderer.render(++seed).depth_mm.data());
-  state.counters["pixels_per_second"] = benchmark::Counter(640.0 * 480.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["pixels_per_second"] =
+      benchmark::Counter(640.0 * 480.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void build_pile(benchmark::State& state, bool smooth) {
@@ -70,7 +72,8 @@ void build_pile(benchmark::State& state, bool smooth) {
 void cloth_step(benchmark::State& state, float spacing_m) {
   const hw_emul::Garment g = garment_with_nodes(hw_emul::GarmentType::sweater, spacing_m);
   hw_emul::ClothSimulation sim(g.mesh, hw_emul::ClothParameters{});
-  sim.attach(g.landmarks.at("right_sleeve_end"), g.mesh.vertices[g.landmarks.at("right_sleeve_end")] + Eigen::Vector3f(0, 0, 1));
+  sim.attach(g.landmarks.at("right_sleeve_end"),
+             g.mesh.vertices[g.landmarks.at("right_sleeve_end")] + Eigen::Vector3f(0, 0, 1));
   for (auto _ : state) sim.step();
 }
 
@@ -102,26 +105,37 @@ void register_hw_emul_benchmarks() {
   const float render_spacing = 0.0052f, step_spacing = 0.0135f, settle_spacing = 0.0155f;
   const std::size_t triangles = dense_table_scene(render_spacing).objects.back().mesh.triangles.size();
   const std::size_t step_nodes = garment_with_nodes(hw_emul::GarmentType::sweater, step_spacing).mesh.vertices.size();
-  const std::size_t settle_nodes = garment_with_nodes(hw_emul::GarmentType::tshirt, settle_spacing).mesh.vertices.size();
+  const std::size_t settle_nodes =
+      garment_with_nodes(hw_emul::GarmentType::tshirt, settle_spacing).mesh.vertices.size();
   const int cores = resolved_threads(ExecutionContext{});
-  benchmark::RegisterBenchmark(("render/embree/640x480/triangles:" + thousands(triangles) + "/threads:" + std::to_string(cores)).c_str(),
-                               render, render_spacing)
-      ->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark(
+      ("render/embree/640x480/triangles:" + thousands(triangles) + "/threads:" + std::to_string(cores)).c_str(), render,
+      render_spacing)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   for (const bool smooth : {false, true}) {
     const std::string surface = smooth ? "pile-3:smooth" : "pile-3:faceted";
     benchmark::RegisterBenchmark(("render/embree/640x480/" + surface + "/threads:" + std::to_string(cores)).c_str(),
                                  render_pile, smooth)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
     benchmark::RegisterBenchmark(("render-build/embree/" + surface + "/threads:1").c_str(), build_pile, smooth)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
-  benchmark::RegisterBenchmark(("cloth/xpbd/step/nodes:" + thousands(step_nodes) + "/threads:1").c_str(), cloth_step, step_spacing)
-      ->Unit(benchmark::kMillisecond)->UseRealTime();
-  benchmark::RegisterBenchmark(("cloth/xpbd/drop-settle/nodes:" + thousands(settle_nodes) + "/threads:1").c_str(), cloth_settle,
-                               settle_spacing)
-      ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
-  benchmark::RegisterBenchmark("arm/kdl-lma/ik/motoman:6dof/threads:1", inverse_kinematics, true)->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("arm/kdl-lma/ik/wam:7dof/threads:1", inverse_kinematics, false)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(("cloth/xpbd/step/nodes:" + thousands(step_nodes) + "/threads:1").c_str(), cloth_step,
+                               step_spacing)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark(("cloth/xpbd/drop-settle/nodes:" + thousands(settle_nodes) + "/threads:1").c_str(),
+                               cloth_settle, settle_spacing)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime()
+      ->Iterations(2);
+  benchmark::RegisterBenchmark("arm/kdl-lma/ik/motoman:6dof/threads:1", inverse_kinematics, true)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("arm/kdl-lma/ik/wam:7dof/threads:1", inverse_kinematics, false)
+      ->Unit(benchmark::kMicrosecond);
 }
 
 }  // namespace weft::harness

@@ -25,7 +25,8 @@ constexpr double max_correspondence_m = 1.0;  // every pair counts, for PCL as f
 
 struct Setup {
   IcpRegistrationCase workload = icp_registration_case(7, 10 * std::numbers::pi / 180, 0.03);
-  DistanceField field = engine::fast_sweeping_field(workload.target, grid_around(workload.target, field_resolution, field_padding_m));
+  DistanceField field =
+      engine::fast_sweeping_field(workload.target, grid_around(workload.target, field_resolution, field_padding_m));
   engine::ExactClosestPoints exact{workload.target};
   RigidTransform exact_pose = engine::rigid_icp(exact, workload.source, RigidTransform{}, options()).transform;
 
@@ -47,12 +48,14 @@ void set_counters(benchmark::State& state, const RigidTransform& pose) {
   const Setup& s = setup();
   const RigidTransform truth{s.workload.motion.rotation.transpose(),
                              -(s.workload.motion.rotation.transpose() * s.workload.motion.translation)};
-  state.counters["deg_from_exact"] = engine::rotation_angle_between(pose.rotation, s.exact_pose.rotation) * 180 / std::numbers::pi;
+  state.counters["deg_from_exact"] =
+      engine::rotation_angle_between(pose.rotation, s.exact_pose.rotation) * 180 / std::numbers::pi;
   state.counters["mm_from_exact"] = (pose.translation - s.exact_pose.translation).norm() * 1e3;
-  state.counters["deg_from_truth"] = engine::rotation_angle_between(pose.rotation, truth.rotation) * 180 / std::numbers::pi;
+  state.counters["deg_from_truth"] =
+      engine::rotation_angle_between(pose.rotation, truth.rotation) * 180 / std::numbers::pi;
   state.counters["mm_from_truth"] = (pose.translation - truth.translation).norm() * 1e3;
-  state.counters["vertices_per_second"] = benchmark::Counter(
-      static_cast<double>(s.workload.source.size()) * iterations, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["vertices_per_second"] = benchmark::Counter(static_cast<double>(s.workload.source.size()) * iterations,
+                                                             benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void weft_backend(benchmark::State& state, Backend backend, int threads) {
@@ -60,7 +63,8 @@ void weft_backend(benchmark::State& state, Backend backend, int threads) {
   ExecutionContext ctx;
   ctx.backend = backend;
   ctx.threads = threads;
-  RigidTransform pose = engine::rigid_icp(s.field, s.workload.source, RigidTransform{}, Setup::options(), ctx).transform;
+  RigidTransform pose =
+      engine::rigid_icp(s.field, s.workload.source, RigidTransform{}, Setup::options(), ctx).transform;
   for (auto _ : state) {
     pose = engine::rigid_icp(s.field, s.workload.source, RigidTransform{}, Setup::options(), ctx).transform;
     benchmark::DoNotOptimize(pose);
@@ -110,21 +114,28 @@ std::string name(const std::string& who, int threads) {
 void register_icp_benchmarks() {
   const int all_cores = resolved_threads(ExecutionContext{});
   benchmark::RegisterBenchmark(name("reference", 1).c_str(), weft_backend, Backend::reference, 1)
-      ->Unit(benchmark::kMillisecond)->UseRealTime();
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   for (int threads : {1, 2}) {
     benchmark::RegisterBenchmark(name("simd", threads).c_str(), weft_backend, Backend::simd, threads)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
   if (backend_status(HotPath::icp, Backend::opencl).usable) {
     benchmark::RegisterBenchmark(name("opencl", all_cores).c_str(), weft_backend, Backend::opencl, all_cores)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
-  benchmark::RegisterBenchmark(name("embree_exact", 2).c_str(), exact_peer, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark(name("embree_exact", 2).c_str(), exact_peer, 2)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   benchmark::RegisterBenchmark(name("pcl", 1).c_str(), pcl_peer)->Unit(benchmark::kMillisecond)->UseRealTime();
   for (int threads : {1, 2}) {
-    benchmark::RegisterBenchmark(("icp/fast_sweeping/128x128x128/triangles:20k/threads:" + std::to_string(threads)).c_str(),
-                                 fast_sweeping, threads)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark(
+        ("icp/fast_sweeping/128x128x128/triangles:20k/threads:" + std::to_string(threads)).c_str(), fast_sweeping,
+        threads)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
 }
 

@@ -28,7 +28,8 @@ IcpRegistrationCase icp_registration_case(std::uint64_t seed, double angle_rad, 
   w.target = bumpy_blob(100, 100, seed);
   CaseRandom random(seed + 1);
   w.motion = random_motion(random, angle_rad, offset_m);
-  for (const Eigen::Vector3f& v : bumpy_blob(99, 101, seed).vertices) w.source.push_back(w.motion.rotation * v + w.motion.translation);
+  for (const Eigen::Vector3f& v : bumpy_blob(99, 101, seed).vertices)
+    w.source.push_back(w.motion.rotation * v + w.motion.translation);
   return w;
 }
 

@@ -60,8 +60,9 @@ double timed_loop_instructions(const fs::path& dump) {
   std::ifstream file(dump);
   bool timed_loop = false;
   for (std::string line; std::getline(file, line);) {
-    if (line.rfind("desc: Trigger:", 0) == 0) timed_loop = line.find("--dump-before=") != std::string::npos &&
-                                                           line.find("FinishKeepRunning") != std::string::npos;
+    if (line.rfind("desc: Trigger:", 0) == 0)
+      timed_loop =
+          line.find("--dump-before=") != std::string::npos && line.find("FinishKeepRunning") != std::string::npos;
     if (line.rfind("totals:", 0) == 0) return timed_loop ? std::strtod(line.c_str() + 7, nullptr) : 0;
   }
   throw Error(ErrorCode::bad_file, dump.string() + ": callgrind dump without a totals line");
@@ -84,12 +85,12 @@ InstructionCount count_one(const std::string& name, const std::string& binary, c
   const trace::Scope scope("callgrind", "bench");
   const fs::path out = dir / "callgrind.out";
   const fs::path json = dir / "benchmark.json";
-  const int status = run_child({"valgrind", "--tool=callgrind", "--callgrind-out-file=" + out.string(),
-                                "--dump-after=*StartKeepRunning*", "--dump-before=*FinishKeepRunning*", binary,
-                                "--benchmark_filter=" + exact_regex(name), "--benchmark_min_time=1e-9",
-                                "--benchmark_repetitions=1", "--benchmark_out=" + json.string(),
-                                "--benchmark_out_format=json"},
-                               dir / "log.txt", dir / "no-opencl");
+  const int status =
+      run_child({"valgrind", "--tool=callgrind", "--callgrind-out-file=" + out.string(),
+                 "--dump-after=*StartKeepRunning*", "--dump-before=*FinishKeepRunning*", binary,
+                 "--benchmark_filter=" + exact_regex(name), "--benchmark_min_time=1e-9", "--benchmark_repetitions=1",
+                 "--benchmark_out=" + json.string(), "--benchmark_out_format=json"},
+                dir / "log.txt", dir / "no-opencl");
   require(status != 127, ErrorCode::backend_unavailable, "cannot run valgrind (is it installed?) or " + binary);
   require(status == 0, ErrorCode::backend_unavailable,
           "callgrind run of " + name + " failed with status " + std::to_string(status) + "; see " +

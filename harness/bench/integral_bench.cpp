@@ -41,9 +41,10 @@ void set_counters(benchmark::State& state, const Shape& s) {
   const double pixels = static_cast<double>(s.width) * s.height * s.planes;
   state.counters["pixels_per_second"] = benchmark::Counter(pixels, benchmark::Counter::kIsIterationInvariantRate);
   // Bytes the kernel must move at least: the float input read once and the double table written once.
-  const double bytes = pixels * sizeof(float) + static_cast<double>(s.width + 1) * (s.height + 1) * s.planes * sizeof(double);
-  state.counters["bytes_per_second"] = benchmark::Counter(bytes, benchmark::Counter::kIsIterationInvariantRate,
-                                                          benchmark::Counter::OneK::kIs1024);
+  const double bytes =
+      pixels * sizeof(float) + static_cast<double>(s.width + 1) * (s.height + 1) * s.planes * sizeof(double);
+  state.counters["bytes_per_second"] =
+      benchmark::Counter(bytes, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::OneK::kIs1024);
 }
 
 void weft_backend(benchmark::State& state, Backend backend, Shape shape, int threads) {
@@ -90,18 +91,22 @@ void register_integral_benchmarks() {
     for (int planes : {1, 13, 41}) {
       const Shape shape{size.width, size.height, planes};
       benchmark::RegisterBenchmark(name("reference", shape, 1).c_str(), weft_backend, Backend::reference, shape, 1)
-          ->Unit(benchmark::kMillisecond)->UseRealTime();
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
       for (int threads : {1, 2}) {
         benchmark::RegisterBenchmark(name("simd", shape, threads).c_str(), weft_backend, Backend::simd, shape, threads)
-            ->Unit(benchmark::kMillisecond)->UseRealTime();
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
         benchmark::RegisterBenchmark(name("opencv", shape, threads).c_str(), opencv_peer, shape, threads)
-            ->Unit(benchmark::kMillisecond)->UseRealTime();
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
       }
       // POCL's CPU device runs on every core; its thread count is fixed when the device starts.
       if (opencl_usable) {
         benchmark::RegisterBenchmark(name("opencl", shape, all_cores).c_str(), weft_backend, Backend::opencl, shape,
                                      all_cores)
-            ->Unit(benchmark::kMillisecond)->UseRealTime();
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
       }
     }
   }

@@ -58,15 +58,18 @@ std::string name(const std::string& who, int threads) {
 void register_normal_edges_benchmarks() {
   static const Image<float> frames = depth_sequence();  // kept for the process: benchmarks run later
   benchmark::RegisterBenchmark(name("reference", 1).c_str(), weft_backend, Backend::reference, &frames, 1)
-      ->Unit(benchmark::kMillisecond)->UseRealTime();
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   for (int threads : {1, 2})
     benchmark::RegisterBenchmark(name("simd", threads).c_str(), weft_backend, Backend::simd, &frames, threads)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   // POCL's CPU device runs on every core; its thread count is fixed when the device starts.
   if (backend_status(HotPath::normal_edges, Backend::opencl).usable) {
     const int all_cores = resolved_threads(ExecutionContext{});
     benchmark::RegisterBenchmark(name("opencl", all_cores).c_str(), weft_backend, Backend::opencl, &frames, all_cores)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
 }
 

@@ -25,8 +25,8 @@ const char* method_name(normals::Method m) {
 }
 
 std::string name(const std::string& who, const OrganizedCloud& c, normals::Method m, int threads) {
-  return "normals/" + who + "/" + std::to_string(c.width()) + "x" + std::to_string(c.height()) + "/" +
-         method_name(m) + "/threads:" + std::to_string(threads);
+  return "normals/" + who + "/" + std::to_string(c.width()) + "x" + std::to_string(c.height()) + "/" + method_name(m) +
+         "/threads:" + std::to_string(threads);
 }
 
 const OrganizedCloud& frame() {
@@ -61,9 +61,8 @@ void weft_backend(benchmark::State& state, Backend backend, normals::Method meth
 void pcl_peer(benchmark::State& state, normals::Method method) {
   const pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>(io::to_pcl(frame())));
   pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
-  estimation.setNormalEstimationMethod(method == normals::Method::covariance
-                                           ? estimation.COVARIANCE_MATRIX
-                                           : estimation.AVERAGE_3D_GRADIENT);
+  estimation.setNormalEstimationMethod(method == normals::Method::covariance ? estimation.COVARIANCE_MATRIX
+                                                                             : estimation.AVERAGE_3D_GRADIENT);
   estimation.setMaxDepthChangeFactor(0.02f);
   estimation.setNormalSmoothingSize(10.0f);
   estimation.setInputCloud(cloud);
@@ -86,19 +85,23 @@ void register_normals_benchmarks() {
   const OrganizedCloud& c = frame();
   for (const normals::Method m : {normals::Method::covariance, normals::Method::average_3d_gradient}) {
     benchmark::RegisterBenchmark(name("reference", c, m, 1).c_str(), weft_backend, Backend::reference, m, 1)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
     for (int threads : {1, 2}) {
       benchmark::RegisterBenchmark(name("simd", c, m, threads).c_str(), weft_backend, Backend::simd, m, threads)
-          ->Unit(benchmark::kMillisecond)->UseRealTime();
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
     }
     // POCL's CPU device runs on every core; its thread count is fixed when the device starts.
     if (opencl_usable) {
-      benchmark::RegisterBenchmark(name("opencl", c, m, all_cores).c_str(), weft_backend, Backend::opencl, m,
-                                   all_cores)
-          ->Unit(benchmark::kMillisecond)->UseRealTime();
+      benchmark::RegisterBenchmark(name("opencl", c, m, all_cores).c_str(), weft_backend, Backend::opencl, m, all_cores)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
     }
     // PCL's IntegralImageNormalEstimation is single-threaded.
-    benchmark::RegisterBenchmark(name("pcl", c, m, 1).c_str(), pcl_peer, m)->Unit(benchmark::kMillisecond)->UseRealTime();
+    benchmark::RegisterBenchmark(name("pcl", c, m, 1).c_str(), pcl_peer, m)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
 }
 

@@ -37,11 +37,13 @@ void register_pile_pickup_benchmarks() {
   for (int threads : {1, 2}) {
     benchmark::RegisterBenchmark(("pile_grasp_point/simd/640x480/clopema/threads:" + std::to_string(threads)).c_str(),
                                  select_grasps, Backend::simd, &frame, threads)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
   benchmark::RegisterBenchmark("pile_grasp_point/reference/640x480/clopema/threads:1", select_grasps,
                                Backend::reference, &frame, 1)
-      ->Unit(benchmark::kMillisecond)->UseRealTime();
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
 }
 
 }  // namespace weft::harness

@@ -98,28 +98,35 @@ void register_ridge_benchmarks() {
   static const cv::Mat finite = finite_mat(height);
   const bool opencl_usable = backend_status(HotPath::ridge, Backend::opencl).usable;
   const int all_cores = resolved_threads(ExecutionContext{});
-  benchmark::RegisterBenchmark(name("reference", "scales:4", 1).c_str(), weft_backend, Backend::reference, &height, 0, 1)
-      ->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark(name("reference", "scales:4", 1).c_str(), weft_backend, Backend::reference, &height, 0,
+                               1)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   // The default (ridge::Params::pyramid_levels = 1) needs its own reference row for its × reference ratio.
   benchmark::RegisterBenchmark(name("reference", "scales:4/levels:1", 1).c_str(), weft_backend, Backend::reference,
                                &height, 1, 1)
-      ->Unit(benchmark::kMillisecond)->UseRealTime();
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
   for (int threads : {1, 2}) {
     benchmark::RegisterBenchmark(name("simd", "scales:4", threads).c_str(), weft_backend, Backend::simd, &height, 0,
                                  threads)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
     // The same scales on the pyramid's level 1 (ridge::Params::pyramid_levels).
     benchmark::RegisterBenchmark(name("simd", "scales:4/levels:1", threads).c_str(), weft_backend, Backend::simd,
                                  &height, 1, threads)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
     benchmark::RegisterBenchmark(name("opencv_ridge_detection", "scales:1", threads).c_str(), opencv_ridge_filter,
                                  &finite, threads)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
   for (float sigma : ridge::Params{}.sigmas) {
     benchmark::RegisterBenchmark(name("opencv_gaussian", "sigma:" + std::to_string(static_cast<int>(sigma)), 2).c_str(),
                                  opencv_gaussian, &finite, sigma, 2)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
   // POCL's CPU device runs on every core; its thread count is fixed when the device starts.
   if (opencl_usable) {
@@ -127,7 +134,8 @@ void register_ridge_benchmarks() {
       const std::string variant = levels == 0 ? "scales:4" : "scales:4/levels:1";
       benchmark::RegisterBenchmark(name("opencl", variant, all_cores).c_str(), weft_backend, Backend::opencl, &height,
                                    levels, all_cores)
-          ->Unit(benchmark::kMillisecond)->UseRealTime();
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
     }
   }
 }

@@ -28,8 +28,7 @@ constexpr int bench_height = 480;
 cv::Mat edge_image() {
   const DepthInput input = load_depth_input("", bench_width, bench_height, 1);
   cv::Mat depth(input.depth.height(), input.depth.width(), CV_16U);
-  for (int y = 0; y < depth.rows; ++y)
-    std::copy_n(input.depth.view().row(y), depth.cols, depth.ptr<std::uint16_t>(y));
+  for (int y = 0; y < depth.rows; ++y) std::copy_n(input.depth.view().row(y), depth.cols, depth.ptr<std::uint16_t>(y));
   double max_mm = 0;
   cv::minMaxLoc(depth, nullptr, &max_mm);
   cv::Mat depth8;
@@ -91,8 +90,8 @@ void opencv_peer(benchmark::State& state, const cv::Mat* input, int threads) {
 }
 
 std::string name(const std::string& who, const std::string& variant, int threads) {
-  return "zhang_suen/" + who + "/" + std::to_string(bench_width) + "x" + std::to_string(bench_height) + "/" +
-         variant + "/threads:" + std::to_string(threads);
+  return "zhang_suen/" + who + "/" + std::to_string(bench_width) + "x" + std::to_string(bench_height) + "/" + variant +
+         "/threads:" + std::to_string(threads);
 }
 
 }  // namespace
@@ -105,18 +104,22 @@ void register_zhang_suen_benchmarks() {
   const int all_cores = resolved_threads(ExecutionContext{});
   for (const auto& [variant, input] : {std::pair{"edges", &edges}, std::pair{"silhouette", &silhouette}}) {
     benchmark::RegisterBenchmark(name("reference", variant, 1).c_str(), weft_backend, Backend::reference, input, 1)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
     for (int threads : {1, 2}) {
       benchmark::RegisterBenchmark(name("simd", variant, threads).c_str(), weft_backend, Backend::simd, input, threads)
-          ->Unit(benchmark::kMillisecond)->UseRealTime();
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
       benchmark::RegisterBenchmark(name("opencv", variant, threads).c_str(), opencv_peer, input, threads)
-          ->Unit(benchmark::kMillisecond)->UseRealTime();
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
     }
     // POCL's CPU device runs on every core; its thread count is fixed when the device starts.
     if (opencl_usable) {
       benchmark::RegisterBenchmark(name("opencl", variant, all_cores).c_str(), weft_backend, Backend::opencl, input,
                                    all_cores)
-          ->Unit(benchmark::kMillisecond)->UseRealTime();
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
     }
   }
 }

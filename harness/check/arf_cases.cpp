@@ -65,7 +65,8 @@ Image<float> random_view(CaseRandom& random, int width, int height, arf::Garment
   const float background = random.chance(0.5) ? nan : static_cast<float>(random.uniform(2.5, 4.0));
   // An ellipse-ish garment: centre, half sizes, distance and a tilt of its surface.
   const double cx = random.uniform(0, width), cy = random.uniform(0, height);
-  const double rx = random.uniform(0.5, std::max(1.0, width / 2.0)), ry = random.uniform(0.5, std::max(1.0, height / 2.0));
+  const double rx = random.uniform(0.5, std::max(1.0, width / 2.0)),
+               ry = random.uniform(0.5, std::max(1.0, height / 2.0));
   const double distance = random.uniform(0.7, 2.0), tilt = random.uniform(-0.002, 0.002);
   const double holes = random.chance(0.5) ? random.uniform(0.0, 0.1) : 0.0;
   int x0 = width, y0 = height, x1 = -1, y1 = -1;
@@ -87,12 +88,15 @@ Image<float> random_view(CaseRandom& random, int width, int height, arf::Garment
   if (random.chance(0.3)) {
     for (float extreme : {1e-30f, 1e30f, -1.0f, std::numeric_limits<float>::infinity(), 0.0f}) {
       for (int k = 0; k < 3; ++k) {
-        view.at(static_cast<int>(random.integer(0, width - 1)), static_cast<int>(random.integer(0, height - 1)), 0) = extreme;
+        view.at(static_cast<int>(random.integer(0, width - 1)), static_cast<int>(random.integer(0, height - 1)), 0) =
+            extreme;
       }
     }
   }
-  if (x1 < 0) garment = {0, 0, width, height};  // no garment pixel: the whole view
-  else garment = {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+  if (x1 < 0)
+    garment = {0, 0, width, height};  // no garment pixel: the whole view
+  else
+    garment = {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
   return view;
 }
 

@@ -18,7 +18,8 @@ CheckResult check(HotPath hot_path, Backend backend, const CheckOptions& options
   }
   switch (hot_path) {
 #define WEFT_HOT_PATH(name, strict_fp) \
-  case HotPath::name: return check_##name(backend, options);
+  case HotPath::name:                  \
+    return check_##name(backend, options);
 #include "weft/kernels/hot_paths.def"
 #undef WEFT_HOT_PATH
   }

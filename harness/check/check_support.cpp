@@ -13,7 +13,9 @@ std::string case_where(int index, const std::string& description) {
 
 std::array<int, 2> thread_counts(const CheckOptions& options, int index) { return {options.threads, 1 + index % 3}; }
 
-std::string with_threads(const std::string& where, int threads) { return where + " threads " + std::to_string(threads); }
+std::string with_threads(const std::string& where, int threads) {
+  return where + " threads " + std::to_string(threads);
+}
 
 ExecutionContext check_context(Backend backend, int threads) {
   ExecutionContext ctx;

@@ -50,7 +50,8 @@ void sprinkle_bad_pixels(Image<float>& image, CaseRandom& random, double fractio
 Image<float> random_field(int width, int height, CaseRandom& random, int style, std::string& what) {
   switch (style) {
     case 0: {
-      const float nx = static_cast<float>(random.uniform(-0.6, 0.6)), ny = static_cast<float>(random.uniform(-0.6, 0.6));
+      const float nx = static_cast<float>(random.uniform(-0.6, 0.6)),
+                  ny = static_cast<float>(random.uniform(-0.6, 0.6));
       what = "plane";
       return constant_normals(width, height, nx, ny, -1.0f);
     }
@@ -62,9 +63,7 @@ Image<float> random_field(int width, int height, CaseRandom& random, int style, 
       what = "wrinkles";
       return wrinkled_normals(width, height, random.uniform(0.5, 6), random.uniform(4, 40),
                               random.uniform(0, std::numbers::pi));
-    default:
-      what = "random";
-      return random_normals(width, height, random);
+    default: what = "random"; return random_normals(width, height, random);
   }
 }
 
@@ -96,8 +95,10 @@ Image<float> sphere_normals(int width, int height, double cx, double cy, double 
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const double dx = x - cx, dy = y - cy, rho2 = dx * dx + dy * dy;
-      if (rho2 < radius_px * radius_px) set_normal(image, x, y, dx, dy, -std::sqrt(radius_px * radius_px - rho2));
-      else set_normal(image, x, y, 0, 0, -1);
+      if (rho2 < radius_px * radius_px)
+        set_normal(image, x, y, dx, dy, -std::sqrt(radius_px * radius_px - rho2));
+      else
+        set_normal(image, x, y, 0, 0, -1);
     }
   }
   return image;
@@ -123,8 +124,8 @@ void punch_nan_holes(Image<float>& normals, CaseRandom& random, int count, int m
 FindddCase random_finddd_case(CaseRandom& random, int index) {
   FindddCase c;
   const std::vector<int> counts = finddd::supported_bin_counts();
-  c.params.orientation_bins = random.chance(0.7) ? (random.chance(0.6) ? 13 : 41)
-                                                 : counts[static_cast<std::size_t>(random.integer(0, 5))];
+  c.params.orientation_bins =
+      random.chance(0.7) ? (random.chance(0.6) ? 13 : 41) : counts[static_cast<std::size_t>(random.integer(0, 5))];
   c.params.cells_per_side = random.chance(0.6) ? 4 : static_cast<int>(random.integer(1, 5));
   c.params.support_side = static_cast<int>(random.integer(c.params.cells_per_side, 31));
   c.params.soft_voting = random.chance(0.75);
@@ -134,7 +135,8 @@ FindddCase random_finddd_case(CaseRandom& random, int index) {
   const bool too_small = index % 23 == 5;
   if (too_small) (random.chance(0.5) ? width : height) = s - 1;
   std::string what;
-  c.normals = random_field(std::max(1, width), std::max(1, height), random, static_cast<int>(random.integer(0, 3)), what);
+  c.normals =
+      random_field(std::max(1, width), std::max(1, height), random, static_cast<int>(random.integer(0, 3)), what);
   if (random.chance(0.6)) punch_nan_holes(c.normals, random, static_cast<int>(random.integer(1, 6)), s);
   if (random.chance(0.5)) sprinkle_bad_pixels(c.normals, random, random.uniform(0.0, 0.2));
   if (index % 29 == 7) {
@@ -142,9 +144,9 @@ FindddCase random_finddd_case(CaseRandom& random, int index) {
     std::fill(c.normals.data(), c.normals.data() + c.normals.width() * c.normals.height() * 3,
               std::numeric_limits<float>::quiet_NaN());
   }
-  c.description = std::to_string(width) + "x" + std::to_string(height) + " " + what + " o=" +
-                  std::to_string(c.params.orientation_bins) + " s=" + std::to_string(s) + " g=" +
-                  std::to_string(c.params.cells_per_side) + (c.params.soft_voting ? " soft" : " hard");
+  c.description = std::to_string(width) + "x" + std::to_string(height) + " " + what +
+                  " o=" + std::to_string(c.params.orientation_bins) + " s=" + std::to_string(s) +
+                  " g=" + std::to_string(c.params.cells_per_side) + (c.params.soft_voting ? " soft" : " hard");
   return c;
 }
 

@@ -108,13 +108,15 @@ void compare(const Outcome& expected, const Outcome& actual, int length, CheckRe
     return fail_here("validity mask differs from the reference");
   }
   if (expected.compact != actual.compact) {
-    const auto [e, a] = std::mismatch(expected.compact.begin(), expected.compact.end(), actual.compact.begin(),
-                                      actual.compact.end());
+    const auto [e, a] =
+        std::mismatch(expected.compact.begin(), expected.compact.end(), actual.compact.begin(), actual.compact.end());
     const std::size_t at = static_cast<std::size_t>(e - expected.compact.begin());
     return fail_here("compact output differs from the reference at pixel " + std::to_string(at / (length + 1)) +
-                " entry " + std::to_string(at % (length + 1)) + " (entry " + std::to_string(length) + " is the mask)" +
-                (a == actual.compact.end() || e == expected.compact.end() ? std::string(", sizes differ")
-                                           : ": " + std::to_string(*a) + " vs " + std::to_string(*e)));
+                     " entry " + std::to_string(at % (length + 1)) + " (entry " + std::to_string(length) +
+                     " is the mask)" +
+                     (a == actual.compact.end() || e == expected.compact.end()
+                          ? std::string(", sizes differ")
+                          : ": " + std::to_string(*a) + " vs " + std::to_string(*e)));
   }
   for (std::size_t i = 0; i < expected.values.size(); ++i) {
     const float e = expected.values[i], a = actual.values[i];
@@ -123,7 +125,7 @@ void compare(const Outcome& expected, const Outcome& actual, int length, CheckRe
     result.max_abs_error = std::max(result.max_abs_error, abs_error);
     if (e != 0) result.max_rel_error = std::max(result.max_rel_error, abs_error / std::abs(double(e)));
     fail_here("pixel " + std::to_string(i / length) + " value " + std::to_string(i % length) + " = " +
-         std::to_string(a) + ", reference " + std::to_string(e));
+              std::to_string(a) + ", reference " + std::to_string(e));
   }
 }
 

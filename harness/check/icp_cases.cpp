@@ -50,9 +50,10 @@ Eigen::Vector3f random_point(CaseRandom& random, const GridSpec& g, double beyon
 
 DistanceField random_field(CaseRandom& random, std::string& description) {
   if (random.chance(0.5)) {
-    const TriangleMesh blob = bumpy_blob(static_cast<int>(random.integer(3, 14)),
-                                         static_cast<int>(random.integer(3, 17)), random.bits());
-    const GridSpec grid = grid_around(blob, static_cast<int>(random.integer(2, 33)), static_cast<float>(random.uniform(0, 0.1)));
+    const TriangleMesh blob =
+        bumpy_blob(static_cast<int>(random.integer(3, 14)), static_cast<int>(random.integer(3, 17)), random.bits());
+    const GridSpec grid =
+        grid_around(blob, static_cast<int>(random.integer(2, 33)), static_cast<float>(random.uniform(0, 0.1)));
     description = "swept blob " + std::to_string(grid.nx) + "^3";
     return engine::fast_sweeping_field(blob, grid);
   }
@@ -71,7 +72,8 @@ DistanceField random_field(CaseRandom& random, std::string& description) {
     field.closest_x[i] = q.x(), field.closest_y[i] = q.y(), field.closest_z[i] = q.z();
     field.distance_m[i] = 0;  // not read by the correspondence step
   }
-  description = "random field " + std::to_string(grid.nx) + "x" + std::to_string(grid.ny) + "x" + std::to_string(grid.nz);
+  description =
+      "random field " + std::to_string(grid.nx) + "x" + std::to_string(grid.ny) + "x" + std::to_string(grid.nz);
   return field;
 }
 
@@ -98,7 +100,8 @@ TriangleMesh bumpy_blob(int rings, int segments, std::uint64_t seed) {
     const double polar = std::numbers::pi * r / (rings + 1);
     for (int s = 0; s < segments; ++s) {
       const double azimuth = 2 * std::numbers::pi * s / segments;
-      const Eigen::Vector3d d(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth), std::cos(polar));
+      const Eigen::Vector3d d(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth),
+                              std::cos(polar));
       mesh.vertices.push_back(surface_point(d, bs));
     }
   }
@@ -137,7 +140,8 @@ IcpCase random_icp_case(CaseRandom& random, int index) {
   for (int j = 0; j < n; ++j) {
     c.source.push_back(random.chance(0.1) ? awkward_vertex(random, g) : random_point(random, g, 0.05));
   }
-  c.transform = random.chance(0.3) ? RigidTransform{} : random_motion(random, random.uniform(0, 0.6), random.uniform(0, 0.05));
+  c.transform =
+      random.chance(0.3) ? RigidTransform{} : random_motion(random, random.uniform(0, 0.6), random.uniform(0, 0.05));
   c.description += ", " + std::to_string(n) + " vertices";
   return c;
 }

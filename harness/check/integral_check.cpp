@@ -26,26 +26,26 @@ In random_value(CaseRandom& random, int style) {
   if constexpr (std::is_floating_point_v<In>) {
     switch (style) {
       case 0: return static_cast<In>(random.uniform(-1.0, 1.0));
-      case 1: return static_cast<In>(random.uniform(-3e38, 3e38));                    // near FLT_MAX
-      case 2: return static_cast<In>(random.uniform(-1.0, 1.0) * 1e-40);              // subnormal floats
+      case 1: return static_cast<In>(random.uniform(-3e38, 3e38));        // near FLT_MAX
+      case 2: return static_cast<In>(random.uniform(-1.0, 1.0) * 1e-40);  // subnormal floats
       case 3: return static_cast<In>(random.uniform(-1.0, 1.0) * std::pow(10.0, random.integer(-30, 30)));
-      default: return static_cast<In>(random.integer(0, 3));                          // many exact ties
+      default: return static_cast<In>(random.integer(0, 3));  // many exact ties
     }
   } else {
     const auto max = static_cast<std::int64_t>(std::numeric_limits<In>::max());
     switch (style) {
       case 0: return static_cast<In>(random.integer(0, max));
-      case 1: return static_cast<In>(max);                                            // saturated
+      case 1: return static_cast<In>(max);                                               // saturated
       case 2: return static_cast<In>(random.chance(0.05) ? random.integer(0, max) : 0);  // sparse
       case 3: return static_cast<In>(random.integer(0, 255));
-      default: return static_cast<In>(random.integer(0, 1));                          // binary image
+      default: return static_cast<In>(random.integer(0, 1));  // binary image
     }
   }
 }
 
 template <class In>
 struct CaseInput {
-  Image<In> storage;         // may be larger than the view, to exercise strides
+  Image<In> storage;  // may be larger than the view, to exercise strides
   ConstImageView<In> view;
   std::string description;
 };
@@ -69,15 +69,17 @@ CaseInput<In> make_input(CaseRandom& random, int index) {
   }
   input.view = input.storage.view();
   input.view.width = size.width;  // a window that skips the padding columns
-  input.description = describe_size(input.view) + (pad ? " stride+" + std::to_string(pad) : "") +
-                      " style " + std::to_string(style);
+  input.description =
+      describe_size(input.view) + (pad ? " stride+" + std::to_string(pad) : "") + " style " + std::to_string(style);
   return input;
 }
 
 template <class Sum>
 bool same_bits(Sum a, Sum b) {
-  if constexpr (std::is_same_v<Sum, double>) return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-  else return a == b;
+  if constexpr (std::is_same_v<Sum, double>)
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  else
+    return a == b;
 }
 
 // Runs one backend; an exception is part of the outcome (an overflow must be refused by every backend).
@@ -98,7 +100,8 @@ void compare(const Image<Sum>& expected, const Image<Sum>& actual, CheckResult& 
         if (same_bits(e, a)) continue;
         const double abs_error = std::abs(static_cast<double>(a) - static_cast<double>(e));
         result.max_abs_error = std::max(result.max_abs_error, abs_error);
-        if (e != Sum{0}) result.max_rel_error = std::max(result.max_rel_error, abs_error / std::abs(static_cast<double>(e)));
+        if (e != Sum{0})
+          result.max_rel_error = std::max(result.max_rel_error, abs_error / std::abs(static_cast<double>(e)));
         fail(result, where + ": table(" + std::to_string(x) + "," + std::to_string(y) + "," + std::to_string(p) +
                          ") = " + std::to_string(a) + ", reference " + std::to_string(e));
       }

@@ -5,8 +5,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <vector>
 #include <numbers>
+#include <vector>
 
 namespace weft::harness {
 namespace {

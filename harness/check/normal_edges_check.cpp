@@ -34,8 +34,8 @@ void compare(const Outcome& expected, const Outcome& actual, CheckResult& result
     for (int x = 0; x < e.width(); ++x) {
       if (actual.edges.at(x, y) == e.at(x, y)) continue;
       result.max_abs_error = 255;
-      fail(result, where + ": pixel (" + std::to_string(x) + "," + std::to_string(y) + ") = " +
-                       std::to_string(actual.edges.at(x, y)) + ", reference " + std::to_string(e.at(x, y)));
+      fail(result, where + ": pixel (" + std::to_string(x) + "," + std::to_string(y) +
+                       ") = " + std::to_string(actual.edges.at(x, y)) + ", reference " + std::to_string(e.at(x, y)));
     }
 }
 

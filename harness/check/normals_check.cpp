@@ -38,9 +38,7 @@ constexpr double float_eps = 0x1.0p-24;
 constexpr double typical_angle = 0.05 * degree;
 constexpr double typical_share = 0.99;
 
-Eigen::Vector3d point(const OrganizedCloud& c, int u, int v) {
-  return {c.x.at(u, v), c.y.at(u, v), c.z.at(u, v)};
-}
+Eigen::Vector3d point(const OrganizedCloud& c, int u, int v) { return {c.x.at(u, v), c.y.at(u, v), c.z.at(u, v)}; }
 
 struct Bound {
   double angle_rad;
@@ -80,7 +78,8 @@ Bound covariance_bound(const OrganizedCloud& c, int u, int v, int side, double r
     }
   }
   const Eigen::Matrix3d cov = s2 - s1 * s1.transpose() / double(side * side);
-  const Eigen::Vector3d lambda = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov, Eigen::EigenvaluesOnly).eigenvalues();
+  const Eigen::Vector3d lambda =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov, Eigen::EigenvaluesOnly).eigenvalues();
   const double n = double(side) * side;
   const double scatter_error =
       2.0 * (4.0 * float_eps * std::sqrt(r2 * n * std::max(cov.trace(), 0.0)) + 3.0 * 0x1.0p-10 * float_eps * n * r2);
@@ -107,9 +106,7 @@ Bound gradient_bound(const OrganizedCloud& c, int u, int v, int side) {
   return {base_angle + 8.0 * float_eps * (abs_x / gx.norm() + abs_y / gy.norm()) / sine, 0.0};
 }
 
-Eigen::Vector3d normal_at(const Image<float>& n, int u, int v) {
-  return {n.at(u, v, 0), n.at(u, v, 1), n.at(u, v, 2)};
-}
+Eigen::Vector3d normal_at(const Image<float>& n, int u, int v) { return {n.at(u, v, 0), n.at(u, v, 1), n.at(u, v, 2)}; }
 
 // Appended to "(", not "(" + std::string: GCC 12 inlines that operator+ into basic_string::insert and warns
 // -Wrestrict about an overlap that cannot happen (a false positive inside libstdc++).
@@ -140,8 +137,8 @@ void compare_pixel(const NormalCase& c, const Image<float>& expected, const Imag
   if (expected_valid != actual_valid) return fail(result, at + ": validity differs from the reference");
   if (!expected_valid) return;
   const bool covariance = c.params.method == normals::Method::covariance;
-  const Bound bound = covariance ? covariance_bound(c.cloud, u, v, side, tally.r2)
-                                 : gradient_bound(c.cloud, u, v, side);
+  const Bound bound =
+      covariance ? covariance_bound(c.cloud, u, v, side, tally.r2) : gradient_bound(c.cloud, u, v, side);
   const Eigen::Vector3d e = normal_at(expected, u, v);
   const Eigen::Vector3d a = normal_at(actual, u, v);
   const bool grazing = std::fabs(e.dot(point(c.cloud, u, v).normalized())) < 1e-3;
@@ -160,8 +157,8 @@ void compare_pixel(const NormalCase& c, const Image<float>& expected, const Imag
   const double curvature_error = std::fabs(double(actual.at(u, v, 3)) - expected.at(u, v, 3));
   result.max_rel_error = std::max(result.max_rel_error, curvature_error);
   if (curvature_error > bound.curvature) {
-    fail(result, at + ": curvature off by " + std::to_string(curvature_error) + ", bound " +
-                     std::to_string(bound.curvature));
+    fail(result,
+         at + ": curvature off by " + std::to_string(curvature_error) + ", bound " + std::to_string(bound.curvature));
   }
 }
 

@@ -49,8 +49,10 @@ void random_folds(CaseRandom& random, ImageView<float> h, double scale) {
 void random_steps(CaseRandom& random, ImageView<float> h) {
   const int count = static_cast<int>(random.integer(1, 8));
   for (int i = 0; i < count; ++i) {
-    const int x0 = static_cast<int>(random.integer(0, h.width - 1)), y0 = static_cast<int>(random.integer(0, h.height - 1));
-    const int x1 = static_cast<int>(random.integer(x0, h.width - 1)), y1 = static_cast<int>(random.integer(y0, h.height - 1));
+    const int x0 = static_cast<int>(random.integer(0, h.width - 1)),
+              y0 = static_cast<int>(random.integer(0, h.height - 1));
+    const int x1 = static_cast<int>(random.integer(x0, h.width - 1)),
+              y1 = static_cast<int>(random.integer(y0, h.height - 1));
     const float v = static_cast<float>(random.uniform(-0.1, 0.3));
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) h.at(x, y) += v;
@@ -109,7 +111,8 @@ void add_fold(ImageView<float> height, const Fold& fold) {
   for (int y = 0; y < height.height; ++y) {
     for (int x = 0; x < height.width; ++x) {
       const double d = crest_distance(fold, x, y);
-      height.at(x, y) += static_cast<float>(fold.amplitude * std::exp(-d * d / (2 * fold.half_width_px * fold.half_width_px)));
+      height.at(x, y) +=
+          static_cast<float>(fold.amplitude * std::exp(-d * d / (2 * fold.half_width_px * fold.half_width_px)));
     }
   }
 }
@@ -133,13 +136,14 @@ HeightCase random_height_case(CaseRandom& random, CaseSize size) {
   const bool holes = random.chance(0.4);
   if (holes) punch_holes(random, h);
   const bool infinite = random.chance(0.03);
-  if (infinite) h.at(static_cast<int>(random.integer(0, size.width - 1)), static_cast<int>(random.integer(0, size.height - 1))) =
-      std::numeric_limits<float>::infinity();
+  if (infinite)
+    h.at(static_cast<int>(random.integer(0, size.width - 1)), static_cast<int>(random.integer(0, size.height - 1))) =
+        std::numeric_limits<float>::infinity();
   c.sigmas = random_sigmas(random);
   c.pyramid_levels = static_cast<int>(random.integer(0, 2));  // ridge::max_pyramid_levels
   c.description = std::to_string(size.width) + "x" + std::to_string(size.height) + " " + name(kind) +
-                  (holes ? " holes" : "") + (infinite ? " inf" : "") + " levels " +
-                  std::to_string(c.pyramid_levels) + " sigmas";
+                  (holes ? " holes" : "") + (infinite ? " inf" : "") + " levels " + std::to_string(c.pyramid_levels) +
+                  " sigmas";
   // Appended, not " " + std::string: GCC 12 warns a false -Wrestrict inside that operator+.
   for (float s : c.sigmas) c.description.append(" ").append(std::to_string(s));
   return c;

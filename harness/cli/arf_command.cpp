@@ -69,28 +69,40 @@ Command add_arf_command(CLI::App& weft) {
   app->require_subcommand(1);
   CLI::App* evaluate = app->add_subcommand("evaluate", "train ARF and a plain RF, score them on held-out garments");
   evaluate->add_option("--train-instances", a->train_instances, "training garments per class")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   evaluate->add_option("--test-instances", a->test_instances, "held-out garments per class")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   evaluate->add_option("--viewpoints", a->viewpoints, "rotations about the gripper axis")
-      ->capture_default_str()->check(CLI::Range(2, 64));
+      ->capture_default_str()
+      ->check(CLI::Range(2, 64));
   evaluate->add_option("--data", a->data, "hanging garments: procedural (synthetic) or hw_emul's rendered cloth")
       ->transform(CLI::CheckedTransformer(std::map<std::string, harness::ArfDataSource>{
           {"synthetic", harness::ArfDataSource::synthetic}, {"hw_emul", harness::ArfDataSource::hw_emul}}))
       ->capture_default_str();
-  evaluate->add_option("--size", a->size, "synthetic views are SIZE×SIZE pixels")->capture_default_str()->check(CLI::Range(16, 640));
+  evaluate->add_option("--size", a->size, "synthetic views are SIZE×SIZE pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 640));
   evaluate->add_option("--width", a->width, "hw_emul views are WIDTH×(3/4 WIDTH) pixels")
-      ->capture_default_str()->check(CLI::Range(32, 640));
-  evaluate->add_option("--trees", a->options.arf.trees, "trees per forest")->capture_default_str()->check(CLI::PositiveNumber);
-  evaluate->add_option("--depth", a->options.arf.max_depth, "maximum tree depth")->capture_default_str()->check(CLI::Range(1, 30));
+      ->capture_default_str()
+      ->check(CLI::Range(32, 640));
+  evaluate->add_option("--trees", a->options.arf.trees, "trees per forest")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  evaluate->add_option("--depth", a->options.arf.max_depth, "maximum tree depth")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 30));
   evaluate->add_option("--tests", a->options.arf.tests_per_node, "random tests per node")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   evaluate->add_option("--divergence", a->options.arf.divergence_threshold, "t_Δ")->capture_default_str();
   evaluate->add_option("--seed", a->seed, "seed of the data and the forests")->capture_default_str();
   evaluate->add_option("--threads", a->options.arf.threads, "training threads (0: every core)")
       ->check(CLI::NonNegativeNumber);
   evaluate->add_option("--save-model", a->options.save_model, "write the trained ARF here");
-  evaluate->add_option("--out", a->out, "also write the table's section into this file (e.g. bench_results/arf_table1.md)");
+  evaluate->add_option("--out", a->out,
+                       "also write the table's section into this file (e.g. bench_results/arf_table1.md)");
   return {app, [a] { return run_evaluate(*a); }};
 }
 

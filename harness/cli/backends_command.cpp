@@ -18,8 +18,10 @@ Command add_backends_command(CLI::App& weft) {
             if (*json) {
               nlohmann::json out = nlohmann::json::array();
               for (const auto& s : table) {
-                out.push_back({{"hot_path", to_string(s.hot_path)}, {"backend", to_string(s.backend)},
-                               {"usable", s.usable}, {"detail", s.detail}});
+                out.push_back({{"hot_path", to_string(s.hot_path)},
+                               {"backend", to_string(s.backend)},
+                               {"usable", s.usable},
+                               {"detail", s.detail}});
               }
               std::cout << out.dump(2) << "\n";
               return exit_ok;

@@ -9,10 +9,10 @@
 #include "commands.hpp"
 #include "trace_option.hpp"
 #include "weft/core/error.hpp"
-#include "weft/harness/bench/cpu_affinity.hpp"
-#include "weft/harness/bench/instructions.hpp"
 #include "weft/harness/bench/bench.hpp"
 #include "weft/harness/bench/bench_results.hpp"
+#include "weft/harness/bench/cpu_affinity.hpp"
+#include "weft/harness/bench/instructions.hpp"
 #include "weft/kernels/backend.hpp"
 
 namespace weft::cli {
@@ -65,9 +65,11 @@ Command add_bench_command(CLI::App& weft) {
   app->add_option("hot_path", args->hot_path, "Hot path to benchmark, or all")->capture_default_str();
   app->add_option("--json", args->options.json_path, "Write Google Benchmark's JSON here");
   app->add_option("--repetitions", args->options.repetitions, "Repetitions of each benchmark (medians need ≥ 3)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app->add_option("--min-time", args->options.min_time_s, "Minimum seconds per repetition")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app->add_option("--filter", args->filter, "Regex on benchmark names, within the hot path");
   app->add_option("--summarize", args->summarize, "Print the ratio table of an existing JSON file and exit");
   app->add_option("--chart", args->chart, "Also draw the speed-ups as a PNG chart (gnuplot) here");
@@ -75,18 +77,21 @@ Command add_bench_command(CLI::App& weft) {
   app->add_flag("--instructions", args->instructions,
                 "Count instructions per iteration under callgrind instead of timing (noise-free)");
   return with_trace_option({app, [args] {
-            if (!args->summarize.empty()) return report(args->summarize, args->chart);
-            const std::string prefix = args->hot_path == "all" ? "" : std::string(to_string(parse_hot_path(args->hot_path))) + "/";
-            args->options.filter = "^" + prefix + (args->filter.empty() ? ".*" : ".*" + args->filter);
-            if (!args->cpus.empty()) args->options.cpus = harness::parse_cpu_list(args->cpus);
-            if (args->instructions) return run_instruction_counts(*args);
-            std::string json_path = args->options.json_path;
-            if (json_path.empty()) args->options.json_path = json_path = "/tmp/weft-bench-last.json";
-            const int code = harness::run_benchmarks(args->options);
-            if (code != 0) return code;
-            std::printf("\n");
-            return report(json_path, args->chart);
-          }});
+                              if (!args->summarize.empty()) return report(args->summarize, args->chart);
+                              const std::string prefix =
+                                  args->hot_path == "all"
+                                      ? ""
+                                      : std::string(to_string(parse_hot_path(args->hot_path))) + "/";
+                              args->options.filter = "^" + prefix + (args->filter.empty() ? ".*" : ".*" + args->filter);
+                              if (!args->cpus.empty()) args->options.cpus = harness::parse_cpu_list(args->cpus);
+                              if (args->instructions) return run_instruction_counts(*args);
+                              std::string json_path = args->options.json_path;
+                              if (json_path.empty()) args->options.json_path = json_path = "/tmp/weft-bench-last.json";
+                              const int code = harness::run_benchmarks(args->options);
+                              if (code != 0) return code;
+                              std::printf("\n");
+                              return report(json_path, args->chart);
+                            }});
 }
 
 }  // namespace weft::cli

@@ -9,10 +9,10 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
-#include <numbers>
 
 #include "commands.hpp"
 #include "weft/core/error.hpp"
@@ -26,7 +26,7 @@ namespace {
 struct BoundaryArgs {
   std::string frame;
   std::string png;
-  std::vector<int> roi;  // empty: the whole frame
+  std::vector<int> roi;     // empty: the whole frame
   std::string camera_pose;  // JSON with camera_to_world; empty: no grasp
   double depth_scale_m = 0.001;
   double fx = 525, fy = 525, cx = -1, cy = -1;  // cx, cy < 0: the image centre
@@ -52,14 +52,15 @@ Eigen::Isometry3d read_camera_pose(const std::string& path) {
   std::ifstream in(path);
   require(in.good(), ErrorCode::bad_file, "cannot open camera pose " + path);
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  require(!j.is_discarded() && j.contains("camera_to_world") && j["camera_to_world"].size() == 4,
-          ErrorCode::bad_file, path + ": no camera_to_world of 4 rows");
+  require(!j.is_discarded() && j.contains("camera_to_world") && j["camera_to_world"].size() == 4, ErrorCode::bad_file,
+          path + ": no camera_to_world of 4 rows");
   Eigen::Matrix4d m;
   for (int r = 0; r < 4; ++r) {
     const nlohmann::json& row = j["camera_to_world"][static_cast<std::size_t>(r)];
     require(row.is_array() && row.size() == 4, ErrorCode::bad_file, path + ": camera_to_world rows need 4 numbers");
     for (int c = 0; c < 4; ++c) {
-      require(row[static_cast<std::size_t>(c)].is_number(), ErrorCode::bad_file, path + ": camera_to_world not numbers");
+      require(row[static_cast<std::size_t>(c)].is_number(), ErrorCode::bad_file,
+              path + ": camera_to_world not numbers");
       m(r, c) = row[static_cast<std::size_t>(c)].get<double>();
     }
   }
@@ -72,8 +73,9 @@ Eigen::Isometry3d read_camera_pose(const std::string& path) {
   return pose;
 }
 
-void paint_world_point(Image<std::uint8_t>& rgb, const CameraIntrinsics& camera, const Eigen::Isometry3d& world_to_camera,
-                       const Eigen::Vector3d& world, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+void paint_world_point(Image<std::uint8_t>& rgb, const CameraIntrinsics& camera,
+                       const Eigen::Isometry3d& world_to_camera, const Eigen::Vector3d& world, std::uint8_t r,
+                       std::uint8_t g, std::uint8_t b) {
   const Eigen::Vector3d p = world_to_camera * world;
   if (p.z() <= 0) return;
   const contour::Pixel px{static_cast<int>(std::lround(camera.fx * p.x() / p.z() + camera.cx)),
@@ -86,7 +88,8 @@ void draw_grasp(Image<std::uint8_t>& rgb, const CameraIntrinsics& camera, const 
                 const boundary::BoundaryGrasp& g) {
   const Eigen::Isometry3d world_to_camera = camera_to_world.inverse();
   const Eigen::Vector3d held = 0.5 * (g.segment.points.front() + g.segment.points.back());
-  for (int i = 0; i <= 20; ++i) paint_world_point(rgb, camera, world_to_camera, held + 0.0025 * i * g.approach, 0, 255, 255);
+  for (int i = 0; i <= 20; ++i)
+    paint_world_point(rgb, camera, world_to_camera, held + 0.0025 * i * g.approach, 0, 255, 255);
   for (const Eigen::Vector3d& p : g.segment.points) paint_world_point(rgb, camera, world_to_camera, p, 0, 80, 255);
   paint_world_point(rgb, camera, world_to_camera, held, 255, 255, 255);
 }
@@ -121,14 +124,17 @@ Image<std::uint8_t> drawing(const boundary::Detection& d) {
 
 int run_boundary(const BoundaryArgs& args) {
   const Image<std::uint16_t> depth = io::read_depth(args.frame);
-  CameraIntrinsics camera{args.fx, args.fy, args.cx < 0 ? (depth.width() - 1) / 2.0 : args.cx,
-                          args.cy < 0 ? (depth.height() - 1) / 2.0 : args.cy, depth.width(), depth.height()};
+  CameraIntrinsics camera{args.fx,
+                          args.fy,
+                          args.cx < 0 ? (depth.width() - 1) / 2.0 : args.cx,
+                          args.cy < 0 ? (depth.height() - 1) / 2.0 : args.cy,
+                          depth.width(),
+                          depth.height()};
   require(args.roi.empty() || args.roi.size() == 4, ErrorCode::invalid_argument, "--roi takes X0,Y0,X1,Y1");
   const boundary::Roi roi = args.roi.empty() ? boundary::Roi{0, 0, depth.width(), depth.height()}
                                              : boundary::Roi{args.roi[0], args.roi[1], args.roi[2], args.roi[3]};
   const Image<float> metres = metres_of(depth, args.depth_scale_m);
-  const boundary::Detection d =
-      boundary::detect(metres.view(), camera, roi, {}, ExecutionContext::from_environment());
+  const boundary::Detection d = boundary::detect(metres.view(), camera, roi, {}, ExecutionContext::from_environment());
   std::printf("%s: %zu nodes, %zu edges (%zu kept), %zu simple cycles\n", args.frame.c_str(), d.graph.nodes.size(),
               d.graph.edges.size(), d.kept_edges.size(), d.search.cycles.size());
   if (d.chosen)

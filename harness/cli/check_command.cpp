@@ -48,9 +48,15 @@ void print_table(const std::vector<harness::CheckResult>& results) {
 void print_json(const std::vector<harness::CheckResult>& results) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& r : results) {
-    out.push_back({{"hot_path", to_string(r.hot_path)}, {"backend", to_string(r.backend)}, {"usable", r.usable},
-                   {"cases", r.cases}, {"max_abs_error", r.max_abs_error}, {"max_rel_error", r.max_rel_error},
-                   {"tolerance", r.tolerance}, {"passed", r.passed}, {"failure", r.failure}});
+    out.push_back({{"hot_path", to_string(r.hot_path)},
+                   {"backend", to_string(r.backend)},
+                   {"usable", r.usable},
+                   {"cases", r.cases},
+                   {"max_abs_error", r.max_abs_error},
+                   {"max_rel_error", r.max_rel_error},
+                   {"tolerance", r.tolerance},
+                   {"passed", r.passed},
+                   {"failure", r.failure}});
   }
   std::cout << out.dump(2) << "\n";
 }
@@ -63,27 +69,31 @@ Command add_check_command(CLI::App& weft) {
   app->add_option("hot_path", args->hot_path, "Hot path to check, or all")->capture_default_str();
   app->add_option("--backend", args->backend, "reference|simd|opencl|best|all")->capture_default_str();
   app->add_option("--cases", args->options.cases, "Random cases per hot path and backend")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app->add_option("--seed", args->options.seed, "Seed of the random cases")->capture_default_str();
   app->add_option("--threads", args->options.threads, "Threads for the fast backend (0: all cores)")
-      ->check(CLI::NonNegativeNumber)->envname("WEFT_THREADS");
+      ->check(CLI::NonNegativeNumber)
+      ->envname("WEFT_THREADS");
   app->add_flag("--json", args->json, "Print JSON instead of a table");
   return with_trace_option({app, [args] {
-            std::vector<harness::CheckResult> results;
-            bool all_passed = true;
-            bool named_backend_skipped = false;  // a backend asked for by name must be able to run
-            for (HotPath h : chosen_hot_paths(args->hot_path)) {
-              for (Backend b : chosen_backends(args->backend)) {
-                results.push_back(harness::check(h, b, args->options));
-                all_passed &= results.back().passed;
-                named_backend_skipped |= !results.back().usable && args->backend != "all";
-              }
-            }
-            if (args->json) print_json(results);
-            else print_table(results);
-            if (!all_passed) return exit_failed;
-            return named_backend_skipped ? exit_bad_input : exit_ok;
-          }});
+                              std::vector<harness::CheckResult> results;
+                              bool all_passed = true;
+                              bool named_backend_skipped = false;  // a backend asked for by name must be able to run
+                              for (HotPath h : chosen_hot_paths(args->hot_path)) {
+                                for (Backend b : chosen_backends(args->backend)) {
+                                  results.push_back(harness::check(h, b, args->options));
+                                  all_passed &= results.back().passed;
+                                  named_backend_skipped |= !results.back().usable && args->backend != "all";
+                                }
+                              }
+                              if (args->json)
+                                print_json(results);
+                              else
+                                print_table(results);
+                              if (!all_passed) return exit_failed;
+                              return named_backend_skipped ? exit_bad_input : exit_ok;
+                            }});
 }
 
 }  // namespace weft::cli

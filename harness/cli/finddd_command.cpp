@@ -1,6 +1,6 @@
-// `weft finddd FRAME [--png OUT.png [--shrink N]] [--k K] [--bins O] [--support S] [--seed S]`: dense FINDDD on a 16-bit depth frame and a look at
-// it, as seed 000's Figure 7: the normal map beside a k-means clustering of the descriptors (one random-looking
-// colour per cluster, black where there is no descriptor, cluster borders darkened).
+// `weft finddd FRAME [--png OUT.png [--shrink N]] [--k K] [--bins O] [--support S] [--seed S]`: dense FINDDD on a
+// 16-bit depth frame and a look at it, as seed 000's Figure 7: the normal map beside a k-means clustering of the
+// descriptors (one random-looking colour per cluster, black where there is no descriptor, cluster borders darkened).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -125,12 +125,15 @@ Command add_finddd_command(CLI::App& weft) {
   auto args = std::make_shared<FindddArgs>();
   CLI::App* app = weft.add_subcommand("finddd", "Dense FINDDD on a depth frame: normal map and k-means clusters");
   app->add_option("FRAME", args->frame, "16-bit depth PNG in millimetres (e.g. ../shared/data/clopema/cloD01158.png)")
-      ->required()->check(CLI::ExistingFile);
+      ->required()
+      ->check(CLI::ExistingFile);
   app->add_option("--png", args->png, "write the normal map beside the clusters here");
   app->add_option("--shrink", args->shrink, "write the PNG this many times smaller")
-      ->check(CLI::Range(1, 16))->capture_default_str();
+      ->check(CLI::Range(1, 16))
+      ->capture_default_str();
   app->add_option("--k", args->clusters.clusters, "clusters (the paper's Figure 7: 5, 10, 20, 25)")
-      ->check(CLI::Range(2, engine::max_clusters))->capture_default_str();
+      ->check(CLI::Range(2, engine::max_clusters))
+      ->capture_default_str();
   app->add_option("--bins", args->params.orientation_bins, "orientation bins o (13 or 41, ...)")->capture_default_str();
   app->add_option("--support", args->params.support_side, "support square side s in pixels")->capture_default_str();
   app->add_option("--seed", args->clusters.seed, "k-means seed")->capture_default_str();

@@ -41,11 +41,14 @@ int run_loop(const LoopArgs& args) {
 
 Command add_loop_command(CLI::App& weft) {
   auto args = std::make_shared<LoopArgs>();
-  CLI::App* app = weft.add_subcommand("loop", "Run every existing perception stage on a scene against its latency budget");
-  app->add_option("--scene", args->options.scene, "clopema, tum, synthetic, or an hw_emul scene (weft scene --list)")->capture_default_str();
+  CLI::App* app =
+      weft.add_subcommand("loop", "Run every existing perception stage on a scene against its latency budget");
+  app->add_option("--scene", args->options.scene, "clopema, tum, synthetic, or an hw_emul scene (weft scene --list)")
+      ->capture_default_str();
   app->add_option("--seed", args->options.seed, "Seed of the synthetic scene's frames")->capture_default_str();
   app->add_option("--repeats", args->options.repeats, "Runs of each stage on each frame")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app->add_option("--json", args->json_path, "Write the report as JSON here (and the chart next to it as .png)");
   app->add_option("--chart", args->chart_path, "Write the budget-vs-measured chart (PNG, gnuplot) here");
   return with_trace_option({app, [args] { return run_loop(*args); }});

@@ -11,20 +11,13 @@ int main(int argc, char** argv) {
   CLI::App weft{"weft: perception hot paths for robots that handle clothes"};
   weft.require_subcommand(1);
   const std::vector<weft::cli::Command> commands{
-      weft::cli::add_backends_command(weft),
-      weft::cli::add_check_command(weft),
-      weft::cli::add_thin_command(weft),
-      weft::cli::add_pickup_command(weft),
-      weft::cli::add_boundary_command(weft),
-      weft::cli::add_bench_command(weft),
-      weft::cli::add_scene_command(weft),
-      weft::cli::add_compare_command(weft),
-      weft::cli::add_profile_command(weft),
-      weft::cli::add_loop_command(weft),
-      weft::cli::add_finddd_command(weft),
-      weft::cli::add_register_command(weft),
-      weft::cli::add_regrasp_command(weft),
-      weft::cli::add_arf_command(weft),
+      weft::cli::add_backends_command(weft), weft::cli::add_check_command(weft),
+      weft::cli::add_thin_command(weft),     weft::cli::add_pickup_command(weft),
+      weft::cli::add_boundary_command(weft), weft::cli::add_bench_command(weft),
+      weft::cli::add_scene_command(weft),    weft::cli::add_compare_command(weft),
+      weft::cli::add_profile_command(weft),  weft::cli::add_loop_command(weft),
+      weft::cli::add_finddd_command(weft),   weft::cli::add_register_command(weft),
+      weft::cli::add_regrasp_command(weft),  weft::cli::add_arf_command(weft),
       weft::cli::add_robot_command(weft),
   };
   try {

@@ -79,12 +79,16 @@ int run_pickup(const PickupArgs& args) {
 
 Command add_pickup_command(CLI::App& weft) {
   auto args = std::make_shared<PickupArgs>();
-  CLI::App* app = weft.add_subcommand("pickup", "grasp points on a pile of garments from a 16-bit depth PNG (seed 002 §III)");
-  app->add_option("FRAME", args->frame, "16-bit depth PNG in millimetres (0 = no reading)")->required()->check(CLI::ExistingFile);
+  CLI::App* app =
+      weft.add_subcommand("pickup", "grasp points on a pile of garments from a 16-bit depth PNG (seed 002 §III)");
+  app->add_option("FRAME", args->frame, "16-bit depth PNG in millimetres (0 = no reading)")
+      ->required()
+      ->check(CLI::ExistingFile);
   app->add_option("--png", args->png, "write the ridges, segments and ranked grasps to this PNG");
   app->add_option("--rgb", args->rgb, "colour image of the same frame, segmented instead of the height map")
       ->check(CLI::ExistingFile);
-  app->add_option("--backend", args->backend, "ridge filter backend: reference|simd|opencl|best")->capture_default_str();
+  app->add_option("--backend", args->backend, "ridge filter backend: reference|simd|opencl|best")
+      ->capture_default_str();
   app->add_option("--threads", args->threads, "threads for the simd backend (0: every core)")
       ->check(CLI::NonNegativeNumber);
   return {app, [args] { return run_pickup(*args); }};

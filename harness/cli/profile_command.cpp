@@ -48,7 +48,8 @@ Command add_profile_command(CLI::App& weft) {
   for (const auto& h : harness::profiled_hot_paths()) known += (known.empty() ? "" : ", ") + std::string(h.name);
   app->add_option("hot_path", args->options.hot_path, "Hot path to run: " + known)->capture_default_str();
   app->add_option("--backend", args->options.backend, "reference, simd, opencl or best")->capture_default_str();
-  app->add_option("--seconds", args->options.seconds, "How long to loop")->check(CLI::PositiveNumber)
+  app->add_option("--seconds", args->options.seconds, "How long to loop")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app->add_option("--size", args->size, "Resample the frame to WxH (default: the frame's own size)");
   app->add_option("--input", args->options.input,

@@ -29,7 +29,8 @@ struct RegisterArgs {
 
 nlohmann::json report_json(const engine::RegistrationResult& r, double total_ms) {
   nlohmann::json rotation = nlohmann::json::array();
-  for (int row = 0; row < 3; ++row) rotation.push_back({r.total.rotation(row, 0), r.total.rotation(row, 1), r.total.rotation(row, 2)});
+  for (int row = 0; row < 3; ++row)
+    rotation.push_back({r.total.rotation(row, 0), r.total.rotation(row, 1), r.total.rotation(row, 2)});
   nlohmann::json j{{"scale", r.scale},
                    {"rotation", rotation},
                    {"translation_m", {r.total.translation.x(), r.total.translation.y(), r.total.translation.z()}},
@@ -41,8 +42,10 @@ nlohmann::json report_json(const engine::RegistrationResult& r, double total_ms)
                    {"rigid_ms", r.rigid_ms},
                    {"total_ms", total_ms}};
   if (r.deformed) {
-    j["nonrigid"] = {{"fit_before", r.nonrigid_before.fit}, {"fit_after", r.nonrigid_after.fit},
-                     {"energy_before", r.nonrigid_before.total}, {"energy_after", r.nonrigid_after.total},
+    j["nonrigid"] = {{"fit_before", r.nonrigid_before.fit},
+                     {"fit_after", r.nonrigid_after.fit},
+                     {"energy_before", r.nonrigid_before.total},
+                     {"energy_after", r.nonrigid_after.total},
                      {"ms", r.nonrigid_ms}};
   }
   return j;
@@ -88,8 +91,10 @@ int run_register(const RegisterArgs& args) {
   }
   if (!args.out_path.empty()) {
     require(!r.registered.triangles.empty(), ErrorCode::invalid_argument, "--out needs a source mesh, not a cloud");
-    if (lower_extension(args.out_path) == ".obj") io::write_obj(args.out_path, r.registered);
-    else io::write_ply(args.out_path, r.registered);
+    if (lower_extension(args.out_path) == ".obj")
+      io::write_obj(args.out_path, r.registered);
+    else
+      io::write_ply(args.out_path, r.registered);
   }
   return exit_ok;
 }
@@ -99,18 +104,25 @@ int run_register(const RegisterArgs& args) {
 Command add_register_command(CLI::App& weft) {
   auto args = std::make_shared<RegisterArgs>();
   CLI::App* app = weft.add_subcommand("register", "register SOURCE to TARGET: scale, distance-field ICP, non-rigid");
-  app->add_option("SOURCE", args->source, "source mesh or cloud (.ply, .obj, .pcd)")->required()->check(CLI::ExistingFile);
-  app->add_option("TARGET", args->target, "target mesh or cloud (.ply, .obj, .pcd)")->required()->check(CLI::ExistingFile);
+  app->add_option("SOURCE", args->source, "source mesh or cloud (.ply, .obj, .pcd)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app->add_option("TARGET", args->target, "target mesh or cloud (.ply, .obj, .pcd)")
+      ->required()
+      ->check(CLI::ExistingFile);
   app->add_flag("--nonrigid", args->nonrigid, "deform the rigidly registered source toward the target (eqs. 8-13)");
   app->add_flag("--no-scale", args->no_scale, "skip the scaling of eqs. 6-7");
   app->add_option("--json", args->json_path, "also write the report as JSON");
   app->add_option("--out", args->out_path, "write the registered source mesh (.ply or .obj)");
   app->add_option("--resolution", args->resolution, "distance-field grid points per axis")
-      ->capture_default_str()->check(CLI::Range(2, 1024));
+      ->capture_default_str()
+      ->check(CLI::Range(2, 1024));
   app->add_option("--padding", args->padding_m, "grid padding around the target, metres")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app->add_option("--iterations", args->max_iterations, "maximum ICP iterations")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app->add_option("--backend", args->backend, "reference|simd|opencl|best")->capture_default_str();
   return {app, [args] { return run_register(*args); }};
 }

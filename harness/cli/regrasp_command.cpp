@@ -13,8 +13,8 @@
 #include "commands.hpp"
 #include "read_surface.hpp"
 #include "weft/core/error.hpp"
-#include "weft/engine/regrasp/ir_scan_refinement.hpp"
 #include "weft/engine/registration/registration.hpp"
+#include "weft/engine/regrasp/ir_scan_refinement.hpp"
 #include "weft/engine/regrasp/regrasp_objective.hpp"
 #include "weft/engine/regrasp/regrasp_point.hpp"
 
@@ -57,10 +57,12 @@ RegraspSpec read_spec(const std::string& path, const TriangleMesh& reference) {
     s.goal.sigma_left = spec.at("sigma_left").get<double>();
     s.goal.sigma_right = spec.at("sigma_right").get<double>();
     const auto rows = spec.at("probabilities").get<std::vector<std::vector<double>>>();
-    s.probabilities.setZero(static_cast<Eigen::Index>(rows.size()), rows.empty() ? 0 : static_cast<Eigen::Index>(rows[0].size()));
+    s.probabilities.setZero(static_cast<Eigen::Index>(rows.size()),
+                            rows.empty() ? 0 : static_cast<Eigen::Index>(rows[0].size()));
     for (std::size_t r = 0; r < rows.size(); ++r) {
       require(rows[r].size() == rows[0].size(), ErrorCode::bad_file, path + ": probability rows differ in length");
-      for (std::size_t c = 0; c < rows[r].size(); ++c) s.probabilities(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c];
+      for (std::size_t c = 0; c < rows[r].size(); ++c)
+        s.probabilities(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c];
     }
     s.xi = spec.at("xi").get<double>();
     return s;
@@ -120,10 +122,11 @@ int run_regrasp(const RegraspArgs& args) {
                          {"rms_m", reg.rigid.rms_m}};
   }
   if (!args.scan_path.empty()) {
-    const engine::IrRefinement r = engine::refine_grasp_on_scan(read_scan(args.scan_path, args.scan_spacing_m),
-                                                                {10, args.gripper_opening_m});
+    const engine::IrRefinement r =
+        engine::refine_grasp_on_scan(read_scan(args.scan_path, args.scan_spacing_m), {10, args.gripper_opening_m});
     std::printf("ir scan      grasp at %.4f m, edge at %.4f m along the sweep\n", r.grasp_m, r.edge_m);
-    report["ir_scan"] = {{"grasp_m", r.grasp_m}, {"edge_m", std::isnan(r.edge_m) ? nlohmann::json() : nlohmann::json(r.edge_m)}};
+    report["ir_scan"] = {{"grasp_m", r.grasp_m},
+                         {"edge_m", std::isnan(r.edge_m) ? nlohmann::json() : nlohmann::json(r.edge_m)}};
   }
   if (!args.json_path.empty()) {
     std::ofstream file(args.json_path);
@@ -139,23 +142,30 @@ Command add_regrasp_command(CLI::App& weft) {
   auto args = std::make_shared<RegraspArgs>();
   CLI::App* app = weft.add_subcommand("regrasp", "evaluate a grasp (eq. 3, f > xi) and find the next regrasp point");
   app->add_option("REFERENCE", args->reference, "reference (simulated) mesh with UVs (.ply, .obj)")
-      ->required()->check(CLI::ExistingFile);
+      ->required()
+      ->check(CLI::ExistingFile);
   app->add_option("RECONSTRUCTION", args->reconstruction, "reconstructed mesh or cloud (.ply, .obj, .pcd)")
-      ->required()->check(CLI::ExistingFile);
+      ->required()
+      ->check(CLI::ExistingFile);
   app->add_option("--spec", args->spec_path,
                   "JSON: anchors (reference vertices), left_target, right_target (anchor indices), sigma_left, "
                   "sigma_right (UV units), probabilities (anchors x anchors), xi")
-      ->required()->check(CLI::ExistingFile);
+      ->required()
+      ->check(CLI::ExistingFile);
   app->add_flag("--nonrigid", args->nonrigid, "deform the registered reference toward the reconstruction (eqs. 8-13)");
   app->add_option("--resolution", args->resolution, "distance-field grid points per axis")
-      ->capture_default_str()->check(CLI::Range(2, 1024));
+      ->capture_default_str()
+      ->check(CLI::Range(2, 1024));
   app->add_option("--iterations", args->max_iterations, "maximum ICP iterations")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app->add_option("--scan", args->scan_path, "IR range sweep, one range in metres per line")->check(CLI::ExistingFile);
   app->add_option("--scan-spacing", args->scan_spacing_m, "metres between sweep samples")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app->add_option("--gripper-opening", args->gripper_opening_m, "gripper opening, metres (the LoG kernel's width)")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app->add_option("--json", args->json_path, "also write the report as JSON");
   return {app, [args] { return run_regrasp(*args); }};
 }

@@ -1,5 +1,5 @@
-// `weft scene NAME [--seed S] [--exact] [--smooth] --out DIR` renders a named hw_emul scene and writes every output file;
-// `weft scene --list` lists the scenes.
+// `weft scene NAME [--seed S] [--exact] [--smooth] --out DIR` renders a named hw_emul scene and writes every output
+// file; `weft scene --list` lists the scenes.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -43,20 +43,21 @@ Command add_scene_command(CLI::App& weft) {
   app->add_flag("--smooth", args->smooth, "Render garments as their smooth subdivision surface, not 2 cm facets");
   app->add_flag("--list", args->list, "List the named scenes");
   return with_trace_option({app, [args] {
-            if (args->list) return list_scenes();
-            require(!args->name.empty() && !args->out.empty(), ErrorCode::invalid_argument,
-                    "weft scene needs a scene name and --out DIR (or --list)");
-            hw_emul::Scene scene = hw_emul::make_named_scene(args->name, args->seed);
-            if (args->smooth) hw_emul::smooth_garments(scene);
-            hw_emul::SensorModel model;
-            model.enabled = !args->exact;
-            const hw_emul::RenderedFrame frame = hw_emul::DepthRenderer(scene).render(args->seed, model);
-            std::filesystem::create_directories(args->out);
-            hw_emul::write_scene_files(scene, frame, args->seed, args->out);
-            std::printf("wrote %s (seed %llu) to %s\n", args->name.c_str(),
-                        static_cast<unsigned long long>(args->seed), args->out.c_str());
-            return exit_ok;
-          }});
+                              if (args->list) return list_scenes();
+                              require(!args->name.empty() && !args->out.empty(), ErrorCode::invalid_argument,
+                                      "weft scene needs a scene name and --out DIR (or --list)");
+                              hw_emul::Scene scene = hw_emul::make_named_scene(args->name, args->seed);
+                              if (args->smooth) hw_emul::smooth_garments(scene);
+                              hw_emul::SensorModel model;
+                              model.enabled = !args->exact;
+                              const hw_emul::RenderedFrame frame =
+                                  hw_emul::DepthRenderer(scene).render(args->seed, model);
+                              std::filesystem::create_directories(args->out);
+                              hw_emul::write_scene_files(scene, frame, args->seed, args->out);
+                              std::printf("wrote %s (seed %llu) to %s\n", args->name.c_str(),
+                                          static_cast<unsigned long long>(args->seed), args->out.c_str());
+                              return exit_ok;
+                            }});
 }
 
 }  // namespace weft::cli

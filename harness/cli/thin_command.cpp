@@ -43,8 +43,8 @@ int run_thin(const ThinArgs& args) {
   Image<std::uint8_t> skeleton(binary.width(), binary.height());
   const int iterations = zhang_suen::thin(binary.view(), skeleton.view(), ctx);
   io::write_gray_png(args.output, skeleton.view());
-  std::printf("%s: %dx%d, %d foreground px -> %d skeleton px in %d iterations\n", args.output.c_str(),
-              binary.width(), binary.height(), count_foreground(binary), count_foreground(skeleton), iterations);
+  std::printf("%s: %dx%d, %d foreground px -> %d skeleton px in %d iterations\n", args.output.c_str(), binary.width(),
+              binary.height(), count_foreground(binary), count_foreground(skeleton), iterations);
   return exit_ok;
 }
 

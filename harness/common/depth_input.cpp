@@ -18,7 +18,8 @@ Image<std::uint16_t> resample(const Image<std::uint16_t>& src, int width, int he
   Image<std::uint16_t> out(width, height);
   for (int y = 0; y < height; ++y) {
     const int sy = static_cast<int>(static_cast<long>(y) * src.height() / height);
-    for (int x = 0; x < width; ++x) out.at(x, y) = src.at(static_cast<int>(static_cast<long>(x) * src.width() / width), sy);
+    for (int x = 0; x < width; ++x)
+      out.at(x, y) = src.at(static_cast<int>(static_cast<long>(x) * src.width() / width), sy);
   }
   return out;
 }
@@ -58,8 +59,9 @@ Image<std::uint16_t> synthetic_depth(int width, int height, std::uint64_t seed) 
   require(width > 0 && height > 0, ErrorCode::invalid_argument, "generated frame needs a positive size");
   CaseRandom random(seed);
   std::vector<Fold> folds(12);
-  for (Fold& f : folds) f = {random.uniform(0.3, 0.7) * width, random.uniform(0.3, 0.7) * height,
-                             random.uniform(0.04, 0.15) * width, random.uniform(0.01, 0.06)};
+  for (Fold& f : folds)
+    f = {random.uniform(0.3, 0.7) * width, random.uniform(0.3, 0.7) * height, random.uniform(0.04, 0.15) * width,
+         random.uniform(0.01, 0.06)};
   Image<std::uint16_t> depth(width, height);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
@@ -85,7 +87,8 @@ Image<float> depth_metres(ConstImageView<std::uint16_t> depth, double depth_scal
 
 Image<float> depth_heights(ConstImageView<std::uint16_t> depth) {
   std::uint16_t deepest = 0;
-  for (int y = 0; y < depth.height; ++y) deepest = std::max(deepest, *std::max_element(depth.row(y), depth.row(y) + depth.width));
+  for (int y = 0; y < depth.height; ++y)
+    deepest = std::max(deepest, *std::max_element(depth.row(y), depth.row(y) + depth.width));
   Image<float> height(depth.width, depth.height);
   for (int y = 0; y < depth.height; ++y) {
     for (int x = 0; x < depth.width; ++x) {

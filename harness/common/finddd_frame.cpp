@@ -24,7 +24,8 @@ NormalFrame normal_frame(const engine::DepthFrame& frame, const ExecutionContext
   out.cloud = engine::to_cloud(frame);
   out.normals = normals::compute(out.cloud, normals::NormalParams{}, ctx);
   for (int v = 0; v < out.normals.height(); ++v) {
-    for (int u = 0; u < out.normals.width(); ++u) out.points_with_normal += normals::has_normal(out.normals.view(), u, v);
+    for (int u = 0; u < out.normals.width(); ++u)
+      out.points_with_normal += normals::has_normal(out.normals.view(), u, v);
   }
   return out;
 }

@@ -74,7 +74,8 @@ void write_pickup_overlay(const std::string& path, const engine::PileGraspSelect
     const ridge::RidgePoint& p = selection.grasps[rank].candidate.point;
     const cv::Scalar colour = rank == 0 ? cv::Scalar(0, 255, 0) : cv::Scalar(255, 0, 255);
     draw_gripper(bgr, p, half_opening, half_width, colour);
-    cv::putText(bgr, std::to_string(rank + 1), {p.x + 6, p.y - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.5, colour, 1, cv::LINE_AA);
+    cv::putText(bgr, std::to_string(rank + 1), {p.x + 6, p.y - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.5, colour, 1,
+                cv::LINE_AA);
   }
   bool written = false;
   try {

@@ -8,7 +8,9 @@
 namespace weft::harness {
 
 Progress::Progress(std::string task, std::size_t total)
-    : task_(std::move(task)), total_(total), visible_(isatty(STDERR_FILENO) == 1),
+    : task_(std::move(task)),
+      total_(total),
+      visible_(isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()) {}
 
 Progress::~Progress() {

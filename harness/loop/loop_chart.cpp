@@ -1,8 +1,8 @@
 // The loop report's chart: paper figure, weft goal and measured wall time per perception stage, log axis.
 #include <sstream>
 
-#include "weft/harness/report/gnuplot.hpp"
 #include "weft/harness/loop/perception_loop.hpp"
+#include "weft/harness/report/gnuplot.hpp"
 
 namespace weft::harness {
 namespace {

@@ -9,8 +9,8 @@
 #include "weft/core/error.hpp"
 #include "weft/core/trace.hpp"
 #include "weft/harness/common/depth_input.hpp"
-#include "weft/harness/profile/profile.hpp"
 #include "weft/harness/common/progress.hpp"
+#include "weft/harness/profile/profile.hpp"
 #include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/named_scenes.hpp"
 
@@ -171,31 +171,34 @@ std::string format_loop_table(const LoopReport& report) {
     out += line;
   }
   for (const auto& note : report.notes) out += note + "\n";
-  out += "wall ms: median over calls; ratio: wall / paper (robot: simulated time per action / paper); sources in "
-         "bench_results/latency_budgets.json\n";
+  out +=
+      "wall ms: median over calls; ratio: wall / paper (robot: simulated time per action / paper); sources in "
+      "bench_results/latency_budgets.json\n";
   return out;
 }
 
 std::string loop_json(const LoopReport& report) {
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& row : report.rows) {
-    rows.push_back({{"stage", row.budget.stage},
-                    {"kind", row.budget.kind},
-                    {"description", row.budget.description},
-                    {"implemented", row.implemented},
-                    {"samples", row.samples},
-                    {"wall_ms_median", row.implemented ? nlohmann::json(row.median_ms) : nlohmann::json()},
-                    {"paper_ms", optional_json(row.budget.paper_ms)},
-                    {"paper_text", row.budget.paper_text},
-                    {"source", row.budget.source},
-                    {"goal_ms", optional_json(row.budget.goal_ms)},
-                    {"ratio_to_paper", row.ratio() > 0 ? nlohmann::json(row.ratio()) : nlohmann::json()},
-                    {"simulated_robot_s", row.simulated_robot_s ? nlohmann::json(*row.simulated_robot_s) : nlohmann::json()},
-                    {"robot_actions", row.robot_actions},
-                    {"simulated_robot_time", robot_time_text(row, report)}});
+    rows.push_back(
+        {{"stage", row.budget.stage},
+         {"kind", row.budget.kind},
+         {"description", row.budget.description},
+         {"implemented", row.implemented},
+         {"samples", row.samples},
+         {"wall_ms_median", row.implemented ? nlohmann::json(row.median_ms) : nlohmann::json()},
+         {"paper_ms", optional_json(row.budget.paper_ms)},
+         {"paper_text", row.budget.paper_text},
+         {"source", row.budget.source},
+         {"goal_ms", optional_json(row.budget.goal_ms)},
+         {"ratio_to_paper", row.ratio() > 0 ? nlohmann::json(row.ratio()) : nlohmann::json()},
+         {"simulated_robot_s", row.simulated_robot_s ? nlohmann::json(*row.simulated_robot_s) : nlohmann::json()},
+         {"robot_actions", row.robot_actions},
+         {"simulated_robot_time", robot_time_text(row, report)}});
   }
   return nlohmann::json{{"scene", report.scene}, {"frames", report.frames}, {"stages", rows}, {"notes", report.notes}}
-             .dump(2) + "\n";
+             .dump(2) +
+         "\n";
 }
 
 }  // namespace weft::harness

@@ -3,12 +3,12 @@
 #include <cmath>
 #include <limits>
 
-#include "weft/engine/recognition/arf_inference.hpp"
 #include "weft/engine/boundary/boundary_component.hpp"
+#include "weft/engine/pickup/pile_pickup.hpp"
+#include "weft/engine/recognition/arf_inference.hpp"
 #include "weft/engine/recognition/mean_curvature.hpp"
 #include "weft/harness/arf/arf_dataset.hpp"
 #include "weft/harness/common/depth_input.hpp"
-#include "weft/engine/pickup/pile_pickup.hpp"
 #include "weft/harness/loop/perception_loop.hpp"
 #include "weft/kernels/finddd.hpp"
 #include "weft/kernels/integral.hpp"
@@ -84,8 +84,8 @@ void boundary_components(const engine::DepthFrame& frame) {
   for (int y = 0; y < metres.height(); ++y)
     for (int x = 0; x < metres.width(); ++x)
       if (metres.at(x, y) == 0.0f) metres.at(x, y) = NAN;
-  const boundary::Detection d = boundary::detect(metres.view(), frame.camera,
-                                                 {0, 0, metres.width(), metres.height()}, boundary::Params{});
+  const boundary::Detection d =
+      boundary::detect(metres.view(), frame.camera, {0, 0, metres.width(), metres.height()}, boundary::Params{});
   static_cast<void>(d);
 }
 
@@ -131,20 +131,17 @@ void arf_unfolding_view(const engine::DepthFrame& frame) {
   const Image<float> channels = engine::arf_view_channels(metres.view(), static_cast<float>(frame.camera.fx));
   const UnfoldingForest& f = unfolding_forest();
   const arf::ViewInput view{channels.view(), {x0, y0, x1 - x0 + 1, y1 - y0 + 1}};
-  const engine::ArfEstimate e =
-      engine::infer_single_view(f.model, f.forest, [&](int) { return view; }, ExecutionContext::from_environment());
+  const engine::ArfEstimate e = engine::infer_single_view(
+      f.model, f.forest, [&](int) { return view; }, ExecutionContext::from_environment());
   static_cast<void>(e);
 }
 
 }  // namespace
 
 std::vector<PerceptionStage> perception_stages() {
-  return {{"depth_to_cloud", depth_to_cloud},
-          {"depth_integral", depth_integral},
-          {"finddd_dense_o13", finddd_dense_o13},
-          {"finddd_dense_o41", finddd_dense_o41},
-          {"pile_grasp_point", pile_grasp_point},
-          {"boundary_components", boundary_components},
+  return {{"depth_to_cloud", depth_to_cloud},        {"depth_integral", depth_integral},
+          {"finddd_dense_o13", finddd_dense_o13},    {"finddd_dense_o41", finddd_dense_o41},
+          {"pile_grasp_point", pile_grasp_point},    {"boundary_components", boundary_components},
           {"arf_unfolding_view", arf_unfolding_view}};
 }
 

@@ -54,11 +54,11 @@ Bandwidth measure_bandwidth(int threads, int passes) {
   double best_copy = 1e30, best_triad = 1e30;
   for (int pass = 0; pass < passes; ++pass) {
     best_copy = std::min(best_copy, timed_parallel(n, result.threads, [&](std::size_t i0, std::size_t i1) {
-      for (std::size_t i = i0; i < i1; ++i) c[i] = a[i];
-    }));
+                           for (std::size_t i = i0; i < i1; ++i) c[i] = a[i];
+                         }));
     best_triad = std::min(best_triad, timed_parallel(n, result.threads, [&](std::size_t i0, std::size_t i1) {
-      for (std::size_t i = i0; i < i1; ++i) a[i] = b[i] + scalar * c[i];
-    }));
+                            for (std::size_t i = i0; i < i1; ++i) a[i] = b[i] + scalar * c[i];
+                          }));
   }
   result.copy_gb_s = 2.0 * sizeof(double) * static_cast<double>(n) / best_copy * 1e-9;
   result.triad_gb_s = 3.0 * sizeof(double) * static_cast<double>(n) / best_triad * 1e-9;

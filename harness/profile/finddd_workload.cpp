@@ -21,7 +21,8 @@ Workload finddd_workload(ConstImageView<std::uint16_t> depth, const ExecutionCon
   };
   workload.pixels = static_cast<double>(depth.pixel_count());
   // Normals read once; every pixel's descriptor (16·o floats) and validity byte written once.
-  workload.bytes = workload.pixels * (sizeof(float) * normals::normal_planes + sizeof(float) * params.descriptor_length() + 1);
+  workload.bytes =
+      workload.pixels * (sizeof(float) * normals::normal_planes + sizeof(float) * params.descriptor_length() + 1);
   return workload;
 }
 

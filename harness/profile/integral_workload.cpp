@@ -12,9 +12,12 @@ Workload integral_workload(ConstImageView<std::uint16_t> depth, const ExecutionC
   auto input = std::make_shared<Image<float>>(depth_metres(depth));
   auto table = std::make_shared<Image<double>>(depth.width + 1, depth.height + 1);
   Workload workload;
-  workload.iteration = [input, table, ctx] { integral::compute(ConstImageView<float>(input->view()), table->view(), ctx); };
+  workload.iteration = [input, table, ctx] {
+    integral::compute(ConstImageView<float>(input->view()), table->view(), ctx);
+  };
   workload.pixels = static_cast<double>(depth.pixel_count());
-  workload.bytes = workload.pixels * sizeof(float) + static_cast<double>(table->width()) * table->height() * sizeof(double);
+  workload.bytes =
+      workload.pixels * sizeof(float) + static_cast<double>(table->width()) * table->height() * sizeof(double);
   return workload;
 }
 

@@ -15,7 +15,8 @@ Workload normals_workload(ConstImageView<std::uint16_t> depth, const ExecutionCo
   Workload workload;
   workload.iteration = [cloud, out, params, ctx] { normals::compute(*cloud, params, out->view(), ctx); };
   workload.pixels = static_cast<double>(depth.pixel_count());
-  workload.bytes = workload.pixels * sizeof(float) * (3 + normals::normal_planes);  // x, y, z in; nx, ny, nz, curvature out
+  workload.bytes =
+      workload.pixels * sizeof(float) * (3 + normals::normal_planes);  // x, y, z in; nx, ny, nz, curvature out
   return workload;
 }
 

@@ -26,16 +26,15 @@ std::string chart_data(const Comparison& comparison) {
   data << "# index change_percent colour verdict benchmark\n";
   int index = 0;
   for (const auto& change : comparison.changes) {
-    data << index++ << " " << 100.0 * change.change << " " << colour(change.verdict) << " "
-         << to_string(change.verdict) << " \"" << change.name << "\"\n";
+    data << index++ << " " << 100.0 * change.change << " " << colour(change.verdict) << " " << to_string(change.verdict)
+         << " \"" << change.name << "\"\n";
   }
   return data.str();
 }
 
 }  // namespace
 
-void write_comparison_chart(const Comparison& comparison, const CompareOptions& options,
-                            const std::string& png_path) {
+void write_comparison_chart(const Comparison& comparison, const CompareOptions& options, const std::string& png_path) {
   require(!comparison.changes.empty(), ErrorCode::invalid_argument,
           "no benchmark is in both runs, so there is no change to chart");
   const std::string threshold = std::to_string(100.0 * options.threshold);
@@ -45,8 +44,8 @@ void write_comparison_chart(const Comparison& comparison, const CompareOptions& 
       "set ylabel 'change of median (%; above 0 = slower)'\n"
       "set style fill solid 0.8 border -1\nset boxwidth 0.8\nset grid ytics\nset key off\n"
       "set xtics rotate by -60 font ',8'\nset bmargin 18\nset rmargin 16\n"
-      "plot $DATA using 1:2:3:xtic(5) with boxes lc rgb variable, " + threshold +
-      " with lines lc 'black' dt 2, -" + threshold + " with lines lc 'black' dt 2\n";
+      "plot $DATA using 1:2:3:xtic(5) with boxes lc rgb variable, " +
+      threshold + " with lines lc 'black' dt 2, -" + threshold + " with lines lc 'black' dt 2\n";
   const int width = std::max(1200, 24 * static_cast<int>(comparison.changes.size()));
   draw_chart({png_path, chart_data(comparison), script, width, 800});
 }

@@ -27,8 +27,7 @@ std::string chart_data(const std::vector<Speedup>& rows) {
     const auto fastest = std::min_element(s.over_peers.begin(), s.over_peers.end(),
                                           [](const auto& a, const auto& b) { return a.second < b.second; });
     data << '"' << label(s) << "\" " << (s.over_reference ? std::to_string(*s.over_reference) : "NaN") << " "
-         << (fastest != s.over_peers.end() ? std::to_string(fastest->second) + " " + fastest->first : "NaN -")
-         << "\n";
+         << (fastest != s.over_peers.end() ? std::to_string(fastest->second) + " " + fastest->first : "NaN -") << "\n";
   }
   return data.str();
 }

@@ -27,7 +27,8 @@ std::vector<hw_emul::Garment> pile(const std::string& scene, std::uint64_t seed,
   hw_emul::GarmentOptions options;
   options.vertex_spacing_m = spacing_m;
   std::vector<hw_emul::Garment> garments;
-  for (int i = 0; i < scene[5] - '0'; ++i) garments.push_back(hw_emul::make_garment(types[(seed + i) % 4], seed * 7 + i, options));
+  for (int i = 0; i < scene[5] - '0'; ++i)
+    garments.push_back(hw_emul::make_garment(types[(seed + i) % 4], seed * 7 + i, options));
   return hw_emul::drop_and_crumple(garments, seed);
 }
 
@@ -94,13 +95,14 @@ std::string laid_truth(hw_emul::Workcell& cell) {
   std::string type;
   std::size_t most = 0;
   for (const hw_emul::Garment& g : cell.world().garments()) {
-    const auto inside = static_cast<std::size_t>(std::count_if(g.mesh.vertices.begin(), g.mesh.vertices.end(), [&](const Eigen::Vector3f& v) {
-      return cell.folding_area().contains(v.head<2>().cast<double>());
-    }));
+    const auto inside = static_cast<std::size_t>(std::count_if(
+        g.mesh.vertices.begin(), g.mesh.vertices.end(),
+        [&](const Eigen::Vector3f& v) { return cell.folding_area().contains(v.head<2>().cast<double>()); }));
     if (inside > most) most = inside, type = hw_emul::to_string(g.type);
   }
   const std::string truth = "hw_emul truth (not seen by the engine): ";
-  return most == 0 ? truth + "no garment on the folding area" : truth + "the garment most on the folding area is a " + type;
+  return most == 0 ? truth + "no garment on the folding area"
+                   : truth + "the garment most on the folding area is a " + type;
 }
 
 std::vector<std::string> notes(const engine::RobotLoopResult& r, hw_emul::Workcell& cell) {
@@ -129,8 +131,10 @@ std::vector<std::string> notes(const engine::RobotLoopResult& r, hw_emul::Workce
                         median_note(r, "garment_extent", "laid garment's extent (is a garment on the table?)")}) {
     if (!n.empty()) out.push_back(n);
   }
-  out.push_back("not implemented: the search for a second "
-                "desired grasp point (the pick point is kept), the holding arm of a spreading step (p_h is planned, not pressed)");
+  out.push_back(
+      "not implemented: the search for a second "
+      "desired grasp point (the pick point is kept), the holding arm of a spreading step (p_h is planned, not "
+      "pressed)");
   for (const auto& e : r.events) {
     std::snprintf(line, sizeof line, "  [robot %7.1f s] %s", e.robot_time_s, e.what.c_str());
     out.push_back(line);
@@ -149,27 +153,39 @@ nlohmann::json robot_json(const engine::RobotLoopResult& r, hw_emul::Workcell& c
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : r.events) events.push_back({{"robot_time_s", e.robot_time_s}, {"what", e.what}});
   hw_emul::FaultInjector& f = cell.faults();
-  return {{"completed", r.completed}, {"stopped", r.stopped}, {"garment_class", r.garment_class},
-          {"pick_attempts", r.pick_attempts}, {"unreachable", r.unreachable}, {"frames_dropped", r.frames_dropped},
-          {"motions_interrupted", r.ik_interruptions}, {"garment_lost", r.lost_garment}, {"views", r.views},
-          {"spreading_steps", r.spreading_steps}, {"folds", r.folds}, {"robot_total_s", cell.clock().now_s()},
-          {"faults_injected", {{"dropped_frame", f.injected(hw_emul::Fault::dropped_frame)},
-                               {"grasp_slip", f.injected(hw_emul::Fault::grasp_slip)},
-                               {"ik_failure", f.injected(hw_emul::Fault::ik_failure)}}},
-          {"events", events}, {"clock_log", log}};
+  return {{"completed", r.completed},
+          {"stopped", r.stopped},
+          {"garment_class", r.garment_class},
+          {"pick_attempts", r.pick_attempts},
+          {"unreachable", r.unreachable},
+          {"frames_dropped", r.frames_dropped},
+          {"motions_interrupted", r.ik_interruptions},
+          {"garment_lost", r.lost_garment},
+          {"views", r.views},
+          {"spreading_steps", r.spreading_steps},
+          {"folds", r.folds},
+          {"robot_total_s", cell.clock().now_s()},
+          {"faults_injected",
+           {{"dropped_frame", f.injected(hw_emul::Fault::dropped_frame)},
+            {"grasp_slip", f.injected(hw_emul::Fault::grasp_slip)},
+            {"ik_failure", f.injected(hw_emul::Fault::ik_failure)}}},
+          {"events", events},
+          {"clock_log", log}};
 }
 
 }  // namespace
 
 RobotRun run_robot(const RobotOptions& options) {
-  require(options.fault_rate >= 0 && options.fault_rate <= 1, ErrorCode::invalid_argument, "--faults must be in [0, 1]");
+  require(options.fault_rate >= 0 && options.fault_rate <= 1, ErrorCode::invalid_argument,
+          "--faults must be in [0, 1]");
   hw_emul::WorkcellOptions cell_options;
   cell_options.seed = options.seed;
   cell_options.faults.dropped_frame = options.fault_rate;
   cell_options.faults.grasp_slip = options.fault_rate;
   cell_options.faults.ik_failure = options.fault_rate;
-  hw_emul::Workcell cell(hw_emul::on_pile_area(pile(options.scene, options.seed, options.vertex_spacing_m), cell_options.layout),
-                         cell_options);
+  hw_emul::Workcell cell(
+      hw_emul::on_pile_area(pile(options.scene, options.seed, options.vertex_spacing_m), cell_options.layout),
+      cell_options);
   const Knowledge knowledge = train_knowledge(options.seed);
   const engine::RobotLoopResult result = engine::run_garment_loop(
       cell, {&knowledge.model, &knowledge.forest, knowledge.names, spread_templates(knowledge.names, options.seed)}, {},
@@ -180,7 +196,8 @@ RobotRun run_robot(const RobotOptions& options) {
   run.report.frames = {"hw_emul workcell, seed " + std::to_string(options.seed) + ", fault rate " +
                        std::to_string(options.fault_rate).substr(0, 5)};
   run.report.simulated_robot_time = "-";
-  for (const LatencyBudget& budget : latency_budgets()) run.report.rows.push_back(report_row(budget, result, cell.clock()));
+  for (const LatencyBudget& budget : latency_budgets())
+    run.report.rows.push_back(report_row(budget, result, cell.clock()));
   run.report.notes = notes(result, cell);
   nlohmann::json json = nlohmann::json::parse(loop_json(run.report));
   json["robot"] = robot_json(result, cell);

@@ -12,7 +12,8 @@ namespace {
 // The garment's triangles projected on its plane and filled into a mask, two cells of margin around them.
 engine::Contour2 flat_contour(const hw_emul::Garment& garment, int points, double cell_m) {
   Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
-  for (const auto& v : garment.mesh.vertices) lo = lo.cwiseMin(v.head<2>().cast<double>()), hi = hi.cwiseMax(v.head<2>().cast<double>());
+  for (const auto& v : garment.mesh.vertices)
+    lo = lo.cwiseMin(v.head<2>().cast<double>()), hi = hi.cwiseMax(v.head<2>().cast<double>());
   const Eigen::Vector2d origin = lo - Eigen::Vector2d::Constant(2 * cell_m);
   const auto cell = [&](const Eigen::Vector3f& v) {
     const Eigen::Vector2d c = (v.head<2>().cast<double>() - origin) / cell_m;
@@ -31,14 +32,15 @@ engine::Contour2 flat_contour(const hw_emul::Garment& garment, int points, doubl
     for (int x = 0; x < mask.cols; ++x) image.at(x, y) = mask.at<std::uint8_t>(y, x);
   }
   engine::Contour2 border;
-  for (const Eigen::Vector2i& p : engine::outer_border(image.view())) border.push_back(origin + cell_m * p.cast<double>());
+  for (const Eigen::Vector2i& p : engine::outer_border(image.view()))
+    border.push_back(origin + cell_m * p.cast<double>());
   return engine::counter_clockwise(engine::resample_closed(border, points));
 }
 
 }  // namespace
 
-std::map<std::string, engine::Contour2> spread_templates(const std::vector<std::string>& class_names, std::uint64_t seed,
-                                                         int points, double cell_m) {
+std::map<std::string, engine::Contour2> spread_templates(const std::vector<std::string>& class_names,
+                                                         std::uint64_t seed, int points, double cell_m) {
   std::map<std::string, engine::Contour2> templates;
   for (const std::string& name : class_names) {
     const std::string type = name.substr(0, name.find('/'));

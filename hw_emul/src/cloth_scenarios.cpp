@@ -4,8 +4,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
-#include <random>
 #include <numbers>
+#include <random>
 
 #include "weft/core/error.hpp"
 
@@ -28,7 +28,8 @@ std::vector<Eigen::Vector3f> crumpled_start(const Garment& g, std::mt19937_64& r
   const float yaw = uniform(random, -3.14159f, 3.14159f);
   const Eigen::Matrix2f turn = Eigen::Rotation2Df(yaw).toRotationMatrix();
   float phase[3], kx[3], ky[3];
-  for (int k = 0; k < 3; ++k) phase[k] = uniform(random, 0, 6.28f), kx[k] = uniform(random, -25, 25), ky[k] = uniform(random, -25, 25);
+  for (int k = 0; k < 3; ++k)
+    phase[k] = uniform(random, 0, 6.28f), kx[k] = uniform(random, -25, 25), ky[k] = uniform(random, -25, 25);
   std::vector<Eigen::Vector3f> start;
   for (const auto& v : g.mesh.vertices) {
     const Eigen::Vector2f planar = turn * (squeeze * Eigen::Vector2f(v.x() - centre.x(), v.y() - centre.y()));
@@ -79,8 +80,9 @@ std::vector<Garment> drop_and_crumple(const std::vector<Garment>& garments, std:
   return settled;
 }
 
-Garment hang(const Garment& garment, const std::vector<std::string>& grasped, const std::vector<Eigen::Vector3f>& grippers,
-             const ClothParameters& parameters, float crumple_m, std::uint64_t crumple_seed) {
+Garment hang(const Garment& garment, const std::vector<std::string>& grasped,
+             const std::vector<Eigen::Vector3f>& grippers, const ClothParameters& parameters, float crumple_m,
+             std::uint64_t crumple_seed) {
   require(!grasped.empty() && grasped.size() == grippers.size(), ErrorCode::invalid_argument,
           "hang needs one gripper position per grasped landmark");
   require(crumple_m >= 0 && crumple_m < 0.2f, ErrorCode::invalid_argument, "hang: crumple_m must be in [0, 0.2) m");
@@ -101,7 +103,8 @@ Garment hang(const Garment& garment, const std::vector<std::string>& grasped, co
       Eigen::Rotation2Df(-std::numbers::pi_v<float> / 2 - std::atan2(down.y(), down.x())).toRotationMatrix();
   std::mt19937_64 random(crumple_seed);
   float phase[3], kx[3], ky[3];
-  for (int k = 0; k < 3; ++k) phase[k] = uniform(random, 0, 6.28f), kx[k] = uniform(random, -12, 12), ky[k] = uniform(random, -12, 12);
+  for (int k = 0; k < 3; ++k)
+    phase[k] = uniform(random, 0, 6.28f), kx[k] = uniform(random, -12, 12), ky[k] = uniform(random, -12, 12);
   std::vector<Eigen::Vector3f> start;
   for (const auto& v : garment.mesh.vertices) {
     const Eigen::Vector2f planar = turn * (v - anchor).head<2>();

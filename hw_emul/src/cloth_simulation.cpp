@@ -34,7 +34,8 @@ ClothSimulation::ClothSimulation(const TriangleMesh& rest, const ClothParameters
   std::map<Edge, bool> seen;
   neighbours_.assign(n, {});
   for (const Eigen::Vector3i& t : rest.triangles) {
-    const float area = 0.5f * (rest.vertices[t[1]] - rest.vertices[t[0]]).cross(rest.vertices[t[2]] - rest.vertices[t[0]]).norm();
+    const float area =
+        0.5f * (rest.vertices[t[1]] - rest.vertices[t[0]]).cross(rest.vertices[t[2]] - rest.vertices[t[0]]).norm();
     for (int k = 0; k < 3; ++k) {
       mass[t[k]] += p.areal_density_kg_m2 * area / 3;
       const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
@@ -66,9 +67,9 @@ void ClothSimulation::attach(int vertex, const Eigen::Vector3f& position) {
 }
 
 void ClothSimulation::release(int vertex) {
-  attachments_.erase(std::remove_if(attachments_.begin(), attachments_.end(),
-                                    [&](const auto& a) { return a.first == vertex; }),
-                     attachments_.end());
+  attachments_.erase(
+      std::remove_if(attachments_.begin(), attachments_.end(), [&](const auto& a) { return a.first == vertex; }),
+      attachments_.end());
   if (vertex >= 0 && vertex < static_cast<int>(x_.size())) inverse_mass_[vertex] = free_inverse_mass_[vertex];
 }
 
@@ -167,7 +168,8 @@ void ClothSimulation::collide_self() {
   const std::uint64_t mask = buckets - 1;
   const auto bucket = [&](const Eigen::Vector3f& q, int dx, int dy, int dz) {
     const auto c = (q / d).array().floor().cast<std::int64_t>();
-    const auto h = static_cast<std::uint64_t>(((c.x() + dx) * 73856093) ^ ((c.y() + dy) * 19349663) ^ ((c.z() + dz) * 83492791));
+    const auto h =
+        static_cast<std::uint64_t>(((c.x() + dx) * 73856093) ^ ((c.y() + dy) * 19349663) ^ ((c.z() + dz) * 83492791));
     return static_cast<int>(h & mask);
   };
   cell_key_.resize(x_.size());
@@ -180,7 +182,8 @@ void ClothSimulation::collide_self() {
   for (std::size_t b = 0; b < buckets; ++b) cell_start_[b + 1] += cell_start_[b];
   cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (int i = 0; i < n; ++i) {  // in particle order within each bucket: a stable counting sort
-    cell_order_[static_cast<std::size_t>(cell_fill_[static_cast<std::size_t>(cell_key_[static_cast<std::size_t>(i)])]++)] = i;
+    cell_order_[static_cast<std::size_t>(
+        cell_fill_[static_cast<std::size_t>(cell_key_[static_cast<std::size_t>(i)])]++)] = i;
   }
   std::array<int, 27> visited{};
   for (int i = 0; i < n; ++i) {
@@ -191,7 +194,8 @@ void ClothSimulation::collide_self() {
           const int b = bucket(x_[i], dx, dy, dz);
           if (std::find(visited.begin(), visited.begin() + seen, b) != visited.begin() + seen) continue;  // a collision
           visited[static_cast<std::size_t>(seen++)] = b;
-          for (int k = cell_start_[static_cast<std::size_t>(b)]; k < cell_start_[static_cast<std::size_t>(b) + 1]; ++k) {
+          for (int k = cell_start_[static_cast<std::size_t>(b)]; k < cell_start_[static_cast<std::size_t>(b) + 1];
+               ++k) {
             push_apart(i, cell_order_[static_cast<std::size_t>(k)]);
           }
         }

@@ -24,7 +24,8 @@ TriangleMesh combined_mesh(const std::vector<Garment>& garments, std::vector<int
 }  // namespace
 
 ClothWorld::ClothWorld(std::vector<Garment> garments, const ClothParameters& parameters)
-    : garments_(std::move(garments)), parameters_(parameters),
+    : garments_(std::move(garments)),
+      parameters_(parameters),
       simulation_(combined_mesh(garments_, first_particle_), parameters) {
   require(std::isnan(parameters.table_height_m) || parameters.table_height_m == 0, ErrorCode::invalid_argument,
           "cloth world: the table's top is z = 0 (or NaN for no table)");
@@ -81,7 +82,8 @@ Scene ClothWorld::scene(const CameraIntrinsics& camera, const Eigen::Isometry3f&
   scene.camera_to_world = camera_to_world;
   if (!std::isnan(parameters_.table_height_m)) add_table(scene, 1.6f, 1.2f);
   for (const Garment& g : garments()) add_garment(scene, g, Eigen::Isometry3f::Identity());
-  for (const Prop& p : props_) add_capsule(scene, simulation_.colliders()[static_cast<std::size_t>(p.collider)], p.colour);
+  for (const Prop& p : props_)
+    add_capsule(scene, simulation_.colliders()[static_cast<std::size_t>(p.collider)], p.colour);
   return scene;
 }
 

@@ -27,7 +27,8 @@ FaultInjector::FaultInjector(std::uint64_t seed, const FaultRates& r) : seed_(se
 bool FaultInjector::occurs(Fault fault) {
   const int k = static_cast<int>(fault);
   const std::uint64_t event = events_[k]++;
-  const double u = static_cast<double>(mix(seed_ ^ mix((event << 3) | static_cast<std::uint64_t>(k))) >> 11) * 0x1.0p-53;
+  const double u =
+      static_cast<double>(mix(seed_ ^ mix((event << 3) | static_cast<std::uint64_t>(k))) >> 11) * 0x1.0p-53;
   const bool happens = u < rates_[k];
   injected_[k] += happens ? 1 : 0;
   return happens;

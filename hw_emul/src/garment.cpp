@@ -4,12 +4,12 @@
 #include "weft/hw_emul/garment.hpp"
 
 #include <array>
-#include <map>
-#include <utility>
 #include <cmath>
+#include <map>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <random>
-#include <numbers>
+#include <utility>
 
 #include "garment_outline.hpp"
 #include "weft/core/error.hpp"
@@ -31,7 +31,8 @@ std::vector<Sample> sample_outline(const GarmentOutline& o, float spacing) {
     const bool previous_open = o.edge_is_opening[(i + n - 1) % n];
     // A corner is sewn unless both edges meeting there are openings (e.g. the front of the neckline).
     samples.push_back({a, !(o.edge_is_opening[i] && previous_open)});
-    for (int s = 1; s < steps; ++s) samples.push_back({a + (b - a) * (static_cast<float>(s) / steps), !o.edge_is_opening[i]});
+    for (int s = 1; s < steps; ++s)
+      samples.push_back({a + (b - a) * (static_cast<float>(s) / steps), !o.edge_is_opening[i]});
   }
   return samples;
 }
@@ -58,7 +59,8 @@ std::vector<std::array<int, 3>> triangulate(const GarmentOutline& o, const std::
   const std::vector<cv::Point2f> polygon = to_cv(o.corners);
   const cv::Rect2f box = cv::boundingRect(polygon);
   cv::Subdiv2D subdiv(cv::Rect(static_cast<int>(std::floor(box.x)) - 1, static_cast<int>(std::floor(box.y)) - 1,
-                               static_cast<int>(std::ceil(box.width)) + 3, static_cast<int>(std::ceil(box.height)) + 3));
+                               static_cast<int>(std::ceil(box.width)) + 3,
+                               static_cast<int>(std::ceil(box.height)) + 3));
   // getTriangleList returns the inserted coordinates exactly, so they map back to samples by value.
   std::map<std::pair<float, float>, int> sample_at;
   for (int i = 0; i < static_cast<int>(samples.size()); ++i) {
@@ -143,7 +145,8 @@ void build_cap(float scale, const GarmentOptions& options, Garment& g) {
   const float radius = 0.09f * scale, height = 0.10f * scale;
   const int around = std::max(12, static_cast<int>(2 * std::numbers::pi_v<float> * radius / options.vertex_spacing_m));
   const int rings_tube = std::max(2, static_cast<int>(height / options.vertex_spacing_m));
-  const int rings_dome = std::max(3, static_cast<int>(0.5f * std::numbers::pi_v<float> * radius / options.vertex_spacing_m));
+  const int rings_dome =
+      std::max(3, static_cast<int>(0.5f * std::numbers::pi_v<float> * radius / options.vertex_spacing_m));
   const int rings = rings_tube + rings_dome;
   for (int r = 0; r <= rings; ++r) {
     float ring_radius, z;
@@ -180,8 +183,12 @@ void build_cap(float scale, const GarmentOptions& options, Garment& g) {
   g.landmarks["crown_top"] = index(rings, 0);
 }
 
-const std::array<Eigen::Vector3f, 6> palette{{{0.75f, 0.15f, 0.12f}, {0.15f, 0.30f, 0.65f}, {0.85f, 0.80f, 0.70f},
-                                             {0.20f, 0.55f, 0.25f}, {0.25f, 0.25f, 0.28f}, {0.90f, 0.60f, 0.15f}}};
+const std::array<Eigen::Vector3f, 6> palette{{{0.75f, 0.15f, 0.12f},
+                                              {0.15f, 0.30f, 0.65f},
+                                              {0.85f, 0.80f, 0.70f},
+                                              {0.20f, 0.55f, 0.25f},
+                                              {0.25f, 0.25f, 0.28f},
+                                              {0.90f, 0.60f, 0.15f}}};
 
 }  // namespace
 

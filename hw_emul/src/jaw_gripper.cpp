@@ -17,7 +17,12 @@ constexpr int frames_after_motion = 30;  // let the cloth catch up once the tool
 
 JawGripper::JawGripper(ClothWorld& world, KinematicArm& arm, engine::SimulatedClock& clock, FaultInjector* faults,
                        const JawGeometry& geometry, const ActionDurations& durations)
-    : world_(&world), arm_(&arm), clock_(&clock), faults_(faults), geometry_(geometry), durations_(durations),
+    : world_(&world),
+      arm_(&arm),
+      clock_(&clock),
+      faults_(faults),
+      geometry_(geometry),
+      durations_(durations),
       opening_m_(geometry.max_opening_m) {
   require(geometry.max_opening_m > 0 && geometry.finger_length_m > 0 && geometry.finger_width_m > 0 &&
               geometry.max_step_m > 0 && geometry.max_step_rad > 0,
@@ -31,8 +36,8 @@ std::vector<int> JawGripper::between_jaws(const Eigen::Isometry3f& tool) const {
   std::vector<int> inside;
   for (int i = 0; i < static_cast<int>(x.size()); ++i) {
     const Eigen::Vector3f p = to_tool * x[static_cast<std::size_t>(i)];
-    if (std::abs(p.x()) <= 0.5f * static_cast<float>(opening_m_) && std::abs(p.y()) <= 0.5f * geometry_.finger_width_m &&
-        p.z() <= 0 && p.z() >= -geometry_.finger_length_m) {
+    if (std::abs(p.x()) <= 0.5f * static_cast<float>(opening_m_) &&
+        std::abs(p.y()) <= 0.5f * geometry_.finger_width_m && p.z() <= 0 && p.z() >= -geometry_.finger_length_m) {
       inside.push_back(i);
     }
   }
@@ -53,7 +58,8 @@ std::vector<int> JawGripper::second_garment_near(const Eigen::Isometry3f& tool, 
   std::vector<int> extra;
   if (other == 0) return extra;
   for (int i = 0; i < static_cast<int>(x.size()); ++i) {
-    if (world_->garment_of(i) == other && (x[static_cast<std::size_t>(i)] - tool.translation()).norm() < nearest + geometry_.finger_width_m) {
+    if (world_->garment_of(i) == other &&
+        (x[static_cast<std::size_t>(i)] - tool.translation()).norm() < nearest + geometry_.finger_width_m) {
       extra.push_back(i);
     }
   }
@@ -105,7 +111,8 @@ void JawGripper::follow(const Eigen::Isometry3d& from, const Eigen::Isometry3d& 
   const Eigen::Quaterniond q0(from.linear()), q1(to.linear());
   const double distance = (to.translation() - from.translation()).norm();
   const double angle = q0.angularDistance(q1);
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::max(distance / geometry_.max_step_m, angle / geometry_.max_step_rad))));
+  const int steps = std::max(
+      1, static_cast<int>(std::ceil(std::max(distance / geometry_.max_step_m, angle / geometry_.max_step_rad))));
   for (int s = 1; s <= steps; ++s) {
     const double t = static_cast<double>(s) / steps;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -130,8 +137,6 @@ std::vector<int> JawGripper::held_objects() const {
   return {ids.begin(), ids.end()};
 }
 
-engine::TactileReading JawGripper::read() const {
-  return {!held_.empty(), static_cast<int>(held_.size())};
-}
+engine::TactileReading JawGripper::read() const { return {!held_.empty(), static_cast<int>(held_.size())}; }
 
 }  // namespace weft::hw_emul

@@ -8,8 +8,8 @@
 #include <kdl/chainiksolverpos_lma.hpp>
 
 #include <cmath>
-#include <random>
 #include <numbers>
+#include <random>
 
 #include "weft/core/error.hpp"
 
@@ -51,9 +51,12 @@ ArmModel wam_arm(const Eigen::Isometry3d& base) {
   ArmModel m;
   m.name = "wam";
   m.base = base;
-  m.joints = {joint(0, -std::numbers::pi / 2, 0, -150, 150),     joint(0, std::numbers::pi / 2, 0, -113, 113),
-              joint(0.045, -std::numbers::pi / 2, 0.55, -157, 157), joint(-0.045, std::numbers::pi / 2, 0, -50, 180),
-              joint(0, -std::numbers::pi / 2, 0.3, -273, 71),     joint(0, std::numbers::pi / 2, 0, -90, 90),
+  m.joints = {joint(0, -std::numbers::pi / 2, 0, -150, 150),
+              joint(0, std::numbers::pi / 2, 0, -113, 113),
+              joint(0.045, -std::numbers::pi / 2, 0.55, -157, 157),
+              joint(-0.045, std::numbers::pi / 2, 0, -50, 180),
+              joint(0, -std::numbers::pi / 2, 0.3, -273, 71),
+              joint(0, std::numbers::pi / 2, 0, -90, 90),
               joint(0, 0, 0.06, -172, 172)};
   m.tool = gripper_tool(0.12);
   m.home = (Eigen::VectorXd(7) << 0, 0.6, 0, 1.6, 0, 0.9, 0).finished();
@@ -86,13 +89,14 @@ KinematicArm::KinematicArm(ArmModel model, engine::SimulatedClock& clock, FaultI
   for (const ArmJoint& j : model_.joints) {
     require(j.limits.lower_rad < j.limits.upper_rad, ErrorCode::invalid_argument,
             "arm '" + model_.name + "': a joint's lower limit is not below its upper limit");
-    kdl_->chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::RotZ),
-                                        KDL::Frame::DH(j.a_m, j.alpha_rad, j.d_m, j.theta_offset_rad)));
+    kdl_->chain.addSegment(
+        KDL::Segment(KDL::Joint(KDL::Joint::RotZ), KDL::Frame::DH(j.a_m, j.alpha_rad, j.d_m, j.theta_offset_rad)));
   }
   kdl_->chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::None), to_kdl(model_.tool)));
   kdl_->fk = std::make_unique<KDL::ChainFkSolverPos_recursive>(kdl_->chain);
   kdl_->ik = std::make_unique<KDL::ChainIkSolverPos_LMA>(kdl_->chain, 1e-8, 400);
-  require(within_limits(model_.home), ErrorCode::invalid_argument, "arm '" + model_.name + "': home is outside the limits");
+  require(within_limits(model_.home), ErrorCode::invalid_argument,
+          "arm '" + model_.name + "': home is outside the limits");
   joints_ = model_.home;
 }
 
@@ -136,8 +140,10 @@ std::optional<Eigen::VectorXd> KinematicArm::solve_ik(const Eigen::Isometry3d& p
   std::mt19937_64 random(0x1c0ffee);  // the same starts for every query: the same pose gives the same joints
   for (int attempt = 0; attempt < ik_attempts; ++attempt) {
     KDL::JntArray start(n), solution(n);
-    if (attempt == 0) start.data = joints_;
-    else if (attempt == 1) start.data = model_.home;
+    if (attempt == 0)
+      start.data = joints_;
+    else if (attempt == 1)
+      start.data = model_.home;
     else {
       for (unsigned i = 0; i < n; ++i) {
         const auto& l = model_.joints[i].limits;

@@ -77,7 +77,8 @@ Scene hanging(const char* name, GarmentType type, const std::vector<std::string>
   std::vector<Eigen::Vector3f> grippers;
   for (std::size_t k = 0; k < grasped.size(); ++k) grippers.emplace_back(0.06f * static_cast<float>(k), 0, 1.3f);
   add_garment(scene, hang(garment, grasped, grippers), Eigen::Isometry3f::Identity());
-  for (const auto& g : grippers) add_box(scene, g + Eigen::Vector3f(0, 0, 0.03f), {0.02f, 0.02f, 0.03f}, {0.3f, 0.3f, 0.32f});
+  for (const auto& g : grippers)
+    add_box(scene, g + Eigen::Vector3f(0, 0, 0.03f), {0.02f, 0.02f, 0.03f}, {0.3f, 0.3f, 0.32f});
   scene.camera_to_world = look_at({0, -1.1f, 1.0f}, {0, 0, 0.95f}, {0, 0, 1});
   return scene;
 }

@@ -22,8 +22,8 @@ constexpr unsigned corner_attribute_slot = 0;
 
 void fill_vertices(RTCGeometry geometry, const TriangleMesh& mesh) {
   // Embree allocates its own (padded) buffers: it reads vertices with 16-byte loads past the last one.
-  auto* vertices = static_cast<float*>(
-      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertices.size()));
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), mesh.vertices.size()));
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     for (int k = 0; k < 3; ++k) vertices[3 * i + k] = mesh.vertices[i][k];
   }
@@ -59,8 +59,9 @@ RTCGeometry smooth_geometry(RTCDevice device, const TriangleMesh& mesh) {
   rtcSetGeometryVertexAttributeTopology(geometry, corner_attribute_slot, corner_topology);
   // Four floats per corner although two are used: Embree loads attributes 16 bytes at a time and checks
   // them, so the padding must hold zeros rather than the next corner's values or whatever lies beyond.
-  auto* corner_uv = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, corner_attribute_slot, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 3 * faces));
+  auto* corner_uv =
+      static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX_ATTRIBUTE, corner_attribute_slot,
+                                                  RTC_FORMAT_FLOAT4, 4 * sizeof(float), 3 * faces));
   const float barycentric[3][2] = {{0, 0}, {1, 0}, {0, 1}};
   for (std::size_t f = 0; f < faces; ++f) {
     sizes[f] = 3;

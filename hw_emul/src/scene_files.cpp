@@ -77,7 +77,8 @@ void write_scene_files(const Scene& scene, const RenderedFrame& frame, std::uint
   for (int y = 0; y < garment_ids.height(); ++y)
     for (int x = 0; x < garment_ids.width(); ++x) garment_ids.at(x, y) = frame.labels.at(x, y, 0);
   io::write_gray_png(dir + "/labels.png", garment_ids.view());
-  io::write_pcd(dir + "/cloud.pcd", backproject(frame.depth_mm.view(), scene.camera, 0.001), io::PcdEncoding::binary_compressed);
+  io::write_pcd(dir + "/cloud.pcd", backproject(frame.depth_mm.view(), scene.camera, 0.001),
+                io::PcdEncoding::binary_compressed);
   io::write_ply(dir + "/mesh.ply", merged_mesh(scene));
   std::ofstream json(dir + "/truth.json");
   require(json.good(), ErrorCode::bad_file, dir + "/truth.json: cannot write");

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <numbers>
+#include <set>
 
 #include "weft/core/error.hpp"
 
@@ -40,14 +40,16 @@ Workcell::Workcell(std::vector<Garment> garments, const WorkcellOptions& options
   Eigen::Isometry3f wrist_mount = Eigen::Isometry3f::Identity();  // beside the gripper, looking along its fingers
   wrist_mount.translation() = Eigen::Vector3f(0, 0.06f, -0.12f);
   for (std::size_t i = 0; i < arms_.size(); ++i) {
-    grippers_.push_back(std::make_unique<JawGripper>(world_, *arms_[i], clock_, &faults_, JawGeometry{}, options.durations));
+    grippers_.push_back(
+        std::make_unique<JawGripper>(world_, *arms_[i], clock_, &faults_, JawGeometry{}, options.durations));
     range_sensors_.push_back(std::make_unique<EmulatedRangeSensor>(world_, clock_, options.seed + 101 * (i + 1),
                                                                    RangeSensorModel{}, options.durations));
     wrist_cameras_.push_back(std::make_unique<WorkcellCamera>(world_, kinect, *arms_[i], wrist_mount,
                                                               options.seed + 1000003 * (i + 1), &faults_));
   }
   base_camera_ = std::make_unique<WorkcellCamera>(
-      world_, kinect, look_at(options.layout.camera_eye, options.layout.camera_target, {0, 1, 0}), options.seed, &faults_);
+      world_, kinect, look_at(options.layout.camera_eye, options.layout.camera_target, {0, 1, 0}), options.seed,
+      &faults_);
   brush_ = world_.add_prop("brush", parked_brush());
   // A dropped pile (drop_and_crumple stops after 6 s of physics) still slumps by centimetres in its first
   // second: let it come to rest before the robot looks at it, or each grasp is planned on a surface that
@@ -68,7 +70,8 @@ Eigen::Isometry3d Workcell::pointing_down(const Eigen::Vector3d& point, double j
   return engine::pointing_down(point, jaw_yaw_rad);
 }
 
-void Workcell::move_arms(const std::vector<int>& arms, const std::vector<Eigen::Isometry3d>& targets, double duration_s) {
+void Workcell::move_arms(const std::vector<int>& arms, const std::vector<Eigen::Isometry3d>& targets,
+                         double duration_s) {
   std::vector<Eigen::Isometry3d> starts;
   double longest = 0;
   for (std::size_t k = 0; k < arms.size(); ++k) {
@@ -82,8 +85,10 @@ void Workcell::move_arms(const std::vector<int>& arms, const std::vector<Eigen::
       // An injected IK failure is a motion that cannot be planned, drawn once per motion at its first
       // waypoint, not at each 5 cm step (which would make a long motion almost never succeed).
       const Eigen::Isometry3d waypoint = lerp(starts[k], targets[k], static_cast<double>(s) / steps);
-      if (s == 1) arm(arms[k]).move_to(waypoint, charge);
-      else arm(arms[k]).continue_to(waypoint, charge);
+      if (s == 1)
+        arm(arms[k]).move_to(waypoint, charge);
+      else
+        arm(arms[k]).continue_to(waypoint, charge);
     }
   }
 }
@@ -112,18 +117,23 @@ bool Workcell::regrasp(int a, const Eigen::Isometry3d& pose) {
 }
 
 void Workcell::rotate_for_viewpoint(int a, double angle_rad) {
-  arm(a).rotate_gripper(angle_rad, std::abs(angle_rad) / (2 * std::numbers::pi) * options_.durations.rotation_per_turn_s);
+  arm(a).rotate_gripper(angle_rad,
+                        std::abs(angle_rad) / (2 * std::numbers::pi) * options_.durations.rotation_per_turn_s);
 }
 
 void Workcell::stretch_and_lay_flat(double width_m, double height) {
   require(arm_count() == 2 && gripper(0).holding() && gripper(1).holding(), ErrorCode::invalid_argument,
           "lay flat: needs two arms, both holding the garment");
-  require(width_m > 0 && width_m < 1.2, ErrorCode::invalid_argument, "lay flat: the stretch width must be in (0, 1.2) m");
+  require(width_m > 0 && width_m < 1.2, ErrorCode::invalid_argument,
+          "lay flat: the stretch width must be in (0, 1.2) m");
   const double motion_s = options_.durations.place_flat_s - 2 * options_.durations.gripper_actuation_s;
-  require(height > 0.05 && height < 1.2, ErrorCode::invalid_argument, "lay flat: the lift height must be in (0.05, 1.2) m");
+  require(height > 0.05 && height < 1.2, ErrorCode::invalid_argument,
+          "lay flat: the lift height must be in (0.05, 1.2) m");
   const double x = options_.layout.laying_x, start_y = options_.layout.laying_far_y;
-  move_arms({0, 1}, {pointing_down({x - width_m / 2, start_y, height}, 0), pointing_down({x + width_m / 2, start_y, height}, 0)},
-            0.3 * motion_s);
+  move_arms(
+      {0, 1},
+      {pointing_down({x - width_m / 2, start_y, height}, 0), pointing_down({x + width_m / 2, start_y, height}, 0)},
+      0.3 * motion_s);
   world_.settle(240);
   // The hanging length of the held garment alone: the rest of the pile lies on the table below.
   std::set<int> held;
@@ -142,7 +152,8 @@ void Workcell::stretch_and_lay_flat(double width_m, double height) {
   // slack, which lands in a bunch.
   const double low = options_.cloth.thickness_m * 2 + 0.01, touch = std::min(height, low + hanging);
   const double end_y = start_y - hanging;
-  move_arms({0, 1}, {pointing_down({x - width_m / 2, start_y, touch}, 0), pointing_down({x + width_m / 2, start_y, touch}, 0)},
+  move_arms({0, 1},
+            {pointing_down({x - width_m / 2, start_y, touch}, 0), pointing_down({x + width_m / 2, start_y, touch}, 0)},
             0.2 * motion_s);
   move_arms({0, 1}, {pointing_down({x - width_m / 2, end_y, low}, 0), pointing_down({x + width_m / 2, end_y, low}, 0)},
             0.5 * motion_s);
@@ -155,10 +166,11 @@ void Workcell::spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d
   const Eigen::Vector3d sweep = to - from;
   require(from.allFinite() && to.allFinite() && sweep.head<2>().norm() > 1e-3, ErrorCode::invalid_argument,
           "spreading step: needs two distinct finite points on the table");
-  const Eigen::Vector3f across = Eigen::Vector3f(static_cast<float>(-sweep.y()), static_cast<float>(sweep.x()), 0).normalized();
+  const Eigen::Vector3f across =
+      Eigen::Vector3f(static_cast<float>(-sweep.y()), static_cast<float>(sweep.x()), 0).normalized();
   const auto brush_at = [&](const Eigen::Vector3d& centre) {
     // The bristles reach down to the table, so cloth ahead of the brush is pushed along, not run over.
-  const Eigen::Vector3f c(static_cast<float>(centre.x()), static_cast<float>(centre.y()), 0.5f * brush_radius_m);
+    const Eigen::Vector3f c(static_cast<float>(centre.x()), static_cast<float>(centre.y()), 0.5f * brush_radius_m);
     return Capsule{c - brush_half_length_m * across, c + brush_half_length_m * across, brush_radius_m};
   };
   clock_.advance(options_.durations.spreading_step_s, "spreading step (brush)");

@@ -8,17 +8,24 @@ namespace weft::hw_emul {
 WorkcellCamera::WorkcellCamera(const ClothWorld& world, const CameraIntrinsics& intrinsics,
                                const Eigen::Isometry3f& camera_to_world, std::uint64_t seed, FaultInjector* faults,
                                SensorModel model)
-    : world_(&world), intrinsics_(intrinsics), pose_([camera_to_world] { return camera_to_world; }),
-      next_seed_(seed), faults_(faults), model_(model) {
+    : world_(&world),
+      intrinsics_(intrinsics),
+      pose_([camera_to_world] { return camera_to_world; }),
+      next_seed_(seed),
+      faults_(faults),
+      model_(model) {
   validate(intrinsics);
 }
 
 WorkcellCamera::WorkcellCamera(const ClothWorld& world, const CameraIntrinsics& intrinsics, const engine::Arm& arm,
                                const Eigen::Isometry3f& tool_to_camera, std::uint64_t seed, FaultInjector* faults,
                                SensorModel model)
-    : world_(&world), intrinsics_(intrinsics),
+    : world_(&world),
+      intrinsics_(intrinsics),
       pose_([&arm, tool_to_camera] { return Eigen::Isometry3f(arm.tool_pose().cast<float>() * tool_to_camera); }),
-      next_seed_(seed), faults_(faults), model_(model) {
+      next_seed_(seed),
+      faults_(faults),
+      model_(model) {
   validate(intrinsics);
 }
 

@@ -66,17 +66,13 @@ bool is_integer(PlyType type) { return type != PlyType::float32 && type != PlyTy
 std::size_t size_of(PlyType type) {
   switch (type) {
     case PlyType::int8:
-    case PlyType::uint8:
-      return 1;
+    case PlyType::uint8: return 1;
     case PlyType::int16:
-    case PlyType::uint16:
-      return 2;
+    case PlyType::uint16: return 2;
     case PlyType::int32:
     case PlyType::uint32:
-    case PlyType::float32:
-      return 4;
-    case PlyType::float64:
-      return 8;
+    case PlyType::float32: return 4;
+    case PlyType::float64: return 8;
   }
   return 0;
 }
@@ -182,22 +178,14 @@ class BinaryCursor {
     const char* p = body_.data() + at_;
     at_ += size;
     switch (type) {
-      case PlyType::int8:
-        return load<std::int8_t>(p);
-      case PlyType::uint8:
-        return load<std::uint8_t>(p);
-      case PlyType::int16:
-        return load<std::int16_t>(p);
-      case PlyType::uint16:
-        return load<std::uint16_t>(p);
-      case PlyType::int32:
-        return load<std::int32_t>(p);
-      case PlyType::uint32:
-        return load<std::uint32_t>(p);
-      case PlyType::float32:
-        return load<float>(p);
-      case PlyType::float64:
-        return load<double>(p);
+      case PlyType::int8: return load<std::int8_t>(p);
+      case PlyType::uint8: return load<std::uint8_t>(p);
+      case PlyType::int16: return load<std::int16_t>(p);
+      case PlyType::uint16: return load<std::uint16_t>(p);
+      case PlyType::int32: return load<std::int32_t>(p);
+      case PlyType::uint32: return load<std::uint32_t>(p);
+      case PlyType::float32: return load<float>(p);
+      case PlyType::float64: return load<double>(p);
     }
     return std::nullopt;
   }

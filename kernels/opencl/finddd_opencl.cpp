@@ -96,12 +96,12 @@ void describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
 
     // The output columns whose squares fit the region horizontally (pass 2 covers only those).
     const int first = std::clamp(grid.half() - origin_x, 0, descriptors.width);
-    const int last = std::clamp(normals.width - grid.support_side + grid.half() - origin_x + 1, first, descriptors.width);
+    const int last =
+        std::clamp(normals.width - grid.support_side + grid.half() - origin_x + 1, first, descriptors.width);
     cl::Kernel cells(finddd_program(), Output::cells_kernel);
     set_args(cells, table_buffer, normals.width, normals.height, table.planes, edge_buffer, grid.cells_per_side,
              origin_x, origin_y, first, last, descriptors.width, descriptors.height, inverse_buffer, value_buffer);
-    rt.queue().enqueueNDRangeKernel(cells, cl::NullRange,
-                                    cl::NDRange(grid.cells(), table.planes, descriptors.height));
+    rt.queue().enqueueNDRangeKernel(cells, cl::NullRange, cl::NDRange(grid.cells(), table.planes, descriptors.height));
     download(value_buffer, descriptors);
     download(valid_buffer, valid);
   } catch (const cl::Error& e) {
@@ -111,15 +111,13 @@ void describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
 
 }  // namespace
 
-void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
-                     const finddd::SupportGrid& grid, int origin_x, int origin_y, ImageView<float> descriptors,
-                     ImageView<std::uint8_t> valid) {
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals, const finddd::SupportGrid& grid,
+                     int origin_x, int origin_y, ImageView<float> descriptors, ImageView<std::uint8_t> valid) {
   describe(table, normals, grid, origin_x, origin_y, descriptors, valid);
 }
 
-void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
-                     const finddd::SupportGrid& grid, int origin_x, int origin_y,
-                     ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid) {
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals, const finddd::SupportGrid& grid,
+                     int origin_x, int origin_y, ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid) {
   describe(table, normals, grid, origin_x, origin_y, descriptors, valid);
 }
 

@@ -47,9 +47,9 @@ void icp_correspond(const DistanceField& field, const std::vector<Eigen::Vector3
     cl::Buffer grid_buffer(rt.context(), CL_MEM_WRITE_ONLY, n * sizeof(cl_int));
     cl::Buffer closest_buffer(rt.context(), CL_MEM_WRITE_ONLY, 3 * n * sizeof(cl_float));
     cl::Buffer distance_buffer(rt.context(), CL_MEM_WRITE_ONLY, n * sizeof(cl_float));
-    set_args(kernel, source_buffer, static_cast<cl_int>(n), x, y, z, g.origin[0], g.origin[1], g.origin[2],
-             g.spacing_m, g.inverse_spacing, g.min_normal_squared(), g.nx, g.ny, g.nz, transform_buffer, grid_buffer,
-             closest_buffer, distance_buffer);
+    set_args(kernel, source_buffer, static_cast<cl_int>(n), x, y, z, g.origin[0], g.origin[1], g.origin[2], g.spacing_m,
+             g.inverse_spacing, g.min_normal_squared(), g.nx, g.ny, g.nz, transform_buffer, grid_buffer, closest_buffer,
+             distance_buffer);
     const std::size_t global = (n + group_size - 1) / group_size * group_size;
     rt.queue().enqueueNDRangeKernel(kernel, cl::NullRange, cl::NDRange(global), cl::NDRange(group_size));
     rt.queue().enqueueReadBuffer(grid_buffer, CL_FALSE, 0, n * sizeof(cl_int), grid_point);

@@ -20,8 +20,8 @@ cl::Buffer host_memory_bytes(void* data, std::size_t bytes, cl_mem_flags access)
 
 void download_bytes(const cl::Buffer& buffer, void* data, std::size_t bytes) {
   const cl::CommandQueue& queue = Runtime::instance().queue();
-  const bool in_place = (buffer.getInfo<CL_MEM_FLAGS>() & CL_MEM_USE_HOST_PTR) != 0 &&
-                        buffer.getInfo<CL_MEM_HOST_PTR>() == data;
+  const bool in_place =
+      (buffer.getInfo<CL_MEM_FLAGS>() & CL_MEM_USE_HOST_PTR) != 0 && buffer.getInfo<CL_MEM_HOST_PTR>() == data;
   if (!in_place) {
     queue.enqueueReadBuffer(buffer, CL_TRUE, 0, bytes, data);
     return;

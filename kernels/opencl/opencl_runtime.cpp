@@ -44,8 +44,8 @@ std::vector<Candidate> list_devices() {
       continue;  // a platform with no devices reports CL_DEVICE_NOT_FOUND
     }
     for (const cl::Device& device : devices) {
-      found.push_back({platform, device,
-                       platform.getInfo<CL_PLATFORM_NAME>() + ": " + device.getInfo<CL_DEVICE_NAME>()});
+      found.push_back(
+          {platform, device, platform.getInfo<CL_PLATFORM_NAME>() + ": " + device.getInfo<CL_DEVICE_NAME>()});
     }
   }
   return found;

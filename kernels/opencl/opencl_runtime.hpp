@@ -18,7 +18,8 @@
 
 namespace weft::opencl {
 
-// POCL's work-group method weft sets when POCL_WORK_GROUP_METHOD is unset; chosen by measurement (bench_results/history.md).
+// POCL's work-group method weft sets when POCL_WORK_GROUP_METHOD is unset; chosen by measurement
+// (bench_results/history.md).
 inline constexpr const char* default_pocl_work_group_method = "workitemloops";
 
 class Runtime {

@@ -85,7 +85,8 @@ class Passes {
 
  private:
   void run(cl::Kernel& k, int rows) {
-    rt_.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(round_up(width_, group_width), static_cast<std::size_t>(rows)),
+    rt_.queue().enqueueNDRangeKernel(k, cl::NullRange,
+                                     cl::NDRange(round_up(width_, group_width), static_cast<std::size_t>(rows)),
                                      cl::NDRange(group_width, 1));
   }
 
@@ -125,9 +126,11 @@ void run_levels(Runtime& rt, std::vector<Level>& levels, const std::vector<float
   const int pyramid_radius = static_cast<int>(pyramid.size()) - 1;
   for (std::size_t l = 1; l < levels.size(); ++l) {
     Level& finer = levels[l - 1];
-    Passes(rt, finer.width, finer.height).smooth_rows(finer.buffers.height, finer.buffers.rows, 1, pyramid_weights, pyramid_radius);
+    Passes(rt, finer.width, finer.height)
+        .smooth_rows(finer.buffers.height, finer.buffers.rows, 1, pyramid_weights, pyramid_radius);
     Passes(rt, levels[l].width, levels[l].height)
-        .reduce_columns(finer.buffers.rows, finer.width, finer.height, levels[l].buffers, pyramid_weights, pyramid_radius);
+        .reduce_columns(finer.buffers.rows, finer.width, finer.height, levels[l].buffers, pyramid_weights,
+                        pyramid_radius);
   }
   for (int level = static_cast<int>(levels.size()) - 1; level >= 0; --level) {
     Level& l = levels[static_cast<std::size_t>(level)];
@@ -161,7 +164,8 @@ void ridge(ConstImageView<float> height, ImageView<float> maps, const std::vecto
   Runtime& rt = Runtime::instance();
   const int width = height.width, rows = height.height;
   std::vector<float> heights = packed(height);
-  std::replace_if(heights.begin(), heights.end(), [](float h) { return std::isnan(h); }, 0.0f);
+  std::replace_if(
+      heights.begin(), heights.end(), [](float h) { return std::isnan(h); }, 0.0f);
   std::vector<int> level_of;
   int top = 0;
   for (float sigma : sigmas) {

@@ -92,8 +92,10 @@ int zhang_suen(ConstImageView<std::uint8_t> binary, ImageView<std::uint8_t> skel
     for (bool done = false; !done;) {
       const auto flags = run_batch(rt, subiteration, d, rows, step);
       for (int pair = 0; pair < iterations_per_batch && !done; ++pair) {
-        if (flags[2 * pair] == 0 && flags[2 * pair + 1] == 0) done = true;
-        else ++iterations;
+        if (flags[2 * pair] == 0 && flags[2 * pair + 1] == 0)
+          done = true;
+        else
+          ++iterations;
       }
     }
 

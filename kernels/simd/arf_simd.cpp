@@ -72,8 +72,16 @@ DensePlanStorage plan_dense(ConstImageView<float> view, std::ptrdiff_t leaves_ro
   pad_channels(view, s);
   list_pixels(view, leaves_row_stride, s);
   const auto row = static_cast<std::int32_t>(view.width + 2);
-  s.plan = {s.padded.data(), row, row * (view.height + 2), view.width, view.height, s.x.data(), s.y.data(),
-            s.inverse_depth.data(), s.out_offset.data(), static_cast<int>(s.x.size()) - arf_lane_padding};
+  s.plan = {s.padded.data(),
+            row,
+            row * (view.height + 2),
+            view.width,
+            view.height,
+            s.x.data(),
+            s.y.data(),
+            s.inverse_depth.data(),
+            s.out_offset.data(),
+            static_cast<int>(s.x.size()) - arf_lane_padding};
   return s;
 }
 

@@ -54,8 +54,8 @@ inline constexpr int arf_lane_padding = 64;
 struct ArfKernels {
   // Pixels [begin, end) of the plan walk the packed tree whose root (a split node) is nodes[0]; pixel k's
   // leaf, as the global index tree_first + its index in the tree, goes to leaves[out_offset[k]].
-  void (*dense_tree)(const ArfPackedNode* nodes, std::int32_t tree_first, const ArfDensePlan& plan, int begin,
-                     int end, std::int32_t* leaves);
+  void (*dense_tree)(const ArfPackedNode* nodes, std::int32_t tree_first, const ArfDensePlan& plan, int begin, int end,
+                     std::int32_t* leaves);
 };
 
 namespace sse4_2 {

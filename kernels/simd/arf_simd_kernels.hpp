@@ -10,8 +10,8 @@
 // file is compiled with -ffp-contract=off, so the leaves are the reference's bit for bit.
 #pragma once
 
-#include "simd_kernels_prologue.hpp"
 #include <immintrin.h>
+#include "simd_kernels_prologue.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -77,7 +77,9 @@ Row load_rows(const ArfPackedNode* nodes, const std::int32_t* index, int k) {
 Row unpack_low(Row a, Row b) { return _mm512_unpacklo_ps(a, b); }
 Row unpack_high(Row a, Row b) { return _mm512_unpackhi_ps(a, b); }
 template <int imm>
-Row shuffle(Row a, Row b) { return _mm512_shuffle_ps(a, b, imm); }
+Row shuffle(Row a, Row b) {
+  return _mm512_shuffle_ps(a, b, imm);
+}
 // The low (high) 128 bits of a and b in each 256-bit half: _mm256_permute2f128_ps per half.
 Row halves_low(Row a, Row b) {
   return _mm512_permutex2var_ps(a, _mm512_setr_epi32(0, 1, 2, 3, 16, 17, 18, 19, 8, 9, 10, 11, 24, 25, 26, 27), b);
@@ -93,7 +95,9 @@ Row load_rows(const ArfPackedNode* nodes, const std::int32_t* index, int k) {
 Row unpack_low(Row a, Row b) { return _mm256_unpacklo_ps(a, b); }
 Row unpack_high(Row a, Row b) { return _mm256_unpackhi_ps(a, b); }
 template <int imm>
-Row shuffle(Row a, Row b) { return _mm256_shuffle_ps(a, b, imm); }
+Row shuffle(Row a, Row b) {
+  return _mm256_shuffle_ps(a, b, imm);
+}
 Row halves_low(Row a, Row b) { return _mm256_permute2f128_ps(a, b, 0x20); }
 Row halves_high(Row a, Row b) { return _mm256_permute2f128_ps(a, b, 0x31); }
 #endif

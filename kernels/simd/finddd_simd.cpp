@@ -73,11 +73,24 @@ void describe_rows(ConstImageView<std::int32_t> table, ConstImageView<float> nor
       mark_invalid(descriptors, valid, j, 0, columns.first);
       mark_invalid(descriptors, valid, j, columns.last, descriptors.width);
       const int x = origin_x + columns.first;
-      const DescribeRow row{table.data, table.row_stride, table.plane_stride, table.planes, edges.data(),
-                            grid.cells_per_side, top, x - grid.half(), count, normals.row(y, 0) + x,
-                            normals.row(y, 1) + x, normals.row(y, 2) + x, totals.data(), inverse.data(),
-                            float_row(descriptors, j, columns.first), compact_row(descriptors, j, columns.first),
-                            descriptors.plane_stride, valid.row(j) + columns.first};
+      const DescribeRow row{table.data,
+                            table.row_stride,
+                            table.plane_stride,
+                            table.planes,
+                            edges.data(),
+                            grid.cells_per_side,
+                            top,
+                            x - grid.half(),
+                            count,
+                            normals.row(y, 0) + x,
+                            normals.row(y, 1) + x,
+                            normals.row(y, 2) + x,
+                            totals.data(),
+                            inverse.data(),
+                            float_row(descriptors, j, columns.first),
+                            compact_row(descriptors, j, columns.first),
+                            descriptors.plane_stride,
+                            valid.row(j) + columns.first};
       k.describe(row);
     }
   }
@@ -94,24 +107,23 @@ void finddd_votes(ConstImageView<float> normals, const finddd::OrientationBins& 
     std::vector<float> scratch(3 * static_cast<std::size_t>(normals.width));
 #pragma omp for schedule(static)
     for (int y = 0; y < normals.height; ++y) {
-      const VoteRow row{normals.row(y, 0), normals.row(y, 1), normals.row(y, 2), normals.width, centres.data(),
-                        bins.spacing, bins.count(), soft_voting, votes.row(y), votes.plane_stride, scratch.data(),
-                        scratch.data() + normals.width};
+      const VoteRow row{normals.row(y, 0), normals.row(y, 1),  normals.row(y, 2), normals.width,
+                        centres.data(),    bins.spacing,       bins.count(),      soft_voting,
+                        votes.row(y),      votes.plane_stride, scratch.data(),    scratch.data() + normals.width};
       k.votes(row);
     }
   }
 }
 
-
-void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
-                     const finddd::SupportGrid& grid, int origin_x, int origin_y, ImageView<float> descriptors,
-                     ImageView<std::uint8_t> valid, int threads) {
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals, const finddd::SupportGrid& grid,
+                     int origin_x, int origin_y, ImageView<float> descriptors, ImageView<std::uint8_t> valid,
+                     int threads) {
   describe_rows(table, normals, grid, origin_x, origin_y, descriptors, valid, threads);
 }
 
-void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
-                     const finddd::SupportGrid& grid, int origin_x, int origin_y,
-                     ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid, int threads) {
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals, const finddd::SupportGrid& grid,
+                     int origin_x, int origin_y, ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid,
+                     int threads) {
   describe_rows(table, normals, grid, origin_x, origin_y, descriptors, valid, threads);
 }
 

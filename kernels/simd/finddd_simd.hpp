@@ -24,7 +24,7 @@ struct VoteRow {
   bool soft_voting;
   std::uint8_t* votes;  // plane b at votes + b · vote_plane_stride
   std::ptrdiff_t vote_plane_stride;
-  float* scratch_u;     // width floats each, owned by the caller
+  float* scratch_u;  // width floats each, owned by the caller
   float* scratch_best;
 };
 
@@ -36,8 +36,8 @@ struct DescribeRow {
   int bins;
   const int* edges;  // cells_per_side + 1 offsets inside the support square
   int cells_per_side;
-  int top;    // table row of the support squares' top edge
-  int left;   // table column of the first pixel's support left edge
+  int top;   // table row of the support squares' top edge
+  int left;  // table column of the first pixel's support left edge
   int count;
   const float* nx;  // the centre normals of the `count` pixels
   const float* ny;
@@ -69,11 +69,11 @@ FindddRowKernels finddd_row_kernels();
 // threads.
 void finddd_votes(ConstImageView<float> normals, const finddd::OrientationBins& bins, bool soft_voting,
                   ImageView<std::uint8_t> votes, int threads);
-void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
-                     const finddd::SupportGrid& grid, int origin_x, int origin_y, ImageView<float> descriptors,
-                     ImageView<std::uint8_t> valid, int threads);
-void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
-                     const finddd::SupportGrid& grid, int origin_x, int origin_y,
-                     ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid, int threads);
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals, const finddd::SupportGrid& grid,
+                     int origin_x, int origin_y, ImageView<float> descriptors, ImageView<std::uint8_t> valid,
+                     int threads);
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals, const finddd::SupportGrid& grid,
+                     int origin_x, int origin_y, ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid,
+                     int threads);
 
 }  // namespace weft::simd

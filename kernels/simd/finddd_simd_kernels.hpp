@@ -65,8 +65,10 @@ void hard_vote_plane(const float* __restrict best_u, const float* __restrict bes
 void votes(const VoteRow& r) {
   for (int b = 0; b < r.bins; ++b) {
     row_soft_votes(r, b);
-    if (r.soft_voting) quantize_row(r.scratch_u, r.votes + b * r.vote_plane_stride, r.width);
-    else track_nearest(r.scratch_u, r.scratch_best, r.scratch_best + r.width, b, r.width);
+    if (r.soft_voting)
+      quantize_row(r.scratch_u, r.votes + b * r.vote_plane_stride, r.width);
+    else
+      track_nearest(r.scratch_u, r.scratch_best, r.scratch_best + r.width, b, r.width);
   }
   if (r.soft_voting) return;
   for (int b = 0; b < r.bins; ++b) {
@@ -129,8 +131,10 @@ void describe(const DescribeRow& r) {
         const std::ptrdiff_t plane = ((cy * g + cx) * r.bins + b) * r.descriptor_plane_stride;
         const std::int32_t* r0 = t + (r.top + r.edges[cy]) * r.table_row_stride;
         const std::int32_t* r1 = t + (r.top + r.edges[cy + 1]) * r.table_row_stride;
-        if (compact) compact_cell_plane(r0, r1, width, r.scratch_inverse, r.compact_descriptors + plane, r.count);
-        else cell_plane(r0, r1, width, r.scratch_inverse, r.descriptors + plane, r.count);
+        if (compact)
+          compact_cell_plane(r0, r1, width, r.scratch_inverse, r.compact_descriptors + plane, r.count);
+        else
+          cell_plane(r0, r1, width, r.scratch_inverse, r.descriptors + plane, r.count);
       }
     }
   }

@@ -25,8 +25,16 @@ void icp_correspond(const DistanceField& field, const std::vector<Eigen::Vector3
                     float* distance_m, int threads) {
   const IcpKernels k = kernels_for_this_cpu();
   const GridSpec& g = field.grid;
-  const IcpFieldView view{{g.origin.x(), g.origin.y(), g.origin.z()}, g.spacing_m, g.inverse_spacing, g.min_normal_squared(), g.nx, g.ny, g.nz,
-                          field.closest_x.data(), field.closest_y.data(), field.closest_z.data()};
+  const IcpFieldView view{{g.origin.x(), g.origin.y(), g.origin.z()},
+                          g.spacing_m,
+                          g.inverse_spacing,
+                          g.min_normal_squared(),
+                          g.nx,
+                          g.ny,
+                          g.nz,
+                          field.closest_x.data(),
+                          field.closest_y.data(),
+                          field.closest_z.data()};
   float r[9];
   for (int row = 0; row < 3; ++row) {
     for (int col = 0; col < 3; ++col) r[3 * row + col] = transform.rotation(row, col);

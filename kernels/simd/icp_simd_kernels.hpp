@@ -33,13 +33,16 @@ void correspond_batch(const IcpFieldView& f, const float* source, const float* r
   alignas(64) std::int32_t offsets[lanes];
   for (int l = 0; l < lanes; ++l) offsets[l] = 3 * (j + l);
   const Ints from = Ints::load_aligned(offsets);
-  const Floats vx = Floats::gather(source, from), vy = Floats::gather(source + 1, from), vz = Floats::gather(source + 2, from);
+  const Floats vx = Floats::gather(source, from), vy = Floats::gather(source + 1, from),
+               vz = Floats::gather(source + 2, from);
   Floats p[3];
-  for (int k = 0; k < 3; ++k) p[k] = ((Floats(r[3 * k]) * vx + Floats(r[3 * k + 1]) * vy) + Floats(r[3 * k + 2]) * vz) + Floats(t[k]);
+  for (int k = 0; k < 3; ++k)
+    p[k] = ((Floats(r[3 * k]) * vx + Floats(r[3 * k + 1]) * vy) + Floats(r[3 * k + 2]) * vz) + Floats(t[k]);
   const auto valid = (p[0] == p[0]) && (p[1] == p[1]) && (p[2] == p[2]);
   for (auto& q : p) q = xsimd::select(valid, q, Floats(0.0f));  // invalid lanes compute on 0 and are replaced
 
-  const Ints cx = cell(p[0], f.origin[0], f.inverse_spacing, f.nx), cy = cell(p[1], f.origin[1], f.inverse_spacing, f.ny),
+  const Ints cx = cell(p[0], f.origin[0], f.inverse_spacing, f.nx),
+             cy = cell(p[1], f.origin[1], f.inverse_spacing, f.ny),
              cz = cell(p[2], f.origin[2], f.inverse_spacing, f.nz);
   const Ints base = (cz * Ints(f.ny) + cy) * Ints(f.nx) + cx;
   Floats best(0.0f), best_corner(0.0f), qx(0.0f), qy(0.0f), qz(0.0f);

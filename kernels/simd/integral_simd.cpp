@@ -32,8 +32,7 @@ void plane_on_one_thread(const IntegralRowKernels<In, Sum>& k, ConstImageView<In
   zero_top_row<In>(table, plane);
   for (int y0 = 0; y0 < src.height; y0 += block_rows) {
     const int rows = std::min(block_rows, src.height - y0);
-    k.row_prefixes(src.row(y0, plane), src.row_stride, table.row(y0 + 1, plane), table.row_stride, src.width,
-                   rows);
+    k.row_prefixes(src.row(y0, plane), src.row_stride, table.row(y0 + 1, plane), table.row_stride, src.width, rows);
     for (int r = 0; r < rows; ++r) {
       k.add_row_above(table.row(y0 + r, plane) + 1, table.row(y0 + r + 1, plane) + 1, src.width);
     }

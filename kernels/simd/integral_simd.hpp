@@ -13,8 +13,8 @@ namespace weft::simd {
 template <class In, class Sum>
 struct IntegralRowKernels {
   // For `rows` consecutive rows: out[0] = 0 and out[x + 1] = src[0] + … + src[x], added left to right.
-  void (*row_prefixes)(const In* src, std::ptrdiff_t src_stride, Sum* out, std::ptrdiff_t out_stride,
-                       int width, int rows);
+  void (*row_prefixes)(const In* src, std::ptrdiff_t src_stride, Sum* out, std::ptrdiff_t out_stride, int width,
+                       int rows);
   // row[i] += above[i] for i < count: accumulates the row prefixes down the columns.
   void (*add_row_above)(const Sum* above, Sum* row, int count);
 };

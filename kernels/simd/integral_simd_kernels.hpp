@@ -16,8 +16,8 @@ namespace {
 // Four rows at a time, as four independent dependency chains, so the adder is never waiting on its own
 // previous result; each chain still adds strictly left to right, as the specification orders.
 template <class In, class Sum>
-void row_prefixes(const In* __restrict src, std::ptrdiff_t src_stride, Sum* __restrict out,
-                  std::ptrdiff_t out_stride, int width, int rows) {
+void row_prefixes(const In* __restrict src, std::ptrdiff_t src_stride, Sum* __restrict out, std::ptrdiff_t out_stride,
+                  int width, int rows) {
   int r = 0;
   for (; r + 4 <= rows; r += 4) {
     const In* s0 = src + r * src_stride;

@@ -44,7 +44,8 @@ void normal_edges(ConstImageView<float> frames, const float (&camera)[4], int sp
                   ImageView<std::uint8_t> edges, int threads) {
   const NormalEdgeKernels k = kernels_for_this_cpu();
   const int width = frames.width, height = frames.height;
-  const int columns = (width + normal_edges_vector_floats - 1) / normal_edges_vector_floats * normal_edges_vector_floats;
+  const int columns =
+      (width + normal_edges_vector_floats - 1) / normal_edges_vector_floats * normal_edges_vector_floats;
   const int pad_rows = std::max(spatial_radius, 1);
   const int used = std::max(1, std::min(threads, height / min_rows_per_thread));
   PaddedPlane t(columns, height, pad_rows), s(columns, height, pad_rows);
@@ -53,8 +54,7 @@ void normal_edges(ConstImageView<float> frames, const float (&camera)[4], int sp
   {
     std::vector<std::uint8_t> edge_row(static_cast<std::size_t>(columns));
 #pragma omp for schedule(static)
-    for (int y = 0; y < height; ++y)
-      k.temporal_row(frames.row(y), frames.plane_stride, frames.planes, width, t.row(y));
+    for (int y = 0; y < height; ++y) k.temporal_row(frames.row(y), frames.plane_stride, frames.planes, width, t.row(y));
 #pragma omp for schedule(static)
     for (int y = 0; y < height; ++y) k.spatial_row(t.row(y), t.stride(), spatial_radius, columns, s.row(y));
 #pragma omp for schedule(static)

@@ -70,8 +70,7 @@ struct Points {
 
 Points points(const float* s, Batch u, float v, const float* camera) {
   const Batch z = load(s);
-  return {((u - Batch(camera[0])) * z) * Batch(camera[2]), ((Batch(v) - Batch(camera[1])) * z) * Batch(camera[3]),
-          z};
+  return {((u - Batch(camera[0])) * z) * Batch(camera[2]), ((Batch(v) - Batch(camera[1])) * z) * Batch(camera[3]), z};
 }
 
 Batch column_indices(int x) {
@@ -80,8 +79,8 @@ Batch column_indices(int x) {
   return Batch::load_aligned(iota);
 }
 
-void normal_row(const float* s, std::ptrdiff_t stride, int v, int columns, const float* camera, float* nx,
-                float* ny, float* nz) {
+void normal_row(const float* s, std::ptrdiff_t stride, int v, int columns, const float* camera, float* nx, float* ny,
+                float* nz) {
   const float vf = static_cast<float>(v), below = static_cast<float>(v + 1);
   for (int x = 0; x < columns; x += lanes) {
     const Batch u = column_indices(x), u_right = column_indices(x + 1);
@@ -100,8 +99,8 @@ void normal_row(const float* s, std::ptrdiff_t stride, int v, int columns, const
   }
 }
 
-void edge_row(const float* nx, const float* ny, const float* nz, std::ptrdiff_t stride, int columns,
-              float threshold, std::uint8_t* out) {
+void edge_row(const float* nx, const float* ny, const float* nz, std::ptrdiff_t stride, int columns, float threshold,
+              std::uint8_t* out) {
   for (int x = 0; x < columns; x += lanes) {
     const Batch cx = load(nx + x), cy = load(ny + x), cz = load(nz + x);
     Batch sum(0.0f), n(0.0f);

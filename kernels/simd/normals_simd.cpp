@@ -8,9 +8,9 @@
 #include <limits>
 #include <vector>
 
+#include "../src/normals_frame.hpp"
 #include "weft/core/error.hpp"
 #include "weft/kernels/integral.hpp"
-#include "../src/normals_frame.hpp"
 
 namespace weft::simd {
 namespace {
@@ -48,7 +48,6 @@ void row_edge_distances(const Image<float>& z, float factor, int v, int none, in
   for (int u = w - 2; u >= 0; --u) h[u] = std::min(h[u], h[u + 1] + 1);
 }
 
-
 // The largest side in rows [v0, v1) of `sides`.
 int largest_side(const Image<std::int32_t>& sides, int v0, int v1) {
   int best = 0;
@@ -80,8 +79,8 @@ void fill_covariance_planes(const OrganizedCloud& c, int r0, int r1, ImageView<f
                           ok ? static_cast<float>((c.z.at(u, v) - ref[2]) * scale) : 0.0f};
       for (int k = 0; k < 3; ++k) row[k][u] = d[k];
       for (int k = 0; k < 6; ++k) {
-        const normals::SplitProduct p = normals::split_product(d[normals::product_terms[k][0]],
-                                                               d[normals::product_terms[k][1]]);
+        const normals::SplitProduct p =
+            normals::split_product(d[normals::product_terms[k][0]], d[normals::product_terms[k][1]]);
         row[3 + k][u] = p.high;
         row[9 + k][u] = p.low;
       }
@@ -166,8 +165,7 @@ void run_band(const NormalRowKernels& k, const OrganizedCloud& cloud, const norm
 // Chamfer distance without its sequential passes (step 2): the cheapest path from p to an edge pixel e at
 // offset (a, b) costs 10·max(|a|,|b|) + 4·min(|a|,|b|) tenths, which grows with |a| for a fixed row, so only
 // the nearest edge of each row matters, and rows as far as the largest side cannot shrink a window.
-Image<std::int32_t> normal_window_sides(const OrganizedCloud& cloud, const normals::NormalParams& params,
-                                        int threads) {
+Image<std::int32_t> normal_window_sides(const OrganizedCloud& cloud, const normals::NormalParams& params, int threads) {
   const int w = cloud.width();
   const int h = cloud.height();
   const int none = w + h;
@@ -195,7 +193,8 @@ Image<std::int32_t> normal_window_sides(const OrganizedCloud& cloud, const norma
           distance[u] = std::min(distance[u], cost);
         }
       }
-      for (int u = 0; u < w; ++u) sides.at(u, v) = normals::window_side(cloud.z.at(u, v), distance[u], params, u, v, w, h);
+      for (int u = 0; u < w; ++u)
+        sides.at(u, v) = normals::window_side(cloud.z.at(u, v), distance[u], params, u, v, w, h);
     }
   }
   return sides;

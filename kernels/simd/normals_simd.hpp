@@ -16,11 +16,11 @@ namespace weft::simd {
 // covariance: d_x, d_y, d_z and the split products (../src/normals_frame.hpp) of d = (p − band reference)·2^−k;
 // average_3d_gradient: the halved central differences along x (3 planes), then along y (3 planes).
 struct NormalRowJob {
-  const double* table = nullptr;      // plane 0, table row 0
-  std::ptrdiff_t row_stride = 0;      // table elements per row
-  std::ptrdiff_t plane_stride = 0;    // table elements per plane
-  int first_row = 0;                  // the image row whose top edge is table row 0
-  int v = 0;                          // the image row computed
+  const double* table = nullptr;    // plane 0, table row 0
+  std::ptrdiff_t row_stride = 0;    // table elements per row
+  std::ptrdiff_t plane_stride = 0;  // table elements per plane
+  int first_row = 0;                // the image row whose top edge is table row 0
+  int v = 0;                        // the image row computed
   int width = 0;
   const std::int32_t* sides = nullptr;  // this row's window sides (0: no normal)
   const float* x = nullptr;             // this row's points, for the flip towards the camera
@@ -46,11 +46,9 @@ NormalRowKernels normal_row_kernels();
 
 // Window sides, steps 1–3 of weft/kernels/normals.hpp, equal to weft::reference::normal_window_sides; rows
 // are spread over up to `threads` threads.
-Image<std::int32_t> normal_window_sides(const OrganizedCloud& cloud, const normals::NormalParams& params,
-                                        int threads);
+Image<std::int32_t> normal_window_sides(const OrganizedCloud& cloud, const normals::NormalParams& params, int threads);
 
 // The backend entry; the dispatcher has validated everything. The result does not depend on `threads`.
-void normals(const OrganizedCloud& cloud, const normals::NormalParams& params, ImageView<float> out,
-             int threads);
+void normals(const OrganizedCloud& cloud, const normals::NormalParams& params, ImageView<float> out, int threads);
 
 }  // namespace weft::simd

@@ -91,8 +91,17 @@ class StripScale {
  public:
   StripScale(const RidgeKernels& k, ConstImageView<float> height, const std::vector<float>& w, float sigma,
              ScaleRole role, int y0, int y1, StripWorkspace& ws)
-      : k_(k), in_(height), g_{height.width, height.height}, w_(w), radius_(static_cast<int>(w.size()) - 1),
-        sigma_(sigma), role_(role), column_rows_(k.column_outputs), y0_(y0), y1_(y1), ws_(ws) {
+      : k_(k),
+        in_(height),
+        g_{height.width, height.height},
+        w_(w),
+        radius_(static_cast<int>(w.size()) - 1),
+        sigma_(sigma),
+        role_(role),
+        column_rows_(k.column_outputs),
+        y0_(y0),
+        y1_(y1),
+        ws_(ws) {
     const int r = radius_, width = g_.width;
     first_gradient_row_ = std::max(0, y0 - r);
     next_gradient_ = first_gradient_row_;
@@ -180,8 +189,9 @@ class StripScale {
       float* pairs = ws_.pairs.data() + static_cast<std::size_t>(row - first_gradient_row_) * pair_stride_;
       float* products[3];
       for (int p = 0; p < 3; ++p) products[p] = ws_.padded.data() + p * padded_width;
-      k_.sobel_row(ws_.smoothed.row(g_.clamp_row(row - 1)), ws_.smoothed.row(row), ws_.smoothed.row(g_.clamp_row(row + 1)),
-                   g_.width, {products[0] + radius_, products[1] + radius_, products[2] + radius_, pairs});
+      k_.sobel_row(ws_.smoothed.row(g_.clamp_row(row - 1)), ws_.smoothed.row(row),
+                   ws_.smoothed.row(g_.clamp_row(row + 1)), g_.width,
+                   {products[0] + radius_, products[1] + radius_, products[2] + radius_, pairs});
       if (row == g_.height - 1) std::copy_n(pairs, pair_stride_, pairs + pair_stride_);
       for (int p = 0; p < 3; ++p) {
         replicate_ends(products[p]);
@@ -222,8 +232,8 @@ Plan plan_of(const std::vector<float>& sigmas, int width, int height, int pyrami
   for (float sigma : sigmas) {
     const int level = reference::ridge_level(sigma, width, height, pyramid_levels);
     if (level >= static_cast<int>(plan.levels.size())) plan.levels.resize(static_cast<std::size_t>(level) + 1);
-    plan.levels[level].push_back({gaussian_half_kernel(reference::ridge_smoothing_sigma(sigma, level)),
-                                  sigma / static_cast<float>(1 << level)});
+    plan.levels[level].push_back(
+        {gaussian_half_kernel(reference::ridge_smoothing_sigma(sigma, level)), sigma / static_cast<float>(1 << level)});
   }
   return plan;
 }
@@ -269,7 +279,8 @@ class StripPyramid {
     ws_.heights.resize(levels);
     ws_.maps.resize(levels);
     for (int level = 1; level <= plan.top(); ++level) {
-      const int w = reference::ridge_level_size(height.width, level), h = reference::ridge_level_size(height.height, level);
+      const int w = reference::ridge_level_size(height.width, level),
+                h = reference::ridge_level_size(height.height, level);
       ensure_size(ws_.heights[level], w, h, 1);
       ensure_size(ws_.maps[level], w, h, 4);
     }
@@ -281,7 +292,8 @@ class StripPyramid {
     std::vector<Rows> map_rows{{y0, y1}};
     for (int level = 1; level <= top; ++level) {
       const Rows below = map_rows.back();
-      map_rows.push_back({std::max(0, below.begin / 2 - 1), std::min(level_view(level).height, (below.end - 1) / 2 + 3)});
+      map_rows.push_back(
+          {std::max(0, below.begin / 2 - 1), std::min(level_view(level).height, (below.end - 1) / 2 + 3)});
     }
     // The heights rows of each level: its scales' reach around its maps rows, and what the level above
     // reduces from (rows 2j − 2 to 2j + 2 of each of its rows j).
@@ -318,7 +330,8 @@ class StripPyramid {
     const bool clear_holes = level == 0 && plan_.top() == 0;
     for (std::size_t i = 0; i < scales.size(); ++i) {
       const ScaleRole role{i == 0, clear_holes && i + 1 == scales.size()};
-      StripScale(k_, level_view(level), scales[i].weights, scales[i].sigma, role, rows.begin, rows.end, strip_).run(out);
+      StripScale(k_, level_view(level), scales[i].weights, scales[i].sigma, role, rows.begin, rows.end, strip_)
+          .run(out);
     }
   }
 
@@ -344,7 +357,8 @@ class StripPyramid {
     }
     for (int y = rows.begin; y < rows.end; ++y) {
       const float* taps[5];
-      for (int j = 0; j <= 2 * radius; ++j) taps[j] = ws_.rows.view().row(std::clamp(2 * y - radius + j, 0, in.height - 1));
+      for (int j = 0; j <= 2 * radius; ++j)
+        taps[j] = ws_.rows.view().row(std::clamp(2 * y - radius + j, 0, in.height - 1));
       float* const row = out.row(y);
       k_.smooth_columns(taps, &row, 1, out.width, w.data(), radius);
     }
@@ -368,8 +382,8 @@ class StripPyramid {
       column[-1] = column[0];
       column[coarse.width] = column[coarse.width + 1] = column[coarse.width - 1];
       float* const planes[4] = {fine.row(y, 0), fine.row(y, 1), fine.row(y, 2), fine.row(y, 3)};
-      k_.merge_row({column, coarse.row(j, 0), coarse.row(j, 1), coarse.row(j, 2), coarse.row(j, 3),
-                    coarse.width, ws_.scratch.data(), planes, fine.width, fresh});
+      k_.merge_row({column, coarse.row(j, 0), coarse.row(j, 1), coarse.row(j, 2), coarse.row(j, 3), coarse.width,
+                    ws_.scratch.data(), planes, fine.width, fresh});
       if (clear_holes) k_.clear_holes(height_.row(y), planes, fine.width);
     }
   }

@@ -20,15 +20,15 @@ struct RidgeSobelRow {
 
 // The gradients and one row of the structure matrix that step 5 of the spec reads.
 struct RidgeResponseRow {
-  const float* pairs;   // (gx, gy) pairs, row i holding image row first_pair_row + i, pair_stride floats a
-                        // row; the rows the samples of row y can reach are present, and below the image's
-                        // last row one more repeating it (the spec's clamped y1 = min(y0 + 1, H − 1))
+  const float* pairs;  // (gx, gy) pairs, row i holding image row first_pair_row + i, pair_stride floats a
+                       // row; the rows the samples of row y can reach are present, and below the image's
+                       // last row one more repeating it (the spec's clamped y1 = min(y0 + 1, H − 1))
   int pair_stride;
   int first_pair_row;
-  const float* jxx;     // row y of the smoothed products
+  const float* jxx;  // row y of the smoothed products
   const float* jxy;
   const float* jyy;
-  float* response;      // row y of the four output planes, updated where this scale is better (step 6)
+  float* response;  // row y of the four output planes, updated where this scale is better (step 6)
   float* normal_x;
   float* normal_y;
   float* sigma_out;
@@ -40,17 +40,17 @@ struct RidgeResponseRow {
 
 // One fine row y of step M: the coarse level's row j = y / 2 merged into row y of the level below.
 struct RidgeMergeRow {
-  const float* column;       // the response interpolated down the columns to row y, for i ∈ [−1, coarse_width
-                             // + 1] (the end pixels repeated)
-  const float* response;     // row j of the coarse maps
+  const float* column;    // the response interpolated down the columns to row y, for i ∈ [−1, coarse_width
+                          // + 1] (the end pixels repeated)
+  const float* response;  // row j of the coarse maps
   const float* normal_x;
   const float* normal_y;
   const float* sigma;
   int coarse_width;
-  float* scratch;            // 5·merge_scratch_floats(coarse_width) floats
-  float* const* fine;        // row y of the four fine planes, `width` ≤ 2·coarse_width pixels
+  float* scratch;      // 5·merge_scratch_floats(coarse_width) floats
+  float* const* fine;  // row y of the four fine planes, `width` ≤ 2·coarse_width pixels
   int width;
-  bool fresh;                // the fine level has no scales: its maps are taken as 0, not read
+  bool fresh;  // the fine level has no scales: its maps are taken as 0, not read
 };
 
 // Floats per plane of RidgeMergeRow::scratch: the coarse row widened to fine pixels, padded for a vector.

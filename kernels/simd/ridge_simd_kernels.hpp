@@ -435,7 +435,7 @@ void merge_row(const RidgeMergeRow& m) {
 }  // namespace
 
 RidgeKernels ridge_kernels() {
-  return {&holes_to_zero, &clear_holes, &smooth_row,    column_outputs, &smooth_columns,
+  return {&holes_to_zero, &clear_holes,  &smooth_row,    column_outputs, &smooth_columns,
           &sobel_row,     &response_row, &merge_columns, &merge_row};
 }
 

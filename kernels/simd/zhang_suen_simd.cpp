@@ -39,9 +39,7 @@ class BitImage {
       : stride_(words_per_row + 2), words_(static_cast<std::size_t>(stride_) * (rows + 2), 0) {}
   // Rows -1 and `rows` are the guard rows; word -1 and words_per_row are the guard words.
   std::uint64_t* row(int y) { return words_.data() + static_cast<std::ptrdiff_t>(y + 1) * stride_ + 1; }
-  const std::uint64_t* row(int y) const {
-    return words_.data() + static_cast<std::ptrdiff_t>(y + 1) * stride_ + 1;
-  }
+  const std::uint64_t* row(int y) const { return words_.data() + static_cast<std::ptrdiff_t>(y + 1) * stride_ + 1; }
 
  private:
   std::ptrdiff_t stride_;

@@ -17,8 +17,7 @@ struct ZhangSuenKernels {
   // before the sub-iteration (pointers to word 0): out[i] = row[i] with the deletable pixels cleared, and
   // changed[i] = 1 when any pixel of word i was deleted, else 0. Returns whether any pixel was deleted.
   bool (*subiteration_words)(const std::uint64_t* above, const std::uint64_t* row, const std::uint64_t* below,
-                             std::uint64_t* out, std::uint8_t* changed, int first, int count,
-                             bool second_subiteration);
+                             std::uint64_t* out, std::uint8_t* changed, int first, int count, bool second_subiteration);
 };
 
 // One definition per target, in zhang_suen_simd_kernels.hpp.

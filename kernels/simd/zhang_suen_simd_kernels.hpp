@@ -55,27 +55,26 @@ Word deletable(Word centre, const Word (&p)[8], bool second_subiteration) {
 // The eight neighbour words of the words at `i` (a scalar word or a vector of consecutive words). Bit b of
 // a word is pixel 64·i + b, so the west neighbour is a left shift carrying the top bit of the word before.
 template <class Word, class Load>
-Word neighbours_and_centre(const std::uint64_t* above, const std::uint64_t* row, const std::uint64_t* below,
-                           int i, Load load, Word (&p)[8]) {
+Word neighbours_and_centre(const std::uint64_t* above, const std::uint64_t* row, const std::uint64_t* below, int i,
+                           Load load, Word (&p)[8]) {
   const Word a = load(above + i), a_prev = load(above + i - 1), a_next = load(above + i + 1);
   const Word c = load(row + i), c_prev = load(row + i - 1), c_next = load(row + i + 1);
   const Word b = load(below + i), b_prev = load(below + i - 1), b_next = load(below + i + 1);
   const auto west = [](Word x, Word prev) { return (x << 1) | (prev >> 63); };
   const auto east = [](Word x, Word next) { return (x >> 1) | (next << 63); };
-  p[0] = a;                    // P2 north
-  p[1] = east(a, a_next);      // P3 north-east
-  p[2] = east(c, c_next);      // P4 east
-  p[3] = east(b, b_next);      // P5 south-east
-  p[4] = b;                    // P6 south
-  p[5] = west(b, b_prev);      // P7 south-west
-  p[6] = west(c, c_prev);      // P8 west
-  p[7] = west(a, a_prev);      // P9 north-west
+  p[0] = a;                // P2 north
+  p[1] = east(a, a_next);  // P3 north-east
+  p[2] = east(c, c_next);  // P4 east
+  p[3] = east(b, b_next);  // P5 south-east
+  p[4] = b;                // P6 south
+  p[5] = west(b, b_prev);  // P7 south-west
+  p[6] = west(c, c_prev);  // P8 west
+  p[7] = west(a, a_prev);  // P9 north-west
   return c;
 }
 
 bool subiteration_words(const std::uint64_t* above, const std::uint64_t* row, const std::uint64_t* below,
-                        std::uint64_t* out, std::uint8_t* changed, int first, int count,
-                        bool second_subiteration) {
+                        std::uint64_t* out, std::uint8_t* changed, int first, int count, bool second_subiteration) {
   using Batch = xsimd::batch<std::uint64_t, WEFT_SIMD_ARCH>;
   constexpr int lanes = static_cast<int>(Batch::size);
   const int end = first + count;

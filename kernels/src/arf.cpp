@@ -29,9 +29,9 @@ void validate_view(ConstImageView<float> view, const std::string& what) {
 }
 
 std::vector<reference::ArfView> checked_views(const ValidForest& forest, std::span<const ViewInput> views) {
-  require(static_cast<int>(views.size()) == forest.viewpoints(), ErrorCode::size_mismatch,
-          std::to_string(views.size()) + " views for a forest of " + std::to_string(forest.viewpoints()) +
-              " viewpoints");
+  require(
+      static_cast<int>(views.size()) == forest.viewpoints(), ErrorCode::size_mismatch,
+      std::to_string(views.size()) + " views for a forest of " + std::to_string(forest.viewpoints()) + " viewpoints");
   std::vector<reference::ArfView> out;
   for (std::size_t v = 0; v < views.size(); ++v) {
     const ViewInput& in = views[v];
@@ -77,12 +77,12 @@ std::vector<std::int32_t> traverse_views(const ValidForest& forest, std::span<co
 void traverse_dense(const ValidForest& forest, ConstImageView<float> view, ImageView<std::int32_t> leaves,
                     const ExecutionContext& ctx) {
   validate_view(view, "ARF dense view");
-  require(!leaves.empty() && leaves.width == view.width && leaves.height == view.height &&
-              leaves.planes == forest.trees(),
-          ErrorCode::size_mismatch,
-          "leaves are " + describe_size(leaves) + " but the " + describe_size(view) + " view and " +
-              std::to_string(forest.trees()) + " trees need " + std::to_string(view.width) + "x" +
-              std::to_string(view.height) + "x" + std::to_string(forest.trees()));
+  require(
+      !leaves.empty() && leaves.width == view.width && leaves.height == view.height && leaves.planes == forest.trees(),
+      ErrorCode::size_mismatch,
+      "leaves are " + describe_size(leaves) + " but the " + describe_size(view) + " view and " +
+          std::to_string(forest.trees()) + " trees need " + std::to_string(view.width) + "x" +
+          std::to_string(view.height) + "x" + std::to_string(forest.trees()));
   // The simd kernel addresses a pixel's result in a leaf plane with a 32-bit offset.
   require(leaves.row_stride * leaves.height <= std::numeric_limits<std::int32_t>::max(), ErrorCode::invalid_argument,
           "leaf planes of " + describe_size(leaves) + " are too large to index with 32 bits");
@@ -96,8 +96,7 @@ void traverse_dense(const ValidForest& forest, ConstImageView<float> view, Image
   throw Error(ErrorCode::invalid_argument, "unknown backend");
 }
 
-Image<std::int32_t> traverse_dense(const ValidForest& forest, ConstImageView<float> view,
-                                   const ExecutionContext& ctx) {
+Image<std::int32_t> traverse_dense(const ValidForest& forest, ConstImageView<float> view, const ExecutionContext& ctx) {
   validate_view(view, "ARF dense view");
   Image<std::int32_t> leaves(view.width, view.height, forest.trees());
   traverse_dense(forest, view, leaves.view(), ctx);

@@ -22,7 +22,8 @@ std::string_view to_string(Backend backend) {
 std::string_view to_string(HotPath hot_path) {
   switch (hot_path) {
 #define WEFT_HOT_PATH(name, strict_fp) \
-  case HotPath::name: return #name;
+  case HotPath::name:                  \
+    return #name;
 #include "weft/kernels/hot_paths.def"
 #undef WEFT_HOT_PATH
   }

@@ -76,9 +76,12 @@ Pca read_body(Reader& in, const std::string& path) {
 }
 
 bool all_finite(const Pca& pca) {
-  for (const float v : pca.mean) if (!std::isfinite(v)) return false;
-  for (const float v : pca.components) if (!std::isfinite(v)) return false;
-  for (const double v : pca.variances) if (!std::isfinite(v)) return false;
+  for (const float v : pca.mean)
+    if (!std::isfinite(v)) return false;
+  for (const float v : pca.components)
+    if (!std::isfinite(v)) return false;
+  for (const double v : pca.variances)
+    if (!std::isfinite(v)) return false;
   return true;
 }
 

@@ -32,7 +32,8 @@ Eigen::MatrixXd draw_sample(const DescriptorImage& d, const std::vector<std::siz
   std::uint64_t state = fit.seed;
   for (int i = 0; i < fit.samples; ++i) {
     const auto pick = static_cast<std::size_t>(next_random(state) % pixels.size());  // bias < size / 2^64
-    const int x = static_cast<int>(pixels[pick] % d.valid.width()), y = static_cast<int>(pixels[pick] / d.valid.width());
+    const int x = static_cast<int>(pixels[pick] % d.valid.width()),
+              y = static_cast<int>(pixels[pick] / d.valid.width());
     for (int j = 0; j < sample.cols(); ++j) sample(i, j) = d.descriptors.at(x, y, j);
   }
   return sample;

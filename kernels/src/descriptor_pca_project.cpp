@@ -35,7 +35,8 @@ Gemm gemm_of(const Pca& pca) {
          Eigen::VectorXf(pca.dimensions)};
   for (int k = 0; k < pca.dimensions; ++k) {
     double sum = 0;
-    for (int j = 0; j < pca.input_length(); ++j) sum += static_cast<double>(g.axes(k, j)) * pca.mean[static_cast<std::size_t>(j)];
+    for (int j = 0; j < pca.input_length(); ++j)
+      sum += static_cast<double>(g.axes(k, j)) * pca.mean[static_cast<std::size_t>(j)];
     g.offset(k) = static_cast<float>(sum);
   }
   return g;
@@ -70,8 +71,8 @@ void mask_invalid(ConstImageView<std::uint8_t> valid, ImageView<float> out) {
   }
 }
 
-void project_gemm(ConstImageView<float> in, ConstImageView<std::uint8_t> valid, const Pca& pca,
-                  ImageView<float> out, int threads) {
+void project_gemm(ConstImageView<float> in, ConstImageView<std::uint8_t> valid, const Pca& pca, ImageView<float> out,
+                  int threads) {
   const Gemm g = gemm_of(pca);
   const std::ptrdiff_t pixels = static_cast<std::ptrdiff_t>(in.pixel_count());
   const std::ptrdiff_t blocks = (pixels + block_pixels - 1) / block_pixels;
@@ -87,8 +88,8 @@ void validate(ConstImageView<float> in, ConstImageView<std::uint8_t> valid, cons
   require(!in.empty() && in.planes == pca.input_length(), ErrorCode::size_mismatch,
           "PCA projection: descriptors have " + std::to_string(in.planes) + " planes, the PCA expects " +
               std::to_string(pca.input_length()));
-  require(valid.width == in.width && valid.height == in.height && out.width == in.width &&
-              out.height == in.height && out.planes == pca.dimensions,
+  require(valid.width == in.width && valid.height == in.height && out.width == in.width && out.height == in.height &&
+              out.planes == pca.dimensions,
           ErrorCode::size_mismatch,
           "PCA projection: mask and output must be " + std::to_string(in.width) + "x" + std::to_string(in.height) +
               " with " + std::to_string(pca.dimensions) + " output planes");
@@ -118,8 +119,9 @@ double projection_bound(ConstImageView<float> descriptors, const Pca& pca, int x
   const int length = pca.input_length();
   double magnitude = 0;
   for (int j = 0; j < length; ++j) {
-    magnitude += std::abs(static_cast<double>(pca.components[static_cast<std::size_t>(k * length + j)])) *
-                 (std::abs(static_cast<double>(descriptors.at(x, y, j))) + std::abs(pca.mean[static_cast<std::size_t>(j)]));
+    magnitude +=
+        std::abs(static_cast<double>(pca.components[static_cast<std::size_t>(k * length + j)])) *
+        (std::abs(static_cast<double>(descriptors.at(x, y, j))) + std::abs(pca.mean[static_cast<std::size_t>(j)]));
   }
   return (length + 2) * std::ldexp(1.0, -23) * magnitude;
 }

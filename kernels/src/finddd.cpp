@@ -28,9 +28,8 @@ void validate_params(const Params& p) {
           "FINDDD cells_per_side " + std::to_string(p.cells_per_side) + " is outside 1.." +
               std::to_string(max_cells_per_side));
   require(p.support_side >= p.cells_per_side && p.support_side <= max_support_side, ErrorCode::invalid_argument,
-          "FINDDD support_side " + std::to_string(p.support_side) + " must lie in " +
-              std::to_string(p.cells_per_side) + ".." + std::to_string(max_support_side) +
-              " (at least one pixel per sub-region)");
+          "FINDDD support_side " + std::to_string(p.support_side) + " must lie in " + std::to_string(p.cells_per_side) +
+              ".." + std::to_string(max_support_side) + " (at least one pixel per sub-region)");
 }
 
 void validate_normals(ConstImageView<float> normals, const Params& p) {
@@ -47,8 +46,8 @@ void validate_box(ConstImageView<float> normals, const PixelBox& box) {
   require(box.x0 >= 0 && box.y0 >= 0 && box.x0 < box.x1 && box.y0 < box.y1 && box.x1 <= normals.width &&
               box.y1 <= normals.height,
           ErrorCode::invalid_argument,
-          "FINDDD box " + describe_box(box) + " is empty or not inside the " + std::to_string(normals.width) +
-              "x" + std::to_string(normals.height) + " frame");
+          "FINDDD box " + describe_box(box) + " is empty or not inside the " + std::to_string(normals.width) + "x" +
+              std::to_string(normals.height) + " frame");
 }
 
 template <class T>
@@ -58,8 +57,8 @@ void validate_outputs(const PixelBox& box, const Params& p, ImageView<T> descrip
                   valid.height == box.height() && valid.planes == 1;
   require(ok, ErrorCode::size_mismatch,
           "FINDDD outputs are " + describe_size(descriptors) + " and " + describe_size(valid) + " but box " +
-              describe_box(box) + " needs " + std::to_string(box.width()) + "x" + std::to_string(box.height()) +
-              "x" + std::to_string(p.descriptor_length()) + " and " + std::to_string(box.width()) + "x" +
+              describe_box(box) + " needs " + std::to_string(box.width()) + "x" + std::to_string(box.height()) + "x" +
+              std::to_string(p.descriptor_length()) + " and " + std::to_string(box.width()) + "x" +
               std::to_string(box.height()) + "x1");
 }
 
@@ -98,8 +97,8 @@ Image<std::int32_t> vote_table(ConstImageView<float> region, const OrientationBi
 
 // compute_in_box for either output type (float, or the compact uint8).
 template <class T>
-void describe_in_box(ConstImageView<float> normals, const PixelBox& box, const Params& params,
-                     ImageView<T> descriptors, ImageView<std::uint8_t> valid, const ExecutionContext& ctx) {
+void describe_in_box(ConstImageView<float> normals, const PixelBox& box, const Params& params, ImageView<T> descriptors,
+                     ImageView<std::uint8_t> valid, const ExecutionContext& ctx) {
   validate_params(params);
   validate_normals(normals, params);
   validate_box(normals, box);
@@ -151,8 +150,8 @@ DescriptorImage compute_dense(ConstImageView<float> normals, const Params& param
   return compute_in_box(normals, PixelBox{0, 0, normals.width, normals.height}, params, ctx);
 }
 
-CompactDescriptorImage compute_in_box_compact(ConstImageView<float> normals, const PixelBox& box,
-                                              const Params& params, const ExecutionContext& ctx) {
+CompactDescriptorImage compute_in_box_compact(ConstImageView<float> normals, const PixelBox& box, const Params& params,
+                                              const ExecutionContext& ctx) {
   validate_params(params);
   validate_box(normals, box);
   CompactDescriptorImage out{Image<std::uint8_t>(box.width(), box.height(), params.descriptor_length()),
@@ -191,8 +190,8 @@ PointDescriptors compute_at_points(ConstImageView<float> normals, const std::vec
     // One pixel as a 1×1 image whose planes are the point's consecutive values.
     ImageView<float> one{out.values.data() + k * length, 1, 1, length, 1, 1};
     ImageView<std::uint8_t> one_valid{out.valid.data() + k, 1, 1, 1, 1, 1};
-    reference::finddd_describe(table.view(), region_normals, grid, points[k].x - region.x0,
-                               points[k].y - region.y0, one, one_valid);
+    reference::finddd_describe(table.view(), region_normals, grid, points[k].x - region.x0, points[k].y - region.y0,
+                               one, one_valid);
   }
   return out;
 }

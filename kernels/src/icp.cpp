@@ -29,8 +29,8 @@ void validate_call(const DistanceField& field, const std::vector<Eigen::Vector3f
 
 }  // namespace
 
-void correspond(const DistanceField& field, const std::vector<Eigen::Vector3f>& source,
-                const RigidTransform& transform, Correspondences& out, const ExecutionContext& ctx) {
+void correspond(const DistanceField& field, const std::vector<Eigen::Vector3f>& source, const RigidTransform& transform,
+                Correspondences& out, const ExecutionContext& ctx) {
   validate_call(field, source, transform);
   out.grid_point.resize(source.size());
   out.closest.resize(source.size());

@@ -17,16 +17,14 @@ namespace {
 
 template <class In, class Sum>
 void validate_sizes(ConstImageView<In> src, ImageView<Sum> table) {
-  require(!src.empty(), ErrorCode::invalid_argument,
-          "integral image of an empty " + describe_size(src) + " input");
-  require(src.row_stride >= src.width && src.plane_stride >= src.row_stride * src.height,
-          ErrorCode::invalid_argument, "input view strides overlap its rows or planes");
-  require(!table.empty() && table.width == src.width + 1 && table.height == src.height + 1 &&
-              table.planes == src.planes,
-          ErrorCode::size_mismatch,
-          "integral table is " + describe_size(table) + " but a " + describe_size(src) + " input needs " +
-              std::to_string(src.width + 1) + "x" + std::to_string(src.height + 1) + "x" +
-              std::to_string(src.planes));
+  require(!src.empty(), ErrorCode::invalid_argument, "integral image of an empty " + describe_size(src) + " input");
+  require(src.row_stride >= src.width && src.plane_stride >= src.row_stride * src.height, ErrorCode::invalid_argument,
+          "input view strides overlap its rows or planes");
+  require(
+      !table.empty() && table.width == src.width + 1 && table.height == src.height + 1 && table.planes == src.planes,
+      ErrorCode::size_mismatch,
+      "integral table is " + describe_size(table) + " but a " + describe_size(src) + " input needs " +
+          std::to_string(src.width + 1) + "x" + std::to_string(src.height + 1) + "x" + std::to_string(src.planes));
   require(table.row_stride >= table.width && table.plane_stride >= table.row_stride * table.height,
           ErrorCode::invalid_argument, "table view strides overlap its rows or planes");
 }
@@ -41,8 +39,8 @@ void require_finite_input(ConstImageView<float> src, ConstImageView<double> tabl
     for (int y = 0; y < src.height; ++y) {
       for (int x = 0; x < src.width; ++x) {
         require(std::isfinite(src.at(x, y, p)), ErrorCode::invalid_argument,
-                "integral image input has a non-finite value at x=" + std::to_string(x) + ", y=" +
-                    std::to_string(y) + ", plane " + std::to_string(p) + " (mask missing data first)");
+                "integral image input has a non-finite value at x=" + std::to_string(x) + ", y=" + std::to_string(y) +
+                    ", plane " + std::to_string(p) + " (mask missing data first)");
       }
     }
   }
@@ -57,9 +55,8 @@ void check_overflow(ConstImageView<In> src) {
   if constexpr (std::is_integral_v<Sum>) {
     const auto limit = static_cast<std::uint64_t>(std::numeric_limits<Sum>::max());
     std::uint64_t bound = 0;
-    const bool bound_fits =
-        !__builtin_mul_overflow(static_cast<std::uint64_t>(src.pixel_count()),
-                                static_cast<std::uint64_t>(std::numeric_limits<In>::max()), &bound);
+    const bool bound_fits = !__builtin_mul_overflow(static_cast<std::uint64_t>(src.pixel_count()),
+                                                    static_cast<std::uint64_t>(std::numeric_limits<In>::max()), &bound);
     if (bound_fits && bound <= limit) return;
     for (int p = 0; p < src.planes; ++p) {
       std::uint64_t total = 0;
@@ -91,10 +88,8 @@ void dispatch(ConstImageView<In> src, ImageView<Sum> table, const ExecutionConte
 
 }  // namespace
 
-#define WEFT_DEFINE(In, Sum)                                                              \
-  void compute(ConstImageView<In> src, ImageView<Sum> table, const ExecutionContext& ctx) { \
-    dispatch(src, table, ctx);                                                            \
-  }
+#define WEFT_DEFINE(In, Sum) \
+  void compute(ConstImageView<In> src, ImageView<Sum> table, const ExecutionContext& ctx) { dispatch(src, table, ctx); }
 WEFT_INTEGRAL_TYPE_PAIRS(WEFT_DEFINE)
 #undef WEFT_DEFINE
 

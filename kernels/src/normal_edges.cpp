@@ -53,7 +53,8 @@ void detect(ConstImageView<float> frames, const CameraIntrinsics& camera, const 
     case Backend::simd:
       return simd::normal_edges(frames, constants, params.spatial_radius, params.threshold, edges,
                                 resolved_threads(ctx));
-    case Backend::opencl: return opencl::normal_edges(frames, constants, params.spatial_radius, params.threshold, edges);
+    case Backend::opencl:
+      return opencl::normal_edges(frames, constants, params.spatial_radius, params.threshold, edges);
   }
   throw Error(ErrorCode::invalid_argument, "unknown backend");
 }

@@ -17,19 +17,19 @@ namespace {
 void validate_sizes(const OrganizedCloud& cloud, ConstImageView<float> out) {
   require(cloud.width() > 0 && cloud.height() > 0, ErrorCode::invalid_argument,
           "surface normals of an empty " + describe_size(cloud.z.view()) + " cloud");
-  require(cloud.x.width() == cloud.width() && cloud.x.height() == cloud.height() &&
-              cloud.y.width() == cloud.width() && cloud.y.height() == cloud.height(),
+  require(cloud.x.width() == cloud.width() && cloud.x.height() == cloud.height() && cloud.y.width() == cloud.width() &&
+              cloud.y.height() == cloud.height(),
           ErrorCode::size_mismatch,
-          "cloud planes differ in size: x " + describe_size(cloud.x.view()) + ", y " +
-              describe_size(cloud.y.view()) + ", z " + describe_size(cloud.z.view()));
-  require(out.width == cloud.width() && out.height == cloud.height() && out.planes == normal_planes &&
-              out.data != nullptr,
-          ErrorCode::size_mismatch,
-          "normal image is " + describe_size(out) + " but a " + std::to_string(cloud.width()) + "x" +
-              std::to_string(cloud.height()) + " cloud needs " + std::to_string(cloud.width()) + "x" +
-              std::to_string(cloud.height()) + "x" + std::to_string(normal_planes));
-  require(out.row_stride >= out.width && out.plane_stride >= out.row_stride * out.height,
-          ErrorCode::invalid_argument, "normal image view strides overlap its rows or planes");
+          "cloud planes differ in size: x " + describe_size(cloud.x.view()) + ", y " + describe_size(cloud.y.view()) +
+              ", z " + describe_size(cloud.z.view()));
+  require(
+      out.width == cloud.width() && out.height == cloud.height() && out.planes == normal_planes && out.data != nullptr,
+      ErrorCode::size_mismatch,
+      "normal image is " + describe_size(out) + " but a " + std::to_string(cloud.width()) + "x" +
+          std::to_string(cloud.height()) + " cloud needs " + std::to_string(cloud.width()) + "x" +
+          std::to_string(cloud.height()) + "x" + std::to_string(normal_planes));
+  require(out.row_stride >= out.width && out.plane_stride >= out.row_stride * out.height, ErrorCode::invalid_argument,
+          "normal image view strides overlap its rows or planes");
 }
 
 // A point is either missing (NaN in x, y and z) or finite in all three; anything else is refused by name.
@@ -44,8 +44,8 @@ void validate_points(const OrganizedCloud& cloud) {
     const auto u = static_cast<int>(i % static_cast<std::size_t>(cloud.width()));
     const auto v = static_cast<int>(i / static_cast<std::size_t>(cloud.width()));
     throw Error(ErrorCode::invalid_argument,
-                "cloud point at u=" + std::to_string(u) + ", v=" + std::to_string(v) + " is (" +
-                    std::to_string(x[i]) + ", " + std::to_string(y[i]) + ", " + std::to_string(z[i]) +
+                "cloud point at u=" + std::to_string(u) + ", v=" + std::to_string(v) + " is (" + std::to_string(x[i]) +
+                    ", " + std::to_string(y[i]) + ", " + std::to_string(z[i]) +
                     "): a point must be finite in x, y and z, or NaN in all three (missing)");
   }
 }

@@ -30,8 +30,10 @@ BackendStatus opencl_status(HotPath hot_path) {
   std::string detail;
   bool usable = false;
   switch (hot_path) {
-#define WEFT_HOT_PATH(name, strict_fp) \
-  case HotPath::name: usable = opencl::name##_supported(detail); break;
+#define WEFT_HOT_PATH(name, strict_fp)         \
+  case HotPath::name:                          \
+    usable = opencl::name##_supported(detail); \
+    break;
 #include "weft/kernels/hot_paths.def"
 #undef WEFT_HOT_PATH
   }

@@ -3,9 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <string>
-#include <numbers>
 
 #include "weft/core/error.hpp"
 #include "weft/kernels/ridge.hpp"
@@ -38,7 +38,11 @@ void require_maps(ConstImageView<float> maps) {
 }
 
 RidgePoint point_at(ConstImageView<float> maps, int x, int y) {
-  return {x, y, maps.at(x, y, response_plane), maps.at(x, y, sigma_plane), maps.at(x, y, normal_x_plane),
+  return {x,
+          y,
+          maps.at(x, y, response_plane),
+          maps.at(x, y, sigma_plane),
+          maps.at(x, y, normal_x_plane),
           maps.at(x, y, normal_y_plane)};
 }
 

@@ -19,11 +19,11 @@ void validate(ConstImageView<std::uint8_t> binary, ImageView<std::uint8_t> skele
   require(binary.planes == 1, ErrorCode::invalid_argument,
           "Zhang-Suen thinning takes one binary plane, not " + std::to_string(binary.planes));
   require(binary.row_stride >= binary.width, ErrorCode::invalid_argument, "input view rows overlap");
-  require(!skeleton.empty() && skeleton.width == binary.width && skeleton.height == binary.height &&
-              skeleton.planes == 1,
-          ErrorCode::size_mismatch,
-          "skeleton is " + describe_size(skeleton) + " but the " + describe_size(binary) + " input needs " +
-              std::to_string(binary.width) + "x" + std::to_string(binary.height) + "x1");
+  require(
+      !skeleton.empty() && skeleton.width == binary.width && skeleton.height == binary.height && skeleton.planes == 1,
+      ErrorCode::size_mismatch,
+      "skeleton is " + describe_size(skeleton) + " but the " + describe_size(binary) + " input needs " +
+          std::to_string(binary.width) + "x" + std::to_string(binary.height) + "x1");
   require(skeleton.row_stride >= skeleton.width, ErrorCode::invalid_argument, "skeleton view rows overlap");
 }
 

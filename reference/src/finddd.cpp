@@ -15,8 +15,7 @@ std::int32_t box(ConstImageView<std::int32_t> table, int x0, int y0, int x1, int
 }
 
 bool finite_normal(ConstImageView<float> normals, int x, int y) {
-  return std::isfinite(normals.at(x, y, 0)) && std::isfinite(normals.at(x, y, 1)) &&
-         std::isfinite(normals.at(x, y, 2));
+  return std::isfinite(normals.at(x, y, 0)) && std::isfinite(normals.at(x, y, 1)) && std::isfinite(normals.at(x, y, 2));
 }
 
 // The float value of a sum h: h · (1/T), the descriptor's single L1 normalization (§5 step 4).
@@ -37,8 +36,8 @@ struct CompactValue {
 
 // Sub-region sums H[c][b] (eq. 9), each turned into its output value.
 template <class T, class Value>
-void describe_pixel(ConstImageView<std::int32_t> table, const finddd::SupportGrid& grid, int left, int top,
-                    Value value, ImageView<T> descriptors, int i, int j) {
+void describe_pixel(ConstImageView<std::int32_t> table, const finddd::SupportGrid& grid, int left, int top, Value value,
+                    ImageView<T> descriptors, int i, int j) {
   const int bins = table.planes;
   const int g = grid.cells_per_side;
   for (int cy = 0; cy < g; ++cy) {
@@ -90,16 +89,14 @@ void finddd_votes(ConstImageView<float> normals, const finddd::OrientationBins& 
   }
 }
 
-void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
-                     const finddd::SupportGrid& grid, int origin_x, int origin_y, ImageView<float> descriptors,
-                     ImageView<std::uint8_t> valid) {
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals, const finddd::SupportGrid& grid,
+                     int origin_x, int origin_y, ImageView<float> descriptors, ImageView<std::uint8_t> valid) {
   describe_all(table, normals, grid, origin_x, origin_y, descriptors, valid,
                [](std::int32_t total) { return FloatValue{1.0f / static_cast<float>(total)}; });
 }
 
-void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
-                     const finddd::SupportGrid& grid, int origin_x, int origin_y,
-                     ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid) {
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals, const finddd::SupportGrid& grid,
+                     int origin_x, int origin_y, ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid) {
   const float scale = finddd::compact_scale(grid.cells_per_side);
   describe_all(table, normals, grid, origin_x, origin_y, descriptors, valid,
                [scale](std::int32_t total) { return CompactValue{scale / static_cast<float>(total)}; });

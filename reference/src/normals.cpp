@@ -69,10 +69,7 @@ Image<std::int32_t> chamfer_tenths(const std::vector<bool>& edge, int w, int h) 
   return d;
 }
 
-
-Eigen::Vector3d point(const OrganizedCloud& c, int u, int v) {
-  return {c.x.at(u, v), c.y.at(u, v), c.z.at(u, v)};
-}
+Eigen::Vector3d point(const OrganizedCloud& c, int u, int v) { return {c.x.at(u, v), c.y.at(u, v), c.z.at(u, v)}; }
 
 void store(ImageView<float> out, int u, int v, const Eigen::Vector3d& n, float curvature) {
   out.at(u, v, 0) = static_cast<float>(n.x());

@@ -166,8 +166,8 @@ void merge(ConstImageView<float> coarse, ImageView<float> fine) {
     const int j = y / 2;
     for (int x = 0; x < fine.width; ++x) {
       const int i = x / 2;
-      const float up = x % 2 == 0 ? column(i, y)
-                                  : halfway(column(i - 1, y), column(i, y), column(i + 1, y), column(i + 2, y));
+      const float up =
+          x % 2 == 0 ? column(i, y) : halfway(column(i - 1, y), column(i, y), column(i + 1, y), column(i + 2, y));
       const float candidate = coarse.at(i, j, 0) > 0.0f ? up : 0.0f;
       if (!(candidate > fine.at(x, y, 0))) continue;  // step 6 across levels: the finer one wins ties
       fine.at(x, y, 0) = candidate;
@@ -215,7 +215,8 @@ int ridge_level(float sigma, int width, int height, int pyramid_levels) {
   // (see ridge.hpp, step P).
   constexpr int min_level_side = 5;
   for (int level = pyramid_levels; level > 0; --level) {
-    const bool large = ridge_level_size(width, level) >= min_level_side && ridge_level_size(height, level) >= min_level_side;
+    const bool large =
+        ridge_level_size(width, level) >= min_level_side && ridge_level_size(height, level) >= min_level_side;
     if (large && sigma >= ridge_min_level_sigma * static_cast<float>(1 << level)) return level;
   }
   return 0;

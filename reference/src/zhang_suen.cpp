@@ -28,8 +28,8 @@ class FramedImage {
 
 // P2 … P9 of P1 = (x, y), in the paper's order: north, then clockwise.
 std::array<int, 8> neighbours(FramedImage& image, int x, int y) {
-  return {image.at(x, y - 1),     image.at(x + 1, y - 1), image.at(x + 1, y), image.at(x + 1, y + 1),
-          image.at(x, y + 1),     image.at(x - 1, y + 1), image.at(x - 1, y), image.at(x - 1, y - 1)};
+  return {image.at(x, y - 1), image.at(x + 1, y - 1), image.at(x + 1, y), image.at(x + 1, y + 1),
+          image.at(x, y + 1), image.at(x - 1, y + 1), image.at(x - 1, y), image.at(x - 1, y - 1)};
 }
 
 // Zhang & Suen 1984, conditions (a)–(d) of the first sub-iteration and (c')–(d') of the second.

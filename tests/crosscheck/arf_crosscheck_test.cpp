@@ -10,8 +10,8 @@
 
 #include "../usable_backend_test.hpp"
 #include "weft/engine/recognition/arf_training.hpp"
-#include "weft/harness/check/arf_cases.hpp"
 #include "weft/harness/arf/arf_dataset.hpp"
+#include "weft/harness/check/arf_cases.hpp"
 #include "weft/harness/check/check.hpp"
 #include "weft/kernels/arf.hpp"
 #include "weft/kernels/registry.hpp"

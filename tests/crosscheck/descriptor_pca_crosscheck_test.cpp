@@ -32,7 +32,8 @@ bool same_bits(const Image<float>& a, const Image<float>& b) {
 void expect_within_bound(const finddd::DescriptorImage& d, const finddd::Pca& pca, const std::string& what) {
   const Image<float> ref = finddd::project(d, pca, on(Backend::reference, 1));
   const Image<float> fast = finddd::project(d, pca, on(Backend::simd, 1));
-  EXPECT_TRUE(same_bits(finddd::project(d, pca, on(Backend::simd, 2)), fast)) << what << ": thread count changed the bits";
+  EXPECT_TRUE(same_bits(finddd::project(d, pca, on(Backend::simd, 2)), fast))
+      << what << ": thread count changed the bits";
   int failures = 0;
   for (int y = 0; y < d.valid.height() && failures < 5; ++y) {
     for (int x = 0; x < d.valid.width() && failures < 5; ++x) {
@@ -44,8 +45,8 @@ void expect_within_bound(const finddd::DescriptorImage& d, const finddd::Pca& pc
         const double error = std::abs(static_cast<double>(fast.at(x, y, k)) - ref.at(x, y, k));
         const double bound = finddd::projection_bound(d.descriptors.view(), pca, x, y, k);
         if (!(error <= bound)) {
-          ADD_FAILURE() << what << " pixel (" << x << ", " << y << ") plane " << k << ": |" << fast.at(x, y, k)
-                        << " - " << ref.at(x, y, k) << "| = " << error << " > " << bound;
+          ADD_FAILURE() << what << " pixel (" << x << ", " << y << ") plane " << k << ": |" << fast.at(x, y, k) << " - "
+                        << ref.at(x, y, k) << "| = " << error << " > " << bound;
           ++failures;
         }
       }

@@ -42,7 +42,8 @@ TEST_P(EveryHotPath, FastBackendAgreesWithReference) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, EveryHotPath,
-                         testing::Combine(testing::ValuesIn(all_hot_paths), testing::Values(Backend::simd, Backend::opencl)),
+                         testing::Combine(testing::ValuesIn(all_hot_paths),
+                                          testing::Values(Backend::simd, Backend::opencl)),
                          [](const auto& param_info) {
                            return std::string(to_string(std::get<0>(param_info.param))) + "_" +
                                   std::string(to_string(std::get<1>(param_info.param)));
@@ -61,7 +62,8 @@ TEST_P(EverySimdTarget, ForcedTargetAgreesWithReference) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, EverySimdTarget,
-                         testing::Combine(testing::ValuesIn(all_hot_paths), testing::Values("sse4.2", "avx2", "avx512")),
+                         testing::Combine(testing::ValuesIn(all_hot_paths),
+                                          testing::Values("sse4.2", "avx2", "avx512")),
                          [](const auto& param_info) {
                            std::string target = std::get<1>(param_info.param);
                            target.erase(std::remove(target.begin(), target.end(), '.'), target.end());

@@ -42,7 +42,8 @@ TEST_P(FindddCrosscheck, WrinkledFrameIsBitExact) {
   ctx.threads = 2;
   const finddd::DescriptorImage actual = finddd::compute_dense(normals.view(), p, ctx);
   EXPECT_TRUE(actual.valid == expected.valid);
-  const std::size_t n = expected.descriptors.width() * std::size_t(expected.descriptors.height()) * p.descriptor_length();
+  const std::size_t n =
+      expected.descriptors.width() * std::size_t(expected.descriptors.height()) * p.descriptor_length();
   std::size_t differing = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const float e = expected.descriptors.data()[i], a = actual.descriptors.data()[i];

@@ -53,7 +53,8 @@ TEST_P(IntegralCrosscheck, ResultDoesNotDependOnThreadCount) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(FastBackends, IntegralCrosscheck, testing::Values(Backend::simd, Backend::opencl), backend_name);
+INSTANTIATE_TEST_SUITE_P(FastBackends, IntegralCrosscheck, testing::Values(Backend::simd, Backend::opencl),
+                         backend_name);
 
 }  // namespace
 }  // namespace weft

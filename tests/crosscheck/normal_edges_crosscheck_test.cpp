@@ -67,7 +67,8 @@ TEST_P(NormalEdgesCrosscheck, ResultDoesNotDependOnThreadCount) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(FastBackends, NormalEdgesCrosscheck, testing::Values(Backend::simd, Backend::opencl), backend_name);
+INSTANTIATE_TEST_SUITE_P(FastBackends, NormalEdgesCrosscheck, testing::Values(Backend::simd, Backend::opencl),
+                         backend_name);
 
 }  // namespace
 }  // namespace weft

@@ -25,7 +25,8 @@ TEST_P(NormalsCrosscheck, RandomCloudsAgreeWithReference) {
   EXPECT_GT(r.max_abs_error, 0.0) << "float integral sums cannot match double window sums to the last bit";
 }
 
-INSTANTIATE_TEST_SUITE_P(FastBackends, NormalsCrosscheck, testing::Values(Backend::simd, Backend::opencl), backend_name);
+INSTANTIATE_TEST_SUITE_P(FastBackends, NormalsCrosscheck, testing::Values(Backend::simd, Backend::opencl),
+                         backend_name);
 
 }  // namespace
 }  // namespace weft

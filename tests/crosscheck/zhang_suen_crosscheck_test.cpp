@@ -44,7 +44,8 @@ TEST_P(ZhangSuenCrosscheck, ThickShapesAgreeAtEveryThreadCount) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(FastBackends, ZhangSuenCrosscheck, testing::Values(Backend::simd, Backend::opencl), backend_name);
+INSTANTIATE_TEST_SUITE_P(FastBackends, ZhangSuenCrosscheck, testing::Values(Backend::simd, Backend::opencl),
+                         backend_name);
 
 }  // namespace
 }  // namespace weft

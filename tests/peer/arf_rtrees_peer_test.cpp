@@ -6,8 +6,8 @@
 #include <opencv2/ml.hpp>
 #include <vector>
 
-#include "weft/harness/check/arf_cases.hpp"
 #include "weft/harness/bench/arf_rtrees.hpp"
+#include "weft/harness/check/arf_cases.hpp"
 #include "weft/kernels/arf.hpp"
 #include "weft/kernels/registry.hpp"
 

@@ -21,7 +21,8 @@ TEST(IntegralPeerOpenCV, Uint8To32BitSumsAreIdentical) {
     cv::Mat src(h, w, CV_8U);
     Image<std::uint8_t> image(w, h);
     for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) image.at(x, y) = src.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(random.integer(0, 255));
+      for (int x = 0; x < w; ++x)
+        image.at(x, y) = src.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(random.integer(0, 255));
     cv::Mat expected;
     cv::integral(src, expected, CV_32S);
     const Image<std::int32_t> table = integral::compute<std::int32_t>(image.view());

@@ -17,14 +17,14 @@
 // pixels valid in both ≥ 98 % must still agree within 1°.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <pcl/features/integral_image_normal.h>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <numbers>
+#include <string>
 
 #include "weft/core/camera.hpp"
 #include "weft/harness/check/normal_cases.hpp"
@@ -93,10 +93,12 @@ Agreement compare(const OrganizedCloud& cloud, normals::Method method) {
       const pcl::Normal& n = theirs.at(u, v);
       const bool pcl_valid = std::isfinite(n.normal_x);
       const bool weft_valid = std::isfinite(ours.at(u, v, 0));
-      const bool in_band = u < border_band || v < border_band || u >= cloud.width() - border_band ||
-                           v >= cloud.height() - border_band;
-      if (in_band) a.weft_only_in_band += weft_valid && !pcl_valid;
-      else a.mask_mismatch_inside += pcl_valid != weft_valid;
+      const bool in_band =
+          u < border_band || v < border_band || u >= cloud.width() - border_band || v >= cloud.height() - border_band;
+      if (in_band)
+        a.weft_only_in_band += weft_valid && !pcl_valid;
+      else
+        a.mask_mismatch_inside += pcl_valid != weft_valid;
       if (!pcl_valid || !weft_valid) continue;
       const double dot = double(n.normal_x) * ours.at(u, v, 0) + double(n.normal_y) * ours.at(u, v, 1) +
                          double(n.normal_z) * ours.at(u, v, 2);
@@ -128,11 +130,13 @@ void expect_agreement(const OrganizedCloud& cloud, const std::string& what) {
                                   std::to_string(a.within_one_degree) + "/" + std::to_string(a.both_valid));
     testing::Test::RecordProperty(label + " weft-only normals in PCL's border band",
                                   std::to_string(a.weft_only_in_band));
-    testing::Test::RecordProperty(label + " excluded, PCL's rounding bound > 1°", std::to_string(a.pcl_ill_conditioned));
-    std::printf("%s: %ld of %ld within 1° (%ld of %ld overall; %ld excluded by PCL's rounding bound), %ld weft-only "
-                "normals in the border band\n",
-                label.c_str(), a.within_one_degree, a.both_valid, a.all_within_one_degree, a.all_both_valid,
-                a.pcl_ill_conditioned, a.weft_only_in_band);
+    testing::Test::RecordProperty(label + " excluded, PCL's rounding bound > 1°",
+                                  std::to_string(a.pcl_ill_conditioned));
+    std::printf(
+        "%s: %ld of %ld within 1° (%ld of %ld overall; %ld excluded by PCL's rounding bound), %ld weft-only "
+        "normals in the border band\n",
+        label.c_str(), a.within_one_degree, a.both_valid, a.all_within_one_degree, a.all_both_valid,
+        a.pcl_ill_conditioned, a.weft_only_in_band);
   }
 }
 

@@ -35,7 +35,8 @@ Image<float> random_image(int width, int height, std::uint64_t seed) {
 double max_difference(const Image<float>& weft_out, const cv::Mat& cv_out) {
   double worst = 0;
   for (int y = 0; y < cv_out.rows; ++y) {
-    for (int x = 0; x < cv_out.cols; ++x) worst = std::max(worst, std::fabs(double(weft_out.at(x, y)) - cv_out.at<float>(y, x)));
+    for (int x = 0; x < cv_out.cols; ++x)
+      worst = std::max(worst, std::fabs(double(weft_out.at(x, y)) - cv_out.at<float>(y, x)));
   }
   return worst;
 }

@@ -46,7 +46,8 @@ cv::Mat opencv_thinning(const Image<std::uint8_t>& image) {
 int differing_pixels(const Image<std::uint8_t>& weft_skeleton, const cv::Mat& other) {
   int n = 0;
   for (int y = 0; y < weft_skeleton.height(); ++y)
-    for (int x = 0; x < weft_skeleton.width(); ++x) n += (weft_skeleton.at(x, y) != 0) != (other.at<std::uint8_t>(y, x) != 0);
+    for (int x = 0; x < weft_skeleton.width(); ++x)
+      n += (weft_skeleton.at(x, y) != 0) != (other.at<std::uint8_t>(y, x) != 0);
   return n;
 }
 
@@ -89,8 +90,8 @@ TEST(ZhangSuenPeerOpenCV, IdenticalOnEveryThreeByThreePattern) {
 TEST(ZhangSuenPeerOpenCV, IdenticalOnRandomImagesWithABackgroundBorder) {
   harness::CaseRandom random(404);
   for (int i = 0; i < 25; ++i) {
-    const harness::BinaryCase c = harness::random_binary_case(random, {static_cast<int>(random.integer(3, 160)),
-                                                                      static_cast<int>(random.integer(3, 120))});
+    const harness::BinaryCase c = harness::random_binary_case(
+        random, {static_cast<int>(random.integer(3, 160)), static_cast<int>(random.integer(3, 120))});
     Image<std::uint8_t> image(c.view.width, c.view.height);
     for (int y = 1; y + 1 < image.height(); ++y)
       for (int x = 1; x + 1 < image.width(); ++x) image.at(x, y) = c.view.at(x, y);

@@ -48,7 +48,8 @@ TEST(ArfHwEmulData, ClassesAreFigure3cLowestPoints) {
     ++per_type[k.garment_type];
   }
   // §IV: two lowest points for shorts and T-shirts, one for shirts, trousers and towels.
-  EXPECT_EQ(per_type, (std::map<std::string, int>{{"shirt", 1}, {"shorts", 2}, {"towel", 1}, {"trousers", 1}, {"tshirt", 2}}));
+  EXPECT_EQ(per_type,
+            (std::map<std::string, int>{{"shirt", 1}, {"shorts", 2}, {"towel", 1}, {"trousers", 1}, {"tshirt", 2}}));
 }
 
 TEST(ArfHwEmulData, LabelsAgreeWithViewsAndTurns) {

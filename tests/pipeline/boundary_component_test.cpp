@@ -8,10 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <utility>
 #include <vector>
-#include <numbers>
 
 #include "weft/engine/boundary/boundary_component.hpp"
 #include "weft/engine/boundary/boundary_grasp.hpp"
@@ -52,7 +52,8 @@ cv::Point2d project(const CameraIntrinsics& c, const Eigen::Vector3d& p) {
 }
 
 const hw_emul::SceneObject& cap_object(const hw_emul::Scene& s) {
-  return *std::find_if(s.objects.begin(), s.objects.end(), [](const hw_emul::SceneObject& o) { return o.garment_id == 1; });
+  return *std::find_if(s.objects.begin(), s.objects.end(),
+                       [](const hw_emul::SceneObject& o) { return o.garment_id == 1; });
 }
 
 // The cap's rim: the mesh edges that only one triangle uses (its only open boundary), as vertex pairs.
@@ -100,8 +101,8 @@ double distance_to_rim(const hw_emul::Scene& s, const Eigen::Vector3d& p) {
 }
 
 Eigen::Vector3d gripper_in_camera(const hw_emul::Scene& s) {
-  const hw_emul::SceneObject& gripper = *std::find_if(
-      s.objects.begin(), s.objects.end(), [](const hw_emul::SceneObject& o) { return o.garment_id == 0; });
+  const hw_emul::SceneObject& gripper = *std::find_if(s.objects.begin(), s.objects.end(),
+                                                      [](const hw_emul::SceneObject& o) { return o.garment_id == 0; });
   Eigen::Vector3f mean = Eigen::Vector3f::Zero();
   for (const Eigen::Vector3f& v : gripper.mesh.vertices) mean += v;
   return to_camera(s, mean / static_cast<float>(gripper.mesh.vertices.size()));
@@ -164,7 +165,7 @@ TEST_P(CapOpening, ChosenCycleTracesTheProjectedRim) {
   }
   EXPECT_GT(overlap, best - 0.05);
   EXPECT_GE(d.corners.size(), 3u);
-  EXPECT_EQ(d.polygon_3d.size(), d.corners.size());  // every corner has a reading near it
+  EXPECT_EQ(d.polygon_3d.size(), d.corners.size());                             // every corner has a reading near it
   for (const Eigen::Vector3d& p : d.polygon_3d) EXPECT_NEAR(p.z(), 0.78, 0.1);  // the rim is ~0.78 m away
 }
 

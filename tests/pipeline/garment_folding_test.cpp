@@ -38,9 +38,14 @@ Folded fold(hw_emul::GarmentType type, const std::string& model, std::uint64_t s
   Folded out;
   engine::FoldingHooks hooks;
   hooks.capture = [&] { return cell.table_camera().capture(); };
-  hooks.event = [&](const std::string& e) { out.events.push_back(e); std::printf("  %s\n", e.c_str()); };
+  hooks.event = [&](const std::string& e) {
+    out.events.push_back(e);
+    std::printf("  %s\n", e.c_str());
+  };
   hooks.robot_stage = [](const std::string&, const std::function<void()>& motions) { motions(); };
-  hooks.perception_ms = [&](const std::string& stage, double ms) { if (stage == "folding_pose") out.pose_ms.push_back(ms); };
+  hooks.perception_ms = [&](const std::string& stage, double ms) {
+    if (stage == "folding_pose") out.pose_ms.push_back(ms);
+  };
   out.outcome = engine::fold_laid_garment(cell, model, background, hooks);
   return out;
 }
@@ -55,7 +60,8 @@ TEST(GarmentFolding, ATowelLaidFlatIsFoldedInHalfAndTheFoldConfirmed) {
   EXPECT_GE(f.outcome.succeeded, 1);
   EXPECT_EQ(f.pose_ms.size(), 3u);  // before the first fold and after each
   bool first_confirmed = false;
-  for (const std::string& e : f.events) first_confirmed |= e.rfind("fold 1: ", 0) == 0 && e.find(": folded") != std::string::npos;
+  for (const std::string& e : f.events)
+    first_confirmed |= e.rfind("fold 1: ", 0) == 0 && e.find(": folded") != std::string::npos;
   EXPECT_TRUE(first_confirmed);
 }
 

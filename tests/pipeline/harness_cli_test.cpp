@@ -50,20 +50,29 @@ nlohmann::json synthetic_run(std::uint64_t seed, const std::string& slowed = "",
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> noise(0.98, 1.02);
   nlohmann::json benchmarks = nlohmann::json::array();
-  const std::vector<std::pair<std::string, double>> suite{{"BM_Sort/1024", 80000.0},
-                                                         {"BM_Sort/65536", 9.1e6},
-                                                         {"BM_Hash/4096", 2300.0},
-                                                         {"BM_Copy/1048576", 310000.0}};
+  const std::vector<std::pair<std::string, double>> suite{
+      {"BM_Sort/1024", 80000.0}, {"BM_Sort/65536", 9.1e6}, {"BM_Hash/4096", 2300.0}, {"BM_Copy/1048576", 310000.0}};
   for (const auto& [base_name, ns] : suite) {
     const std::string name = base_name == renamed_from ? renamed_to : base_name;
     for (int r = 0; r < 9; ++r) {
       const double t = ns * (name == slowed ? factor : 1.0) * noise(random);
-      benchmarks.push_back({{"name", name}, {"run_name", name}, {"run_type", "iteration"}, {"repetitions", 9},
-                            {"repetition_index", r}, {"iterations", 1000}, {"real_time", t}, {"cpu_time", t},
+      benchmarks.push_back({{"name", name},
+                            {"run_name", name},
+                            {"run_type", "iteration"},
+                            {"repetitions", 9},
+                            {"repetition_index", r},
+                            {"iterations", 1000},
+                            {"real_time", t},
+                            {"cpu_time", t},
                             {"time_unit", "ns"}});
     }
-    benchmarks.push_back({{"name", name + "_median"}, {"run_name", name}, {"run_type", "aggregate"},
-                          {"aggregate_name", "median"}, {"real_time", ns}, {"cpu_time", ns}, {"time_unit", "ns"}});
+    benchmarks.push_back({{"name", name + "_median"},
+                          {"run_name", name},
+                          {"run_type", "aggregate"},
+                          {"aggregate_name", "median"},
+                          {"real_time", ns},
+                          {"cpu_time", ns},
+                          {"time_unit", "ns"}});
   }
   return {{"context", {{"date", "synthetic"}, {"num_cpus", 2}}}, {"benchmarks", benchmarks}};
 }
@@ -122,7 +131,8 @@ TEST(CompareCli, AnUnchangedRerunPasses) {
 
 TEST(CompareCli, ARenamedBenchmarkIsVanishedAndNewNotCompared) {
   write_json(scratch("base.json"), synthetic_run(1));
-  write_json(scratch("renamed.json"), synthetic_run(2, "BM_Sort/fast/65536", 2.0, "BM_Sort/65536", "BM_Sort/fast/65536"));
+  write_json(scratch("renamed.json"),
+             synthetic_run(2, "BM_Sort/fast/65536", 2.0, "BM_Sort/65536", "BM_Sort/fast/65536"));
   const CliRun r = run("compare " + scratch("base.json").string() + " " + scratch("renamed.json").string() + " --json");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const auto comparison = nlohmann::json::parse(r.output);
@@ -144,8 +154,8 @@ TEST(CompareCli, ChartsTheChangesWithTheSlowdownMarked) {
   write_json(scratch("base.json"), synthetic_run(1));
   write_json(scratch("slow.json"), synthetic_run(2, "BM_Hash/4096", 1.25));
   const fs::path chart = scratch("changes.png");
-  const CliRun r = run("compare " + scratch("base.json").string() + " " + scratch("slow.json").string() +
-                       " --chart " + chart.string());
+  const CliRun r = run("compare " + scratch("base.json").string() + " " + scratch("slow.json").string() + " --chart " +
+                       chart.string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(is_png(chart)) << r.output;
   std::ifstream data(scratch("changes.dat"));
@@ -156,13 +166,16 @@ TEST(CompareCli, ChartsTheChangesWithTheSlowdownMarked) {
 // weft-named benchmarks: a simd run 4× faster than its reference and 2× faster than its peer.
 nlohmann::json weft_named_run() {
   nlohmann::json benchmarks = nlohmann::json::array();
-  for (const auto& [name, ms] : std::vector<std::pair<std::string, double>>{
-           {"integral/reference/64x64/threads:1", 4.0},
-           {"integral/simd/64x64/threads:2", 1.0},
-           {"integral/opencv/64x64/threads:2", 2.0}}) {
+  for (const auto& [name, ms] : std::vector<std::pair<std::string, double>>{{"integral/reference/64x64/threads:1", 4.0},
+                                                                            {"integral/simd/64x64/threads:2", 1.0},
+                                                                            {"integral/opencv/64x64/threads:2", 2.0}}) {
     for (int r = 0; r < 3; ++r) {
-      benchmarks.push_back({{"name", name}, {"run_name", name}, {"run_type", "iteration"},
-                            {"real_time", ms}, {"cpu_time", ms}, {"time_unit", "ms"}});
+      benchmarks.push_back({{"name", name},
+                            {"run_name", name},
+                            {"run_type", "iteration"},
+                            {"real_time", ms},
+                            {"cpu_time", ms},
+                            {"time_unit", "ms"}});
     }
   }
   return {{"benchmarks", benchmarks}};
@@ -179,8 +192,8 @@ TEST(BenchCli, SummarizeDrawsTheSpeedupChart) {
 
 TEST(BenchCli, AChartOfARunWithoutRatiosIsAClearError) {
   write_json(scratch("plain.json"), synthetic_run(1));
-  const CliRun r = run("bench --summarize " + scratch("plain.json").string() + " --chart " +
-                       scratch("none.png").string());
+  const CliRun r =
+      run("bench --summarize " + scratch("plain.json").string() + " --chart " + scratch("none.png").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("no speed-up to chart"), std::string::npos) << r.output;
 }
@@ -201,8 +214,10 @@ TEST(CompareCli, BadInputExitsTwo) {
 // repetitions slowed beyond all of its originals, exactly that one is flagged.
 TEST(CompareCli, RealBenchRunAgainstItselfAndASlowedCopy) {
   const fs::path real = scratch("real.json");
-  const CliRun bench = run("bench integral --filter '(reference|simd)/640x480/planes:1/threads:1' --repetitions 9 "
-                           "--min-time 0.01 --cpus 0 --json " + real.string());
+  const CliRun bench =
+      run("bench integral --filter '(reference|simd)/640x480/planes:1/threads:1' --repetitions 9 "
+          "--min-time 0.01 --cpus 0 --json " +
+          real.string());
   ASSERT_EQ(bench.exit_code, 0) << bench.output;
   nlohmann::json json = read_json(real);
   EXPECT_EQ(json["context"]["weft_cpus"], "0");

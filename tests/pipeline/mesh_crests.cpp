@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <tuple>
 #include <utility>
-#include <numbers>
 
 namespace weft::testing_crests {
 namespace {
@@ -55,7 +55,8 @@ std::vector<double> cross_section(const std::vector<TriangleMesh>& cloth, const 
     for (const Eigen::Vector3i& t : mesh.triangles) {
       Eigen::Vector3f p[3];
       float d[3];
-      for (int k = 0; k < 3; ++k) p[k] = mesh.vertices[static_cast<std::size_t>(t[k])], d[k] = (p[k] - centre).dot(along);
+      for (int k = 0; k < 3; ++k)
+        p[k] = mesh.vertices[static_cast<std::size_t>(t[k])], d[k] = (p[k] - centre).dot(along);
       // The plane cuts the triangle along a segment between the two edges whose ends it separates.
       Eigen::Vector2f ends[2];
       int found = 0;
@@ -94,7 +95,8 @@ double line_angle_deg(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 // Height above the table (z) of the first mesh surface seen through the fractional pixel, or NaN.
 double height_seen(const hw_emul::RayCaster& meshes, const View& view, const Eigen::Vector2d& pixel) {
   const CameraIntrinsics& c = view.camera;
-  const Eigen::Vector3f ray(static_cast<float>((pixel.x() - c.cx) / c.fx), static_cast<float>((pixel.y() - c.cy) / c.fy), 1.0f);
+  const Eigen::Vector3f ray(static_cast<float>((pixel.x() - c.cx) / c.fx),
+                            static_cast<float>((pixel.y() - c.cy) / c.fy), 1.0f);
   const Eigen::Vector3f origin = view.camera_to_world.translation();
   const Eigen::Vector3f direction = view.camera_to_world.linear() * ray;
   const hw_emul::RayHit hit = meshes.cast(origin, direction);
@@ -109,7 +111,7 @@ struct LineCrest {
 };
 
 LineCrest probe_line(const hw_emul::RayCaster& meshes, const View& view, const Eigen::Vector2d& pixel,
-                  const Eigen::Vector2d& normal, const ProbeParams& params) {
+                     const Eigen::Vector2d& normal, const ProbeParams& params) {
   const int n = static_cast<int>(std::lround(2 * params.half_length_px / params.step_px)) + 1;
   std::vector<double> h(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
@@ -162,7 +164,8 @@ CrestMatch match_to_crest(const std::vector<std::vector<Eigen::Vector2d>>& crest
     if (line.size() < 8) continue;
     // Beyond either end (along the crest's direction over its last samples) the pixel is not matched.
     const std::size_t n = line.size();
-    if ((pixel - line[0]).dot(line[3] - line[0]) < 0 || (pixel - line[n - 1]).dot(line[n - 1] - line[n - 4]) > 0) continue;
+    if ((pixel - line[0]).dot(line[3] - line[0]) < 0 || (pixel - line[n - 1]).dot(line[n - 1] - line[n - 4]) > 0)
+      continue;
     for (std::size_t i = 0; i + 1 < line.size(); ++i) {
       const Eigen::Vector2d foot = nearest_on_segment(pixel, line[i], line[i + 1]);
       const double d = (foot - pixel).norm();
@@ -182,7 +185,8 @@ Probe probe_mesh_crest(const hw_emul::RayCaster& meshes, const View& view, const
   Probe probe;
   const Eigen::Vector2d fold(-normal.y(), normal.x());
   const LineCrest centre = probe_line(meshes, view, pixel, normal, params);
-  const Eigen::Vector2d before_at = pixel - params.side_offset_px * fold, after_at = pixel + params.side_offset_px * fold;
+  const Eigen::Vector2d before_at = pixel - params.side_offset_px * fold,
+                        after_at = pixel + params.side_offset_px * fold;
   const double before = probe_line(meshes, view, before_at, normal, params).offset;
   const double after = probe_line(meshes, view, after_at, normal, params).offset;
   if (std::isnan(centre.offset) || std::isnan(before) || std::isnan(after)) return probe;
@@ -193,12 +197,13 @@ Probe probe_mesh_crest(const hw_emul::RayCaster& meshes, const View& view, const
   return probe;
 }
 
-ProbeCounts probe_points(const hw_emul::RayCaster& meshes, const View& view, const std::vector<ridge::RidgePoint>& points,
-                         const ProbeParams& params) {
+ProbeCounts probe_points(const hw_emul::RayCaster& meshes, const View& view,
+                         const std::vector<ridge::RidgePoint>& points, const ProbeParams& params) {
   ProbeCounts counts;
   for (const ridge::RidgePoint& p : points) {
     ++counts.points;
-    const Probe probe = probe_mesh_crest(meshes, view, {p.x + p.offset_x, p.y + p.offset_y}, {p.normal_x, p.normal_y}, params);
+    const Probe probe =
+        probe_mesh_crest(meshes, view, {p.x + p.offset_x, p.y + p.offset_y}, {p.normal_x, p.normal_y}, params);
     if (!probe.on_crest) continue;
     ++counts.on_crest;
     counts.within_1px += probe.offset_px <= 1;

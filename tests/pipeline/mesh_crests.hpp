@@ -24,10 +24,10 @@ struct View {
 Eigen::Vector2d project(const View& view, const Eigen::Vector3f& world);
 
 struct RodCrestParams {
-  float end_margin_m = 0.05f;  // cross-sections start and stop this far inside the rod's ends
-  float step_m = 0.002f;       // between cross-sections along the rod
+  float end_margin_m = 0.05f;   // cross-sections start and stop this far inside the rod's ends
+  float step_m = 0.002f;        // between cross-sections along the rod
   float half_window_m = 0.03f;  // the cloth is looked at this far to either side of the rod's axis
-  float cap_depth_m = 0.002f;  // the crest is the centre of the cloth lying within this of its top
+  float cap_depth_m = 0.002f;   // the crest is the centre of the cloth lying within this of its top
 };
 
 // The crest of the cloth lying over a rod on the table (the rod's axis horizontal). In each vertical plane
@@ -57,8 +57,8 @@ CrestMatch match_to_crest(const std::vector<std::vector<Eigen::Vector2d>>& crest
                           const Eigen::Vector2d& normal, double capture_px);
 
 struct ProbeParams {
-  double half_length_px = 14;  // the probe line runs this far to either side of the ridge point
-  double step_px = 0.05;       // between rays along it
+  double half_length_px = 14;       // the probe line runs this far to either side of the ridge point
+  double step_px = 0.05;            // between rays along it
   double min_prominence_m = 0.004;  // the mesh must fall this far below the crest on both sides
   // As RodCrestParams::cap_depth_m. Kept on smooth surfaces: a broad top's single highest point moves by
   // pixels for a tenth of a millimetre, the middle of its top 2 mm does not (the gripper closes on those).
@@ -71,7 +71,7 @@ struct ProbeParams {
   // wide and the cap's middle moves by under 1 px between 0.5 and 3 mm caps. A second, looser figure only,
   // always reported beside the strict cap-middle one (ProbeCounts).
   double top_depth_m = 0.00025;
-  double side_offset_px = 3;   // the crest is probed again this far along the fold on either side
+  double side_offset_px = 3;  // the crest is probed again this far along the fold on either side
 };
 
 // The mesh's own crest near a ridge point of a pile. Rays through the image line across the fold at the
@@ -84,8 +84,8 @@ struct ProbeParams {
 // direction, compared with the point's.
 struct Probe {
   bool on_crest = false;
-  double offset_px = 0;     // from the cap's middle (the strict figure)
-  double from_top_px = 0;   // from the top's own stretch (ProbeParams::top_depth_m; 0 inside it)
+  double offset_px = 0;    // from the cap's middle (the strict figure)
+  double from_top_px = 0;  // from the top's own stretch (ProbeParams::top_depth_m; 0 inside it)
   double angle_deg = 0;
 };
 
@@ -99,7 +99,7 @@ struct ProbeCounts {
   int within_1px_of_top = 0;
 };
 
-ProbeCounts probe_points(const hw_emul::RayCaster& meshes, const View& view, const std::vector<ridge::RidgePoint>& points,
-                         const ProbeParams& params = {});
+ProbeCounts probe_points(const hw_emul::RayCaster& meshes, const View& view,
+                         const std::vector<ridge::RidgePoint>& points, const ProbeParams& params = {});
 
 }  // namespace weft::testing_crests

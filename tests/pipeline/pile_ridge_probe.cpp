@@ -27,10 +27,11 @@ PileProbe probe_pile(const hw_emul::Scene& scene, bool sensor_model, std::uint64
 
 void expect_on_the_mesh_crests(const PileProbe& probe, const std::string& what, int min_points) {
   const ProbeCounts& c = probe.counts;
-  std::printf("%s: %d pruned points (%d before the straightness check), %d on a mesh crest; within 1 px %d (of the "
-              "top's own stretch %d), within 3 px %d, within 10 deg %d\n",
-              what.c_str(), c.points, probe.unjudged, c.on_crest, c.within_1px, c.within_1px_of_top, c.within_3px,
-              c.within_10deg);
+  std::printf(
+      "%s: %d pruned points (%d before the straightness check), %d on a mesh crest; within 1 px %d (of the "
+      "top's own stretch %d), within 3 px %d, within 10 deg %d\n",
+      what.c_str(), c.points, probe.unjudged, c.on_crest, c.within_1px, c.within_1px_of_top, c.within_3px,
+      c.within_10deg);
   ASSERT_GE(c.points, min_points) << what;
   EXPECT_GE(c.points, 0.55 * probe.unjudged) << what;
   EXPECT_GE(c.on_crest, 0.9 * c.points) << what;

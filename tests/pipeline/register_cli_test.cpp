@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <string>
 #include <numbers>
+#include <string>
 
 #include "cli_runner.hpp"
 #include "weft/engine/registration/mesh_scaling.hpp"
@@ -59,7 +59,8 @@ TEST(RegisterCli, RecoversScaleAndMotion) {
   const TriangleMesh registered = io::read_mesh(out);
   ASSERT_EQ(registered.vertices.size(), files.truth.vertices.size());
   double sum = 0;
-  for (std::size_t i = 0; i < registered.vertices.size(); ++i) sum += (registered.vertices[i] - files.truth.vertices[i]).norm();
+  for (std::size_t i = 0; i < registered.vertices.size(); ++i)
+    sum += (registered.vertices[i] - files.truth.vertices[i]).norm();
   EXPECT_LT(sum / static_cast<double>(registered.vertices.size()), 0.003);  // mean vertex error under 3 mm
   std::filesystem::remove(json);
   std::filesystem::remove(out);
@@ -81,9 +82,12 @@ TEST(RegisterCli, NonrigidLowersTheFit) {
 TEST(RegisterCli, BadInputExitsWithTwo) {
   const Files files;
   EXPECT_EQ(weft::testing_cli::run_weft("register /nonexistent.ply " + files.target).exit_code, 2);
-  EXPECT_EQ(weft::testing_cli::run_weft("register " + files.source + " " + files.target + " --resolution 1").exit_code, 2);
-  EXPECT_EQ(weft::testing_cli::run_weft("register " + files.source + " " + std::string(WEFT_TEST_DATA_DIR) +
-                                        "/README.md").exit_code, 2);
+  EXPECT_EQ(weft::testing_cli::run_weft("register " + files.source + " " + files.target + " --resolution 1").exit_code,
+            2);
+  EXPECT_EQ(
+      weft::testing_cli::run_weft("register " + files.source + " " + std::string(WEFT_TEST_DATA_DIR) + "/README.md")
+          .exit_code,
+      2);
 }
 
 }  // namespace

@@ -34,7 +34,8 @@ struct Files {
     for (Eigen::Vector3f& v : garment.mesh.vertices) v.z() += 0.5f * v.x() * v.x() + 0.2f * v.y() * v.y();
     for (const auto& [name, vertex] : garment.landmarks) names.push_back(name);
     moved = garment.mesh;
-    const Eigen::Matrix3f rotation = Eigen::AngleAxisf(0.15f, Eigen::Vector3f(0.2f, 0.3f, 1).normalized()).toRotationMatrix();
+    const Eigen::Matrix3f rotation =
+        Eigen::AngleAxisf(0.15f, Eigen::Vector3f(0.2f, 0.3f, 1).normalized()).toRotationMatrix();
     for (Eigen::Vector3f& v : moved.vertices) v = rotation * v + Eigen::Vector3f(0.05f, -0.03f, 0.02f);
     io::write_obj(reference, garment.mesh);
     io::write_ply(reconstruction, moved);
@@ -54,9 +55,13 @@ struct Files {
     p[index(left)][index(right)] = 1;
     engine::RegraspGoal goal;
     goal.sigma_left = goal.sigma_right = 0.05;
-    const nlohmann::json j{{"anchors", anchors}, {"left_target", index("left_elbow")},
-                           {"right_target", index("right_elbow")}, {"sigma_left", 0.05}, {"sigma_right", 0.05},
-                           {"probabilities", p}, {"xi", 0.5 * engine::peak_regrasp_objective(goal)}};
+    const nlohmann::json j{{"anchors", anchors},
+                           {"left_target", index("left_elbow")},
+                           {"right_target", index("right_elbow")},
+                           {"sigma_left", 0.05},
+                           {"sigma_right", 0.05},
+                           {"probabilities", p},
+                           {"xi", 0.5 * engine::peak_regrasp_objective(goal)}};
     const std::string path = temp(file);
     std::ofstream(path) << j.dump();
     return path;
@@ -66,8 +71,8 @@ struct Files {
 TEST(RegraspCli, FindsTheNextRegraspOnTheReconstruction) {
   const Files files;
   const std::string spec = files.spec("left_elbow", "chest", "spec.json"), json = temp("report.json");
-  const CliRun r = weft::testing_cli::run_weft("regrasp " + files.reference + " " + files.reconstruction +
-                                               " --spec " + spec + " --resolution 64 --json " + json);
+  const CliRun r = weft::testing_cli::run_weft("regrasp " + files.reference + " " + files.reconstruction + " --spec " +
+                                               spec + " --resolution 64 --json " + json);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("converged    no"), std::string::npos) << r.output;
   std::ifstream file(json);
@@ -87,8 +92,8 @@ TEST(RegraspCli, StopsWhenConvergedAndRefinesAScan) {
     std::ofstream out(scan);
     for (int i = 0; i < 201; ++i) out << (i < 120 ? 0.1 : 0.4) << "\n";  // cloth up to 0.12 m, then background
   }
-  const CliRun r = weft::testing_cli::run_weft("regrasp " + files.reference + " " + files.reconstruction +
-                                               " --spec " + spec + " --scan " + scan + " --json " + json);
+  const CliRun r = weft::testing_cli::run_weft("regrasp " + files.reference + " " + files.reconstruction + " --spec " +
+                                               spec + " --scan " + scan + " --json " + json);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream file(json);
   const nlohmann::json report = nlohmann::json::parse(file);
@@ -105,7 +110,8 @@ TEST(RegraspCli, BadSpecExitsWithTwo) {
   const Files files;
   const std::string spec = temp("bad.json");
   std::ofstream(spec) << R"({"anchors": [0, 1], "left_target": 0, "right_target": 5})";
-  const CliRun r = weft::testing_cli::run_weft("regrasp " + files.reference + " " + files.reconstruction + " --spec " + spec);
+  const CliRun r =
+      weft::testing_cli::run_weft("regrasp " + files.reference + " " + files.reconstruction + " --spec " + spec);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   std::filesystem::remove(spec);
 }

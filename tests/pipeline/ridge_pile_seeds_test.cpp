@@ -5,9 +5,9 @@
 // mesh crest, 94 % within 1 px of the cap's middle (the strict figure: all but one point per shot), 94–100 %
 // within 10°; seed 3, 60–67 points (85–95 before it), 98–100 % on a mesh crest, of those 98–99 % within
 // 3 px, 97–98 % within 1 px, 96–98 % within 1 px of the top's own stretch, 97–100 % within 10°. Every scale
-// at full resolution: seed 1 all within 1 px and 10°, seed 3 95–100 % and 98–100 %. Before the crest became the middle of the top's 2 mm and the direction a straight fit over the
-// jaw's width: 25–92 points, 81–91 % within 1 px, 70–96 % within 10°. Checked: the floors of
-// expect_on_the_mesh_crests (pile_ridge_probe.hpp), at least 12 points.
+// at full resolution: seed 1 all within 1 px and 10°, seed 3 95–100 % and 98–100 %. Before the crest became the middle
+// of the top's 2 mm and the direction a straight fit over the jaw's width: 25–92 points, 81–91 % within 1 px, 70–96 %
+// within 10°. Checked: the floors of expect_on_the_mesh_crests (pile_ridge_probe.hpp), at least 12 points.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -25,8 +25,8 @@ TEST(RidgeOnPile, PrunedPointsOfSmoothPile3SeedsOneAndThreeLieOnTheMeshCrests) {
     for (const std::uint64_t noise_seed : {0, 1, 2}) {  // 0: the exact depth
       const std::string what = "pile-3 seed " + std::to_string(seed) + ", noise seed " + std::to_string(noise_seed);
       // A shot with too few points fails fatally inside the check; the other shots would say nothing more.
-      ASSERT_NO_FATAL_FAILURE(
-          testing_crests::expect_on_the_mesh_crests(testing_crests::probe_pile(scene, noise_seed > 0, noise_seed), what, 12));
+      ASSERT_NO_FATAL_FAILURE(testing_crests::expect_on_the_mesh_crests(
+          testing_crests::probe_pile(scene, noise_seed > 0, noise_seed), what, 12));
     }
   }
 }

@@ -16,13 +16,13 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <string>
 #include <numbers>
+#include <string>
 
 #include "mesh_crests.hpp"
 #include "pile_ridge_probe.hpp"
-#include "weft/engine/pickup/pile_pickup.hpp"
 #include "weft/engine/pickup/crest_refinement.hpp"
+#include "weft/engine/pickup/pile_pickup.hpp"
 #include "weft/hw_emul/named_scenes.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
@@ -61,7 +61,8 @@ void place(hw_emul::Garment& g, const Eigen::Vector3f& centre, float yaw_deg) {
   Eigen::Vector3f mid = Eigen::Vector3f::Zero();
   for (const Eigen::Vector3f& v : g.mesh.vertices) mid += v;
   mid /= static_cast<float>(g.mesh.vertices.size());
-  const Eigen::Matrix3f turn = Eigen::AngleAxisf(yaw_deg * std::numbers::pi_v<float> / 180.0f, Eigen::Vector3f::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3f turn =
+      Eigen::AngleAxisf(yaw_deg * std::numbers::pi_v<float> / 180.0f, Eigen::Vector3f::UnitZ()).toRotationMatrix();
   for (Eigen::Vector3f& v : g.mesh.vertices) v = centre + turn * (v - mid);
 }
 
@@ -87,7 +88,8 @@ const RodPile& draped_rods() {
       hw_emul::Garment g = towel(0.5f, 11 + i);
       const Eigen::Vector3f mid = 0.5f * (rods[i].a + rods[i].b);
       const Eigen::Vector3f d = rods[i].b - rods[i].a;
-      place(g, mid + Eigen::Vector3f(0, 0, rods[i].radius_m + 0.02f), std::atan2(d.y(), d.x()) * 180.0f / std::numbers::pi_v<float>);
+      place(g, mid + Eigen::Vector3f(0, 0, rods[i].radius_m + 0.02f),
+            std::atan2(d.y(), d.x()) * 180.0f / std::numbers::pi_v<float>);
       garments.push_back(std::move(g));
     }
     return settle(std::move(rods), std::move(garments));
@@ -158,8 +160,8 @@ struct CrestAccuracy {
   int matched = 0, within = 0;  // matched ridge pixels; those within 1 px and 10°
   int within_10deg = 0;         // matched ridge pixels within 10°, at any distance
   double mean_offset_px = 0, worst_px = 0, worst_deg = 0;
-  double coverage = 0;  // share of the crest's samples with a matched ridge pixel within 1 px of them
-  int points = 0, points_within = 0;  // pruned (and refined) points matched to it; those within 1 px and 10°
+  double coverage = 0;                  // share of the crest's samples with a matched ridge pixel within 1 px of them
+  int points = 0, points_within = 0;    // pruned (and refined) points matched to it; those within 1 px and 10°
   int refined = 0, refined_within = 0;  // every ridge pixel refined to the crest: matched, within 1 px and 10°
   double refined_worst_px = 0, refined_worst_deg = 0;
 };
@@ -191,7 +193,8 @@ std::vector<CrestAccuracy> measure(const engine::PileGraspSelection& s, const Cr
     for (int x = 0; x < s.ridges.width(); ++x) {
       if (s.ridges.at(x, y) == 0) continue;
       const Eigen::Vector2d pixel(x, y);
-      const Eigen::Vector2d normal(s.ridge_maps.at(x, y, ridge::normal_x_plane), s.ridge_maps.at(x, y, ridge::normal_y_plane));
+      const Eigen::Vector2d normal(s.ridge_maps.at(x, y, ridge::normal_x_plane),
+                                   s.ridge_maps.at(x, y, ridge::normal_y_plane));
       const CrestMatch m = testing_crests::match_to_crest(crests, pixel, normal, capture);
       if (m.crest < 0) continue;
       CrestAccuracy& c = a[static_cast<std::size_t>(m.crest)];
@@ -221,8 +224,7 @@ std::vector<CrestAccuracy> measure(const engine::PileGraspSelection& s, const Cr
     if (within(m)) ++a[static_cast<std::size_t>(m.crest)].points_within;
   }
   // As select_pile_grasps refines its pruned points.
-  const ridge::CrestRefineParams crest =
-      engine::crest_params({}, static_cast<float>(s.table.d / view.camera.fx));
+  const ridge::CrestRefineParams crest = engine::crest_params({}, static_cast<float>(s.table.d / view.camera.fx));
   for (const ridge::RidgePoint& p : ridge::refine_to_crest(s.height.view(), every_ridge_pixel(s), crest)) {
     const CrestMatch m = testing_crests::match_to_crest(crests, position(p), {p.normal_x, p.normal_y}, capture);
     if (m.crest < 0) continue;
@@ -236,10 +238,11 @@ std::vector<CrestAccuracy> measure(const engine::PileGraspSelection& s, const Cr
 }
 
 void report(const std::string& what, const CrestAccuracy& a) {
-  std::printf("%-34s %3d matched, %3d within 1 px and 10 deg, %3d within 10 deg, mean offset %+.2f px, worst %.2f px "
-              "%.1f deg, coverage %.2f, pruned points %d (%d within); refined %d, %d within, worst %.2f px %.1f deg\n",
-              what.c_str(), a.matched, a.within, a.within_10deg, a.mean_offset_px, a.worst_px, a.worst_deg, a.coverage,
-              a.points, a.points_within, a.refined, a.refined_within, a.refined_worst_px, a.refined_worst_deg);
+  std::printf(
+      "%-34s %3d matched, %3d within 1 px and 10 deg, %3d within 10 deg, mean offset %+.2f px, worst %.2f px "
+      "%.1f deg, coverage %.2f, pruned points %d (%d within); refined %d, %d within, worst %.2f px %.1f deg\n",
+      what.c_str(), a.matched, a.within, a.within_10deg, a.mean_offset_px, a.worst_px, a.worst_deg, a.coverage,
+      a.points, a.points_within, a.refined, a.refined_within, a.refined_worst_px, a.refined_worst_deg);
 }
 
 // Seen from straight above, a fold whose flanks fall alike has its ridge on the crest: every ridge pixel
@@ -320,13 +323,15 @@ TEST(RidgeOnRenderedCloth, TheTiltedBaseCameraBiasesOffAxisFoldsTowardsItselfUnt
 TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5PxAndRefineOntoTheCrest) {
   const RodPile& pile = towel_over_rods();
   for (int v = -1; v < 3; ++v) {
-    const testing_crests::View view = v < 0 ? base_view(pile) : nadir_view(pile, pile.rods[static_cast<std::size_t>(v)]);
+    const testing_crests::View view =
+        v < 0 ? base_view(pile) : nadir_view(pile, pile.rods[static_cast<std::size_t>(v)]);
     const Crests crests = rod_crests(pile, view);
     for (const Shot& shot : v < 0 ? both_shots : exact_shot) {
       const std::vector<CrestAccuracy> a = measure(pipeline_on(pile, view, shot), crests, view, 6);
       for (std::size_t r = 0; r < a.size(); ++r) {
         if (v >= 0 && static_cast<int>(r) != v) continue;  // from above: the rod under the camera
-        const std::string what = "towel rod " + std::to_string(r) + (v < 0 ? " base camera, " : " from above, ") + shot.name;
+        const std::string what =
+            "towel rod " + std::to_string(r) + (v < 0 ? " base camera, " : " from above, ") + shot.name;
         report(what, a[r]);
         EXPECT_GE(a[r].matched, 60) << what;
         EXPECT_LE(a[r].worst_px, 4.5) << what;
@@ -352,8 +357,8 @@ TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5PxAndRefi
 // 100 % within 3 px, 93–98 % within 1 px of the cap's middle (the strict figure), 98 % within 10°, 94–96 %
 // within 1 px of the top's own stretch (the run within 0.25 mm of the top, below the depth's whole
 // millimetre: ProbeParams::top_depth_m). Every scale at full resolution: 47 points, 96–98 % within 1 px,
-// 98–100 % within 10°. Before the crest became the middle of the top's 2 mm and the direction a straight fit over the jaw's
-// width (exact, Kinect 1–2): 60–64 points, 77–88 % within 1 px, 89–94 % within 10°. Checked: the floors of
+// 98–100 % within 10°. Before the crest became the middle of the top's 2 mm and the direction a straight fit over the
+// jaw's width (exact, Kinect 1–2): 60–64 points, 77–88 % within 1 px, 89–94 % within 10°. Checked: the floors of
 // expect_on_the_mesh_crests (pile_ridge_probe.hpp), at least 40 points.
 TEST(RidgeOnPile, PrunedPointsOfSmoothPile3LieOnTheMeshCrests) {
   hw_emul::Scene scene = hw_emul::make_named_scene("pile-3", 2);

@@ -1,6 +1,6 @@
 // `weft robot` end to end on a small pile: the loop completes and spreads by contour analysis, each robot
-// stage's simulated time is exactly the action durations its clock entries charged, a fault run reports what it injected and how the loop
-// handled it, and the JSON and trace validate.
+// stage's simulated time is exactly the action durations its clock entries charged, a fault run reports what it
+// injected and how the loop handled it, and the JSON and trace validate.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -52,8 +52,9 @@ TEST(RobotCli, CompletesTheLoopChargesEachStageItsDurationsAndTraces) {
   const RobotRun& r = clean_run();
   ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
   EXPECT_TRUE(r.json["robot"]["completed"].get<bool>()) << r.cli.output;
-  for (const char* text : {"pile_grasp_point", "arf_unfolding_view", "robot_whole_garment", "not implemented",
-                           "robot loop completed", "hw_emul truth (not seen by the engine): the garment most on the folding area is a "}) {
+  for (const char* text :
+       {"pile_grasp_point", "arf_unfolding_view", "robot_whole_garment", "not implemented", "robot loop completed",
+        "hw_emul truth (not seen by the engine): the garment most on the folding area is a "}) {
     EXPECT_NE(r.cli.output.find(text), std::string::npos) << text << "\n" << r.cli.output;
   }
   EXPECT_GE(r.json["robot"]["pick_attempts"].get<int>(), 1);
@@ -122,7 +123,8 @@ TEST(RobotCli, AFaultRunReportsItsRetries) {
   ASSERT_EQ(first.exit_code, 0) << first.output;
   const nlohmann::json robot = read_json(a)["robot"];
   const auto& injected = robot["faults_injected"];
-  EXPECT_GT(injected["dropped_frame"].get<int>() + injected["grasp_slip"].get<int>() + injected["ik_failure"].get<int>(), 0)
+  EXPECT_GT(
+      injected["dropped_frame"].get<int>() + injected["grasp_slip"].get<int>() + injected["ik_failure"].get<int>(), 0)
       << first.output;
   // Every dropped frame was captured again, and the report says so.
   EXPECT_EQ(robot["frames_dropped"].get<int>(), injected["dropped_frame"].get<int>());

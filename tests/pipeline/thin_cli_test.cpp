@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "cli_runner.hpp"
 #include "../usable_backend_test.hpp"
+#include "cli_runner.hpp"
 #include "weft/io/image_io.hpp"
 #include "weft/kernels/registry.hpp"
 #include "weft/kernels/zhang_suen.hpp"

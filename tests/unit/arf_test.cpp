@@ -4,13 +4,13 @@
 // are held to it by tests/crosscheck/arf_crosscheck_test.cpp.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <functional>
-#include <unistd.h>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 
 #include "weft/core/error.hpp"
@@ -18,8 +18,8 @@
 #include "weft/engine/recognition/arf_model.hpp"
 #include "weft/engine/recognition/arf_training.hpp"
 #include "weft/engine/recognition/mean_curvature.hpp"
-#include "weft/harness/check/arf_cases.hpp"
 #include "weft/harness/arf/arf_dataset.hpp"
+#include "weft/harness/check/arf_cases.hpp"
 #include "weft/kernels/arf.hpp"
 
 namespace weft {
@@ -193,7 +193,8 @@ TEST(ArfTraining, SameSeedSameForestAtAnyThreadCount) {
   const engine::ArfModel one = engine::train_arf(data.garments, data.samples, data.classes, small_forest(1));
   const engine::ArfModel two = engine::train_arf(data.garments, data.samples, data.classes, small_forest(2));
   ASSERT_EQ(one.forest.nodes.size(), two.forest.nodes.size());
-  EXPECT_EQ(0, std::memcmp(one.forest.nodes.data(), two.forest.nodes.data(), one.forest.nodes.size() * sizeof(arf::Node)));
+  EXPECT_EQ(0,
+            std::memcmp(one.forest.nodes.data(), two.forest.nodes.data(), one.forest.nodes.size() * sizeof(arf::Node)));
   EXPECT_EQ(one.class_probability, two.class_probability);
   EXPECT_GT(arf::max_depth(one.forest), 1);
   // Leaves hold distributions; some test reads a view other than the first (an action-selection node).
@@ -207,7 +208,8 @@ class ArfModelFile : public testing::Test {
   void SetUp() override {
     const harness::ArfDataset data = small_data(4, 1);
     model_ = engine::train_arf(data.garments, data.samples, data.classes, small_forest(0));
-    path_ = (std::filesystem::temp_directory_path() / ("weft_arf_test_" + std::to_string(::getpid()) + ".warf")).string();
+    path_ =
+        (std::filesystem::temp_directory_path() / ("weft_arf_test_" + std::to_string(::getpid()) + ".warf")).string();
     engine::save(model_, path_);
   }
   void TearDown() override { std::filesystem::remove(path_); }
@@ -228,7 +230,8 @@ TEST_F(ArfModelFile, RoundTripsBitForBit) {
   EXPECT_EQ(loaded.classes, model_.classes);
   EXPECT_EQ(loaded.forest.tree_first, model_.forest.tree_first);
   ASSERT_EQ(loaded.forest.nodes.size(), model_.forest.nodes.size());
-  EXPECT_EQ(0, std::memcmp(loaded.forest.nodes.data(), model_.forest.nodes.data(), model_.forest.nodes.size() * sizeof(arf::Node)));
+  EXPECT_EQ(0, std::memcmp(loaded.forest.nodes.data(), model_.forest.nodes.data(),
+                           model_.forest.nodes.size() * sizeof(arf::Node)));
   EXPECT_EQ(loaded.class_probability, model_.class_probability);
 }
 

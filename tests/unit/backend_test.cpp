@@ -5,9 +5,9 @@
 #include <initializer_list>
 #include <string>
 
+#include "simd_target.hpp"
 #include "weft/core/error.hpp"
 #include "weft/kernels/registry.hpp"
-#include "simd_target.hpp"
 
 namespace weft {
 namespace {
@@ -89,7 +89,8 @@ TEST(SimdTarget, EachTargetRequiresEveryExtensionItIsCompiledWith) {
   };
   requires_all(simd::SimdTarget::sse4_2, {"sse4.2", "popcnt"});
   requires_all(simd::SimdTarget::avx2, {"avx2", "fma", "bmi2", "popcnt"});
-  requires_all(simd::SimdTarget::avx512, {"avx512f", "avx512bw", "avx512dq", "avx512cd", "avx512vl", "fma", "bmi2", "popcnt"});
+  requires_all(simd::SimdTarget::avx512,
+               {"avx512f", "avx512bw", "avx512dq", "avx512cd", "avx512vl", "fma", "bmi2", "popcnt"});
 }
 
 }  // namespace

@@ -5,8 +5,8 @@
 #include <algorithm>
 
 #include <cmath>
-#include <random>
 #include <numbers>
+#include <random>
 
 #include "weft/core/error.hpp"
 #include "weft/engine/boundary/boundary_grasp.hpp"
@@ -46,7 +46,8 @@ TEST(BoundaryGrasp, ReachabilityPicksTheSegmentRunningAlongTheHand) {
   EXPECT_NEAR(length, 0.05, 0.002);
   params.left_hand = false;
   const Eigen::Vector3d right = (boundary::best_segment(rim, std::nullopt, params)->points.front() -
-                                 boundary::best_segment(rim, std::nullopt, params)->points.back()).normalized();
+                                 boundary::best_segment(rim, std::nullopt, params)->points.back())
+                                    .normalized();
   EXPECT_LT(boundary::rotation_direction(rim) * right.z(), -0.99);
 }
 
@@ -79,7 +80,7 @@ TEST(BoundaryGrasp, PoseFromRansacPlaneWithOutliers) {
   EXPECT_GT(std::abs(boundary::ransac_plane_normal(noisy, params).dot(normal)), 0.999);
   const std::optional<boundary::BoundaryGrasp> g = boundary::boundary_grasp(rim, std::nullopt, {0, 1, 0}, params);
   ASSERT_TRUE(g.has_value());
-  EXPECT_GT(g->approach.y(), 0);  // into the opening
+  EXPECT_GT(g->approach.y(), 0);                                               // into the opening
   EXPECT_NEAR(std::asin(g->approach.z()) * 180 / std::numbers::pi, 20, 1e-6);  // 40° limited to 20°
   EXPECT_NEAR(g->orientation.dot(g->approach), 0, 1e-9);
   EXPECT_NEAR(g->orientation.norm(), 1, 1e-9);
@@ -90,7 +91,8 @@ TEST(BoundaryGrasp, PoseFromRansacPlaneWithOutliers) {
 TEST(BoundaryGrasp, SegmentsAvoidPointsOffThePlane) {
   // A flat rim with one point lifted 5 cm (a corner lifted onto the inside of the garment): the straight
   // chords to it would win on E_curv; the segment runs along the plane's inliers instead.
-  std::vector<Eigen::Vector3d> rim = circle({0.5, 0.4, 1}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 0.09, 16);
+  std::vector<Eigen::Vector3d> rim =
+      circle({0.5, 0.4, 1}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 0.09, 16);
   rim[5].z() += 0.05;
   const boundary::GraspParams params;
   const std::vector<std::size_t> inliers = boundary::ransac_plane_inliers(rim, params);

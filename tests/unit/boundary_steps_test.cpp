@@ -47,7 +47,7 @@ TEST(EdgeCleanup, FillsPinholesButNotLargeHolesOrTheOutside) {
   Image<std::uint8_t> e(30, 30);
   for (int y = 2; y < 28; ++y)
     for (int x = 2; x < 28; ++x) e.at(x, y) = 255;
-  e.at(5, 5) = 0;                        // a pinhole
+  e.at(5, 5) = 0;  // a pinhole
   for (int y = 10; y < 20; ++y)
     for (int x = 10; x < 20; ++x) e.at(x, y) = 0;  // a 100 px hole
   EXPECT_EQ(contour::fill_small_holes(e.view(), 40), 1);
@@ -95,10 +95,11 @@ TEST(PolygonCorners, SmoothCircleGetsAPolygonWithinTheDeviation) {
   std::vector<contour::Pixel> circle;
   for (int i = 0; i < 200; ++i) {
     const double a = 2 * std::numbers::pi * i / 200;
-    circle.push_back({static_cast<int>(std::lround(50 + 30 * std::cos(a))), static_cast<int>(std::lround(50 + 30 * std::sin(a)))});
+    circle.push_back(
+        {static_cast<int>(std::lround(50 + 30 * std::cos(a))), static_cast<int>(std::lround(50 + 30 * std::sin(a)))});
   }
   const std::vector<int> corners = contour::polygon_corners(circle, {});
-  EXPECT_GE(corners.size(), 8u);   // 2 px from a radius-30 circle needs sides of at most ~22 px
+  EXPECT_GE(corners.size(), 8u);  // 2 px from a radius-30 circle needs sides of at most ~22 px
   EXPECT_LE(corners.size(), 40u);
 }
 

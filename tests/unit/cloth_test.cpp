@@ -54,7 +54,8 @@ TEST(Cloth, TwoGrippersHoldTheirPointsApart) {
 }
 
 TEST(Cloth, DroppedGarmentsRestOnTheTableNotBelowIt) {
-  std::vector<Garment> garments{make_garment(GarmentType::towel, 3, coarse()), make_garment(GarmentType::shorts, 4, coarse())};
+  std::vector<Garment> garments{make_garment(GarmentType::towel, 3, coarse()),
+                                make_garment(GarmentType::shorts, 4, coarse())};
   const std::vector<Garment> pile = drop_and_crumple(garments, 5);
   const ClothParameters p;
   float top = 0;

@@ -25,9 +25,7 @@ int pixels(const Image<std::uint8_t>& image) {
                                         [](std::uint8_t v) { return v != 0; }));
 }
 
-bool adjacent(contour::Pixel a, contour::Pixel b) {
-  return std::max(std::abs(a.x - b.x), std::abs(a.y - b.y)) == 1;
-}
+bool adjacent(contour::Pixel a, contour::Pixel b) { return std::max(std::abs(a.x - b.x), std::abs(a.y - b.y)) == 1; }
 
 // Every edge is an 8-connected chain from its `from` node to its `to` node.
 void expect_connected_paths(const contour::ContourGraph& g) {
@@ -102,10 +100,10 @@ TEST(ContourGraph, LoopReturnsToItsNodeAndTheTailIsDropped) {
 TEST(ContourGraph, AdjacentNodesShareADirectEdge) {
   Image<std::uint8_t> image(20, 20);
   image.at(10, 10) = image.at(11, 10) = 255;
-  run(image, 9, 11, 6, 14);   // free ends below
+  run(image, 9, 11, 6, 14);  // free ends below
   run(image, 12, 11, 15, 14);
-  run(image, 9, 9, 7, 7);     // and a line over the top from one node to the other
-  run(image, 7, 6, 7, 4);     // corners are cut diagonally: an L corner would itself be a junction
+  run(image, 9, 9, 7, 7);  // and a line over the top from one node to the other
+  run(image, 7, 6, 7, 4);  // corners are cut diagonally: an L corner would itself be a junction
   run(image, 8, 3, 13, 3);
   run(image, 14, 4, 14, 7);
   run(image, 13, 8, 12, 9);

@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <cstring>
-#include <optional>
 #include <numbers>
+#include <optional>
 
 #include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/named_scenes.hpp"
@@ -52,8 +52,8 @@ TEST(DepthRenderer, SphereDepthMatchesTheAnalyticIntersection) {
     const float phi = std::numbers::pi_v<float> * r / rings;
     for (int s = 0; s < segments; ++s) {
       const float theta = 2 * std::numbers::pi_v<float> * s / segments;
-      sphere.mesh.vertices.emplace_back(radius * std::sin(phi) * std::cos(theta), radius * std::sin(phi) * std::sin(theta),
-                                        distance + radius * std::cos(phi));
+      sphere.mesh.vertices.emplace_back(radius * std::sin(phi) * std::cos(theta),
+                                        radius * std::sin(phi) * std::sin(theta), distance + radius * std::cos(phi));
     }
   }
   for (int r = 0; r < rings; ++r) {
@@ -66,7 +66,8 @@ TEST(DepthRenderer, SphereDepthMatchesTheAnalyticIntersection) {
   sphere.triangle_parts.assign(sphere.mesh.triangles.size(), 0);
   scene.objects.push_back(sphere);
   const RenderedFrame f = DepthRenderer(scene).render(1, exact());
-  const float sagitta = radius * (1 - std::cos(std::numbers::pi_v<float> / rings));  // worst distance of a facet below the sphere
+  const float sagitta =
+      radius * (1 - std::cos(std::numbers::pi_v<float> / rings));  // worst distance of a facet below the sphere
   int hits = 0;
   const CameraIntrinsics c = scene.camera;
   for (int v = 0; v < c.height; ++v) {
@@ -167,7 +168,7 @@ TEST(DepthRenderer, SmoothGarmentStaysOnItsFacetsAndKeepsItsLabels) {
     }
   }
   EXPECT_GT(both, 2000);
-  EXPECT_GT(near, 0.9 * both);  // the rest lie along the seams, which the limit surface rounds
+  EXPECT_GT(near, 0.9 * both);               // the rest lie along the seams, which the limit surface rounds
   EXPECT_GT(smooth_hits, 0.95 * flat_hits);  // the open boundaries shrink a little, no more
 }
 
@@ -317,7 +318,8 @@ TEST(NamedScenes, EverySceneShowsItsFirstGarment) {
     const RenderedFrame f = DepthRenderer(make_named_scene(s.name, 2)).render(2);
     int garment_pixels = 0, valid = 0;
     for (int v = 0; v < f.labels.height(); ++v)
-      for (int u = 0; u < f.labels.width(); ++u) garment_pixels += f.labels.at(u, v, 0) == 1, valid += f.depth_mm.at(u, v) > 0;
+      for (int u = 0; u < f.labels.width(); ++u)
+        garment_pixels += f.labels.at(u, v, 0) == 1, valid += f.depth_mm.at(u, v) > 0;
     EXPECT_GT(garment_pixels, 5000) << s.name;
     EXPECT_GT(valid, garment_pixels / 2) << s.name;
   }

@@ -42,9 +42,7 @@ std::string read_bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
 }
 
-void write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
+void write_bytes(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
 TEST(DescriptorPca, AxesAreOrthonormalByDecreasingVarianceAndRepeatFromTheSeed) {
   const finddd::DescriptorImage d = wrinkled_descriptors();

@@ -179,7 +179,8 @@ TEST(FindddDescriptor, APlaneFillsOneBinAndRotationMovesIt) {
     for (int cell = 0; cell < 16; ++cell) {
       int dominant = 0;
       for (int i = 0; i < 13; ++i) {
-        if (soft.descriptors.at(15, 15, cell * 13 + i) > soft.descriptors.at(15, 15, cell * 13 + dominant)) dominant = i;
+        if (soft.descriptors.at(15, 15, cell * 13 + i) > soft.descriptors.at(15, 15, cell * 13 + dominant))
+          dominant = i;
         if (i != b) {
           EXPECT_EQ(hard.descriptors.at(15, 15, cell * 13 + i), 0.0f);
         }
@@ -344,9 +345,13 @@ TEST(FindddDescriptor, BadInputIsAClearError) {
             ErrorCode::invalid_argument);
   EXPECT_EQ(error_of([&] { (void)finddd::compute_dense(two_planes.view(), params(13, 21, true), ctx); }),
             ErrorCode::size_mismatch);
-  EXPECT_EQ(error_of([&] { (void)finddd::compute_in_box(normals.view(), {10, 10, 31, 20}, params(13, 21, true), ctx); }),
+  EXPECT_EQ(error_of([&] {
+              (void)finddd::compute_in_box(normals.view(), {10, 10, 31, 20}, params(13, 21, true), ctx);
+            }),
             ErrorCode::invalid_argument);
-  EXPECT_EQ(error_of([&] { (void)finddd::compute_at_points(normals.view(), {{30, 2}}, params(13, 21, true), ctx); }),
+  EXPECT_EQ(error_of([&] {
+              (void)finddd::compute_at_points(normals.view(), {{30, 2}}, params(13, 21, true), ctx);
+            }),
             ErrorCode::invalid_argument);
   Image<std::uint8_t> wrong_compact(10, 10, 208), compact_valid(10, 10);
   EXPECT_EQ(error_of([&] {

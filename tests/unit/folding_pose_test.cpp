@@ -5,8 +5,8 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <random>
 #include <numbers>
+#include <random>
 
 #include "weft/core/error.hpp"
 #include "weft/engine/folding/fold_geometry.hpp"
@@ -31,7 +31,7 @@ Image<std::uint8_t> rectangle_mask(int w, int h, int x0, int y0, int x1, int y1)
 
 TEST(MooreContour, TracesARectanglesBorderOnceClockwise) {
   Image<std::uint8_t> mask = rectangle_mask(40, 30, 5, 7, 24, 19);
-  mask.at(12, 12) = 0;  // a hole: ignored
+  mask.at(12, 12) = 0;    // a hole: ignored
   mask.at(35, 25) = 255;  // a smaller region: ignored
   const std::vector<contour::Pixel> border = moore_contour(mask.view());
   ASSERT_EQ(border.size(), 2u * (20 + 13) - 4);  // every border pixel of a 20 × 13 rectangle, once
@@ -83,12 +83,13 @@ TEST(PolylineApproximation, FindsARectanglesCornersAndIsSeeded) {
 }
 
 TEST(PolygonModel, InnerAnglesOfConvexAndReflexCorners) {
-  EXPECT_NEAR(inner_angle({0, 1}, {0, 0}, {1, 0}), std::numbers::pi / 2, 1e-12);      // a counter-clockwise square's corner
+  EXPECT_NEAR(inner_angle({0, 1}, {0, 0}, {1, 0}), std::numbers::pi / 2, 1e-12);  // a counter-clockwise square's corner
   EXPECT_NEAR(inner_angle({1, 0}, {0, 0}, {0, 1}), 3 * std::numbers::pi / 2, 1e-12);  // the same corner seen clockwise
   for (const char* type : {"towel", "tshirt", "shirt", "shorts", "trousers"}) {
     const PolygonModel m = polygon_model(type);
     double sum = 0, lengths = 0;
-    for (int v = 0; v < m.vertices(); ++v) sum += m.angle_mean_rad[static_cast<std::size_t>(v)], lengths += m.length_mean[static_cast<std::size_t>(v)];
+    for (int v = 0; v < m.vertices(); ++v)
+      sum += m.angle_mean_rad[static_cast<std::size_t>(v)], lengths += m.length_mean[static_cast<std::size_t>(v)];
     EXPECT_NEAR(sum, (m.vertices() - 2) * std::numbers::pi, 1e-9) << type;  // a simple polygon's inner angles
     EXPECT_NEAR(lengths, 1.0, 1e-12) << type;
   }
@@ -110,7 +111,8 @@ Synthetic synthetic_contour(const PolygonModel& model, std::uint64_t seed, doubl
   const double scale = 1 + 0.1 * unit(random);
   const Eigen::Vector2d shift(0.3 * unit(random), 0.3 * unit(random));
   Synthetic s;
-  for (const auto& v : model.shape) s.truth.push_back(turn * (scale * v + jitter_m * Eigen::Vector2d(unit(random), unit(random))) + shift);
+  for (const auto& v : model.shape)
+    s.truth.push_back(turn * (scale * v + jitter_m * Eigen::Vector2d(unit(random), unit(random))) + shift);
   std::vector<Eigen::Vector2d> dense = densify(s.truth, 0.003);
   std::normal_distribution<double> noise(0, noise_m);
   for (auto& p : dense) p += Eigen::Vector2d(noise(random), noise(random));
@@ -217,7 +219,8 @@ TEST(GarmentSegmentation, SeparatesAGarmentFromANoisyTable) {
       const double base[3] = {140, 107, 76};  // a wooden table
       const double cloth[3] = {90, 160, 110};
       for (int c = 0; c < 3; ++c) {
-        rgb.at(x, y, c) = static_cast<std::uint8_t>(std::clamp((inside(x, y) ? cloth[c] : base[c]) + noise(random), 0.0, 255.0));
+        rgb.at(x, y, c) =
+            static_cast<std::uint8_t>(std::clamp((inside(x, y) ? cloth[c] : base[c]) + noise(random), 0.0, 255.0));
       }
     }
   }

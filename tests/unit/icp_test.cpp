@@ -45,7 +45,8 @@ TEST(MeshScaling, CentreAndSizeFollowTheMesh) {
                               Eigen::Vector3f(0.1f, -0.2f, 0.05f)};
   const engine::MeshSize size3 = engine::mesh_size(moved(blob, motion));
   EXPECT_NEAR(size3.size_m, size.size_m, 1e-6);
-  EXPECT_LT((size3.centre - (motion.rotation * size.centre.cast<float>() + motion.translation).cast<double>()).norm(), 1e-6);
+  EXPECT_LT((size3.centre - (motion.rotation * size.centre.cast<float>() + motion.translation).cast<double>()).norm(),
+            1e-6);
   EXPECT_THROW(engine::mesh_size(TriangleMesh{}), Error);
 }
 
@@ -118,7 +119,8 @@ TEST(RigidIcp, GridAndExactClosestPointsAgree) {
   options.max_iterations = 60;
   const engine::IcpResult grid_result = engine::rigid_icp(field, moved_source.vertices, RigidTransform{}, options);
   const engine::IcpResult exact_result = engine::rigid_icp(exact, moved_source.vertices, RigidTransform{}, options, 2);
-  EXPECT_LE(engine::rotation_angle_between(grid_result.transform.rotation, exact_result.transform.rotation), 0.1 * degree);
+  EXPECT_LE(engine::rotation_angle_between(grid_result.transform.rotation, exact_result.transform.rotation),
+            0.1 * degree);
   EXPECT_LE((grid_result.transform.translation - exact_result.transform.translation).norm(), 1e-3f);
 }
 
@@ -157,8 +159,8 @@ TEST(IcpInput, BadInputIsAnError) {
   EXPECT_THROW(engine::fast_sweeping_field(TriangleMesh{{Eigen::Vector3f::Zero()}, {}, {}}, field.grid), Error);
   engine::NonrigidOptions negative;
   negative.kappa = -1;
-  EXPECT_THROW(engine::register_nonrigid(blob, engine::fast_sweeping_field(blob, grid_around(blob, 9, 0.01f)), negative),
-               Error);
+  EXPECT_THROW(
+      engine::register_nonrigid(blob, engine::fast_sweeping_field(blob, grid_around(blob, 9, 0.01f)), negative), Error);
 }
 
 }  // namespace

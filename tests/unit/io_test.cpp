@@ -491,12 +491,9 @@ TEST_P(PcdEncodingTest, TruncatedFileIsRejected) {
 
 std::string encoding_name(const ::testing::TestParamInfo<PcdEncoding>& param) {
   switch (param.param) {
-    case PcdEncoding::ascii:
-      return "ascii";
-    case PcdEncoding::binary:
-      return "binary";
-    case PcdEncoding::binary_compressed:
-      return "binary_compressed";
+    case PcdEncoding::ascii: return "ascii";
+    case PcdEncoding::binary: return "binary";
+    case PcdEncoding::binary_compressed: return "binary_compressed";
   }
   return "unknown";
 }

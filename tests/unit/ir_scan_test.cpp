@@ -91,8 +91,9 @@ TEST(IrScan, AFlatScanHasNoEdge) {
 TEST(IrScan, BadInputIsAnError) {
   const engine::IrScan good = edge_scan(101, 0.05);
   EXPECT_THROW(engine::refine_grasp_on_scan({{}, spacing_m}), Error);
-  EXPECT_THROW(engine::refine_grasp_on_scan({std::vector<float>(50, std::numeric_limits<float>::quiet_NaN()), spacing_m}),
-               Error);
+  EXPECT_THROW(
+      engine::refine_grasp_on_scan({std::vector<float>(50, std::numeric_limits<float>::quiet_NaN()), spacing_m}),
+      Error);
   EXPECT_THROW(engine::refine_grasp_on_scan({good.range_m, 0.0}), Error);
   EXPECT_THROW(engine::refine_grasp_on_scan({good.range_m, std::numeric_limits<double>::quiet_NaN()}), Error);
   EXPECT_THROW(engine::refine_grasp_on_scan(good, {0.0, 0.08}), Error);

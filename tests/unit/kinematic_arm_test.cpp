@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <numbers>
+#include <random>
 
 #include "weft/core/error.hpp"
 #include "weft/hw_emul/kinematic_arm.hpp"
@@ -77,7 +77,8 @@ TEST(KinematicArm, BothArmsReachDownOntoTheTable) {
   DualArmRobot robot = make_dual_arm_robot(clock);
   Eigen::Isometry3d down = Eigen::Isometry3d::Identity();
   down.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, 0.01), Eigen::Vector3d(-0.3, 0.3, 0.01), Eigen::Vector3d(0.3, -0.3, 0.9)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(0, 0, 0.01), Eigen::Vector3d(-0.3, 0.3, 0.01), Eigen::Vector3d(0.3, -0.3, 0.9)}) {
     down.translation() = p;
     EXPECT_TRUE(robot.left->reachable(down)) << p.transpose();
     EXPECT_TRUE(robot.right->reachable(down)) << p.transpose();
@@ -106,7 +107,7 @@ TEST(KinematicArm, RotatingTheGripperTurnsAboutItsAxisOnly) {
   const Eigen::Isometry3d before = robot.right->tool_pose();
   robot.right->rotate_gripper(std::numbers::pi / 2, 2.25);
   const Eigen::Isometry3d after = robot.right->tool_pose();
-  EXPECT_LT((after.translation() - before.translation()).norm(), 1e-9);  // the tool point stays put
+  EXPECT_LT((after.translation() - before.translation()).norm(), 1e-9);      // the tool point stays put
   EXPECT_LT((after.linear().col(2) - before.linear().col(2)).norm(), 1e-9);  // about the gripper's own axis
   EXPECT_NEAR(after.linear().col(0).dot(before.linear().col(1)), 1, 1e-9);
   EXPECT_THROW(robot.right->rotate_gripper(4 * std::numbers::pi, 1), Error);  // beyond the last joint's ±200°

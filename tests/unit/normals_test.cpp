@@ -5,8 +5,8 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <string>
 #include <numbers>
+#include <string>
 
 #include "../usable_backend_test.hpp"
 #include "weft/core/error.hpp"
@@ -61,8 +61,10 @@ TEST_P(Normals, PlaneGivesItsExactNormal) {
         if (!normals::has_normal(n.view(), u, v)) continue;
         ++valid;
         EXPECT_LT(angle_deg(n, u, v, 0.2, -0.3, -1.0), 1e-3) << u << "," << v;
-        if (m == normals::Method::covariance) EXPECT_LT(n.at(u, v, 3), 1e-5f);
-        else EXPECT_TRUE(std::isnan(n.at(u, v, 3)));
+        if (m == normals::Method::covariance)
+          EXPECT_LT(n.at(u, v, 3), 1e-5f);
+        else
+          EXPECT_TRUE(std::isnan(n.at(u, v, 3)));
       }
     }
     // Side 10 windows start 5 px left/up and end 4 px right/down of their pixel (PCL's placement).
@@ -107,8 +109,8 @@ TEST_P(Normals, NanRules) {
   EXPECT_FALSE(normals::has_normal(n.view(), 12, 15));  // chamfer distance 2 from an edge: smoothing ≤ 2
   EXPECT_FALSE(normals::has_normal(n.view(), 19, 5));   // next to the 0.5 m depth jump
   EXPECT_FALSE(normals::has_normal(n.view(), 21, 5));
-  EXPECT_TRUE(normals::has_normal(n.view(), 15, 5));    // distance 4 from the jump: a 4×4 window
-  EXPECT_FALSE(normals::has_normal(n.view(), 1, 1));    // no window fits at the border
+  EXPECT_TRUE(normals::has_normal(n.view(), 15, 5));  // distance 4 from the jump: a 4×4 window
+  EXPECT_FALSE(normals::has_normal(n.view(), 1, 1));  // no window fits at the border
   for (int p = 0; p < normals::normal_planes; ++p) EXPECT_TRUE(std::isnan(n.at(10, 15, p)));
 
   const OrganizedCloud empty_frame(w, h);  // every point missing: all NaN, not an error

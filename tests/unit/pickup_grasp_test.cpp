@@ -6,8 +6,8 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <random>
 #include <numbers>
+#include <random>
 
 #include "weft/core/error.hpp"
 #include "weft/engine/boundary/pickup_grasp.hpp"

@@ -7,11 +7,11 @@
 
 #include "weft/core/camera.hpp"
 #include "weft/core/error.hpp"
+#include "weft/engine/perception/table_plane.hpp"
 #include "weft/engine/pickup/grasp_attempts.hpp"
 #include "weft/engine/pickup/graspability.hpp"
 #include "weft/engine/pickup/pile_pickup.hpp"
 #include "weft/engine/pickup/region_order.hpp"
-#include "weft/engine/perception/table_plane.hpp"
 #include "weft/engine/robot/workspace_box.hpp"
 #include "weft/harness/check/random_cases.hpp"
 #include "weft/harness/check/ridge_cases.hpp"
@@ -47,9 +47,9 @@ TEST(TablePlane, FindsTheTableUnderAPileWithOutliers) {
   }
   const TablePlane a = fit_table_plane(to_cloud(f));
   const TablePlane b = fit_table_plane(to_cloud(f));
-  EXPECT_EQ(a.d, b.d);  // same seed, same bits
+  EXPECT_EQ(a.d, b.d);                                       // same seed, same bits
   EXPECT_LT(a.nz, -std::cos(0.5 * std::numbers::pi / 180));  // the normal points back at the camera…
-  EXPECT_NEAR(a.d, 1.0, 0.002);                // …1 m away
+  EXPECT_NEAR(a.d, 1.0, 0.002);                              // …1 m away
   const Image<float> heights = height_map(to_cloud(f), a);
   EXPECT_NEAR(heights.at(80, 60), 0.08, 0.003);
   EXPECT_NEAR(heights.at(5, 5), 0.0, 0.003);
@@ -62,14 +62,15 @@ TEST(Graspability, PrefersHighNarrowFoldsAndRejectsTwoFolds) {
   GraspabilityParams p;
   p.metres_per_pixel = 0.002f;  // the 5 cm opening spans 25 px
   Image<float> narrow(100, 60, 1, 0.0f), broad(100, 60, 1, 0.0f), pair(100, 60, 1, 0.0f);
-  harness::add_fold(narrow.view(), {50, 30, 90, 2.5, 0.04});   // a fold along y, crest at x = 50
+  harness::add_fold(narrow.view(), {50, 30, 90, 2.5, 0.04});  // a fold along y, crest at x = 50
   harness::add_fold(broad.view(), {50, 30, 90, 12, 0.015});
   harness::add_fold(pair.view(), {45, 30, 90, 2, 0.03});
   harness::add_fold(pair.view(), {55, 30, 90, 2, 0.03});
   const GripperPlacement high = place_gripper(narrow.view(), point(50, 30), p);
   const GripperPlacement low = place_gripper(broad.view(), point(50, 30), p);
   EXPECT_TRUE(high.single_fold);
-  EXPECT_GT(high.candidate.volume_m3, 2 * low.candidate.volume_m3) << high.candidate.contact_height_m << " " << low.candidate.contact_height_m;
+  EXPECT_GT(high.candidate.volume_m3, 2 * low.candidate.volume_m3)
+      << high.candidate.contact_height_m << " " << low.candidate.contact_height_m;
   EXPECT_LT(high.candidate.contact_height_m, 0.005f);
   EXPECT_FALSE(place_gripper(pair.view(), point(50, 30), p).single_fold);
   const std::vector<GraspCandidate> ranked = rank_by_graspability(narrow.view(), {point(10, 30), point(50, 30)}, p);
@@ -82,12 +83,14 @@ TEST(RegionOrder, HighestRegionFirstAndNoCandidatesNearBorders) {
   for (int y = 0; y < 20; ++y) {
     for (int x = 20; x < 40; ++x) labels.at(x, y) = 1;
   }
-  const auto c = [](int x, int y, float height, float volume) { return GraspCandidate{point(x, y), height, 0, volume}; };
+  const auto c = [](int x, int y, float height, float volume) {
+    return GraspCandidate{point(x, y), height, 0, volume};
+  };
   // Graspability order in, as rank_by_graspability gives it.
   const std::vector<GraspCandidate> candidates{c(5, 10, 0.05f, 9), c(30, 10, 0.09f, 8), c(19, 10, 0.2f, 7),
                                                c(33, 5, 0.02f, 6), c(8, 12, 0.01f, 5)};
   const std::vector<RankedGrasp> ranked = order_by_region(candidates, labels.view(), 3);
-  ASSERT_EQ(ranked.size(), 4u);  // (19, 10) is on the border
+  ASSERT_EQ(ranked.size(), 4u);    // (19, 10) is on the border
   EXPECT_EQ(ranked[0].region, 1);  // region 1 holds the highest kept candidate (0.09)
   EXPECT_EQ(ranked[0].candidate.point.x, 30);
   EXPECT_EQ(ranked[1].candidate.point.x, 33);

@@ -9,9 +9,9 @@
 #include <string>
 
 #include "weft/core/error.hpp"
+#include "weft/engine/registration/registration.hpp"
 #include "weft/engine/regrasp/regrasp_objective.hpp"
 #include "weft/engine/regrasp/regrasp_point.hpp"
-#include "weft/engine/registration/registration.hpp"
 #include "weft/hw_emul/garment.hpp"
 
 namespace weft {
@@ -21,7 +21,7 @@ struct SweaterAnchors {
   hw_emul::Garment garment;
   std::map<std::string, int> index;  // landmark name → index into S_g
   engine::AnchorPoints anchors;
-  engine::RegraspGoal goal;          // the elbows, as the paper sets them for sweaters
+  engine::RegraspGoal goal;  // the elbows, as the paper sets them for sweaters
 };
 
 SweaterAnchors sweater(double sigma = 0.05) {
@@ -63,7 +63,8 @@ TEST(RegraspObjective, PeaksAtTheDesiredConfiguration) {
 
 TEST(RegraspObjective, IsTheProbabilityWeightedSumOfEq3) {
   const SweaterAnchors s = sweater(0.2);
-  const engine::GraspProbabilities a = certain(s, "left_elbow", "chest"), b = certain(s, "left_shoulder", "right_elbow");
+  const engine::GraspProbabilities a = certain(s, "left_elbow", "chest"),
+                                   b = certain(s, "left_shoulder", "right_elbow");
   const double fa = engine::regrasp_objective(s.anchors, s.goal, a);
   const double fb = engine::regrasp_objective(s.anchors, s.goal, b);
   EXPECT_NEAR(engine::regrasp_objective(s.anchors, s.goal, 0.3 * a + 0.7 * b), 0.3 * fa + 0.7 * fb, 1e-9 * (fa + fb));
@@ -85,7 +86,9 @@ TEST(RegraspObjective, LogFormDoesNotUnderflow) {
 TEST(RegraspObjective, ConvergesOnlyNearTheGoal) {
   const SweaterAnchors s = sweater();
   const double xi = 0.5 * engine::peak_regrasp_objective(s.goal);
-  const auto log_f = [&](const engine::GraspProbabilities& p) { return engine::log_regrasp_objective(s.anchors, s.goal, p); };
+  const auto log_f = [&](const engine::GraspProbabilities& p) {
+    return engine::log_regrasp_objective(s.anchors, s.goal, p);
+  };
   EXPECT_TRUE(engine::regrasp_converged(log_f(certain(s, "left_elbow", "right_elbow")), xi));
   EXPECT_FALSE(engine::regrasp_converged(log_f(certain(s, "left_elbow", "chest")), xi));
   // An uncertain recognition of the right configuration is not yet converged.

@@ -8,8 +8,8 @@
 #include <numbers>
 
 #include "weft/core/error.hpp"
-#include "weft/harness/check/ridge_cases.hpp"
 #include "weft/engine/pickup/crest_refinement.hpp"
+#include "weft/harness/check/ridge_cases.hpp"
 #include "weft/kernels/ridge.hpp"
 #include "weft/kernels/ridge_points.hpp"
 
@@ -92,13 +92,15 @@ void expect_on_the_crest(const FoldCase& c, int pyramid_levels) {
   const double cos_10 = std::cos(10 * std::numbers::pi / 180.0);
   constexpr int margin = 20;
   int on_crest = 0;
-  const auto inside = [&](int x, int y) { return x >= margin && y >= margin && x < width - margin && y < height - margin; };
+  const auto inside = [&](int x, int y) {
+    return x >= margin && y >= margin && x < width - margin && y < height - margin;
+  };
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       if (ridges.at(x, y) == 0 || !inside(x, y)) continue;
       EXPECT_LE(std::fabs(harness::crest_distance(fold, x, y)), 1.0) << "(" << x << "," << y << ")";
-      const double cos_angle = std::fabs(maps.at(x, y, ridge::normal_x_plane) * normal_x +
-                                         maps.at(x, y, ridge::normal_y_plane) * normal_y);
+      const double cos_angle =
+          std::fabs(maps.at(x, y, ridge::normal_x_plane) * normal_x + maps.at(x, y, ridge::normal_y_plane) * normal_y);
       EXPECT_GE(cos_angle, cos_10) << "(" << x << "," << y << ")";
       ++on_crest;
     }
@@ -122,8 +124,8 @@ TEST_P(SyntheticFold, RidgePointsLieOnTheCrestAlongTheFold) { expect_on_the_cres
 TEST_P(SyntheticFold, RidgePointsOfThePyramidLieOnTheCrestAlongTheFold) { expect_on_the_crest(GetParam(), 1); }
 
 INSTANTIATE_TEST_SUITE_P(Folds, SyntheticFold,
-                         testing::Values(FoldCase{0, 3, 1}, FoldCase{30, 4, 2}, FoldCase{77, 5, 3},
-                                         FoldCase{90, 3, 4}, FoldCase{135, 6, 5}, FoldCase{161, 2.5, 6}),
+                         testing::Values(FoldCase{0, 3, 1}, FoldCase{30, 4, 2}, FoldCase{77, 5, 3}, FoldCase{90, 3, 4},
+                                         FoldCase{135, 6, 5}, FoldCase{161, 2.5, 6}),
                          [](const auto& fold) {
                            return "deg" + std::to_string(static_cast<int>(fold.param.direction_deg)) + "_width" +
                                   std::to_string(static_cast<int>(10 * fold.param.half_width_px));
@@ -162,8 +164,10 @@ TEST(SyntheticFold, AsymmetricFlanksBiasTheRidgeTowardsTheGentlerOne) {
         if (ridges.at(x, y) == 0) continue;
         ++found;
         const double shift = x - crest_x;  // positive: towards the gentler right flank
-        if (ratio == 1.0) EXPECT_LE(std::fabs(shift), 1.0) << "ratio 1, (" << x << "," << y << ")";
-        else EXPECT_TRUE(shift >= 1.0 && shift <= ratio) << "ratio " << ratio << ": shift " << shift;
+        if (ratio == 1.0)
+          EXPECT_LE(std::fabs(shift), 1.0) << "ratio 1, (" << x << "," << y << ")";
+        else
+          EXPECT_TRUE(shift >= 1.0 && shift <= ratio) << "ratio " << ratio << ": shift " << shift;
         EXPECT_GE(std::fabs(maps.at(x, y, ridge::normal_x_plane)), std::cos(10 * std::numbers::pi / 180.0));
       }
       EXPECT_EQ(found, 1) << "ratio " << ratio << ", row " << y;
@@ -172,8 +176,8 @@ TEST(SyntheticFold, AsymmetricFlanksBiasTheRidgeTowardsTheGentlerOne) {
 }
 
 // The same tents after crest refinement (seed 002 §III: the grasp is at the fold's top): the pruned points,
-// biased by 1.7 and 2.7 px above at full resolution, move back towards the crest. Measured: 0.0, 0.88 and 1.34 px for ratios
-// 1, 2 and 3, normals within 1° of the fold's; what is left is the 2 px smoothing of the profile
+// biased by 1.7 and 2.7 px above at full resolution, move back towards the crest. Measured: 0.0, 0.88 and 1.34 px for
+// ratios 1, 2 and 3, normals within 1° of the fold's; what is left is the 2 px smoothing of the profile
 // (crest_refinement.hpp) acting on the tent's sharp kink, which a rounded fold top does not have. Checked:
 // within 1 px for ratios 1 and 2, and for ratio 3 within 1.5 px and under half the unrefined bias.
 TEST(SyntheticFold, CrestRefinementMovesTheBiasedPointsBackOntoTheCrest) {
@@ -194,7 +198,8 @@ TEST(SyntheticFold, CrestRefinementMovesTheBiasedPointsBackOntoTheCrest) {
       EXPECT_LE(std::fabs(p.offset_y), 0.5f);
       if (p.y < 10 || p.y > 50) continue;  // away from the image's top and bottom rows
       ++inner;
-      EXPECT_GE(std::fabs(p.normal_x), std::cos(std::numbers::pi / 180.0)) << "ratio " << ratio << ": the fold runs along y";
+      EXPECT_GE(std::fabs(p.normal_x), std::cos(std::numbers::pi / 180.0))
+          << "ratio " << ratio << ": the fold runs along y";
       worst_after = std::max(worst_after, std::fabs(p.x + p.offset_x - crest_x));
     }
     EXPECT_GE(inner, 1) << "ratio " << ratio;

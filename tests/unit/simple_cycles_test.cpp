@@ -112,9 +112,7 @@ std::pair<int, Edges> theta(int arms, int length) {
   return {n, e};
 }
 
-void expect_agreement(int n, const Edges& edges) {
-  EXPECT_EQ(reduced_cycles(n, edges), brute_force_cycles(n, edges));
-}
+void expect_agreement(int n, const Edges& edges) { EXPECT_EQ(reduced_cycles(n, edges), brute_force_cycles(n, edges)); }
 
 TEST(SimpleCycles, CompleteGraphsHaveTheKnownCounts) {
   // Simple cycles of K_n: sum over k = 3..n of n! / ((n − k)! · 2k) = 1, 7, 37, 197 for n = 3…6.

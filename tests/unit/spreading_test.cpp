@@ -3,10 +3,10 @@
 // a stroke towards the missing corner while a spread one gets none.
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <numeric>
 #include <omp.h>
+#include <cmath>
 #include <numbers>
+#include <numeric>
 
 #include "weft/core/error.hpp"
 #include "weft/engine/spreading/contour_matching.hpp"
@@ -16,13 +16,13 @@
 
 namespace {
 
-using weft::engine::Contour2;
 using Eigen::Vector2d;
+using weft::engine::Contour2;
 
 // A T-shirt's flat outline, counter-clockwise (metres): hem, sides, sleeves, shoulders, neck.
 Contour2 tshirt_corners() {
-  return {{-0.25, 0.0}, {0.25, 0.0}, {0.25, 0.45}, {0.40, 0.38}, {0.47, 0.52}, {0.22, 0.68},
-          {0.08, 0.68}, {0.0, 0.63}, {-0.08, 0.68}, {-0.22, 0.68}, {-0.47, 0.52}, {-0.40, 0.38}, {-0.25, 0.45}};
+  return {{-0.25, 0.0}, {0.25, 0.0},   {0.25, 0.45},  {0.40, 0.38},  {0.47, 0.52},  {0.22, 0.68}, {0.08, 0.68},
+          {0.0, 0.63},  {-0.08, 0.68}, {-0.22, 0.68}, {-0.47, 0.52}, {-0.40, 0.38}, {-0.25, 0.45}};
 }
 
 Contour2 towel_corners() { return {{0, 0}, {0.6, 0}, {0.6, 0.4}, {0, 0.4}}; }
@@ -182,7 +182,7 @@ TEST(TableContour, AnAreaKeepsOnlyTheClothInsideIt) {
     }
   }
   const weft::engine::TablePlane table{0, 0, -1, 1.0f, 128 * 64};  // z = 1 m in the camera frame
-  Eigen::Isometry3d down = Eigen::Isometry3d::Identity();  // camera x = world x, y = −y, z = −z
+  Eigen::Isometry3d down = Eigen::Isometry3d::Identity();          // camera x = world x, y = −y, z = −z
   down.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
   down.translation() = Eigen::Vector3d(0, 0, 1);
   weft::engine::TableContourParams params;

@@ -19,9 +19,9 @@ TEST(StageTimer, StopsOnceIntoItsListAndTheTrace) {
     StageTimer timer(&ms, "timed_stage");
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
     const double first = timer.stop();
-    EXPECT_GE(first, 2.0);  // slept 2 ms inside it
+    EXPECT_GE(first, 2.0);           // slept 2 ms inside it
     EXPECT_EQ(timer.stop(), first);  // a second stop changes nothing
-  }  // ... nor does the destructor
+  }                                  // ... nor does the destructor
   trace::stop();
   ASSERT_EQ(ms.size(), 1u);
   const std::vector<trace::Event> events = trace::events();

@@ -4,15 +4,15 @@
 // grippers) — and the same seed giving byte-identical files.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <unistd.h>
 
+#include "weft/core/error.hpp"
 #include "weft/hw_emul/cloth_scenarios.hpp"
 #include "weft/hw_emul/scene_files.hpp"
-#include "weft/core/error.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
 namespace weft::hw_emul {
@@ -76,7 +76,8 @@ TEST(WorkcellScenario, ATowelHangsOverARail) {
   world.settle(600);
   expect_sane(world);
   float highest = 0, lowest = INFINITY;
-  for (const auto& x : world.simulation().positions()) highest = std::max(highest, x.z()), lowest = std::min(lowest, x.z());
+  for (const auto& x : world.simulation().positions())
+    highest = std::max(highest, x.z()), lowest = std::min(lowest, x.z());
   EXPECT_GT(highest, 1.02f);  // resting on the rail, not fallen to the table
   EXPECT_LT(lowest, 0.85f);   // its two halves hang down on either side
   EXPECT_GT(lowest, 0.6f);
@@ -112,7 +113,8 @@ TEST(WorkcellScenario, StretchedBetweenTwoGrippersAndLaidFlat) {
 // base camera sees both the pile's centre and every corner of the folding area that lies on the table.
 TEST(WorkcellScenario, ThePileLiesBesideTheFoldingAreaAndTheCameraSeesBoth) {
   const WorkcellLayout layout;
-  const std::vector<Garment> pile = on_pile_area({towel_at(6, {0.1f, -0.2f, 0.002f}), towel_at(7, {0.12f, -0.1f, 0.01f})}, layout);
+  const std::vector<Garment> pile =
+      on_pile_area({towel_at(6, {0.1f, -0.2f, 0.002f}), towel_at(7, {0.12f, -0.1f, 0.01f})}, layout);
   Eigen::AlignedBox2f box;
   for (const Garment& g : pile) {
     for (const auto& v : g.mesh.vertices) box.extend(v.head<2>());
@@ -128,8 +130,8 @@ TEST(WorkcellScenario, ThePileLiesBesideTheFoldingAreaAndTheCameraSeesBoth) {
   EXPECT_TRUE(seen({static_cast<float>(layout.pile_centre.x()), static_cast<float>(layout.pile_centre.y()), 0}));
   const Eigen::AlignedBox2d table(Eigen::Vector2d(-0.8, -0.6), Eigen::Vector2d(0.8, 0.6));
   const Eigen::AlignedBox2d on_table = layout.folding_area.intersection(table);
-  for (const auto corner : {Eigen::AlignedBox2d::BottomLeft, Eigen::AlignedBox2d::BottomRight, Eigen::AlignedBox2d::TopLeft,
-                            Eigen::AlignedBox2d::TopRight}) {
+  for (const auto corner : {Eigen::AlignedBox2d::BottomLeft, Eigen::AlignedBox2d::BottomRight,
+                            Eigen::AlignedBox2d::TopLeft, Eigen::AlignedBox2d::TopRight}) {
     const Eigen::Vector2d c = on_table.corner(corner);
     EXPECT_TRUE(seen({static_cast<float>(c.x()), static_cast<float>(c.y()), 0})) << c.transpose();
   }
@@ -175,7 +177,8 @@ TEST(WorkcellScenario, AGFoldLaysTheFarEdgeOntoTheNearHalf) {
   EXPECT_LT(std::abs(landmark(cell, "corner_c").y() - (2 * fold_line_y - c0.y())), 0.03);
   EXPECT_LT(std::abs(landmark(cell, "corner_b").y() - (2 * fold_line_y - b0.y())), 0.03);
   float min_y = INFINITY, max_y = -INFINITY;
-  for (const auto& x : cell.world().simulation().positions()) min_y = std::min(min_y, x.y()), max_y = std::max(max_y, x.y());
+  for (const auto& x : cell.world().simulation().positions())
+    min_y = std::min(min_y, x.y()), max_y = std::max(max_y, x.y());
   EXPECT_LT(max_y - min_y, 0.3f);  // half of the 0.4 m towel, and some slack for the fold's bulge
   cell.gripper(0).open();
   cell.gripper(1).open();

@@ -48,7 +48,8 @@ WorkcellOptions with_faults(const FaultRates& rates, std::uint64_t seed = 1) {
 // Whether `p` lies between the jaws of a gripper whose tool frame is `tool` (JawGeometry's defaults).
 bool between_jaws(const Eigen::Isometry3f& tool, const Eigen::Vector3f& p, float opening = 0.08f) {
   const Eigen::Vector3f q = tool.inverse() * p;
-  return std::abs(q.x()) <= opening / 2 + 1e-5f && std::abs(q.y()) <= 0.01f + 1e-5f && q.z() <= 1e-5f && q.z() >= -0.04f - 1e-5f;
+  return std::abs(q.x()) <= opening / 2 + 1e-5f && std::abs(q.y()) <= 0.01f + 1e-5f && q.z() <= 1e-5f &&
+         q.z() >= -0.04f - 1e-5f;
 }
 
 TEST(Workcell, GraspFromThePileLiftsTheTowelInTwentySeconds) {
@@ -117,7 +118,7 @@ double facing(const std::vector<Eigen::Vector3f>& x) {
 
 TEST(Workcell, RotationAboutTheGripperAxisTakesItsShareOfATurn) {
   // Fine enough that the jaws pinch several particles: a single one would be a pivot the cloth turns on.
-  Workcell cell({towel_on_table(4, {0, 0}, 0.002f, 0.012f, 0.5f)});  // a hand towel, 0.3 × 0.2 m
+  Workcell cell({towel_on_table(4, {0, 0}, 0.002f, 0.012f, 0.5f)});             // a hand towel, 0.3 × 0.2 m
   ASSERT_TRUE(cell.grasp_from_pile(0, on_cloth(cell, {0.12, 0, 0.002}), 0.0));  // near an edge: a flag, not a fold
   ASSERT_GE(cell.gripper(0).held_particles().size(), 4u);
   cell.world().settle(240);
@@ -192,7 +193,8 @@ TEST(Workcell, DroppedAndNoisyFramesFollowTheirRates) {
     }
     return sum / n;
   };
-  EXPECT_GT(error_mm(noisy.base_camera().capture_with_truth()), 2.5 * error_mm(clean.base_camera().capture_with_truth()));
+  EXPECT_GT(error_mm(noisy.base_camera().capture_with_truth()),
+            2.5 * error_mm(clean.base_camera().capture_with_truth()));
 }
 
 TEST(Workcell, TheWristCameraMovesWithItsArm) {

@@ -78,8 +78,8 @@ class ZhangSuenProperties : public UsableBackendTest<HotPath::zhang_suen> {
 TEST_P(ZhangSuenProperties, SkeletonIsASubsetOfTheInputAndIdempotent) {
   harness::CaseRandom random(31);
   for (int i = 0; i < 12; ++i) {
-    const harness::BinaryCase c = harness::random_binary_case(random, {static_cast<int>(random.integer(1, 90)),
-                                                                      static_cast<int>(random.integer(1, 90))});
+    const harness::BinaryCase c = harness::random_binary_case(
+        random, {static_cast<int>(random.integer(1, 90)), static_cast<int>(random.integer(1, 90))});
     Image<std::uint8_t> input(c.view.width, c.view.height);
     for (int y = 0; y < input.height(); ++y)
       for (int x = 0; x < input.width(); ++x) input.at(x, y) = c.view.at(x, y);
@@ -98,8 +98,8 @@ TEST_P(ZhangSuenProperties, SkeletonIsASubsetOfTheInputAndIdempotent) {
 
 TEST_P(ZhangSuenProperties, OnePixelLinesStay) {
   Image<std::uint8_t> lines(70, 40);
-  for (int x = 3; x < 60; ++x) lines.at(x, 5) = 255;     // horizontal
-  for (int y = 10; y < 38; ++y) lines.at(66, y) = 255;   // vertical
+  for (int x = 3; x < 60; ++x) lines.at(x, 5) = 255;            // horizontal
+  for (int y = 10; y < 38; ++y) lines.at(66, y) = 255;          // vertical
   for (int t = 0; t < 25; ++t) lines.at(5 + t, 12 + t) = 255;   // diagonal
   for (int t = 0; t < 25; ++t) lines.at(60 - t, 12 + t) = 255;  // anti-diagonal
   int iterations = -1;

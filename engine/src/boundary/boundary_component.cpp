@@ -55,7 +55,8 @@ std::vector<int> junction_of_node(const contour::ContourGraph& graph) {
   std::vector<int> parent(graph.nodes.size());
   for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
   const auto root = [&](int v) {
-    while (parent[static_cast<std::size_t>(v)] != v) v = parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+    while (parent[static_cast<std::size_t>(v)] != v)
+      v = parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
     return v;
   };
   for (const contour::ContourEdge& e : graph.edges)
@@ -136,7 +137,9 @@ Roi roi_around(const Eigen::Vector3d& centre_camera_m, double radius_m, const Ca
   const double u = camera.cx + camera.fx * centre_camera_m.x() / centre_camera_m.z();
   const double v = camera.cy + camera.fy * centre_camera_m.y() / centre_camera_m.z();
   const double ru = camera.fx * radius_m / centre_camera_m.z(), rv = camera.fy * radius_m / centre_camera_m.z();
-  const auto clip = [](double value, int size) { return static_cast<int>(std::clamp(std::floor(value), 0.0, double(size))); };
+  const auto clip = [](double value, int size) {
+    return static_cast<int>(std::clamp(std::floor(value), 0.0, double(size)));
+  };
   return {clip(u - ru, camera.width), clip(v - rv, camera.height), clip(u + ru + 1, camera.width),
           clip(v + rv + 1, camera.height)};
 }

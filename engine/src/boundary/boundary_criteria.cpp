@@ -41,13 +41,15 @@ std::vector<bool> convex_points(ConstImageView<float> depth, const std::vector<P
     const Pixel p = line[static_cast<std::size_t>(i)];
     const float centre = nearest_around(depth, p, params.search_radius_px);
     const float left = reading(depth, p.x + static_cast<int>(std::lround(nx)), p.y + static_cast<int>(std::lround(ny)));
-    const float right = reading(depth, p.x - static_cast<int>(std::lround(nx)), p.y - static_cast<int>(std::lround(ny)));
+    const float right =
+        reading(depth, p.x - static_cast<int>(std::lround(nx)), p.y - static_cast<int>(std::lround(ny)));
     convex[static_cast<std::size_t>(i)] = centre < left && centre < right;
   }
   return convex;
 }
 
-std::vector<EdgeScore> score_edges(ConstImageView<float> depth, const ContourGraph& graph, const EdgeCriteria& criteria) {
+std::vector<EdgeScore> score_edges(ConstImageView<float> depth, const ContourGraph& graph,
+                                   const EdgeCriteria& criteria) {
   std::vector<EdgeScore> scores;
   scores.reserve(graph.edges.size());
   for (const ContourEdge& e : graph.edges) {

@@ -6,8 +6,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <numbers>
+#include <random>
 
 #include "weft/core/error.hpp"
 
@@ -70,8 +70,8 @@ int rotation_direction(const std::vector<Eigen::Vector3d>& b) {
   return (twice_area > 0) - (twice_area < 0);
 }
 
-std::optional<Segment> best_segment(const std::vector<Eigen::Vector3d>& boundary, const std::optional<Segment>& previous,
-                                    const GraspParams& params) {
+std::optional<Segment> best_segment(const std::vector<Eigen::Vector3d>& boundary,
+                                    const std::optional<Segment>& previous, const GraspParams& params) {
   require(params.segment_length_m > 0 && params.segment_points >= 2, ErrorCode::invalid_argument,
           "boundary segments of " + std::to_string(params.segment_length_m) + " m and " +
               std::to_string(params.segment_points) + " points");
@@ -86,7 +86,8 @@ std::optional<Segment> best_segment(const std::vector<Eigen::Vector3d>& boundary
   std::optional<Segment> best;
   for (double start = 0; start < cumulative.back(); start += step) {
     Segment s;
-    for (int i = 0; i < params.segment_points; ++i) s.points.push_back(at_arc_length(boundary, cumulative, start + i * step));
+    for (int i = 0; i < params.segment_points; ++i)
+      s.points.push_back(at_arc_length(boundary, cumulative, start + i * step));
     s.energy = energy(s.points, previous, direction, params);
     if (!best || s.energy < best->energy) best = std::move(s);
   }
@@ -159,4 +160,3 @@ std::optional<BoundaryGrasp> boundary_grasp_seen(const std::vector<Eigen::Vector
 }
 
 }  // namespace weft::boundary
-

@@ -20,9 +20,7 @@ class SkeletonPixels {
   explicit SkeletonPixels(ConstImageView<std::uint8_t> skeleton)
       : view_(skeleton), node_of_(skeleton.pixel_count(), -1) {}
 
-  bool on(int x, int y) const {
-    return x >= 0 && y >= 0 && x < view_.width && y < view_.height && view_.at(x, y) != 0;
-  }
+  bool on(int x, int y) const { return x >= 0 && y >= 0 && x < view_.width && y < view_.height && view_.at(x, y) != 0; }
   int neighbour_count(int x, int y) const {
     int n = 0;
     for (int k = 0; k < 8; ++k) n += on(x + dx[k], y + dy[k]) ? 1 : 0;

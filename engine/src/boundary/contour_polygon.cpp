@@ -53,7 +53,8 @@ std::vector<int> curvature_maxima(const std::vector<Pixel>& c, const CornerParam
     if (t < params.min_turn_deg) continue;
     bool maximum = true;  // strictly above the earlier neighbours, at least the later ones: one per plateau
     for (int d = 1; d <= k && maximum; ++d)
-      maximum = t > turn[static_cast<std::size_t>(((i - d) % n + n) % n)] && t >= turn[static_cast<std::size_t>((i + d) % n)];
+      maximum =
+          t > turn[static_cast<std::size_t>(((i - d) % n + n) % n)] && t >= turn[static_cast<std::size_t>((i + d) % n)];
     if (maximum) corners.push_back(i);
   }
   return corners;

@@ -32,8 +32,8 @@ CellKey shifted(CellKey key, int dx, int dy, int dz) {
 
 // The connected region (breadth first over the grid) that contains `seed`; marks its points in `taken`.
 std::vector<std::size_t> grow_region(const std::vector<Eigen::Vector3d>& points, std::size_t seed,
-                                     const std::unordered_map<CellKey, std::vector<std::size_t>>& grid,
-                                     double gap, std::vector<char>& taken) {
+                                     const std::unordered_map<CellKey, std::vector<std::size_t>>& grid, double gap,
+                                     std::vector<char>& taken) {
   std::vector<std::size_t> region{seed};
   taken[seed] = 1;
   for (std::size_t head = 0; head < region.size(); ++head) {

@@ -14,10 +14,10 @@ namespace weft::contour {
 namespace {
 
 struct PathEdge {
-  int a = 0;                     // the steps walk from node a ...
-  int b = 0;                     // ... to node b
+  int a = 0;  // the steps walk from node a ...
+  int b = 0;  // ... to node b
   std::vector<CycleStep> steps;
-  std::vector<int> inner;        // removed nodes the path passes through, sorted
+  std::vector<int> inner;  // removed nodes the path passes through, sorted
   bool alive = true;
 };
 
@@ -44,8 +44,10 @@ bool disjoint(const std::vector<int>& x, const std::vector<int>& y) {
 class PathGraph {
  public:
   PathGraph(int node_count, const std::vector<std::pair<int, int>>& edges)
-      : incident_(static_cast<std::size_t>(node_count)), degree_(static_cast<std::size_t>(node_count), 0),
-        removed_(static_cast<std::size_t>(node_count), false), original_(edges) {}
+      : incident_(static_cast<std::size_t>(node_count)),
+        degree_(static_cast<std::size_t>(node_count), 0),
+        removed_(static_cast<std::size_t>(node_count), false),
+        original_(edges) {}
 
   void add(PathEdge p, std::vector<SimpleCycle>& cycles) {
     if (p.a == p.b) {
@@ -64,8 +66,8 @@ class PathGraph {
   int least_degree_node() const {
     int best = -1;
     for (int v = 0; v < static_cast<int>(removed_.size()); ++v) {
-      if (!removed_[static_cast<std::size_t>(v)] && (best < 0 || degree_[static_cast<std::size_t>(v)] <
-                                                                     degree_[static_cast<std::size_t>(best)]))
+      if (!removed_[static_cast<std::size_t>(v)] &&
+          (best < 0 || degree_[static_cast<std::size_t>(v)] < degree_[static_cast<std::size_t>(best)]))
         best = v;
     }
     return best;

@@ -58,12 +58,16 @@ std::vector<Eigen::Vector2d> fold_polygon(const std::vector<Eigen::Vector2d>& po
     for (const auto& p : *part) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   }
   lo.array() -= 4 * cell_m, hi.array() += 4 * cell_m;
-  const int w = static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_m)) + 1, h = static_cast<int>(std::ceil((hi.y() - lo.y()) / cell_m)) + 1;
-  require(static_cast<double>(w) * h < 4e7, ErrorCode::invalid_argument, "fold polygon: the polygon is too large for the cell size");
+  const int w = static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_m)) + 1,
+            h = static_cast<int>(std::ceil((hi.y() - lo.y()) / cell_m)) + 1;
+  require(static_cast<double>(w) * h < 4e7, ErrorCode::invalid_argument,
+          "fold polygon: the polygon is too large for the cell size");
   cv::Mat raster = cv::Mat::zeros(h, w, CV_8U);
   const auto to_cells = [&](const std::vector<Eigen::Vector2d>& part) {
     std::vector<cv::Point> cells;
-    for (const auto& p : part) cells.emplace_back(static_cast<int>(std::lround((p.x() - lo.x()) / cell_m)), static_cast<int>(std::lround((p.y() - lo.y()) / cell_m)));
+    for (const auto& p : part)
+      cells.emplace_back(static_cast<int>(std::lround((p.x() - lo.x()) / cell_m)),
+                         static_cast<int>(std::lround((p.y() - lo.y()) / cell_m)));
     return cells;
   };
   std::vector<std::vector<cv::Point>> parts = {to_cells(stays)};
@@ -83,7 +87,8 @@ std::vector<Eigen::Vector2d> fold_polygon(const std::vector<Eigen::Vector2d>& po
   return out;
 }
 
-std::vector<Eigen::Vector2d> fold_grasps(const std::vector<Eigen::Vector2d>& polygon, const FoldLine& line, double min_share) {
+std::vector<Eigen::Vector2d> fold_grasps(const std::vector<Eigen::Vector2d>& polygon, const FoldLine& line,
+                                         double min_share) {
   const Eigen::Vector2d d = line.direction.normalized();
   std::vector<Eigen::Vector2d> flap;
   for (const auto& p : polygon) {
@@ -91,7 +96,8 @@ std::vector<Eigen::Vector2d> fold_grasps(const std::vector<Eigen::Vector2d>& pol
   }
   if (flap.empty()) return {};
   const auto distance = [&](const Eigen::Vector2d& p) { return std::abs(side(line, p)); };
-  const Eigen::Vector2d first = *std::max_element(flap.begin(), flap.end(), [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
+  const Eigen::Vector2d first = *std::max_element(
+      flap.begin(), flap.end(), [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
   std::vector<Eigen::Vector2d> grasps = {first};
   double apart = 0;
   Eigen::Vector2d second = first;

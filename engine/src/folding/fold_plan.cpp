@@ -56,7 +56,8 @@ std::vector<FoldLine> lower_body(const PolygonModel& m, const ModelFit& f) {
 }  // namespace
 
 std::vector<FoldLine> fold_lines(const PolygonModel& model, const ModelFit& fit) {
-  require(fit.vertices.size() == model.shape.size(), ErrorCode::invalid_argument, "fold plan: the fit is not of this model");
+  require(fit.vertices.size() == model.shape.size(), ErrorCode::invalid_argument,
+          "fold plan: the fit is not of this model");
   if (model.garment == "towel") return towel(model, fit);
   if (model.garment == "tshirt" || model.garment == "shirt") return upper_body(model, fit);
   if (model.garment == "shorts" || model.garment == "trousers") return lower_body(model, fit);

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <numbers>
+#include <optional>
 
 #include "weft/core/error.hpp"
 #include "weft/core/stage_timer.hpp"
@@ -16,7 +16,6 @@ namespace {
 
 using folding::FoldLine;
 
-
 // One pose estimate: the frame it came from, the garment outline and the model matched to it.
 struct PoseEstimate {
   RgbdFrame frame;
@@ -26,7 +25,8 @@ struct PoseEstimate {
 
 // `fitted` cyclically renumbered to lie nearest `predicted`, vertex by vertex: a folded model's rectangle
 // matches its contour as well from any corner, and the garment moves little in a fold.
-std::vector<Eigen::Vector2d> nearest_rotation(const std::vector<Eigen::Vector2d>& fitted, const std::vector<Eigen::Vector2d>& predicted) {
+std::vector<Eigen::Vector2d> nearest_rotation(const std::vector<Eigen::Vector2d>& fitted,
+                                              const std::vector<Eigen::Vector2d>& predicted) {
   const std::size_t m = fitted.size();
   std::size_t best = 0;
   double least = INFINITY;
@@ -80,7 +80,8 @@ std::optional<PoseEstimate> FoldingRun::estimate(const folding::PolygonModel& mo
 
 // The table plane's height (world z) under `point`.
 double FoldingRun::table_z(const Eigen::Vector2d& point) const {
-  const Eigen::Vector3d n = camera_.pose.linear() * Eigen::Vector3d(camera_.plane.nx, camera_.plane.ny, camera_.plane.nz);
+  const Eigen::Vector3d n =
+      camera_.pose.linear() * Eigen::Vector3d(camera_.plane.nx, camera_.plane.ny, camera_.plane.nz);
   const double d = camera_.plane.d - n.dot(camera_.pose.translation());
   return -(d + n.x() * point.x() + n.y() * point.y()) / n.z();
 }
@@ -95,7 +96,8 @@ double FoldingRun::surface_z(const RgbdFrame& frame, const Eigen::Vector2d& poin
   for (int v = v0 - 2; v <= v0 + 2; ++v) {
     for (int u = u0 - 2; u <= u0 + 2; ++u) {
       if (u < 0 || v < 0 || u >= cloud.width() || v >= cloud.height() || !std::isfinite(cloud.z.at(u, v))) continue;
-      highest = std::max(highest, (camera_.pose * Eigen::Vector3d(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v))).z());
+      highest =
+          std::max(highest, (camera_.pose * Eigen::Vector3d(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v))).z());
     }
   }
   return std::isfinite(highest) ? highest : table_z(point);
@@ -120,7 +122,8 @@ bool FoldingRun::g_fold(const std::vector<Eigen::Vector2d>& grasps, const FoldLi
     const double table = table_z(at), thickness = std::max(0.0, surface_z(frame, at) - table);
     try {
       const bool got = robot_.grasp_from_pile(arm, {at.x(), at.y(), table}, yaw, params_.grasp_lift_m + thickness);
-      hooks_.event(std::string("fold grasp with arm ") + std::to_string(arm) + (got ? ": holds cloth" : ": nothing between the jaws"));
+      hooks_.event(std::string("fold grasp with arm ") + std::to_string(arm) +
+                   (got ? ": holds cloth" : ": nothing between the jaws"));
       if (!got) robot_.gripper(arm).open();
       held |= got;
     } catch (const Error& e) {
@@ -177,8 +180,9 @@ void FoldingRun::fold(const std::string& type, FoldingOutcome& outcome) {
       std::string vertex = "v";  // (appended, not "v" + …: GCC 12 warns falsely on that, -Wrestrict)
       names.push_back(vertex += std::to_string(v + 1));
     }
-    const folding::PolygonModel folded = folding::model_from_shape(type + " folded " + std::to_string(k + 1), names, predicted,
-                                                                   model.angle_sd_rad[0], model.length_sd[0] / model.length_mean[0]);
+    const folding::PolygonModel folded =
+        folding::model_from_shape(type + " folded " + std::to_string(k + 1), names, predicted, model.angle_sd_rad[0],
+                                  model.length_sd[0] / model.length_mean[0]);
     std::optional<PoseEstimate> after = estimate(folded);
     // Seed 002 §VI-C checks the folded garment "in order to deal with various translations and rotations
     // of the garment caused by its manipulation": the folded model is compared where its match puts it.
@@ -192,11 +196,17 @@ void FoldingRun::fold(const std::string& type, FoldingOutcome& outcome) {
     const bool confirmed = done && iou >= params_.min_overlap;
     outcome.succeeded += confirmed;
     hooks_.event(name + ": garment region against the folded model IoU " + std::to_string(iou).substr(0, 5) +
-                 " (the garment moved " + std::to_string(static_cast<int>(std::lround(1000 * moved.translation().norm()))) + " mm, turned " +
-                 std::to_string(static_cast<int>(std::lround(std::atan2(moved.linear()(1, 0), moved.linear()(0, 0)) * 180 / std::numbers::pi))) +
-                 "°)" + (confirmed ? ": folded" : done ? ": not folded as planned" : ": not carried out"));
+                 " (the garment moved " +
+                 std::to_string(static_cast<int>(std::lround(1000 * moved.translation().norm()))) + " mm, turned " +
+                 std::to_string(static_cast<int>(
+                     std::lround(std::atan2(moved.linear()(1, 0), moved.linear()(0, 0)) * 180 / std::numbers::pi))) +
+                 "°)" +
+                 (confirmed ? ": folded"
+                  : done    ? ": not folded as planned"
+                            : ": not carried out"));
     if (!after) break;
-    for (std::size_t j = k + 1; j < lines.size(); ++j) lines[j] = folding::transformed(lines[j], moved);  // the plan moves with the garment
+    for (std::size_t j = k + 1; j < lines.size(); ++j)
+      lines[j] = folding::transformed(lines[j], moved);  // the plan moves with the garment
     shape = after->fit.vertices;
     pose = std::move(after);
   }

@@ -13,7 +13,8 @@
 namespace weft::folding {
 
 Eigen::Vector2d table_point(const TableCamera& camera, double u, double v) {
-  const Eigen::Vector3d ray((u - camera.intrinsics.cx) / camera.intrinsics.fx, (v - camera.intrinsics.cy) / camera.intrinsics.fy, 1);
+  const Eigen::Vector3d ray((u - camera.intrinsics.cx) / camera.intrinsics.fx,
+                            (v - camera.intrinsics.cy) / camera.intrinsics.fy, 1);
   const engine::TablePlane& p = camera.plane;
   const double towards = p.nx * ray.x() + p.ny * ray.y() + p.nz * ray.z();
   const double t = -p.d / towards;
@@ -27,7 +28,8 @@ Eigen::Vector2d table_pixel(const TableCamera& camera, const Eigen::Vector2d& po
   const double d = camera.plane.d - n.dot(camera.pose.translation());
   const double z = -(d + n.x() * point.x() + n.y() * point.y()) / n.z();
   const Eigen::Vector3d c = camera.pose.inverse() * Eigen::Vector3d(point.x(), point.y(), z);
-  return {camera.intrinsics.fx * c.x() / c.z() + camera.intrinsics.cx, camera.intrinsics.fy * c.y() / c.z() + camera.intrinsics.cy};
+  return {camera.intrinsics.fx * c.x() / c.z() + camera.intrinsics.cx,
+          camera.intrinsics.fy * c.y() / c.z() + camera.intrinsics.cy};
 }
 
 Image<std::uint8_t> on_table(const engine::RgbdFrame& frame, const TableCamera& camera, const OutlineParams& params) {
@@ -47,8 +49,8 @@ Image<std::uint8_t> on_table(const engine::RgbdFrame& frame, const TableCamera& 
   return region;
 }
 
-GarmentOutline garment_outline(const engine::RgbdFrame& frame, const ColourMixture& background, const TableCamera& camera,
-                               const OutlineParams& params) {
+GarmentOutline garment_outline(const engine::RgbdFrame& frame, const ColourMixture& background,
+                               const TableCamera& camera, const OutlineParams& params) {
   require(frame.rgb.width() == frame.depth.depth.width() && frame.rgb.height() == frame.depth.depth.height(),
           ErrorCode::size_mismatch, "garment outline: colour and depth differ in size");
   GarmentOutline out;
@@ -60,13 +62,16 @@ GarmentOutline garment_outline(const engine::RgbdFrame& frame, const ColourMixtu
     const Eigen::Vector2d t = table_point(camera, p.x, p.y);
     if (t.allFinite()) table.push_back(t);
   }
-  if (static_cast<int>(table.size()) < params.polyline.max_samples / 4 || static_cast<int>(table.size()) < params.polyline.points) return out;
+  if (static_cast<int>(table.size()) < params.polyline.max_samples / 4 ||
+      static_cast<int>(table.size()) < params.polyline.points)
+    return out;
   for (int i : approximate_polygon(table, params.polyline)) out.polygon.push_back(table[static_cast<std::size_t>(i)]);
   if (signed_area(out.polygon) < 0) std::reverse(out.polygon.begin(), out.polygon.end());
   return out;
 }
 
-double overlap(ConstImageView<std::uint8_t> mask, const std::vector<Eigen::Vector2d>& polygon, const TableCamera& camera) {
+double overlap(ConstImageView<std::uint8_t> mask, const std::vector<Eigen::Vector2d>& polygon,
+               const TableCamera& camera) {
   cv::Mat drawn = cv::Mat::zeros(mask.height, mask.width, CV_8U);
   std::vector<cv::Point> pixels;
   for (const auto& p : polygon) {

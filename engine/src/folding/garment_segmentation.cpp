@@ -4,9 +4,9 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ml.hpp>
-#include <numbers>
 
 #include "weft/core/error.hpp"
 
@@ -14,11 +14,13 @@ namespace weft::folding {
 namespace {
 
 Eigen::Vector3d pixel(ConstImageView<std::uint8_t> rgb, int x, int y) {
-  return {static_cast<double>(rgb.at(x, y, 0)), static_cast<double>(rgb.at(x, y, 1)), static_cast<double>(rgb.at(x, y, 2))};
+  return {static_cast<double>(rgb.at(x, y, 0)), static_cast<double>(rgb.at(x, y, 1)),
+          static_cast<double>(rgb.at(x, y, 2))};
 }
 
 void require_rgb_and_mask(ConstImageView<std::uint8_t> rgb, ConstImageView<std::uint8_t> mask, const char* what) {
-  require(rgb.planes == 3 && mask.planes >= 1, ErrorCode::invalid_argument, std::string(what) + ": needs an RGB image and a mask");
+  require(rgb.planes == 3 && mask.planes >= 1, ErrorCode::invalid_argument,
+          std::string(what) + ": needs an RGB image and a mask");
   require(rgb.width == mask.width && rgb.height == mask.height, ErrorCode::size_mismatch,
           std::string(what) + ": the image and the mask differ in size");
 }
@@ -48,8 +50,8 @@ double ColourMixture::log_likelihood(const Eigen::Vector3d& rgb) const {
 ColourMixture train_colour_mixture(ConstImageView<std::uint8_t> rgb, ConstImageView<std::uint8_t> background,
                                    const ColourMixtureParams& params) {
   require_rgb_and_mask(rgb, background, "colour mixture");
-  require(params.components >= 1 && params.components <= 16 && params.max_samples >= 10 * params.components, ErrorCode::invalid_argument,
-          "colour mixture: needs a component and 10 samples per component");
+  require(params.components >= 1 && params.components <= 16 && params.max_samples >= 10 * params.components,
+          ErrorCode::invalid_argument, "colour mixture: needs a component and 10 samples per component");
   std::vector<Eigen::Vector3d> all;
   for (int y = 0; y < rgb.height; ++y) {
     for (int x = 0; x < rgb.width; ++x) {
@@ -87,7 +89,8 @@ ColourMixture train_colour_mixture(ConstImageView<std::uint8_t> rgb, ConstImageV
     cov += Eigen::Matrix3d::Identity() * 0.25;  // at least the quantization's variance
     mixture.covariances.push_back(cov);
     mixture.inverses.push_back(cov.inverse());
-    mixture.log_normalizers.push_back(std::log(mixture.weights.back()) - 0.5 * std::log(std::pow(2 * std::numbers::pi, 3) * cov.determinant()));
+    mixture.log_normalizers.push_back(std::log(mixture.weights.back()) -
+                                      0.5 * std::log(std::pow(2 * std::numbers::pi, 3) * cov.determinant()));
   }
   std::vector<double> likelihoods;
   for (std::size_t i = 0; i < all.size(); i += stride) likelihoods.push_back(mixture.log_likelihood(all[i]));
@@ -108,7 +111,7 @@ Image<std::uint8_t> segment_garment(ConstImageView<std::uint8_t> rgb, ConstImage
       std::uint8_t label = cv::GC_BGD;
       if (region.at(x, y) != 0) {
         const double l = background.log_likelihood(pixel(rgb, x, y));
-        label = l >= background.typical_log_likelihood ? cv::GC_BGD
+        label = l >= background.typical_log_likelihood   ? cv::GC_BGD
                 : l < background.unlikely_log_likelihood ? cv::GC_FGD
                                                          : cv::GC_PR_FGD;
       }
@@ -126,7 +129,8 @@ Image<std::uint8_t> segment_garment(ConstImageView<std::uint8_t> rgb, ConstImage
     std::vector<cv::Point> open;
     cv::findNonZero(trimap != cv::GC_BGD, open);
     const cv::Rect box = (cv::boundingRect(open) + cv::Size(2 * params.margin_px, 2 * params.margin_px) -
-                          cv::Point(params.margin_px, params.margin_px)) & cv::Rect(0, 0, w, h);
+                          cv::Point(params.margin_px, params.margin_px)) &
+                         cv::Rect(0, 0, w, h);
     cv::Mat part = trimap(box).clone(), bgd, fgd;
     cv::theRNG().state = 1;  // GrabCut's k-means initialization of its colour models
     cv::grabCut(image(box).clone(), part, cv::Rect(), bgd, fgd, params.grabcut_iterations, cv::GC_INIT_WITH_MASK);

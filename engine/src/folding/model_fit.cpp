@@ -29,12 +29,14 @@ struct LocalCosts {
   double s(int j, int k) const { return segment[static_cast<std::size_t>(j) * n + k]; }
 };
 
-LocalCosts local_costs(const std::vector<Eigen::Vector2d>& p, const PolygonModel& model, const ModelFitWeights& weights) {
+LocalCosts local_costs(const std::vector<Eigen::Vector2d>& p, const PolygonModel& model,
+                       const ModelFitWeights& weights) {
   LocalCosts c;
   c.n = static_cast<int>(p.size()), c.m = model.vertices();
   const int n = c.n, m = c.m;
   double perimeter = 0;
-  for (int i = 0; i < n; ++i) perimeter += (p[static_cast<std::size_t>((i + 1) % n)] - p[static_cast<std::size_t>(i)]).norm();
+  for (int i = 0; i < n; ++i)
+    perimeter += (p[static_cast<std::size_t>((i + 1) % n)] - p[static_cast<std::size_t>(i)]).norm();
   c.vertex.resize(static_cast<std::size_t>(m) * n * n * n);
   c.edge.resize(static_cast<std::size_t>(m) * n * n);
   c.segment.resize(static_cast<std::size_t>(n) * n);
@@ -43,11 +45,14 @@ LocalCosts local_costs(const std::vector<Eigen::Vector2d>& p, const PolygonModel
       for (int j = 0; j < n; ++j) {
         const double length = (p[static_cast<std::size_t>(j)] - p[static_cast<std::size_t>(i)]).norm() / perimeter;
         c.edge[(static_cast<std::size_t>(v) * n + i) * n + j] =
-            weights.edge * minus_log_normal(length, model.length_mean[static_cast<std::size_t>(v)], model.length_sd[static_cast<std::size_t>(v)]);
+            weights.edge * minus_log_normal(length, model.length_mean[static_cast<std::size_t>(v)],
+                                            model.length_sd[static_cast<std::size_t>(v)]);
         for (int k = 0; k < n; ++k) {
-          const double angle = inner_angle(p[static_cast<std::size_t>(i)], p[static_cast<std::size_t>(j)], p[static_cast<std::size_t>(k)]);
+          const double angle = inner_angle(p[static_cast<std::size_t>(i)], p[static_cast<std::size_t>(j)],
+                                           p[static_cast<std::size_t>(k)]);
           c.vertex[((static_cast<std::size_t>(v) * n + i) * n + j) * n + k] =
-              weights.vertex * minus_log_normal(angle, model.angle_mean_rad[static_cast<std::size_t>(v)], model.angle_sd_rad[static_cast<std::size_t>(v)]);
+              weights.vertex * minus_log_normal(angle, model.angle_mean_rad[static_cast<std::size_t>(v)],
+                                                model.angle_sd_rad[static_cast<std::size_t>(v)]);
         }
       }
     }
@@ -55,8 +60,10 @@ LocalCosts local_costs(const std::vector<Eigen::Vector2d>& p, const PolygonModel
   // Eq. (13): an unmatched point and its two sides should make a straight angle, N(π, π²/16).
   std::vector<double> straight(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    const double angle = inner_angle(p[static_cast<std::size_t>((i + n - 1) % n)], p[static_cast<std::size_t>(i)], p[static_cast<std::size_t>((i + 1) % n)]);
-    straight[static_cast<std::size_t>(i)] = weights.segment * minus_log_normal(angle, std::numbers::pi, std::numbers::pi / 4);
+    const double angle = inner_angle(p[static_cast<std::size_t>((i + n - 1) % n)], p[static_cast<std::size_t>(i)],
+                                     p[static_cast<std::size_t>((i + 1) % n)]);
+    straight[static_cast<std::size_t>(i)] =
+        weights.segment * minus_log_normal(angle, std::numbers::pi, std::numbers::pi / 4);
   }
   for (int j = 0; j < n; ++j) {
     double sum = 0;
@@ -87,7 +94,8 @@ class Mapping {
     // Ē¹_{r,1} for that edge; it is the edge of w_M.)
     for (int j = 1; j < r; ++j) {
       for (int k = j + 1; k <= r; ++k) {
-        at(1, j, k) = w(0, r, 0, j) + w(1, 0, j, k) + e(m_ - 1, r, 0) + e(0, 0, j) + e(1, j, k) + s(r, 0) + s(0, j) + s(j, k);
+        at(1, j, k) =
+            w(0, r, 0, j) + w(1, 0, j, k) + e(m_ - 1, r, 0) + e(0, 0, j) + e(1, j, k) + s(r, 0) + s(0, j) + s(j, k);
       }
     }
     for (int v = 2; v <= m_ - 2; ++v) {
@@ -145,12 +153,15 @@ class Mapping {
 
 }  // namespace
 
-ModelFit fit_model(const std::vector<Eigen::Vector2d>& points, const PolygonModel& model, const ModelFitWeights& weights) {
+ModelFit fit_model(const std::vector<Eigen::Vector2d>& points, const PolygonModel& model,
+                   const ModelFitWeights& weights) {
   const int n = static_cast<int>(points.size()), m = model.vertices();
   require(m >= 3, ErrorCode::invalid_argument, "model fit: the model needs at least 3 vertices");
   require(n > m, ErrorCode::invalid_argument,
-          "model fit: the contour needs more points (" + std::to_string(n) + ") than the model has vertices (" + std::to_string(m) + ")");
-  for (const auto& p : points) require(p.allFinite(), ErrorCode::invalid_argument, "model fit: a contour point is not finite");
+          "model fit: the contour needs more points (" + std::to_string(n) + ") than the model has vertices (" +
+              std::to_string(m) + ")");
+  for (const auto& p : points)
+    require(p.allFinite(), ErrorCode::invalid_argument, "model fit: a contour point is not finite");
   require(signed_area(points) > 0, ErrorCode::invalid_argument, "model fit: the contour is not counter-clockwise");
   const LocalCosts costs = local_costs(points, model, weights);
   ModelFit fit;
@@ -163,7 +174,8 @@ ModelFit fit_model(const std::vector<Eigen::Vector2d>& points, const PolygonMode
       if (cost < fit.cost) fit.cost = cost, best_shift = shift, best_r = r;
     }
   }
-  require(std::isfinite(fit.cost), ErrorCode::invalid_argument, "model fit: no mapping of the contour has a finite cost");
+  require(std::isfinite(fit.cost), ErrorCode::invalid_argument,
+          "model fit: no mapping of the contour has a finite cost");
   Mapping mapping(costs, best_shift);
   mapping.solve(best_r);
   fit.point_of_vertex = mapping.points();

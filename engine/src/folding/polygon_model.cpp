@@ -23,9 +23,9 @@ PolygonModel upper_body(const std::string& garment, bool long_sleeves) {
   // Sleeve ends: short sleeves stick out sideways from the shoulder, long ones slant down beside the body.
   const Eigen::Vector2d outer = long_sleeves ? Eigen::Vector2d(0.50, -0.20) : Eigen::Vector2d(0.42, 0.18);
   const Eigen::Vector2d inner = long_sleeves ? Eigen::Vector2d(0.40, -0.26) : Eigen::Vector2d(0.34, 0.06);
-  std::vector<Eigen::Vector2d> shape = {{-0.24, -0.36}, {0.24, -0.36}, {0.24, 0.12},  {inner.x(), inner.y()},
-                                        {outer.x(), outer.y()}, {0.16, 0.36}, {-0.16, 0.36},
-                                        {-outer.x(), outer.y()}, {-inner.x(), inner.y()}, {-0.24, 0.12}};
+  std::vector<Eigen::Vector2d> shape = {{-0.24, -0.36},          {0.24, -0.36}, {0.24, 0.12},  {inner.x(), inner.y()},
+                                        {outer.x(), outer.y()},  {0.16, 0.36},  {-0.16, 0.36}, {-outer.x(), outer.y()},
+                                        {-inner.x(), inner.y()}, {-0.24, 0.12}};
   return model_from_shape(garment,
                           {"bottom_left", "bottom_right", "armpit_right", "sleeve_right_inner", "sleeve_right_outer",
                            "shoulder_right", "shoulder_left", "sleeve_left_outer", "sleeve_left_inner", "armpit_left"},
@@ -34,11 +34,11 @@ PolygonModel upper_body(const std::string& garment, bool long_sleeves) {
 
 PolygonModel lower_body(const std::string& garment, double leg_m) {
   const double crotch = leg_m - 0.3;  // the rise is 0.3 m at every length
-  return model_from_shape(garment,
-                          {"leg_left_outer", "leg_left_inner", "crotch", "leg_right_inner", "leg_right_outer",
-                           "waist_right", "waist_left"},
-                          {{-0.30, 0}, {-0.05, 0}, {0, crotch}, {0.05, 0}, {0.30, 0}, {0.25, leg_m}, {-0.25, leg_m}},
-                          angle_sd, length_share);
+  return model_from_shape(
+      garment,
+      {"leg_left_outer", "leg_left_inner", "crotch", "leg_right_inner", "leg_right_outer", "waist_right", "waist_left"},
+      {{-0.30, 0}, {-0.05, 0}, {0, crotch}, {0.05, 0}, {0.30, 0}, {0.25, leg_m}, {-0.25, leg_m}}, angle_sd,
+      length_share);
 }
 
 }  // namespace
@@ -64,8 +64,10 @@ PolygonModel model_from_shape(const std::string& garment, const std::vector<std:
   const std::size_t m = shape.size();
   require(m >= 3 && vertex_names.size() == m, ErrorCode::invalid_argument,
           "polygon model: needs at least 3 vertices, each with a name");
-  require(angle_sd_rad > 0 && length_sd_share > 0, ErrorCode::invalid_argument, "polygon model: deviations must be positive");
-  require(signed_area(shape) > 0, ErrorCode::invalid_argument, "polygon model '" + garment + "': the shape is not counter-clockwise");
+  require(angle_sd_rad > 0 && length_sd_share > 0, ErrorCode::invalid_argument,
+          "polygon model: deviations must be positive");
+  require(signed_area(shape) > 0, ErrorCode::invalid_argument,
+          "polygon model '" + garment + "': the shape is not counter-clockwise");
   double perimeter = 0;
   for (std::size_t i = 0; i < m; ++i) perimeter += (shape[(i + 1) % m] - shape[i]).norm();
   PolygonModel model{garment, vertex_names, shape, {}, {}, {}, {}};

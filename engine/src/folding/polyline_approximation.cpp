@@ -54,8 +54,10 @@ std::pair<double, std::vector<int>> best_open_polyline(const std::vector<Eigen::
   const SideError error(q);
   constexpr double none = std::numeric_limits<double>::infinity();
   // cost[s][j]: the best s sides from q_0 to q_j; from[s][j] the vertex before q_j.
-  std::vector<std::vector<double>> cost(static_cast<std::size_t>(k) + 1, std::vector<double>(static_cast<std::size_t>(n), none));
-  std::vector<std::vector<int>> from(static_cast<std::size_t>(k) + 1, std::vector<int>(static_cast<std::size_t>(n), -1));
+  std::vector<std::vector<double>> cost(static_cast<std::size_t>(k) + 1,
+                                        std::vector<double>(static_cast<std::size_t>(n), none));
+  std::vector<std::vector<int>> from(static_cast<std::size_t>(k) + 1,
+                                     std::vector<int>(static_cast<std::size_t>(n), -1));
   cost[0][0] = 0;
   for (int s = 1; s <= k; ++s) {
     for (int j = s; j < n; ++j) {
@@ -97,7 +99,8 @@ std::vector<int> approximate_polygon(const std::vector<Eigen::Vector2d>& contour
           "polyline approximation: needs at least 3 points, 1 start and max_samples ≥ points");
   require(static_cast<int>(contour.size()) >= params.points, ErrorCode::invalid_argument,
           "polyline approximation: the contour has fewer points than the polygon asked for");
-  for (const auto& p : contour) require(p.allFinite(), ErrorCode::invalid_argument, "polyline approximation: a contour point is not finite");
+  for (const auto& p : contour)
+    require(p.allFinite(), ErrorCode::invalid_argument, "polyline approximation: a contour point is not finite");
   const int n = static_cast<int>(contour.size());
   const int step = (n + params.max_samples - 1) / params.max_samples;  // even subsampling
   std::vector<int> samples;
@@ -112,7 +115,8 @@ std::vector<int> approximate_polygon(const std::vector<Eigen::Vector2d>& contour
     // chose (half way round) frees it, so a cut that fell mid-side costs nothing.
     for (int pass = 0; pass < 2; ++pass) {
       std::vector<Eigen::Vector2d> open;
-      for (int i = 0; i <= m; ++i) open.push_back(contour[static_cast<std::size_t>(samples[static_cast<std::size_t>((cut + i) % m)])]);
+      for (int i = 0; i <= m; ++i)
+        open.push_back(contour[static_cast<std::size_t>(samples[static_cast<std::size_t>((cut + i) % m)])]);
       const auto [error, vertices] = best_open_polyline(open, params.points);
       if (error < best) {
         best = error;

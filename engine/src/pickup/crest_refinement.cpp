@@ -203,7 +203,7 @@ std::optional<float> crest_offset(ConstImageView<float> height, const Line& line
 // (the refined position itself is the crest at t = 0).
 struct Track {
   std::vector<double> t, offset;
-  int missing = 0;  // positions without an interior maximum
+  int missing = 0;          // positions without an interior maximum
   bool both_sides = false;  // whether a crest was found on either side of t = 0
 };
 
@@ -310,7 +310,8 @@ std::vector<RidgePoint> refine_to_crest(ConstImageView<float> height, const std:
   const int count = static_cast<int>(points.size());
   const int threads = std::max(1, std::min(resolved_threads(ctx), count));
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 4) if (threads > 1)
-  for (int i = 0; i < count; ++i) each[static_cast<std::size_t>(i)] = refined_point(height, points[static_cast<std::size_t>(i)], params);
+  for (int i = 0; i < count; ++i)
+    each[static_cast<std::size_t>(i)] = refined_point(height, points[static_cast<std::size_t>(i)], params);
   std::vector<RidgePoint> refined;
   for (const std::optional<RidgePoint>& q : each) {
     if (q) refined.push_back(*q);

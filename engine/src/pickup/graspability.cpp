@@ -55,8 +55,8 @@ GripperPlacement place_gripper(ConstImageView<float> height, const ridge::RidgeP
   const float px = 1.0f / params.metres_per_pixel;
   const int half_opening = std::max(1, static_cast<int>(std::lround(0.5f * params.gripper.opening_m * px)));
   const int half_width = std::max(0, static_cast<int>(std::lround(0.5f * params.gripper.jaw_width_m * px)));
-  const Frame f{static_cast<float>(point.x) + point.offset_x, static_cast<float>(point.y) + point.offset_y, point.normal_x,
-                point.normal_y};
+  const Frame f{static_cast<float>(point.x) + point.offset_x, static_cast<float>(point.y) + point.offset_y,
+                point.normal_x, point.normal_y};
 
   // Lowered until it touches: the highest surface point under either jaw (a line of jaw_width at ±opening/2).
   float contact = -INFINITY;

@@ -15,9 +15,12 @@ std::vector<RankedGrasp> reachable_only(const std::vector<RankedGrasp>& ranked, 
   for (const RankedGrasp& g : ranked) {
     const int u = g.candidate.point.x, v = g.candidate.point.y;
     const Eigen::Vector3f p(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v));
-    const bool ok = params.reachable ? p.allFinite() && params.reachable(p) : reachable(params.workspace, p.x(), p.y(), p.z());
-    if (ok) kept.push_back(g);
-    else ++unreachable;
+    const bool ok =
+        params.reachable ? p.allFinite() && params.reachable(p) : reachable(params.workspace, p.x(), p.y(), p.z());
+    if (ok)
+      kept.push_back(g);
+    else
+      ++unreachable;
   }
   return kept;
 }
@@ -57,7 +60,8 @@ PileGraspSelection select_pile_grasps(const DepthFrame& frame, ConstImageView<fl
             "texture image " + describe_size(texture) + " does not match the depth frame");
     s.segments = segment_texture(texture, params.texture, ctx);
   }
-  const std::vector<RankedGrasp> ranked = order_by_region(candidates, s.segments.labels.view(), params.region_border_px);
+  const std::vector<RankedGrasp> ranked =
+      order_by_region(candidates, s.segments.labels.view(), params.region_border_px);
   s.grasps = reachable_only(ranked, cloud, params, s.unreachable);
   return s;
 }

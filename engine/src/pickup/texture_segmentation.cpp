@@ -3,9 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc/segmentation.hpp>
-#include <numbers>
 
 #include "weft/core/error.hpp"
 
@@ -47,7 +47,8 @@ cv::Mat gabor_magnitude(const cv::Mat& image, const GaborFilter& f) {
   const cv::Size size(2 * half + 1, 2 * half + 1);
   cv::Mat even, odd;
   cv::filter2D(image, even, CV_32F, cv::getGaborKernel(size, sigma, f.theta, f.wavelength_px, 0.5, 0, CV_32F));
-  cv::filter2D(image, odd, CV_32F, cv::getGaborKernel(size, sigma, f.theta, f.wavelength_px, 0.5, std::numbers::pi / 2, CV_32F));
+  cv::filter2D(image, odd, CV_32F,
+               cv::getGaborKernel(size, sigma, f.theta, f.wavelength_px, 0.5, std::numbers::pi / 2, CV_32F));
   cv::Mat magnitude;
   cv::magnitude(even, odd, magnitude);
   return magnitude;

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <numbers>
+#include <random>
 
 #include "weft/core/error.hpp"
 
@@ -53,7 +53,8 @@ ArfEstimate estimate(const ArfModel& model, const std::vector<ReachedLeaf>& leav
   e.class_probability.assign(static_cast<std::size_t>(model.classes), 0.0f);
   if (leaves.empty()) return e;
   for (const ReachedLeaf& l : leaves) {
-    for (int c = 0; c < model.classes; ++c) e.class_probability[c] += model.probability(l.node, c) / static_cast<float>(leaves.size());
+    for (int c = 0; c < model.classes; ++c)
+      e.class_probability[c] += model.probability(l.node, c) / static_cast<float>(leaves.size());
   }
   e.garment_class = static_cast<int>(std::max_element(e.class_probability.begin(), e.class_probability.end()) -
                                      e.class_probability.begin());
@@ -75,7 +76,8 @@ ArfEstimate estimate(const ArfModel& model, const std::vector<ReachedLeaf>& leav
 // Views cached by relative viewpoint, captured on first use.
 class SeenViews {
  public:
-  SeenViews(const ArfViewSource& source, int viewpoints) : source_(source), views_(static_cast<std::size_t>(viewpoints)) {}
+  SeenViews(const ArfViewSource& source, int viewpoints)
+      : source_(source), views_(static_cast<std::size_t>(viewpoints)) {}
   void see(int v) {
     if (views_[v].image.empty()) {
       views_[v] = source_(v);
@@ -111,8 +113,10 @@ ArfEstimate infer_active(const ArfModel& model, const arf::ValidForest& forest, 
     int leaves = 0;
     for (std::int32_t node : reached) {
       const arf::Node& n = forest.forest().nodes[node];
-      if (n.is_leaf()) ++leaves;
-      else ++votes[n.viewpoint];  // an action-selection node's viewpoint decision d
+      if (n.is_leaf())
+        ++leaves;
+      else
+        ++votes[n.viewpoint];  // an action-selection node's viewpoint decision d
     }
     const auto most = std::max_element(votes.begin(), votes.end());
     if (leaves > n_leaf || *most == 0) break;

@@ -48,7 +48,7 @@ class Reader {
     take(values.data(), count * sizeof(T));
   }
 
- bool at_end() const { return at_ == bytes_.size(); }
+  bool at_end() const { return at_ == bytes_.size(); }
 
  private:
   void take(void* to, std::size_t n) {
@@ -95,7 +95,8 @@ ArfModel load_arf_model(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   require(static_cast<bool>(file), ErrorCode::bad_file, path + ": cannot open the ARF model");
   const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  require(bytes.size() >= sizeof(magic) + sizeof(std::uint64_t) && bytes.compare(0, sizeof(magic), magic, sizeof(magic)) == 0,
+  require(bytes.size() >= sizeof(magic) + sizeof(std::uint64_t) &&
+              bytes.compare(0, sizeof(magic), magic, sizeof(magic)) == 0,
           ErrorCode::bad_file, path + ": not a weft ARF model");
   std::uint64_t stored = 0;
   std::memcpy(&stored, bytes.data() + bytes.size() - sizeof(stored), sizeof(stored));
@@ -106,7 +107,8 @@ ArfModel load_arf_model(const std::string& path) {
   require(version == arf_file_version, ErrorCode::bad_file,
           path + ": ARF model version " + std::to_string(version) + ", this weft reads " +
               std::to_string(arf_file_version));
-  require(fnv1a(payload) == stored, ErrorCode::bad_file, path + ": ARF model checksum mismatch (truncated or tampered)");
+  require(fnv1a(payload) == stored, ErrorCode::bad_file,
+          path + ": ARF model checksum mismatch (truncated or tampered)");
   ArfModel model;
   model.classes = in.get<std::int32_t>();
   model.forest.viewpoints = in.get<std::int32_t>();

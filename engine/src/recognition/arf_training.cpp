@@ -24,7 +24,8 @@ class Random {
   float uniform(float lo, float hi) { return lo + (hi - lo) * static_cast<float>(unit()); }
   template <class T>
   void shuffle(std::vector<T>& v) {
-    for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[static_cast<std::size_t>(below(static_cast<int>(i)))]);
+    for (std::size_t i = v.size(); i > 1; --i)
+      std::swap(v[i - 1], v[static_cast<std::size_t>(below(static_cast<int>(i)))]);
   }
 
  private:
@@ -113,8 +114,10 @@ double quality(const Data& d, const std::vector<int>& set, const std::vector<flo
     double nl = 0, nr = 0;
     for (std::size_t i = 0; i < set.size(); ++i) {
       const int c = d.garment(set[i]).garment_class;
-      if (response[i] > threshold) right[c] += 1, nr += 1;
-      else left[c] += 1, nl += 1;
+      if (response[i] > threshold)
+        right[c] += 1, nr += 1;
+      else
+        left[c] += 1, nl += 1;
     }
     if (nl == 0 || nr == 0) return -std::numeric_limits<double>::infinity();
     return -(nl / total * entropy_bits(left, nl) + nr / total * entropy_bits(right, nr));
@@ -129,7 +132,8 @@ double quality(const Data& d, const std::vector<int>& set, const std::vector<flo
 }
 
 // Eqs. (5)–(7): P(v) = W(v)·B(v) over relative viewpoints, W decaying beyond the furthest seen one.
-std::vector<double> viewpoint_distribution(const Data& d, const std::vector<int>& set, const std::vector<std::uint8_t>& seen) {
+std::vector<double> viewpoint_distribution(const Data& d, const std::vector<int>& set,
+                                           const std::vector<std::uint8_t>& seen) {
   const int v_count = d.viewpoints;
   std::vector<double> p(static_cast<std::size_t>(v_count), 1.0);
   if (d.p.uniform_viewpoints) return p;
@@ -175,8 +179,8 @@ struct Split {
   double score = -std::numeric_limits<double>::infinity();
 };
 
-Split best_split(Random& random, const Data& d, const std::vector<int>& set, const std::vector<double>& viewpoint_weights,
-                 Objective o) {
+Split best_split(Random& random, const Data& d, const std::vector<int>& set,
+                 const std::vector<double>& viewpoint_weights, Objective o) {
   Split best;
   std::vector<float> response(set.size());
   for (int t = 0; t < d.p.tests_per_node; ++t) {
@@ -191,7 +195,8 @@ Split best_split(Random& random, const Data& d, const std::vector<int>& set, con
   return best;
 }
 
-void partition(const Data& d, const arf::Node& n, const std::vector<int>& set, std::vector<int>& left, std::vector<int>& right) {
+void partition(const Data& d, const arf::Node& n, const std::vector<int>& set, std::vector<int>& left,
+               std::vector<int>& right) {
   for (int s : set) (reference::arf_view_test(n, d.view(s, n.viewpoint)) > n.threshold ? right : left).push_back(s);
 }
 
@@ -205,8 +210,8 @@ double gaussian_jeffrey_divergence(const Gaussian& a, const Gaussian& b) {
 
 // Δ of the best split: the mean over its children of the divergence between the training and the
 // validation samples' posteriors (class histograms, or Gaussians of the regressed target).
-double split_divergence(const Data& d, const arf::Node& n, const std::vector<int>& train, const std::vector<int>& validation,
-                        Objective o) {
+double split_divergence(const Data& d, const arf::Node& n, const std::vector<int>& train,
+                        const std::vector<int>& validation, Objective o) {
   std::vector<int> tl, tr, vl, vr;
   partition(d, n, train, tl, tr);
   partition(d, n, validation, vl, vr);
@@ -255,7 +260,8 @@ std::array<ArfMode, 2> two_modes(const Data& d, const std::vector<int>& set, Obj
     const int k = m == 0 ? major : 1 - major;
     Eigen::Vector3f value = centre[k];
     if (o == Objective::pose && value.norm() > 0) value.normalize();
-    modes[m] = {value, count[k] > 0 ? class_weight * static_cast<float>(count[k]) / static_cast<float>(set.size()) : 0.0f};
+    modes[m] = {value,
+                count[k] > 0 ? class_weight * static_cast<float>(count[k]) / static_cast<float>(set.size()) : 0.0f};
   }
   return modes;
 }
@@ -277,12 +283,14 @@ class TreeBuilder {
     std::vector<int> shuffled = set;
     random_.shuffle(shuffled);
     const std::vector<int> train(shuffled.begin(), shuffled.begin() + static_cast<std::ptrdiff_t>(shuffled.size() / 2));
-    const std::vector<int> validation(shuffled.begin() + static_cast<std::ptrdiff_t>(shuffled.size() / 2), shuffled.end());
+    const std::vector<int> validation(shuffled.begin() + static_cast<std::ptrdiff_t>(shuffled.size() / 2),
+                                      shuffled.end());
     const std::vector<double> train_counts = class_counts(d_, train);
-    const double train_purest = *std::max_element(train_counts.begin(), train_counts.end()) / static_cast<double>(train.size());
+    const double train_purest =
+        *std::max_element(train_counts.begin(), train_counts.end()) / static_cast<double>(train.size());
     const Objective o = train_purest <= d_.p.class_purity ? Objective::classification
-                        : random_.unit() < 0.5     ? Objective::grasp
-                                                   : Objective::pose;  // eq. (2)
+                        : random_.unit() < 0.5            ? Objective::grasp
+                                                          : Objective::pose;  // eq. (2)
     std::vector<double> seen_weights(seen.begin(), seen.end());
     Split best = best_split(random_, d_, train, seen_weights, o);
     if (!std::isfinite(best.score)) return leaf(id, std::move(set));
@@ -406,8 +414,8 @@ ArfModel train_arf(std::span<const ArfGarmentViews> garments, std::span<const Ar
   first_view[0] = 1;  // V_seen = {v0} at the root
   std::mutex progress;
   int done = 0;
-  const int threads = parameters.threads > 0 ? parameters.threads
-                                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads =
+      parameters.threads > 0 ? parameters.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
   for (int t = 0; t < parameters.trees; ++t) {
     TreeBuilder builder(d, parameters.seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(t));

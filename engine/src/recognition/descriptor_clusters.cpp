@@ -44,21 +44,21 @@ int nearest_centre(const cv::Mat& centres, const float* descriptor) {
 DescriptorClusters cluster_descriptors(const finddd::DescriptorImage& d, const ClusterParams& params) {
   require(params.clusters >= 2 && params.clusters <= max_clusters, ErrorCode::invalid_argument,
           "k = " + std::to_string(params.clusters) + " clusters (expected 2 … " + std::to_string(max_clusters) + ")");
-  require(params.sample_step >= 1 && params.attempts >= 1 && params.max_iterations >= 1,
-          ErrorCode::invalid_argument, "sample_step, attempts and max_iterations must be positive");
+  require(params.sample_step >= 1 && params.attempts >= 1 && params.max_iterations >= 1, ErrorCode::invalid_argument,
+          "sample_step, attempts and max_iterations must be positive");
   const cv::Mat samples = sample_descriptors(d, params.sample_step);
-  require(samples.rows >= params.clusters, ErrorCode::invalid_argument,
-          std::to_string(samples.rows) + " sampled valid descriptors, fewer than k = " +
-              std::to_string(params.clusters));
+  require(
+      samples.rows >= params.clusters, ErrorCode::invalid_argument,
+      std::to_string(samples.rows) + " sampled valid descriptors, fewer than k = " + std::to_string(params.clusters));
 
   // cv::kmeans draws its k-means++ seeds from the calling thread's cv::theRNG(); seeding it makes runs repeat.
   cv::theRNG().state = params.seed;
   cv::Mat sample_labels, centres;
   DescriptorClusters out;
-  out.compactness = cv::kmeans(
-      samples, params.clusters, sample_labels,
-      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, params.max_iterations, 1e-6),
-      params.attempts, cv::KMEANS_PP_CENTERS, centres);
+  out.compactness =
+      cv::kmeans(samples, params.clusters, sample_labels,
+                 cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, params.max_iterations, 1e-6),
+                 params.attempts, cv::KMEANS_PP_CENTERS, centres);
 
   out.labels = Image<std::int32_t>(d.valid.width(), d.valid.height());
   out.sizes.assign(static_cast<std::size_t>(params.clusters), 0);

@@ -27,8 +27,8 @@ struct Query {
 bool closest_on_triangle(RTCPointQueryFunctionArguments* args) {
   auto* q = static_cast<Query*>(args->userPtr);
   const Eigen::Vector3i& t = q->mesh->triangles[args->primID];
-  const Eigen::Vector3f c = closest_point_on_triangle(q->point, q->mesh->vertices[t[0]], q->mesh->vertices[t[1]],
-                                                      q->mesh->vertices[t[2]]);
+  const Eigen::Vector3f c =
+      closest_point_on_triangle(q->point, q->mesh->vertices[t[0]], q->mesh->vertices[t[1]], q->mesh->vertices[t[2]]);
   const float d2 = (c - q->point).squaredNorm();
   if (!(d2 < q->best_squared)) return false;
   q->best_squared = d2;

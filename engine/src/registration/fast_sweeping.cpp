@@ -123,8 +123,11 @@ struct Row {
 Row row_at(SweepState& s, int y, int z) {
   const GridSpec& g = s.field.grid;
   const std::size_t i = g.index(0, y, z);
-  return {s.squared.data() + i, s.field.closest_x.data() + i, s.field.closest_y.data() + i,
-          s.field.closest_z.data() + i, g.origin.y() + g.spacing_m * static_cast<float>(y),
+  return {s.squared.data() + i,
+          s.field.closest_x.data() + i,
+          s.field.closest_y.data() + i,
+          s.field.closest_z.data() + i,
+          g.origin.y() + g.spacing_m * static_cast<float>(y),
           g.origin.z() + g.spacing_m * static_cast<float>(z)};
 }
 

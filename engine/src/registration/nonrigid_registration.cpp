@@ -52,9 +52,9 @@ double wrapped(double angle) {
 }
 
 struct Hinge {
-  int a, b, c, d;           // edge ab, opposite vertices c (in abc) and d (in bad)
-  double rest_angle = 0;    // θ̄_e
-  double weight = 0;        // ‖ē‖ / h̄_e
+  int a, b, c, d;         // edge ab, opposite vertices c (in abc) and d (in bad)
+  double rest_angle = 0;  // θ̄_e
+  double weight = 0;      // ‖ē‖ / h̄_e
 };
 
 // What S̄ fixes: areas, corner angles, hinges.
@@ -148,11 +148,13 @@ class Residuals {
     for (std::size_t t = 0; t < mesh_->triangles.size(); ++t) fit(x, targets, t);
     for (std::size_t t = 0; t < mesh_->triangles.size(); ++t) shape(x, t);
     for (const Hinge& h : rest_->hinges) hinge(x, h);
-    energy_.total = energy_.fit + options_->kappa * energy_.area + options_->beta * energy_.angle +
-                    options_->alpha * energy_.hinge;
+    energy_.total =
+        energy_.fit + options_->kappa * energy_.area + options_->beta * energy_.angle + options_->alpha * energy_.hinge;
   }
 
-  Eigen::VectorXd values() const { return Eigen::Map<const Eigen::VectorXd>(values_.data(), static_cast<Eigen::Index>(values_.size())); }
+  Eigen::VectorXd values() const {
+    return Eigen::Map<const Eigen::VectorXd>(values_.data(), static_cast<Eigen::Index>(values_.size()));
+  }
   Eigen::SparseMatrix<double> jacobian(int variables) const {
     Eigen::SparseMatrix<double> j(static_cast<Eigen::Index>(values_.size()), variables);
     j.setFromTriplets(triplets_.begin(), triplets_.end());
@@ -257,8 +259,8 @@ std::vector<Eigen::Vector3d> stepped(const std::vector<Eigen::Vector3d>& x, cons
 NonrigidEnergy nonrigid_energy(const TriangleMesh& mesh, const TriangleMesh& rigid, const DistanceField& target,
                                const NonrigidOptions& options, const ExecutionContext& ctx) {
   validate_inputs(rigid, target, options);
-  require(mesh.vertices.size() == rigid.vertices.size() && mesh.triangles == rigid.triangles,
-          ErrorCode::size_mismatch, "the deformed mesh must have the rigid mesh's vertices and triangles");
+  require(mesh.vertices.size() == rigid.vertices.size() && mesh.triangles == rigid.triangles, ErrorCode::size_mismatch,
+          "the deformed mesh must have the rigid mesh's vertices and triangles");
   const RestShape rest = rest_shape(rigid, positions(rigid));
   const std::vector<Eigen::Vector3d> x = positions(mesh);
   Residuals residuals(rigid, rest, options);
@@ -266,8 +268,8 @@ NonrigidEnergy nonrigid_energy(const TriangleMesh& mesh, const TriangleMesh& rig
   return residuals.energy();
 }
 
-NonrigidResult register_nonrigid(const TriangleMesh& rigid, const DistanceField& target,
-                                 const NonrigidOptions& options, const ExecutionContext& ctx) {
+NonrigidResult register_nonrigid(const TriangleMesh& rigid, const DistanceField& target, const NonrigidOptions& options,
+                                 const ExecutionContext& ctx) {
   validate_inputs(rigid, target, options);
   std::vector<Eigen::Vector3d> x = positions(rigid);
   const RestShape rest = rest_shape(rigid, x);

@@ -54,9 +54,9 @@ double rotation_angle_between(const Eigen::Matrix3f& a, const Eigen::Matrix3f& b
 IcpResult rigid_icp(const std::vector<Eigen::Vector3f>& source, const RigidTransform& initial,
                     const IcpOptions& options, const ClosestPointsFn& correspondences) {
   require(options.max_iterations >= 1, ErrorCode::invalid_argument, "ICP needs at least one iteration");
-  require(options.min_rotation_change_rad >= 0 && options.min_translation_change_m >= 0 &&
-              options.max_correspondence_m > 0,
-          ErrorCode::invalid_argument, "ICP thresholds must be non-negative and the correspondence limit positive");
+  require(
+      options.min_rotation_change_rad >= 0 && options.min_translation_change_m >= 0 && options.max_correspondence_m > 0,
+      ErrorCode::invalid_argument, "ICP thresholds must be non-negative and the correspondence limit positive");
   IcpResult result;
   result.transform = initial;
   std::vector<Eigen::Vector3f> closest;

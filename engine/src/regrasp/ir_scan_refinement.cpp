@@ -101,10 +101,10 @@ IrRefinement refine_grasp_on_scan(const IrScan& scan, const IrRefinementOptions&
   validate(scan, options);
   const int half_width = static_cast<int>(std::lround(0.5 * options.gripper_opening_m / scan.spacing_m));
   IrRefinement out;
-  out.response = convolved(filled_proximity(scan.range_m),
-                           laplacian_of_gaussian_kernel(options.sigma_samples, half_width));
-  out.grasp_sample = static_cast<int>(std::min_element(out.response.begin(), out.response.end()) -
-                                      out.response.begin());
+  out.response =
+      convolved(filled_proximity(scan.range_m), laplacian_of_gaussian_kernel(options.sigma_samples, half_width));
+  out.grasp_sample =
+      static_cast<int>(std::min_element(out.response.begin(), out.response.end()) - out.response.begin());
   out.grasp_m = (out.grasp_sample + parabola_offset(out.response, out.grasp_sample)) * scan.spacing_m;
   out.edge_m = nearest_zero_crossing(out.response, out.grasp_sample) * scan.spacing_m;
   return out;

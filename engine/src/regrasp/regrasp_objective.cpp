@@ -84,8 +84,8 @@ void validate(const AnchorPoints& anchors, const RegraspGoal& goal, const GraspP
           "regrasp objective: the target grasping points x_L*, x_R* must be finite");
   const auto n = static_cast<Eigen::Index>(anchors.uv.size());
   require(p.rows() == n && p.cols() == n, ErrorCode::size_mismatch,
-          "regrasp objective: grasp probabilities are " + std::to_string(p.rows()) + "x" +
-              std::to_string(p.cols()) + ", the anchor set needs " + std::to_string(n) + "x" + std::to_string(n));
+          "regrasp objective: grasp probabilities are " + std::to_string(p.rows()) + "x" + std::to_string(p.cols()) +
+              ", the anchor set needs " + std::to_string(n) + "x" + std::to_string(n));
   require(p.allFinite() && p.minCoeff() >= 0, ErrorCode::invalid_argument,
           "regrasp objective: grasp probabilities must be finite and non-negative");
   require(std::abs(p.sum() - 1) <= 1e-6, ErrorCode::invalid_argument,

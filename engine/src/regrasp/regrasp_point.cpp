@@ -50,10 +50,10 @@ RegraspChoice choose_regrasp(const AnchorPoints& anchors, const RegraspGoal& goa
   validate(anchors, goal, p);
   require(anchors.uv.size() >= 2, ErrorCode::invalid_argument, "regrasp choice: needs at least two anchor points");
   const Eigen::VectorXd left_marginal = p.rowwise().sum(), right_marginal = p.colwise().sum().transpose();
-  const HandOption right = best_for_hand(anchors, left_marginal, goal.left_uv, goal.sigma_left, goal.right_uv,
-                                         goal.sigma_right);
-  const HandOption left = best_for_hand(anchors, right_marginal, goal.right_uv, goal.sigma_right, goal.left_uv,
-                                        goal.sigma_left);
+  const HandOption right =
+      best_for_hand(anchors, left_marginal, goal.left_uv, goal.sigma_left, goal.right_uv, goal.sigma_right);
+  const HandOption left =
+      best_for_hand(anchors, right_marginal, goal.right_uv, goal.sigma_right, goal.left_uv, goal.sigma_left);
   const bool use_left = left.log_objective > right.log_objective;
   const HandOption& chosen = use_left ? left : right;
   return {use_left ? Hand::left : Hand::right, chosen.anchor, anchors.vertex[chosen.anchor], chosen.log_objective};

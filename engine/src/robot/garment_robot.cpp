@@ -9,7 +9,8 @@ Eigen::Isometry3d pointing_down(const Eigen::Vector3d& point, double jaw_yaw_rad
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = point;
   pose.linear() = (Eigen::AngleAxisd(jaw_yaw_rad, Eigen::Vector3d::UnitZ()) *
-                   Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX())).toRotationMatrix();
+                   Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()))
+                      .toRotationMatrix();
   return pose;
 }
 

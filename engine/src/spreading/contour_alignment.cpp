@@ -43,7 +43,8 @@ Eigen::Affine2d similarity_from_matches(const Contour2& garment, const Contour2&
       residual[i] = (transform * templ[static_cast<std::size_t>(partner[i])] - garment[i]).norm();
     }
     std::iota(pairs.begin(), pairs.end(), std::size_t{0});
-    std::stable_sort(pairs.begin(), pairs.end(), [&](std::size_t a, std::size_t b) { return residual[a] < residual[b]; });
+    std::stable_sort(pairs.begin(), pairs.end(),
+                     [&](std::size_t a, std::size_t b) { return residual[a] < residual[b]; });
     pairs.resize(kept);
     std::sort(pairs.begin(), pairs.end());
     transform = fit(garment, templ, partner, pairs);

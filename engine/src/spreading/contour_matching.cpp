@@ -20,7 +20,8 @@ struct Grid {
 Grid chi_square_grid(const IdscDescriptors& g, const IdscDescriptors& t) {
   Grid grid{g.points, t.points, std::vector<double>(static_cast<std::size_t>(g.points) * t.points)};
   for (int i = 0; i < g.points; ++i) {
-    for (int j = 0; j < t.points; ++j) grid.cost[static_cast<std::size_t>(i) * t.points + j] = chi_square(g.at(i), t.at(j), g.bins);
+    for (int j = 0; j < t.points; ++j)
+      grid.cost[static_cast<std::size_t>(i) * t.points + j] = chi_square(g.at(i), t.at(j), g.bins);
   }
   return grid;
 }
@@ -35,9 +36,12 @@ double path_cost(const Grid& c, int shift, double warp, std::vector<std::uint8_t
     for (int j = 0; j < m; ++j) {
       double best = i == 0 && j == 0 ? 0.0 : std::numeric_limits<double>::infinity();
       std::uint8_t move = both;
-      if (i > 0 && j > 0 && previous[static_cast<std::size_t>(j - 1)] < best) best = previous[static_cast<std::size_t>(j - 1)];
-      if (i > 0 && previous[static_cast<std::size_t>(j)] + warp < best) best = previous[static_cast<std::size_t>(j)] + warp, move = garment_only;
-      if (j > 0 && current[static_cast<std::size_t>(j - 1)] + warp < best) best = current[static_cast<std::size_t>(j - 1)] + warp, move = template_only;
+      if (i > 0 && j > 0 && previous[static_cast<std::size_t>(j - 1)] < best)
+        best = previous[static_cast<std::size_t>(j - 1)];
+      if (i > 0 && previous[static_cast<std::size_t>(j)] + warp < best)
+        best = previous[static_cast<std::size_t>(j)] + warp, move = garment_only;
+      if (j > 0 && current[static_cast<std::size_t>(j - 1)] + warp < best)
+        best = current[static_cast<std::size_t>(j - 1)] + warp, move = template_only;
       current[static_cast<std::size_t>(j)] = best + cost(i, j);
       if (moves != nullptr) (*moves)[static_cast<std::size_t>(i) * m + j] = move;
     }
@@ -59,15 +63,19 @@ std::vector<int> partners(const std::vector<std::uint8_t>& moves, int n, int m, 
     if (move != garment_only) --j;
   }
   std::vector<int> out(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k) out[static_cast<std::size_t>(k)] = ((first[static_cast<std::size_t>(k)] + last[static_cast<std::size_t>(k)]) / 2 + shift) % m;
+  for (int k = 0; k < n; ++k)
+    out[static_cast<std::size_t>(k)] =
+        ((first[static_cast<std::size_t>(k)] + last[static_cast<std::size_t>(k)]) / 2 + shift) % m;
   return out;
 }
 
 }  // namespace
 
-ContourMatch match_contours(const IdscDescriptors& garment, const IdscDescriptors& templ, const ContourMatchParams& params) {
+ContourMatch match_contours(const IdscDescriptors& garment, const IdscDescriptors& templ,
+                            const ContourMatchParams& params) {
   require(garment.points >= 3 && templ.points >= 3 && garment.bins == templ.bins && garment.bins > 0,
-          ErrorCode::invalid_argument, "contour matching: needs two IDSC descriptor sets of ≥ 3 points with the same bins");
+          ErrorCode::invalid_argument,
+          "contour matching: needs two IDSC descriptor sets of ≥ 3 points with the same bins");
   require(params.warp_cost >= 0, ErrorCode::invalid_argument, "contour matching: the warp cost must be ≥ 0");
   const Grid grid = chi_square_grid(garment, templ);
   ContourMatch match;
@@ -75,9 +83,11 @@ ContourMatch match_contours(const IdscDescriptors& garment, const IdscDescriptor
   // Shifts in parallel, the cheapest (then the lowest shift) kept: the same match at any thread count.
   std::vector<double> costs(static_cast<std::size_t>(templ.points));
 #pragma omp parallel for schedule(dynamic, 4)
-  for (int shift = 0; shift < templ.points; ++shift) costs[static_cast<std::size_t>(shift)] = path_cost(grid, shift, params.warp_cost, nullptr);
+  for (int shift = 0; shift < templ.points; ++shift)
+    costs[static_cast<std::size_t>(shift)] = path_cost(grid, shift, params.warp_cost, nullptr);
   for (int shift = 0; shift < templ.points; ++shift) {
-    if (costs[static_cast<std::size_t>(shift)] < match.cost) match.cost = costs[static_cast<std::size_t>(shift)], match.shift = shift;
+    if (costs[static_cast<std::size_t>(shift)] < match.cost)
+      match.cost = costs[static_cast<std::size_t>(shift)], match.shift = shift;
   }
   std::vector<std::uint8_t> moves;
   path_cost(grid, match.shift, params.warp_cost, &moves);

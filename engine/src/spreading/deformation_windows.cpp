@@ -10,7 +10,8 @@ namespace weft::engine {
 
 Deformation largest_deformation(const Contour2& garment, const Contour2& aligned, const DeformationParams& params) {
   const int n = static_cast<int>(garment.size());
-  require(aligned.size() == garment.size(), ErrorCode::invalid_argument, "deformation: C_g and C_s need one point each");
+  require(aligned.size() == garment.size(), ErrorCode::invalid_argument,
+          "deformation: C_g and C_s need one point each");
   require(params.window > 0 && params.window % 2 == 1 && n >= params.window, ErrorCode::invalid_argument,
           "deformation: the window must be odd, positive and no longer than the contour");
   require(params.threshold_m >= 0, ErrorCode::invalid_argument, "deformation: the threshold must be ≥ 0");

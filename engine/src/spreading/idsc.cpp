@@ -13,7 +13,8 @@ namespace {
 // The inner angle at i towards j, in [0, 2π).
 double inner_angle(const Contour2& c, const InnerDistances& d, int i, int j) {
   const int n = d.points;
-  const Eigen::Vector2d tangent = c[static_cast<std::size_t>((i + 1) % n)] - c[static_cast<std::size_t>((i + n - 1) % n)];
+  const Eigen::Vector2d tangent =
+      c[static_cast<std::size_t>((i + 1) % n)] - c[static_cast<std::size_t>((i + n - 1) % n)];
   const Eigen::Vector2d towards = c[static_cast<std::size_t>(d.step(i, j))] - c[static_cast<std::size_t>(i)];
   const double a = std::atan2(tangent.x() * towards.y() - tangent.y() * towards.x(), tangent.dot(towards));
   return a < 0 ? a + 2 * std::numbers::pi : a;
@@ -49,7 +50,8 @@ IdscDescriptors idsc(const Contour2& contour, const IdscParams& params) {
     int counted = 0;
     for (int j = 0; j < d.points; ++j) {
       if (j == i || !std::isfinite(d.at(i, j))) continue;
-      const double r = (std::log(std::max(d.at(i, j), 1e-9 * mean) / mean) - log_inner) / log_span * params.distance_bins;
+      const double r =
+          (std::log(std::max(d.at(i, j), 1e-9 * mean) / mean) - log_inner) / log_span * params.distance_bins;
       const int rb = std::clamp(static_cast<int>(std::floor(r)), 0, params.distance_bins - 1);
       // Angle bins centred on the tangent: points along a straight stretch of contour lie at exactly 0 or π,
       // which must not sit on a bin edge where rounding would toss them between two bins.

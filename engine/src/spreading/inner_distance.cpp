@@ -33,12 +33,14 @@ struct Polygon {
     bool in = false;
     for (std::size_t k = 0, l = p.size() - 1; k < p.size(); l = k++) {
       const Eigen::Vector2d &a = p[k], &b = p[l];
-      if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x()) in = !in;
+      if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x())
+        in = !in;
     }
     return in || distance_to_border(q) <= eps;
   }
   // Whether segments ab and cd cross at a point inside both (not merely touch or run along each other).
-  bool cross_properly(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d) const {
+  bool cross_properly(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                      const Eigen::Vector2d& d) const {
     const double lab = (b - a).norm(), lcd = (d - c).norm();
     const double c1 = cross(b - a, c - a) / lab, c2 = cross(b - a, d - a) / lab;  // signed distances from line ab
     const double c3 = cross(d - c, a - c) / lcd, c4 = cross(d - c, b - c) / lcd;  // … and from line cd

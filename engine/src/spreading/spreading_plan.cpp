@@ -29,7 +29,8 @@ SpreadingPlan plan_spreading(const Contour2& garment, const Contour2& templ, con
   // p_g: Algorithm 2's centroid of the contour points (evenly spaced, so the mean of them).
   plan.garment_centroid = centroid(garment);
   plan.deformation = largest_deformation(garment, plan.aligned, params.deformation);
-  if (plan.deformation.found) plan.stroke = spreading_stroke(plan.deformation, plan.garment_centroid, params.hold_distance_m);
+  if (plan.deformation.found)
+    plan.stroke = spreading_stroke(plan.deformation, plan.garment_centroid, params.hold_distance_m);
   plan.stage_ms["deformation"] = deformation_timer.stop();
   return plan;
 }

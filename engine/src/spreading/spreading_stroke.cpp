@@ -15,8 +15,8 @@ SpreadingStroke spreading_stroke(const Deformation& deformation, const Eigen::Ve
   require(inward.norm() > 1e-9 && v_m.norm() > 1e-9, ErrorCode::invalid_argument,
           "spreading stroke: the deformation's centre is the garment's centroid, or its mean vector is zero");
   SpreadingStroke s;
-  s.end = v_m + p_c;                                   // (8)
-  s.start = p_c + v_m.norm() * inward.normalized();    // (9)
+  s.end = v_m + p_c;                                 // (8)
+  s.start = p_c + v_m.norm() * inward.normalized();  // (9)
   const Eigen::Vector2d back = s.start - s.end;
   require(back.norm() > 1e-9, ErrorCode::invalid_argument, "spreading stroke: the stroke has no length");
   s.hold = s.start + hold_distance_m * back.normalized();  // (10)

@@ -35,7 +35,8 @@ Contour2 resample_closed(const Contour2& polyline, int points) {
   std::vector<double> along(n + 1, 0.0);  // arc length at each vertex, the first one again at the end
   for (std::size_t i = 0; i < n; ++i) along[i + 1] = along[i] + (polyline[(i + 1) % n] - polyline[i]).norm();
   const double length = along[n];
-  require(std::isfinite(length) && length > 0, ErrorCode::invalid_argument, "resample_closed: the contour has no length");
+  require(std::isfinite(length) && length > 0, ErrorCode::invalid_argument,
+          "resample_closed: the contour has no length");
   Contour2 out;
   out.reserve(static_cast<std::size_t>(points));
   std::size_t edge = 0;
@@ -71,7 +72,8 @@ Contour2 table_contour(const DepthFrame& frame, const TablePlane& table, const E
     for (int x = 0; x < cloud.width(); ++x) {
       const bool cloth = height.at(x, y) > params.min_height_m;
       const auto inside = [&] {
-        const Eigen::Vector3d p = camera_to_world * Eigen::Vector3d(cloud.x.at(x, y), cloud.y.at(x, y), cloud.z.at(x, y));
+        const Eigen::Vector3d p =
+            camera_to_world * Eigen::Vector3d(cloud.x.at(x, y), cloud.y.at(x, y), cloud.z.at(x, y));
         return params.area->contains(p.head<2>());
       };
       mask.at(x, y) = cloth && (!params.area || inside()) ? 1 : 0;

@@ -8,16 +8,16 @@
 #include <functional>
 #include <limits>
 #include <map>
-#include <optional>
 #include <numbers>
+#include <optional>
 
 #include "weft/core/error.hpp"
 #include "weft/core/stage_timer.hpp"
 #include "weft/core/trace.hpp"
-#include "weft/engine/recognition/arf_inference.hpp"
 #include "weft/engine/folding/garment_folding.hpp"
-#include "weft/engine/recognition/mean_curvature.hpp"
 #include "weft/engine/perception/table_plane.hpp"
+#include "weft/engine/recognition/arf_inference.hpp"
+#include "weft/engine/recognition/mean_curvature.hpp"
 
 namespace weft::engine {
 namespace {
@@ -67,7 +67,7 @@ class LoopRun {
   ExecutionContext ctx_;
   RobotLoopResult result_;
   TablePlane table_;
-  RgbdFrame before_laying_;  // the table without the laid garment: folding learns its colours from it
+  RgbdFrame before_laying_;   // the table without the laid garment: folding learns its colours from it
   Eigen::AlignedBox2d area_;  // the robot's folding area, where the garment is laid
   int other_arm() const { return params_.pick_arm == 0 ? 1 : 0; }
 };
@@ -123,11 +123,13 @@ bool LoopRun::try_pick(const RankedGrasp& grasp, const OrganizedCloud& cloud, co
   }
   const RgbdFrame after = capture();
   StageTimer check_timer(&result_.perception_ms["grasp_check"], "grasp_check");
-  const double change = mean_depth_change_m(before.depth.view(), after.depth.depth.view(), params_.grasp_check.depth_scale_m);
+  const double change =
+      mean_depth_change_m(before.depth.view(), after.depth.depth.view(), params_.grasp_check.depth_scale_m);
   check_timer.stop();
   const bool picked = held && change >= params_.grasp_check.min_mean_change_m;
-  event("pick attempt " + std::to_string(attempt) + ": mean depth change " + std::to_string(change * 1000).substr(0, 5) +
-        " mm, gripper " + (held ? "holds cloth" : "empty") + (picked ? ": picked" : ": not picked, next candidate"));
+  event("pick attempt " + std::to_string(attempt) + ": mean depth change " +
+        std::to_string(change * 1000).substr(0, 5) + " mm, gripper " + (held ? "holds cloth" : "empty") +
+        (picked ? ": picked" : ": not picked, next candidate"));
   if (!picked) let_go();
   return picked;
 }
@@ -145,7 +147,8 @@ bool LoopRun::pick_from_pile() {
       const OrganizedCloud cloud = to_cloud(before.depth);
       const auto fresh = std::find_if(grasps.begin(), grasps.end(), [&](const RankedGrasp& g) {
         const Eigen::Vector3d w = grasp_point(g, cloud);
-        return std::none_of(tried.begin(), tried.end(), [&](const Eigen::Vector3d& t) { return (t - w).norm() < retry_spacing_m; });
+        return std::none_of(tried.begin(), tried.end(),
+                            [&](const Eigen::Vector3d& t) { return (t - w).norm() < retry_spacing_m; });
       });
       if (fresh == grasps.end()) {
         event("pick attempt " + std::to_string(attempt) + ": no untried grasp candidate left");
@@ -322,7 +325,8 @@ Extent LoopRun::laid_extent() {
       if (!(height.at(x, y) > params_.cloth_min_height_m)) continue;
       const Eigen::Vector3d w = camera * Eigen::Vector3d(cloud.x.at(x, y), cloud.y.at(x, y), cloud.z.at(x, y));
       if (!area_.contains(w.head<2>())) continue;  // the rest of the pile
-      e.x0 = std::min(e.x0, w.x()), e.x1 = std::max(e.x1, w.x()), e.y0 = std::min(e.y0, w.y()), e.y1 = std::max(e.y1, w.y());
+      e.x0 = std::min(e.x0, w.x()), e.x1 = std::max(e.x1, w.x()), e.y0 = std::min(e.y0, w.y()),
+      e.y1 = std::max(e.y1, w.y());
     }
   }
   extent_timer.stop();
@@ -364,7 +368,9 @@ std::string centimetres(double m) {
   return text;
 }
 
-std::string table_point(const Eigen::Vector2d& p) { return "(" + centimetres(p.x()) + ", " + centimetres(p.y()) + ") cm"; }
+std::string table_point(const Eigen::Vector2d& p) {
+  return "(" + centimetres(p.x()) + ", " + centimetres(p.y()) + ") cm";
+}
 
 // One look at the table: C_g, Algorithm 2 against the template, each step timed; the stroke to make, or none
 // when the garment is spread enough or no contour is seen.
@@ -372,7 +378,8 @@ std::optional<SpreadingStroke> LoopRun::spreading_analysis(const Contour2& templ
   const RgbdFrame frame = capture();
   StageTimer contour_timer(&result_.perception_ms["spreading_table_contour"], "spreading_table_contour");
   const OrganizedCloud cloud = to_cloud(frame.depth);
-  const Contour2 garment = table_contour(frame.depth, fit_table_plane(cloud), robot_.table_camera_pose(), params_.spreading_contour);
+  const Contour2 garment =
+      table_contour(frame.depth, fit_table_plane(cloud), robot_.table_camera_pose(), params_.spreading_contour);
   const double contour_ms = contour_timer.stop();
   if (garment.empty()) {
     event("spreading: no garment contour on the table");
@@ -398,13 +405,16 @@ void LoopRun::fold(const std::string& garment_type) {
   FoldingHooks hooks;
   hooks.capture = [&] { return capture(); };
   hooks.event = [&](const std::string& what) { event(what); };
-  hooks.robot_stage = [&](const std::string& stage, const std::function<void()>& motions) { robot_stage(stage, motions); };
+  hooks.robot_stage = [&](const std::string& stage, const std::function<void()>& motions) {
+    robot_stage(stage, motions);
+  };
   hooks.perception_ms = [&](const std::string& stage, double ms) { result_.perception_ms[stage].push_back(ms); };
   FoldingParams folding;
   folding.outline.area = area_;
   const FoldingOutcome outcome = fold_laid_garment(robot_, garment_type, before_laying_, hooks, folding);
   result_.folds = outcome.succeeded;
-  event("folding: " + std::to_string(outcome.succeeded) + " of " + std::to_string(outcome.planned) + " folds confirmed");
+  event("folding: " + std::to_string(outcome.succeeded) + " of " + std::to_string(outcome.planned) +
+        " folds confirmed");
 }
 
 RobotLoopResult LoopRun::run() {
@@ -470,9 +480,11 @@ RobotLoopResult run_garment_loop(GarmentRobot& robot, const GarmentKnowledge& kn
   require(knowledge.model != nullptr && knowledge.forest != nullptr &&
               knowledge.class_names.size() == static_cast<std::size_t>(knowledge.model->classes),
           ErrorCode::invalid_argument, "robot loop: needs a trained forest and a name for each of its classes");
-  require(params.pick_arm == 0 || params.pick_arm == 1, ErrorCode::invalid_argument, "robot loop: pick_arm must be 0 or 1");
-  require(params.lift_m > 0 && params.max_frame_retries >= 0 && params.max_motion_retries >= 0 && params.max_restarts >= 0,
-          ErrorCode::invalid_argument, "robot loop: lift and retry counts must be positive");
+  require(params.pick_arm == 0 || params.pick_arm == 1, ErrorCode::invalid_argument,
+          "robot loop: pick_arm must be 0 or 1");
+  require(
+      params.lift_m > 0 && params.max_frame_retries >= 0 && params.max_motion_retries >= 0 && params.max_restarts >= 0,
+      ErrorCode::invalid_argument, "robot loop: lift and retry counts must be positive");
   LoopRun run(robot, knowledge, params, ctx);
   return run.run();
 }

@@ -33,11 +33,11 @@ inline constexpr float background_depth_m = 10.0f;
 inline constexpr float background_curvature = 0.0f;
 
 struct Node {
-  float u[6];            // u1 = (u[0], u[1]), u2 = (u[2], u[3]), u3 = (u[4], u[5]), normalized (arf.hpp)
-  float threshold;       // the split goes right when f > threshold (the paper's f > t_split)
-  std::int32_t left;     // global index of the left child (right = left + 1); -1: a leaf
-  std::uint8_t test;     // PixelTest
-  std::uint8_t channel;  // Channel
+  float u[6];              // u1 = (u[0], u[1]), u2 = (u[2], u[3]), u3 = (u[4], u[5]), normalized (arf.hpp)
+  float threshold;         // the split goes right when f > threshold (the paper's f > t_split)
+  std::int32_t left;       // global index of the left child (right = left + 1); -1: a leaf
+  std::uint8_t test;       // PixelTest
+  std::uint8_t channel;    // Channel
   std::uint8_t viewpoint;  // which view's image the test reads (0 … viewpoints − 1)
   std::uint8_t unused = 0;
 

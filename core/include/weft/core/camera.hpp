@@ -22,7 +22,6 @@ void validate(const CameraIntrinsics& camera);
 
 // Back-projects a depth image into an organized cloud: z = depth · depth_scale_m, x = (u − cx)·z/fx,
 // y = (v − cy)·z/fy. A depth of 0 (the sensors' "no reading") becomes a missing (NaN) point.
-OrganizedCloud backproject(ConstImageView<std::uint16_t> depth, const CameraIntrinsics& camera,
-                           double depth_scale_m);
+OrganizedCloud backproject(ConstImageView<std::uint16_t> depth, const CameraIntrinsics& camera, double depth_scale_m);
 
 }  // namespace weft

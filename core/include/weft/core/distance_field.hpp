@@ -38,7 +38,7 @@ GridSpec grid_around(const TriangleMesh& mesh, int resolution, float padding_m);
 struct DistanceField {
   GridSpec grid;
   std::vector<float> closest_x, closest_y, closest_z;  // metres, one per grid point
-  std::vector<float> distance_m;                        // |grid point − closest point|
+  std::vector<float> distance_m;                       // |grid point − closest point|
 
   explicit DistanceField(const GridSpec& spec = {});
   Eigen::Vector3f closest(std::size_t i) const { return {closest_x[i], closest_y[i], closest_z[i]}; }

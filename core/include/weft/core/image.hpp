@@ -30,8 +30,7 @@ struct ImageView {
   std::size_t pixel_count() const { return static_cast<std::size_t>(width) * static_cast<std::size_t>(height); }
 
   operator ImageView<const T>() const  // NOLINT: a mutable view is usable wherever a const one is
-    requires(!std::is_const_v<T>)
-  {
+      requires(!std::is_const_v<T>) {
     return {data, width, height, planes, row_stride, plane_stride};
   }
 };
@@ -44,11 +43,10 @@ template <class T>
 class Image {
  public:
   Image() = default;
-  Image(int width, int height, int planes = 1, T fill = T{})
-      : width_(width), height_(height), planes_(planes) {
+  Image(int width, int height, int planes = 1, T fill = T{}) : width_(width), height_(height), planes_(planes) {
     require(width >= 0 && height >= 0 && planes >= 1, ErrorCode::invalid_argument,
-            "image size " + std::to_string(width) + "x" + std::to_string(height) + " with " +
-                std::to_string(planes) + " planes");
+            "image size " + std::to_string(width) + "x" + std::to_string(height) + " with " + std::to_string(planes) +
+                " planes");
     pixels_.assign(static_cast<std::size_t>(width) * height * planes, fill);
   }
 

@@ -27,11 +27,11 @@ inline constexpr std::int32_t chamfer_diagonal_step = 14;
 // PCL's window rule: the side of the smoothing window at pixel (u, v) of a w×h cloud with depth z and
 // distance `distance_tenths` to the nearest depth jump, or 0 where the pixel gets no normal. Every backend
 // uses this one definition, so validity masks agree exactly.
-inline std::int32_t window_side(float z, std::int32_t distance_tenths, const NormalParams& params, int u, int v,
-                                int w, int h) {
+inline std::int32_t window_side(float z, std::int32_t distance_tenths, const NormalParams& params, int u, int v, int w,
+                                int h) {
   if (!std::isfinite(z)) return 0;
-  const float cap = params.depth_dependent_smoothing ? params.normal_smoothing_size + z / 10.0f
-                                                     : params.normal_smoothing_size;
+  const float cap =
+      params.depth_dependent_smoothing ? params.normal_smoothing_size + z / 10.0f : params.normal_smoothing_size;
   if (distance_tenths <= 2 * chamfer_axis_step || !(cap > 2.0f)) return 0;
   const auto cap_side = static_cast<std::int32_t>(std::floor(std::min(cap, static_cast<float>(w + h))));
   const std::int32_t side = std::min(distance_tenths / chamfer_axis_step, cap_side);

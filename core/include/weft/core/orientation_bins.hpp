@@ -49,7 +49,6 @@ std::uint8_t quantize_vote(float u);
 // The o quantized votes of one normal. Soft voting: quantize_vote(soft_vote(…)) for every bin. Hard voting
 // (Table 3's sv = F): vote_scale for the bin nearest n (the largest soft vote u, the lowest index on ties)
 // when that u is > 0, and 0 for every other bin, so both modes ignore the same normals.
-void normal_votes(const OrientationBins& bins, bool soft_voting, float nx, float ny, float nz,
-                  std::uint8_t* votes);
+void normal_votes(const OrientationBins& bins, bool soft_voting, float nx, float ny, float nz, std::uint8_t* votes);
 
 }  // namespace weft::finddd

@@ -6,9 +6,9 @@
 namespace weft::hw_emul {
 
 struct ActionDurations {
-  double grasp_from_pile_s = 20;   // seed 002 §VII-B: "the robot completes the grasping in 20 seconds"
-  double spreading_step_s = 50;    // seed 002 §VII-B: "each spreading step is executed in approximately 50 s"
-  double fold_s = 30;              // seed 002 §VII-B: "the folding action is performed in about 30 seconds"
+  double grasp_from_pile_s = 20;  // seed 002 §VII-B: "the robot completes the grasping in 20 seconds"
+  double spreading_step_s = 50;   // seed 002 §VII-B: "each spreading step is executed in approximately 50 s"
+  double fold_s = 30;             // seed 002 §VII-B: "the folding action is performed in about 30 seconds"
   // Seed 002 §VII-B: finding and picking two desired grasp points takes "slightly over 2 minutes" with about
   // 5 viewpoints; with the viewpoint rotations below that leaves ≈ 40 s per regrasp: (125 − 5 · 9) / 2.
   double regrasp_s = 40;

@@ -13,18 +13,17 @@
 namespace weft::hw_emul {
 
 struct ClothParameters {
-  float frame_dt_s = 1.0f / 60.0f;     // one call of step() advances this much simulated time
-  int substeps = 12;                    // XPBD substeps per frame (one constraint pass each)
-  float areal_density_kg_m2 = 0.15f;   // mass per area: 0.15 kg/m² is a light cotton jersey
-  float stretch_compliance = 1e-8f;    // inverse stiffness of the edges (m/N): near-inextensible cloth
-  float bend_compliance = 2e-4f;       // inverse stiffness against folding: larger = limper
-  float damping_per_s = 2.5f;          // fraction of velocity lost per second (air drag and internal friction)
-  float table_height_m = 0.0f;         // the table's top; NaN for no table
+  float frame_dt_s = 1.0f / 60.0f;    // one call of step() advances this much simulated time
+  int substeps = 12;                  // XPBD substeps per frame (one constraint pass each)
+  float areal_density_kg_m2 = 0.15f;  // mass per area: 0.15 kg/m² is a light cotton jersey
+  float stretch_compliance = 1e-8f;   // inverse stiffness of the edges (m/N): near-inextensible cloth
+  float bend_compliance = 2e-4f;      // inverse stiffness against folding: larger = limper
+  float damping_per_s = 2.5f;         // fraction of velocity lost per second (air drag and internal friction)
+  float table_height_m = 0.0f;        // the table's top; NaN for no table
   float friction = 0.6f;  // table and props: slip below friction × contact depth sticks, faster slip loses this share
-  float thickness_m = 0.003f;          // particles keep at least this distance from the table and each other
+  float thickness_m = 0.003f;  // particles keep at least this distance from the table and each other
   Eigen::Vector3f gravity{0, 0, -9.81f};
 };
-
 
 class ClothSimulation {
  public:
@@ -41,7 +40,7 @@ class ClothSimulation {
   void move_collider(int index, const Capsule& capsule);
   const std::vector<Capsule>& colliders() const { return colliders_; }
 
-  void step();                                  // advances one frame
+  void step();                                               // advances one frame
   void step_until_settled(float speed_m_s, int max_frames);  // stops once every particle is slower
   float max_speed() const;
 
@@ -72,7 +71,8 @@ class ClothSimulation {
   std::vector<std::pair<int, Eigen::Vector3f>> attachments_;
   std::vector<Capsule> colliders_;
   std::vector<std::vector<int>> neighbours_;  // particles joined by an edge: never pushed apart
-  std::vector<int> cell_key_, cell_order_, cell_start_, cell_fill_;  // collide_self's spatial hash, kept to reuse memory
+  std::vector<int> cell_key_, cell_order_, cell_start_,
+      cell_fill_;  // collide_self's spatial hash, kept to reuse memory
 };
 
 }  // namespace weft::hw_emul

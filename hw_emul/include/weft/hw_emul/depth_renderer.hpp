@@ -14,10 +14,10 @@ namespace weft::hw_emul {
 // Kinect v1-like structured light. Defaults follow Nguyen, Izadi & Lovell (3DIMPVT 2012) for axial noise
 // and Khoshelham & Elberink (Sensors 2012) for the disparity quantization.
 struct SensorModel {
-  bool enabled = true;              // false: exact depth, nothing missing but what no ray hits
-  double baseline_m = 0.075;        // IR projector to IR camera, along the camera's +x
+  bool enabled = true;               // false: exact depth, nothing missing but what no ray hits
+  double baseline_m = 0.075;         // IR projector to IR camera, along the camera's +x
   double disparity_step_px = 0.125;  // the sensor reports disparity in 1/8 pixel steps; 0: unquantized
-  double grazing_limit_deg = 78.0;  // surfaces seen more obliquely than this return nothing
+  double grazing_limit_deg = 78.0;   // surfaces seen more obliquely than this return nothing
   double min_range_m = 0.4;
   double max_range_m = 4.5;
   // Axial noise σ(z) = a + b·(z − c)² metres (Nguyen et al., eq. for the axial model).

@@ -10,7 +10,7 @@ namespace weft::hw_emul {
 enum class Fault { dropped_frame, noisy_frame, grasp_slip, ik_failure, double_pick };
 inline constexpr int fault_kinds = 5;
 
-struct FaultRates {  // probability per event, each in [0, 1]
+struct FaultRates {          // probability per event, each in [0, 1]
   double dropped_frame = 0;  // per capture: the camera delivers nothing (weft::Error device_failure)
   double noisy_frame = 0;    // per capture: axial noise ×noisy_frame_factor and scattered missing pixels
   double grasp_slip = 0;     // per successful grasp: the cloth slides out during the next arm motion

@@ -23,15 +23,15 @@ enum class GarmentPart : std::uint8_t { body = 1, sleeve = 2, collar = 3, leg = 
 
 struct Garment {
   GarmentType type = GarmentType::towel;
-  TriangleMesh mesh;                        // metres, garment frame: x right, y up the garment, z out of the front
-  std::vector<GarmentPart> triangle_parts;  // one per triangle
-  std::map<std::string, int> landmarks;     // name → vertex index (front layer): "left_shoulder", ...
+  TriangleMesh mesh;                         // metres, garment frame: x right, y up the garment, z out of the front
+  std::vector<GarmentPart> triangle_parts;   // one per triangle
+  std::map<std::string, int> landmarks;      // name → vertex index (front layer): "left_shoulder", ...
   Eigen::Vector3f colour{0.6f, 0.6f, 0.6f};  // linear RGB in [0, 1]
-  int stripe_count = 0;                     // 0: plain; n: n darker stripes across the UV's v axis
+  int stripe_count = 0;                      // 0: plain; n: n darker stripes across the UV's v axis
 };
 
 struct GarmentOptions {
-  float size_scale = 1.0f;        // 1 = an adult medium
+  float size_scale = 1.0f;         // 1 = an adult medium
   float vertex_spacing_m = 0.02f;  // mesh resolution
   float layer_gap_m = 0.004f;      // distance between front and back layers where they are not sewn
 };

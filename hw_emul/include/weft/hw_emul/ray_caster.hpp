@@ -11,13 +11,13 @@ namespace weft::hw_emul {
 
 struct RayHit {
   bool found = false;
-  float t = 0;                       // ray parameter: distance in units of the direction's length
+  float t = 0;                        // ray parameter: distance in units of the direction's length
   unsigned object = 0, triangle = 0;  // index into Scene::objects, and the triangle within it
   // Barycentric coordinates of the hit within the triangle (weights of its 2nd and 3rd vertex). On a smooth
   // object the hit lies on the limit surface over that triangle; u, v are then where in the triangle's
   // parameter domain it lies, which is close to, not exactly, the foot of the hit on the flat triangle.
   float u = 0, v = 0;
-  Eigen::Vector3f normal{0, 0, 0};    // unit geometric normal (either side)
+  Eigen::Vector3f normal{0, 0, 0};  // unit geometric normal (either side)
 };
 
 class RayCaster {

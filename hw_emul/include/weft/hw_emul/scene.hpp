@@ -29,8 +29,8 @@ struct SceneObject {
 struct Scene {
   std::string name;
   std::vector<SceneObject> objects;
-  std::vector<GarmentType> garment_types;               // garment_id − 1 → type
-  std::map<std::string, Eigen::Vector3f> landmarks;     // "garment1/left_shoulder" → world point
+  std::vector<GarmentType> garment_types;            // garment_id − 1 → type
+  std::map<std::string, Eigen::Vector3f> landmarks;  // "garment1/left_shoulder" → world point
   CameraIntrinsics camera;
   Eigen::Isometry3f camera_to_world = Eigen::Isometry3f::Identity();  // camera frame: x right, y down, z forward
 };
@@ -42,7 +42,8 @@ void smooth_garments(Scene& scene);
 // Adds a table top: a thin box whose upper face is the plane z = 0.
 void add_table(Scene& scene, float size_x_m, float size_y_m);
 // Adds an axis-aligned box prop (e.g. a gripper jaw) with the given centre and half sizes.
-void add_box(Scene& scene, const Eigen::Vector3f& centre, const Eigen::Vector3f& half_size, const Eigen::Vector3f& colour);
+void add_box(Scene& scene, const Eigen::Vector3f& centre, const Eigen::Vector3f& half_size,
+             const Eigen::Vector3f& colour);
 
 // Adds a capsule prop (a hook, a pole, a brush) as a closed cylinder of `sides` faces; the round ends are
 // left flat, which is within a radius of the capsule the cloth collides with.

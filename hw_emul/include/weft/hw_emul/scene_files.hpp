@@ -13,6 +13,7 @@ namespace weft::hw_emul {
 // depth), mesh.ply (every object, world frame), truth.json (camera, camera_to_world as 4 rows, garments,
 // landmarks in the camera frame with their pixels) and preview.png (depth | RGB | labels) into `directory`,
 // which must exist.
-void write_scene_files(const Scene& scene, const RenderedFrame& frame, std::uint64_t seed, const std::string& directory);
+void write_scene_files(const Scene& scene, const RenderedFrame& frame, std::uint64_t seed,
+                       const std::string& directory);
 
 }  // namespace weft::hw_emul

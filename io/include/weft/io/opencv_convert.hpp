@@ -18,8 +18,7 @@ cv::Mat to_cv_mat(ConstImageView<T> view, int plane = 0);
 
 // The same for a mutable view (template deduction does not see ImageView's conversion to a const view).
 template <class T>
-  requires(!std::is_const_v<T>)
-cv::Mat to_cv_mat(ImageView<T> view, int plane = 0) {
+requires(!std::is_const_v<T>) cv::Mat to_cv_mat(ImageView<T> view, int plane = 0) {
   return to_cv_mat<T>(ConstImageView<T>(view), plane);
 }
 

@@ -18,13 +18,12 @@
 // Compact output (the _compact entry points): the same descriptors as uint8, 4× less memory to write (the
 // o = 13 float image of a 640×480 frame is 255 MB and its write is memory-bound, bench_results/README.md).
 // Value (c, b) of a valid pixel is, in IEEE single precision, q = (float)H[c][b] · (S / (float)T) with
-// S = compact_scale(g) (weft/core/compact_descriptor.hpp), then u = (uint8)(int)min(q + 0.5f, 255.0f): round half up, saturating at 255. An
-// invalid pixel is all 0 (the mask tells). S = 255·max(1, g²/2) spends the 8 bits on the range a value
-// really takes: a uniform cell holds 1/g² of the descriptor, so u saturates only where one bin of one cell
-// holds more than twice that (in practice only next to NaN holes or for tiny cells); for g = 1 a value never
-// exceeds 1 and never saturates. Bound, checked in tests/unit/finddd_test.cpp: where u < 255,
-// |u / S − v| ≤ 0.5 / S + 1e-6 against the float value v (1/4080 ≈ 2.5e-4 for g = 4, 8× finer than
-// round(255·v)); where u = 255, v ≥ 254.5 / S − 1e-6.
+// S = compact_scale(g) (weft/core/compact_descriptor.hpp), then u = (uint8)(int)min(q + 0.5f, 255.0f): round half up,
+// saturating at 255. An invalid pixel is all 0 (the mask tells). S = 255·max(1, g²/2) spends the 8 bits on the range a
+// value really takes: a uniform cell holds 1/g² of the descriptor, so u saturates only where one bin of one cell holds
+// more than twice that (in practice only next to NaN holes or for tiny cells); for g = 1 a value never exceeds 1 and
+// never saturates. Bound, checked in tests/unit/finddd_test.cpp: where u < 255, |u / S − v| ≤ 0.5 / S + 1e-6 against
+// the float value v (1/4080 ≈ 2.5e-4 for g = 4, 8× finer than round(255·v)); where u = 255, v ≥ 254.5 / S − 1e-6.
 //
 // Layout: the descriptor image has g²·o planes; plane c·o + b holds bin b of cell c = cy·g + cx (cells row by
 // row from the top-left). The validity mask holds 1 for a valid pixel and 0 otherwise.
@@ -77,8 +76,7 @@ struct CompactDescriptorImage {
 // all (an all-NaN frame).
 
 // Every pixel of the frame.
-DescriptorImage compute_dense(ConstImageView<float> normals, const Params& params,
-                              const ExecutionContext& ctx = {});
+DescriptorImage compute_dense(ConstImageView<float> normals, const Params& params, const ExecutionContext& ctx = {});
 
 // The pixels inside `box` only (the lapel search needs only the collar box): output pixel (i, j) is frame
 // pixel (box.x0 + i, box.y0 + j), with the same values a dense call gives there. Votes and sums are computed
@@ -93,8 +91,8 @@ void compute_in_box(ConstImageView<float> normals, const PixelBox& box, const Pa
 // "Compact output" states; same errors.
 CompactDescriptorImage compute_dense_compact(ConstImageView<float> normals, const Params& params,
                                              const ExecutionContext& ctx = {});
-CompactDescriptorImage compute_in_box_compact(ConstImageView<float> normals, const PixelBox& box,
-                                              const Params& params, const ExecutionContext& ctx = {});
+CompactDescriptorImage compute_in_box_compact(ConstImageView<float> normals, const PixelBox& box, const Params& params,
+                                              const ExecutionContext& ctx = {});
 void compute_in_box(ConstImageView<float> normals, const PixelBox& box, const Params& params,
                     ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid,
                     const ExecutionContext& ctx = {});
@@ -104,7 +102,7 @@ struct PixelPoint {
 };
 
 struct PointDescriptors {
-  std::vector<float> values;         // points × descriptor_length, one descriptor after another
+  std::vector<float> values;        // points × descriptor_length, one descriptor after another
   std::vector<std::uint8_t> valid;  // per point
 };
 

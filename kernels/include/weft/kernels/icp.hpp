@@ -44,7 +44,7 @@ struct Correspondences {
 // Fills `out` (resized to source.size()) with the correspondences of every source vertex. Throws
 // weft::Error(invalid_argument) for a malformed field (weft::validate), a non-finite transform or a field
 // with more than 2³¹ − 1 grid points.
-void correspond(const DistanceField& field, const std::vector<Eigen::Vector3f>& source,
-                const RigidTransform& transform, Correspondences& out, const ExecutionContext& ctx = {});
+void correspond(const DistanceField& field, const std::vector<Eigen::Vector3f>& source, const RigidTransform& transform,
+                Correspondences& out, const ExecutionContext& ctx = {});
 
 }  // namespace weft::icp

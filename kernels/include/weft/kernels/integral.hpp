@@ -38,8 +38,8 @@ Image<Sum> compute(ImageView<In> src, const ExecutionContext& ctx = {}) {
 // Sum of the pixels x0 ≤ x < x1, y0 ≤ y < y1 of one plane, from four table entries (the corners).
 template <class Sum>
 Sum box_sum(ConstImageView<Sum> table, int x0, int y0, int x1, int y1, int plane = 0) {
-  require(0 <= x0 && x0 <= x1 && x1 < table.width && 0 <= y0 && y0 <= y1 && y1 < table.height &&
-              0 <= plane && plane < table.planes,
+  require(0 <= x0 && x0 <= x1 && x1 < table.width && 0 <= y0 && y0 <= y1 && y1 < table.height && 0 <= plane &&
+              plane < table.planes,
           ErrorCode::invalid_argument,
           "box [" + std::to_string(x0) + "," + std::to_string(x1) + ")x[" + std::to_string(y0) + "," +
               std::to_string(y1) + ") lies outside the " + describe_size(table) + " integral table");

@@ -33,7 +33,7 @@ inline constexpr int max_spatial_radius = 8;
 inline constexpr int max_frames = 64;
 
 struct Params {
-  int spatial_radius = 1;   // r: the spatial box is (2r+1)² pixels
+  int spatial_radius = 1;  // r: the spatial box is (2r+1)² pixels
   // The mean cosine below which a pixel is an edge: 0.95 ≈ 18° between neighbouring normals, well above the
   // 2–3° of a 5 cm tube seen from 1 m at 2 mm a pixel and below the grazing normals at a depth jump.
   float threshold = 0.95f;

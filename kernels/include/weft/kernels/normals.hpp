@@ -52,8 +52,7 @@ void compute(const OrganizedCloud& cloud, const NormalParams& params, ImageView<
              const ExecutionContext& ctx = {});
 
 // Allocates the W×H×4 output and computes it.
-Image<float> compute(const OrganizedCloud& cloud, const NormalParams& params = {},
-                     const ExecutionContext& ctx = {});
+Image<float> compute(const OrganizedCloud& cloud, const NormalParams& params = {}, const ExecutionContext& ctx = {});
 
 // Whether pixel (u, v) of a normal image has a normal.
 inline bool has_normal(ConstImageView<float> normals, int u, int v) {

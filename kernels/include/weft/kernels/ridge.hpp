@@ -6,8 +6,8 @@
 //
 // The function, exactly (every backend performs these IEEE float operations in this order, without fused
 // multiply-adds, so all four output planes are bit-identical across backends, SIMD targets and thread
-// counts; see docs/hotpaths/ridge.md, "Tolerance"). `height` is a W×H height map (larger = closer to the camera, e.g. metres
-// above the table); a NaN pixel means "no measurement".
+// counts; see docs/hotpaths/ridge.md, "Tolerance"). `height` is a W×H height map (larger = closer to the camera, e.g.
+// metres above the table); a NaN pixel means "no measurement".
 //   0. h = height with every NaN replaced by 0 (the table plane); pixel coordinates outside an image are
 //      clamped to the nearest edge (replicate border) in every step below.
 //   P. The pyramid (weft::reference ridge_level*, ridge_reduce): level 0 is h; level l + 1 is level l

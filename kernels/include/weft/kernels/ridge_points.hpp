@@ -38,9 +38,9 @@ inline constexpr std::uint8_t ridge_value = 255;
 Image<std::uint8_t> suppress_non_maxima(ConstImageView<float> maps, float min_response = 0.0f);
 
 struct PruneParams {
-  float radius_sigmas = 3.0f;     // a kept point deletes similar points within radius_sigmas·σ of it (px)
-  float max_scale_ratio = 1.6f;   // "similar scale": max(σa, σb) / min(σa, σb) ≤ this
-  float max_angle_deg = 30.0f;    // "similar orientation": the normals differ by at most this
+  float radius_sigmas = 3.0f;    // a kept point deletes similar points within radius_sigmas·σ of it (px)
+  float max_scale_ratio = 1.6f;  // "similar scale": max(σa, σb) / min(σa, σb) ≤ this
+  float max_angle_deg = 30.0f;   // "similar orientation": the normals differ by at most this
 };
 
 // The paper's pruning: starting from the strongest ridge pixel (ties: lower y, then lower x), keep it and

@@ -17,8 +17,8 @@ struct ArfView {
 };
 
 // The response f of split node n (seed 002 §IV-B) on one sample: view mode at the view's garment box,
-// dense mode at pixel (x, y) whose depth d is finite and > 0, given r = 1.0f / d. Training evaluates candidate tests with these,
-// so the trees it grows are traversed exactly as they were scored.
+// dense mode at pixel (x, y) whose depth d is finite and > 0, given r = 1.0f / d. Training evaluates candidate tests
+// with these, so the trees it grows are traversed exactly as they were scored.
 float arf_view_test(const arf::Node& n, const ArfView& view);
 float arf_pixel_test(const arf::Node& n, ConstImageView<float> view, int x, int y, float inverse_depth);
 

@@ -18,12 +18,10 @@ void finddd_votes(ConstImageView<float> normals, const finddd::OrientationBins& 
 // fits the region exactly when it fits the frame): output pixel (i, j) is region pixel
 // (origin_x + i, origin_y + j); table is the (W+1)×(H+1)×o integral image of the region's votes. Values and
 // layout as weft/kernels/finddd.hpp states. Sizes are checked by the dispatcher.
-void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
-                     const finddd::SupportGrid& grid, int origin_x, int origin_y, ImageView<float> descriptors,
-                     ImageView<std::uint8_t> valid);
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals, const finddd::SupportGrid& grid,
+                     int origin_x, int origin_y, ImageView<float> descriptors, ImageView<std::uint8_t> valid);
 // The compact (uint8) values of the same pixels, as weft/kernels/finddd.hpp's "Compact output" states.
-void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals,
-                     const finddd::SupportGrid& grid, int origin_x, int origin_y,
-                     ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid);
+void finddd_describe(ConstImageView<std::int32_t> table, ConstImageView<float> normals, const finddd::SupportGrid& grid,
+                     int origin_x, int origin_y, ImageView<std::uint8_t> descriptors, ImageView<std::uint8_t> valid);
 
 }  // namespace weft::reference

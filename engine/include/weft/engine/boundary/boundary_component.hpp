@@ -45,19 +45,19 @@ struct Params {
 };
 
 struct Detection {
-  Image<std::uint8_t> edges;     // normal-based edges
-  Image<std::uint8_t> skeleton;  // thinned, masked to the region of interest
-  contour::ContourGraph graph;   // of the skeleton
+  Image<std::uint8_t> edges;               // normal-based edges
+  Image<std::uint8_t> skeleton;            // thinned, masked to the region of interest
+  contour::ContourGraph graph;             // of the skeleton
   std::vector<contour::EdgeScore> scores;  // per graph edge
-  std::vector<int> kept_edges;   // graph edges that passed a criterion, the graph the cycles are found in
-  contour::CycleSearch search;   // cycles of the kept edges, junction clusters merged (nodes are cluster
-                                 // representatives); steps index graph.edges
-  std::optional<std::size_t> chosen;  // index into search.cycles
+  std::vector<int> kept_edges;             // graph edges that passed a criterion, the graph the cycles are found in
+  contour::CycleSearch search;             // cycles of the kept edges, junction clusters merged (nodes are cluster
+                                           // representatives); steps index graph.edges
+  std::optional<std::size_t> chosen;       // index into search.cycles
   double chosen_convex_ratio = 0;
-  std::vector<contour::Pixel> contour;   // the chosen cycle's pixels, in order
-  std::vector<int> corners;              // polygon corners, indices into `contour`
+  std::vector<contour::Pixel> contour;      // the chosen cycle's pixels, in order
+  std::vector<int> corners;                 // polygon corners, indices into `contour`
   std::vector<Eigen::Vector3d> polygon_3d;  // camera frame, metres
-  std::string failure;                   // why nothing was chosen
+  std::string failure;                      // why nothing was chosen
 };
 
 // The pixels of cycle `index` of d.search, in walking order (junction clusters may leave a step of a pixel

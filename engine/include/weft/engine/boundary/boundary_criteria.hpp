@@ -35,6 +35,7 @@ std::vector<bool> convex_points(ConstImageView<float> depth, const std::vector<P
                                 const ConvexityParams& params);
 
 // Scores every edge of `graph`; each path is extended by its end nodes for the tangents.
-std::vector<EdgeScore> score_edges(ConstImageView<float> depth, const ContourGraph& graph, const EdgeCriteria& criteria);
+std::vector<EdgeScore> score_edges(ConstImageView<float> depth, const ContourGraph& graph,
+                                   const EdgeCriteria& criteria);
 
 }  // namespace weft::contour

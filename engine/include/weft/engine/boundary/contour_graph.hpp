@@ -16,13 +16,13 @@
 namespace weft::contour {
 
 struct ContourEdge {
-  int from = 0;               // node index
-  int to = 0;                 // node index (== from for a loop)
-  std::vector<Pixel> path;    // the pixels strictly between the two node pixels, in order from `from`
+  int from = 0;             // node index
+  int to = 0;               // node index (== from for a loop)
+  std::vector<Pixel> path;  // the pixels strictly between the two node pixels, in order from `from`
 };
 
 struct ContourGraph {
-  std::vector<Pixel> nodes;   // in raster order
+  std::vector<Pixel> nodes;  // in raster order
   std::vector<ContourEdge> edges;
 };
 

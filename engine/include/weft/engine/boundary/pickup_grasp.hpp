@@ -9,22 +9,22 @@
 namespace weft::boundary {
 
 struct PickupParams {
-  double min_height_m = 0.01;    // points above the table by more than this belong to objects, not the table
-  double cluster_gap_m = 0.015;  // points closer than this belong to the same connected region
-  double line_distance_m = 0.01; // eq. (6)'s line picks the highest point within this distance of itself
+  double min_height_m = 0.01;     // points above the table by more than this belong to objects, not the table
+  double cluster_gap_m = 0.015;   // points closer than this belong to the same connected region
+  double line_distance_m = 0.01;  // eq. (6)'s line picks the highest point within this distance of itself
   // The paper leaves to the user whether the opening points toward the robot or away; v_1 is turned to
   // point along this heading (x, y).
   Eigen::Vector2d opening_heading{0, -1};
 };
 
 struct PickupGrasp {
-  Eigen::Vector3d position;     // the highest cap point within line_distance_m of the line r of eq. (6)
-  Eigen::Vector3d approach;     // straight down
-  Eigen::Vector3d orientation;  // −v_1, horizontal
-  Eigen::Vector2d mean;         // μ of the cap's points (x, y)
-  Eigen::Vector2d v1;           // principal axis, toward the opening
+  Eigen::Vector3d position;         // the highest cap point within line_distance_m of the line r of eq. (6)
+  Eigen::Vector3d approach;         // straight down
+  Eigen::Vector3d orientation;      // −v_1, horizontal
+  Eigen::Vector2d mean;             // μ of the cap's points (x, y)
+  Eigen::Vector2d v1;               // principal axis, toward the opening
   double lambda1 = 0, lambda2 = 0;  // eigenvalues of the 2D covariance, λ_1 ≥ λ_2
-  std::size_t cap_points = 0;   // size of the biggest connected region above the table
+  std::size_t cap_points = 0;       // size of the biggest connected region above the table
 };
 
 // Indices of the biggest connected region of `points` higher than min_height_m (regions linked by gaps of

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "weft/engine/folding/garment_outline.hpp"
-#include "weft/engine/robot/garment_robot.hpp"
 #include "weft/engine/folding/polygon_model.hpp"
+#include "weft/engine/robot/garment_robot.hpp"
 
 namespace weft::engine {
 
@@ -35,9 +35,9 @@ struct FoldingHooks {
 };
 
 struct FoldingOutcome {
-  int planned = 0;      // folds the type's plan has
-  int attempted = 0;    // folds the robot carried out (at least one grasp held cloth)
-  int succeeded = 0;    // attempted folds whose result perception confirmed
+  int planned = 0;    // folds the type's plan has
+  int attempted = 0;  // folds the robot carried out (at least one grasp held cloth)
+  int succeeded = 0;  // attempted folds whose result perception confirmed
 };
 
 // Folds the garment of `garment_type` lying on the robot's table. `background` is a frame of the table

@@ -7,11 +7,11 @@
 #include <optional>
 #include <vector>
 
-#include "weft/engine/perception/contour_types.hpp"
 #include "weft/engine/folding/garment_segmentation.hpp"
 #include "weft/engine/folding/polyline_approximation.hpp"
-#include "weft/engine/robot/rgbd_camera.hpp"
+#include "weft/engine/perception/contour_types.hpp"
 #include "weft/engine/perception/table_plane.hpp"
+#include "weft/engine/robot/rgbd_camera.hpp"
 
 namespace weft::folding {
 
@@ -34,9 +34,9 @@ struct OutlineParams {
 };
 
 struct GarmentOutline {
-  Image<std::uint8_t> mask;               // the garment's region (largest of the segmentation), 0/255
-  std::vector<contour::Pixel> contour;    // its Moore contour
-  std::vector<Eigen::Vector2d> polygon;   // p_1 … p_N on the table (world x, y), counter-clockwise
+  Image<std::uint8_t> mask;              // the garment's region (largest of the segmentation), 0/255
+  std::vector<contour::Pixel> contour;   // its Moore contour
+  std::vector<Eigen::Vector2d> polygon;  // p_1 … p_N on the table (world x, y), counter-clockwise
 };
 
 // The point of the table plane seen at pixel (u, v), in world x, y; NaN when the ray misses the plane.
@@ -45,15 +45,17 @@ Eigen::Vector2d table_point(const TableCamera& camera, double u, double v);
 Eigen::Vector2d table_pixel(const TableCamera& camera, const Eigen::Vector2d& point);
 
 // The pixels of `frame` on the table (a finite height within the params' range, inside their area if any), 0/255.
-Image<std::uint8_t> on_table(const engine::RgbdFrame& frame, const TableCamera& camera, const OutlineParams& params = {});
+Image<std::uint8_t> on_table(const engine::RgbdFrame& frame, const TableCamera& camera,
+                             const OutlineParams& params = {});
 
 // Segments `frame` against the `background` colours and traces and simplifies the garment contour. The
 // polygon is empty when fewer than max(N, max_samples / 4) contour pixels meet the table (no garment, or a
 // speck). Throws weft::Error for mismatched frame sizes.
-GarmentOutline garment_outline(const engine::RgbdFrame& frame, const ColourMixture& background, const TableCamera& camera,
-                               const OutlineParams& params = {});
+GarmentOutline garment_outline(const engine::RgbdFrame& frame, const ColourMixture& background,
+                               const TableCamera& camera, const OutlineParams& params = {});
 
 // Intersection over union of `mask` (0/255) and the table polygon drawn into the image.
-double overlap(ConstImageView<std::uint8_t> mask, const std::vector<Eigen::Vector2d>& polygon, const TableCamera& camera);
+double overlap(ConstImageView<std::uint8_t> mask, const std::vector<Eigen::Vector2d>& polygon,
+               const TableCamera& camera);
 
 }  // namespace weft::folding

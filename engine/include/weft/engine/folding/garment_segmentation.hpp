@@ -16,19 +16,19 @@ struct ColourMixture {
   std::vector<double> weights;
   std::vector<Eigen::Vector3d> means;
   std::vector<Eigen::Matrix3d> covariances;
-  std::vector<Eigen::Matrix3d> inverses;        // of the covariances, and
-  std::vector<double> log_normalizers;          // log(weight / sqrt((2π)³ det)), kept for speed
-  double typical_log_likelihood = 0;   // the 10th percentile over the training pixels
-  double unlikely_log_likelihood = 0;  // the 0.1th percentile over the training pixels, less a margin
+  std::vector<Eigen::Matrix3d> inverses;  // of the covariances, and
+  std::vector<double> log_normalizers;    // log(weight / sqrt((2π)³ det)), kept for speed
+  double typical_log_likelihood = 0;      // the 10th percentile over the training pixels
+  double unlikely_log_likelihood = 0;     // the 0.1th percentile over the training pixels, less a margin
 
   double log_likelihood(const Eigen::Vector3d& rgb) const;
 };
 
 struct ColourMixtureParams {
-  int components = 3;          // the paper's three for a wooden table (at most 16)
-  int max_samples = 20000;     // training pixels, drawn evenly from the mask
-  double margin = 4.0;         // nats below the least likely training pixels for a sure garment pixel
-  std::uint64_t seed = 1;      // EM's initial clustering: same seed → same mixture
+  int components = 3;       // the paper's three for a wooden table (at most 16)
+  int max_samples = 20000;  // training pixels, drawn evenly from the mask
+  double margin = 4.0;      // nats below the least likely training pixels for a sure garment pixel
+  std::uint64_t seed = 1;   // EM's initial clustering: same seed → same mixture
 };
 
 // Maximum-likelihood mixture by EM (OpenCV's cv::ml::EM, k-means initialized where the paper uses the

@@ -11,13 +11,13 @@
 namespace weft::folding {
 
 struct PolygonModel {
-  std::string garment;                     // "towel", "tshirt", "shirt", "shorts", "trousers", or a folded one
-  std::vector<std::string> vertex_names;   // w_1 … w_M
-  std::vector<Eigen::Vector2d> shape;      // the mean shape, counter-clockwise (x right, y up), metres
-  std::vector<double> angle_mean_rad;      // μ_m: inner angle at w_m
-  std::vector<double> angle_sd_rad;        // σ_m
-  std::vector<double> length_mean;         // ν_m: |w_m w_{m+1}| over the perimeter
-  std::vector<double> length_sd;           // τ_m
+  std::string garment;                    // "towel", "tshirt", "shirt", "shorts", "trousers", or a folded one
+  std::vector<std::string> vertex_names;  // w_1 … w_M
+  std::vector<Eigen::Vector2d> shape;     // the mean shape, counter-clockwise (x right, y up), metres
+  std::vector<double> angle_mean_rad;     // μ_m: inner angle at w_m
+  std::vector<double> angle_sd_rad;       // σ_m
+  std::vector<double> length_mean;        // ν_m: |w_m w_{m+1}| over the perimeter
+  std::vector<double> length_sd;          // τ_m
 
   int vertices() const { return static_cast<int>(shape.size()); }
 };

@@ -10,10 +10,10 @@
 namespace weft::folding {
 
 struct PolylineParams {
-  int points = 20;           // N of §VI-B: "N ≤ 20 points are always enough"
-  int starts = 6;            // random cuts of the closed contour
-  int max_samples = 360;     // the contour is subsampled evenly to at most this many points first
-  std::uint64_t seed = 1;    // which cuts: same seed → same polygon, to the bit
+  int points = 20;         // N of §VI-B: "N ≤ 20 points are always enough"
+  int starts = 6;          // random cuts of the closed contour
+  int max_samples = 360;   // the contour is subsampled evenly to at most this many points first
+  std::uint64_t seed = 1;  // which cuts: same seed → same polygon, to the bit
 };
 
 // Indices into `contour` (a closed curve, consecutive points adjacent) of `points` vertices in contour order

@@ -19,20 +19,20 @@
 namespace weft::ridge {
 
 struct CrestRefineParams {
-  float half_window_sigmas = 2.0f;  // the profile spans ±this·σ across the fold (px): eq. (1)'s bias stays below σ
-  float along_half_sigmas = 1.0f;   // each profile sample averages the heights ±this·σ along the fold (1 px apart)
-  float smoothing_px = 2.0f;        // then the profile is smoothed across by a Gaussian of this (px): enough to
-                                    // find the middle of the Kinect's 1/8 px disparity plateaus on a rounded top,
-                                    // little enough not to move a sharp asymmetric top far towards its gentler flank
-  float step_px = 0.5f;             // between profile samples across the fold
-  float cliff = 0.0f;               // a larger height step between neighbouring samples is an occluding edge
-                                    // (height units; 0: none, as for unitless synthetic heights);
-                                    // engine::PileGraspParams sets it for metric height maps
-  float cap_depth = 0.0f;           // the crest is the middle of the profile's top this deep (height units; 0:
-                                    // the parabola through the maximum, as for unitless synthetic heights)
-  float fold_half_length_px = 0.0f; // the direction is fitted through crests ±this along the fold (0: max(2, σ))
-  float straight_within_px = 0.0f;  // a point whose crests there leave their fitted line by more, or miss, is
-                                    // dropped (0: never)
+  float half_window_sigmas = 2.0f;   // the profile spans ±this·σ across the fold (px): eq. (1)'s bias stays below σ
+  float along_half_sigmas = 1.0f;    // each profile sample averages the heights ±this·σ along the fold (1 px apart)
+  float smoothing_px = 2.0f;         // then the profile is smoothed across by a Gaussian of this (px): enough to
+                                     // find the middle of the Kinect's 1/8 px disparity plateaus on a rounded top,
+                                     // little enough not to move a sharp asymmetric top far towards its gentler flank
+  float step_px = 0.5f;              // between profile samples across the fold
+  float cliff = 0.0f;                // a larger height step between neighbouring samples is an occluding edge
+                                     // (height units; 0: none, as for unitless synthetic heights);
+                                     // engine::PileGraspParams sets it for metric height maps
+  float cap_depth = 0.0f;            // the crest is the middle of the profile's top this deep (height units; 0:
+                                     // the parabola through the maximum, as for unitless synthetic heights)
+  float fold_half_length_px = 0.0f;  // the direction is fitted through crests ±this along the fold (0: max(2, σ))
+  float straight_within_px = 0.0f;   // a point whose crests there leave their fitted line by more, or miss, is
+                                     // dropped (0: never)
 };
 
 // For each point: the height profile along its normal n through its position (pixel + sub-pixel offset),

@@ -28,9 +28,9 @@ using GraspAndLook = std::function<Image<std::uint16_t>(const RankedGrasp&)>;
 
 struct PickupOutcome {
   bool picked = false;
-  int attempts = 0;                  // lifts performed
-  int picked_index = -1;             // index into the ranked list of the successful candidate
-  std::vector<double> changes_m;     // the mean change after each attempt
+  int attempts = 0;               // lifts performed
+  int picked_index = -1;          // index into the ranked list of the successful candidate
+  std::vector<double> changes_m;  // the mean change after each attempt
 };
 
 // Tries the ranked candidates in order, at most 1 + max_retries of them, until a lift changes the scene by

@@ -20,9 +20,9 @@ struct JawGripper {
 
 struct GraspabilityParams {
   JawGripper gripper;
-  float metres_per_pixel = 0.002f;  // the height map's pixel size on the table (depth / focal length)
-  float min_volume_m3 = 2e-6f;      // less than this inside the opening is not worth grasping
-  float min_fold_height_m = 0.005f; // a second crest this far above the jaws' contact is another fold
+  float metres_per_pixel = 0.002f;   // the height map's pixel size on the table (depth / focal length)
+  float min_volume_m3 = 2e-6f;       // less than this inside the opening is not worth grasping
+  float min_fold_height_m = 0.005f;  // a second crest this far above the jaws' contact is another fold
 };
 
 struct GraspCandidate {

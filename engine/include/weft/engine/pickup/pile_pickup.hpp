@@ -8,13 +8,13 @@
 #include <vector>
 
 #include "weft/engine/perception/depth_frame.hpp"
+#include "weft/engine/perception/table_plane.hpp"
+#include "weft/engine/pickup/crest_refinement.hpp"
 #include "weft/engine/pickup/graspability.hpp"
 #include "weft/engine/pickup/region_order.hpp"
-#include "weft/engine/perception/table_plane.hpp"
 #include "weft/engine/pickup/texture_segmentation.hpp"
 #include "weft/engine/robot/workspace_box.hpp"
 #include "weft/kernels/backend.hpp"
-#include "weft/engine/pickup/crest_refinement.hpp"
 #include "weft/kernels/ridge.hpp"
 #include "weft/kernels/ridge_points.hpp"
 
@@ -30,9 +30,10 @@ struct PileGraspParams {
   // The top is the middle of its 2 mm cap (two of the depth's whole-millimetre steps), which the profile must
   // span ±3σ to hold on broad tops. Its fold_half_length_px and straight_within_px are set by
   // crest_params.
-  ridge::CrestRefineParams crest{.half_window_sigmas = 3.0f, .smoothing_px = 1.0f, .cliff = 0.004f, .cap_depth = 0.002f};
+  ridge::CrestRefineParams crest{
+      .half_window_sigmas = 3.0f, .smoothing_px = 1.0f, .cliff = 0.004f, .cap_depth = 0.002f};
   float crest_straight_m = 0.001f;  // over the jaw's width, the crest stays within this of a straight line
-  GraspabilityParams graspability;      // its metres_per_pixel is replaced by the table's (distance / fx)
+  GraspabilityParams graspability;  // its metres_per_pixel is replaced by the table's (distance / fx)
   TextureSegmentationParams texture;
   int region_border_px = 6;
   WorkspaceBox workspace;
@@ -43,13 +44,13 @@ struct PileGraspParams {
 
 struct PileGraspSelection {
   TablePlane table;
-  Image<float> height;                     // metres above the table, NaN where the sensor had nothing
-  Image<float> ridge_maps;                 // weft::ridge::filter's planes
-  Image<std::uint8_t> ridges;              // after non-maxima suppression
-  std::vector<ridge::RidgePoint> points;   // pruned candidates, moved onto the crest (refine_to_crest)
+  Image<float> height;                    // metres above the table, NaN where the sensor had nothing
+  Image<float> ridge_maps;                // weft::ridge::filter's planes
+  Image<std::uint8_t> ridges;             // after non-maxima suppression
+  std::vector<ridge::RidgePoint> points;  // pruned candidates, moved onto the crest (refine_to_crest)
   Segmentation segments;
-  std::vector<RankedGrasp> grasps;         // reachable, in the order to try them
-  int unreachable = 0;                     // ranked candidates outside the workspace box (or not reachable)
+  std::vector<RankedGrasp> grasps;  // reachable, in the order to try them
+  int unreachable = 0;              // ranked candidates outside the workspace box (or not reachable)
 };
 
 // The crest refinement's parameters for a height map whose pixels span metres_per_pixel on the table:

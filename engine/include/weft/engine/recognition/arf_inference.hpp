@@ -14,7 +14,7 @@ namespace weft::engine {
 
 struct ArfEstimate {
   int garment_class = -1;
-  std::vector<float> class_probability;  // the average of the reached leaves' P(c)
+  std::vector<float> class_probability;             // the average of the reached leaves' P(c)
   Eigen::Vector3f grasp = Eigen::Vector3f::Zero();  // start view's camera frame
   Eigen::Vector3f pose = Eigen::Vector3f::Zero();   // unit vector, start view's camera frame
   int views = 0;                                    // images analysed
@@ -27,7 +27,8 @@ using ArfViewSource = std::function<arf::ViewInput(int relative_viewpoint)>;
 
 // Maps a point or direction from relative viewpoint k's camera frame into the start view's: the robot
 // knows how it rotated the garment.
-using ArfFrameChange = std::function<Eigen::Vector3f(const Eigen::Vector3f& value, int relative_viewpoint, bool direction)>;
+using ArfFrameChange =
+    std::function<Eigen::Vector3f(const Eigen::Vector3f& value, int relative_viewpoint, bool direction)>;
 
 // Algorithm 1: trees are traversed with the seen views; trees that stop at an action-selection node vote
 // for its viewpoint, the most voted one (lowest on ties) is visited next, until more than N_leaf =

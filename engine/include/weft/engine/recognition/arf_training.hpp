@@ -21,12 +21,12 @@ namespace weft::engine {
 // One hanging configuration (a garment held by one of its lowest points) seen from every viewpoint; the
 // viewpoints are equally spaced rotations of the gripper, in the order it rotates.
 struct ArfGarmentViews {
-  std::vector<Image<float>> views;           // per viewpoint: depth m and mean curvature (arf_view_channels)
-  std::vector<arf::GarmentBox> boxes;        // the garment's box in each view
+  std::vector<Image<float>> views;     // per viewpoint: depth m and mean curvature (arf_view_channels)
+  std::vector<arf::GarmentBox> boxes;  // the garment's box in each view
   int garment_class = 0;
-  std::vector<Eigen::Vector3f> grasp;        // g(v): the desired grasp point in viewpoint v's camera frame
-  std::vector<Eigen::Vector3f> pose;         // p(v): the unit pose vector in viewpoint v's camera frame
-  std::vector<std::uint8_t> grasp_visible;   // b(s, v) of eq. (7)
+  std::vector<Eigen::Vector3f> grasp;       // g(v): the desired grasp point in viewpoint v's camera frame
+  std::vector<Eigen::Vector3f> pose;        // p(v): the unit pose vector in viewpoint v's camera frame
+  std::vector<std::uint8_t> grasp_visible;  // b(s, v) of eq. (7)
 };
 
 // A sample: a configuration and the viewpoint inference starts from. Its relative viewpoint k is
@@ -39,19 +39,19 @@ struct ArfSample {
 struct ArfTrainingParameters {
   int trees = 100;
   int max_depth = 20;
-  int min_samples = 4;            // a node with fewer than 2·min_samples becomes a leaf
-  int tests_per_node = 100;       // random tests (test, channel, viewpoint, offsets) scored in a node
-  int thresholds_per_test = 6;    // thresholds per test, each a random sample's response
-  float class_purity = 0.9f;      // t_c of eq. (2)
+  int min_samples = 4;          // a node with fewer than 2·min_samples becomes a leaf
+  int tests_per_node = 100;     // random tests (test, channel, viewpoint, offsets) scored in a node
+  int thresholds_per_test = 6;  // thresholds per test, each a random sample's response
+  float class_purity = 0.9f;    // t_c of eq. (2)
   // t_Δ: a node whose training and validation posteriors diverge more becomes an action-selection node.
   // Infinity trains a plain Random Forest on the first view (no action-selection nodes). 0.3 gives about the
   // paper's 5 views a garment on weft's procedural garments (bench_results/arf_table1.md).
   double divergence_threshold = 0.3;
-  double rho = 1.0;               // ρ of eq. (5)
+  double rho = 1.0;                 // ρ of eq. (5)
   bool uniform_viewpoints = false;  // P(v) uniform over V (Table I's equal-cost setting)
-  float offset_reach = 0.15f;     // offsets are box fractions in [−reach, 1 + reach]
+  float offset_reach = 0.15f;       // offsets are box fractions in [−reach, 1 + reach]
   std::uint64_t seed = 1;
-  int threads = 0;                // 0: every core; the forest does not depend on it
+  int threads = 0;  // 0: every core; the forest does not depend on it
 };
 
 // Trains a forest of `classes` classes on `samples` of `garments` (all with the same viewpoint count).

@@ -12,10 +12,10 @@
 namespace weft::engine {
 
 struct ClusterParams {
-  int clusters = 10;        // k: 2 … max_clusters (the paper's Figure 7 shows 5, 10, 20 and 25)
-  std::uint64_t seed = 1;   // the same seed gives the same labels
-  int sample_step = 4;      // the centres are fitted on the valid pixels of every sample_step-th row and column
-  int attempts = 3;         // cv::kmeans restarts; the most compact wins
+  int clusters = 10;       // k: 2 … max_clusters (the paper's Figure 7 shows 5, 10, 20 and 25)
+  std::uint64_t seed = 1;  // the same seed gives the same labels
+  int sample_step = 4;     // the centres are fitted on the valid pixels of every sample_step-th row and column
+  int attempts = 3;        // cv::kmeans restarts; the most compact wins
   int max_iterations = 50;
 };
 

@@ -16,8 +16,8 @@ struct NonrigidOptions {
   double beta = 1e-4;
   double alpha = 1e-7;
   int max_iterations = 30;
-  double initial_damping = 1e-3;          // λ of the first step, relative to diag(JᵀJ)
-  double min_relative_decrease = 1e-7;    // stop when an accepted step lowers E by less than this fraction
+  double initial_damping = 1e-3;        // λ of the first step, relative to diag(JᵀJ)
+  double min_relative_decrease = 1e-7;  // stop when an accepted step lowers E by less than this fraction
 };
 
 struct NonrigidEnergy {

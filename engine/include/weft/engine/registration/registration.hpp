@@ -13,17 +13,17 @@ namespace weft::engine {
 struct RegistrationOptions {
   int grid_resolution = 128;  // distance-field points per axis
   float grid_padding_m = 0.1f;
-  bool scale = true;          // eqs. (6)–(7); off when both meshes are already in the same units and size
+  bool scale = true;  // eqs. (6)–(7); off when both meshes are already in the same units and size
   IcpOptions icp{};
   bool nonrigid = false;
   NonrigidOptions nonrigid_options{};
 };
 
 struct RegistrationResult {
-  double scale = 1;               // l_T / l_S applied about the source's centre
-  IcpResult rigid;                // the rigid motion after scaling and centring
-  RigidTransform total;           // source (scaled) → target, centring included
-  TriangleMesh registered;        // the source scaled, moved and (with nonrigid) deformed
+  double scale = 1;         // l_T / l_S applied about the source's centre
+  IcpResult rigid;          // the rigid motion after scaling and centring
+  RigidTransform total;     // source (scaled) → target, centring included
+  TriangleMesh registered;  // the source scaled, moved and (with nonrigid) deformed
   bool deformed = false;
   NonrigidEnergy nonrigid_before, nonrigid_after;
   double field_ms = 0, rigid_ms = 0, nonrigid_ms = 0;

@@ -14,14 +14,14 @@ struct IrScan {
 };
 
 struct IrRefinementOptions {
-  double sigma_samples = 10;      // σ of eq. (14), in samples (the paper's value)
+  double sigma_samples = 10;        // σ of eq. (14), in samples (the paper's value)
   double gripper_opening_m = 0.08;  // the kernel spans this width, centred on each sample
 };
 
 struct IrRefinement {
-  int grasp_sample = 0;      // the response's lowest sample (the first, on a tie)
-  double grasp_m = 0;        // its position along the sweep (sample 0 at 0), refined by a parabola
-  double edge_m = 0;         // the response's zero crossing nearest the grasp; NaN when there is none
+  int grasp_sample = 0;          // the response's lowest sample (the first, on a tie)
+  double grasp_m = 0;            // its position along the sweep (sample 0 at 0), refined by a parabola
+  double edge_m = 0;             // the response's zero crossing nearest the grasp; NaN when there is none
   std::vector<double> response;  // the convolution, one value per sample
 };
 

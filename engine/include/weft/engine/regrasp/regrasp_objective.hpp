@@ -12,8 +12,8 @@ namespace weft::engine {
 
 // S_g: the anchor points (about 15 per garment in the paper) as vertices of the reference mesh and their UVs.
 struct AnchorPoints {
-  std::vector<int> vertex;            // index into the reference mesh's vertices
-  std::vector<Eigen::Vector2d> uv;    // that vertex's UV, the space the Gaussians of eq. (2) live in
+  std::vector<int> vertex;          // index into the reference mesh's vertices
+  std::vector<Eigen::Vector2d> uv;  // that vertex's UV, the space the Gaussians of eq. (2) live in
 };
 
 // The anchors at `vertices` of `reference`; throws weft::Error for a mesh without UVs, an index out of range,
@@ -24,7 +24,7 @@ AnchorPoints anchors_at(const TriangleMesh& reference, const std::vector<int>& v
 struct RegraspGoal {
   Eigen::Vector2d left_uv = Eigen::Vector2d::Zero();   // x_L*
   Eigen::Vector2d right_uv = Eigen::Vector2d::Zero();  // x_R*
-  double sigma_left = 0.1;   // standard deviation of the left hand's Gaussian
+  double sigma_left = 0.1;                             // standard deviation of the left hand's Gaussian
   double sigma_right = 0.1;
 };
 

@@ -13,10 +13,10 @@ namespace weft::engine {
 enum class Hand { left, right };
 
 struct RegraspChoice {
-  Hand hand = Hand::right;      // the hand that lets go and regrasps
-  int anchor = 0;               // index into S_g
-  int reference_vertex = 0;     // that anchor's vertex on the reference mesh
-  double log_objective = 0;     // ln f of eq. (3) expected once the hand holds the anchor
+  Hand hand = Hand::right;   // the hand that lets go and regrasps
+  int anchor = 0;            // index into S_g
+  int reference_vertex = 0;  // that anchor's vertex on the reference mesh
+  double log_objective = 0;  // ln f of eq. (3) expected once the hand holds the anchor
 };
 
 // Eq. (1) one hand at a time: the held hand keeps its recognised marginal Σ p(x_l, x_r | y), the regrasping

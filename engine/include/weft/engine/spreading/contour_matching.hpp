@@ -24,6 +24,7 @@ struct ContourMatch {
 // pays warp_cost); the cheapest path over all shifts. Each garment point's partner is the middle template
 // point of those the path pairs it with. Counter-clockwise contours both. O(N_g · N_t²). Throws
 // weft::Error for descriptors of different bin counts or with fewer than 3 points, or a negative cost.
-ContourMatch match_contours(const IdscDescriptors& garment, const IdscDescriptors& templ, const ContourMatchParams& params = {});
+ContourMatch match_contours(const IdscDescriptors& garment, const IdscDescriptors& templ,
+                            const ContourMatchParams& params = {});
 
 }  // namespace weft::engine

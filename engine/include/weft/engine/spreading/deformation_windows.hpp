@@ -16,10 +16,10 @@ struct DeformationParams {
 };
 
 struct Deformation {
-  bool found = false;             // max(d_Eucl) > d_thresh
-  double max_distance_m = 0;      // max(d_Eucl)
-  int centre = -1;                // the window's middle garment point
-  double window_norm_m = 0;       // ||C_sm − C_gm|| (Frobenius) of the chosen window
+  bool found = false;                 // max(d_Eucl) > d_thresh
+  double max_distance_m = 0;          // max(d_Eucl)
+  int centre = -1;                    // the window's middle garment point
+  double window_norm_m = 0;           // ||C_sm − C_gm|| (Frobenius) of the chosen window
   Eigen::Vector2d centroid{0, 0};     // p_c, the centroid of C_gm
   Eigen::Vector2d mean_vector{0, 0};  // v_m, the mean of C_sm − C_gm
 };

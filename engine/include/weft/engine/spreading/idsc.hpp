@@ -11,7 +11,7 @@
 namespace weft::engine {
 
 struct IdscParams {
-  int distance_bins = 5;       // Ling & Jacobs's 5 log-distance × 12 angle bins
+  int distance_bins = 5;  // Ling & Jacobs's 5 log-distance × 12 angle bins
   int angle_bins = 12;
   double inner_radius = 0.125;  // the bins span [1/8, 2] × the mean inner distance (Belongie's shape context);
   double outer_radius = 2.0;    // nearer and farther points fall in the first and last distance bin

@@ -26,8 +26,8 @@ struct SpreadingParams {
 struct SpreadingPlan {
   ContourMatch match;
   Eigen::Affine2d transform = Eigen::Affine2d::Identity();  // T_s: template → table
-  Contour2 aligned;  // C_s at each garment point's partner: T_s{C_t[partner[i]]}
-  Eigen::Vector2d garment_centroid{0, 0};  // p_g
+  Contour2 aligned;                                         // C_s at each garment point's partner: T_s{C_t[partner[i]]}
+  Eigen::Vector2d garment_centroid{0, 0};                   // p_g
   Deformation deformation;
   std::optional<SpreadingStroke> stroke;   // none: not deformed beyond d_thresh (Algorithm 2's NaN)
   std::map<std::string, double> stage_ms;  // wall time of its steps: "idsc", "matching", "deformation"

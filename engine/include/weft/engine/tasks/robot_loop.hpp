@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "weft/engine/recognition/arf_model.hpp"
-#include "weft/engine/robot/garment_robot.hpp"
 #include "weft/engine/pickup/grasp_attempts.hpp"
 #include "weft/engine/pickup/pile_pickup.hpp"
+#include "weft/engine/recognition/arf_model.hpp"
+#include "weft/engine/robot/garment_robot.hpp"
 #include "weft/engine/spreading/spreading_plan.hpp"
 #include "weft/engine/spreading/table_contour.hpp"
 #include "weft/kernels/arf.hpp"
@@ -20,16 +20,16 @@
 namespace weft::engine {
 
 struct RobotLoopParams {
-  PileGraspParams pickup;      // its `reachable` is replaced by the pick arm's inverse kinematics
+  PileGraspParams pickup;  // its `reachable` is replaced by the pick arm's inverse kinematics
   GraspCheckParams grasp_check;
-  int pick_arm = 0;            // picks from the pile; the other arm regrasps
+  int pick_arm = 0;  // picks from the pile; the other arm regrasps
   double lift_m = 0.5;
   int max_frame_retries = 5;   // captures after a dropped frame before giving up
   int max_motion_retries = 3;  // an action interrupted by an IK failure is tried again this many times
   int max_restarts = 3;        // times the loop goes back to the pile after the garment was lost
   double lay_flat_height_m = 0.6;
-  double max_stretch_width_m = 0.7;  // as wide as the robot's folding area allows beside the pile
-  float cloth_min_height_m = 0.006f;  // the laid garment's extent: pixels this far above the table
+  double max_stretch_width_m = 0.7;      // as wide as the robot's folding area allows beside the pile
+  float cloth_min_height_m = 0.006f;     // the laid garment's extent: pixels this far above the table
   TableContourParams spreading_contour;  // C_g of the laid garment (seed 002 §V)
   SpreadingParams spreading;             // Algorithm 2
   int max_spreading_steps = 3;           // seed 002 §VII-B: "the spreading process is executed at most three times"
@@ -64,7 +64,7 @@ struct RobotStageSpan {
 
 struct RobotLoopResult {
   bool completed = false;
-  std::string stopped;  // why it stopped, when it did not complete
+  std::string stopped;                                       // why it stopped, when it did not complete
   std::map<std::string, std::vector<double>> perception_ms;  // per perception stage: wall ms of each call
   std::vector<RobotStageSpan> spans;
   std::vector<RobotLoopEvent> events;

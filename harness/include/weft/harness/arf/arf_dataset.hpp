@@ -2,11 +2,11 @@
 // possible lowest points, seen from equally spaced rotations of the gripper, with the desired grasp point,
 // its visibility and the pose vector in every view's camera frame.
 //
-// These garments are procedural (hw_emul's simulated cloth is arf_hw_emul_dataset.hpp): each class (a garment type held by
-// one of its lowest points, Fig. 3c) is a hanging surface of class-specific length and width profile with
-// a class-specific protrusion (a sleeve or leg hanging beside the body) and a class-specific desired grasp
-// point; an instance varies size (±8 %), how it turned on the gripper (any angle) and its sag, and the
-// sensor adds noise. Views are rendered with a pinhole camera by z-buffering each row's cross-section.
+// These garments are procedural (hw_emul's simulated cloth is arf_hw_emul_dataset.hpp): each class (a garment type held
+// by one of its lowest points, Fig. 3c) is a hanging surface of class-specific length and width profile with a
+// class-specific protrusion (a sleeve or leg hanging beside the body) and a class-specific desired grasp point; an
+// instance varies size (±8 %), how it turned on the gripper (any angle) and its sag, and the sensor adds noise. Views
+// are rendered with a pinhole camera by z-buffering each row's cross-section.
 #pragma once
 
 #include <Eigen/Core>
@@ -33,7 +33,7 @@ struct ArfDataset {
   std::vector<engine::ArfSample> samples;  // every garment from every start viewpoint
   int classes = 0;
   int viewpoints = 0;
-  Eigen::Vector3f gripper{0, 0, 0};         // the rotation axis passes through it, along the camera's y
+  Eigen::Vector3f gripper{0, 0, 0};  // the rotation axis passes through it, along the camera's y
 };
 
 // The classes' names, "type/lowest point" (Fig. 3c: two for shorts and T-shirts, one for the others).

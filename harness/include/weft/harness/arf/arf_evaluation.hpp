@@ -18,9 +18,9 @@ enum class ArfDataSource { synthetic, hw_emul };
 struct ArfEvaluationOptions {
   ArfDataSource data = ArfDataSource::synthetic;
   ArfDatasetOptions train{};
-  ArfDatasetOptions test{};            // other garments: another seed
+  ArfDatasetOptions test{};  // other garments: another seed
   HwEmulArfOptions hw_emul_train{};
-  HwEmulArfOptions hw_emul_test{};     // other garment instances: another seed
+  HwEmulArfOptions hw_emul_test{};      // other garment instances: another seed
   engine::ArfTrainingParameters arf{};  // the plain forest is the same with t_Δ = ∞
   std::string save_model;               // where to save the trained ARF (empty: nowhere)
   bool progress = true;                 // a progress line on a terminal
@@ -32,17 +32,17 @@ struct ArfMethodScore {
   double grasp = 0;
   double pose = 0;
   double mean_views = 0;
-  double mean_view_ms = 0;    // wall time of one view's analysis (traversal and voting)
+  double mean_view_ms = 0;  // wall time of one view's analysis (traversal and voting)
 };
 
 struct ArfEvaluation {
-  std::vector<ArfMethodScore> methods;  // Single RF, Random RF, ARF
+  std::vector<ArfMethodScore> methods;        // Single RF, Random RF, ARF
   std::vector<ArfMethodScore> arf_per_class;  // ARF's scores on each class's test samples (named by class)
   int train_samples = 0;
   int test_samples = 0;
-  double data_seconds = 0;     // generating both data sets
+  double data_seconds = 0;  // generating both data sets
   double train_seconds = 0;
-  double grasp_visible = 0;    // share of the test samples whose start view shows the desired grasp point
+  double grasp_visible = 0;  // share of the test samples whose start view shows the desired grasp point
 };
 
 inline constexpr float grasp_tolerance_m = 0.10f;

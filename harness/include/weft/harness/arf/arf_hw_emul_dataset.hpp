@@ -31,19 +31,19 @@ struct HwEmulArfOptions {
   Eigen::Vector3f camera_eye{0.0f, -2.4f, 0.95f};
   Eigen::Vector3f camera_target{0.0f, 0.0f, 0.95f};
   Eigen::Vector3f gripper{0.0f, 0.0f, 1.9f};  // world frame, z up
-  float vertex_spacing_m = 0.03f;  // cloth mesh resolution (settle cost grows with the vertex count)
-  float crumple_m = 0.03f;         // amplitude of the start's bumps (hw_emul::hang)
-  bool sensor_noise = true;        // hw_emul's Kinect model (axial noise, quantization, shadows)
-  std::uint64_t seed = 1;          // garment proportions, size, material, bumps, turn and sensor noise
-  int threads = 0;                 // settles run in parallel; 0: every core. The data do not depend on it
+  float vertex_spacing_m = 0.03f;             // cloth mesh resolution (settle cost grows with the vertex count)
+  float crumple_m = 0.03f;                    // amplitude of the start's bumps (hw_emul::hang)
+  bool sensor_noise = true;                   // hw_emul's Kinect model (axial noise, quantization, shadows)
+  std::uint64_t seed = 1;                     // garment proportions, size, material, bumps, turn and sensor noise
+  int threads = 0;                            // settles run in parallel; 0: every core. The data do not depend on it
 };
 
 // Which hw_emul landmark holds the garment and which one is the desired grasp point, per class.
 struct HwEmulArfClass {
-  std::string name;                           // as arf_class_names()
-  std::string garment_type;                   // hw_emul::GarmentType name
-  std::vector<std::string> held_landmarks;    // the lowest point and its symmetric ones (Fig. 3c)
-  std::vector<std::string> grasp_landmarks;   // the desired grasp point for each held landmark
+  std::string name;                          // as arf_class_names()
+  std::string garment_type;                  // hw_emul::GarmentType name
+  std::vector<std::string> held_landmarks;   // the lowest point and its symmetric ones (Fig. 3c)
+  std::vector<std::string> grasp_landmarks;  // the desired grasp point for each held landmark
 };
 const std::vector<HwEmulArfClass>& hw_emul_arf_classes();
 

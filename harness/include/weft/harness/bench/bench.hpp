@@ -27,10 +27,10 @@ void add_benchmark_context();
 // after weft's; returns the process exit code.
 struct BenchOptions {
   std::string filter = ".*";
-  std::string json_path;         // empty: no JSON file
+  std::string json_path;  // empty: no JSON file
   int repetitions = 5;
   double min_time_s = 0.2;
-  std::vector<int> cpus;         // empty: not pinned; else every thread runs on these CPUs (cpu_affinity.hpp)
+  std::vector<int> cpus;                 // empty: not pinned; else every thread runs on these CPUs (cpu_affinity.hpp)
   std::vector<std::string> extra_flags;  // passed to Google Benchmark verbatim
 };
 int run_benchmarks(const BenchOptions& options);

@@ -22,8 +22,8 @@ std::vector<BenchmarkSamples> read_benchmark_json(const std::string& path);
 // The parts of a weft benchmark name: hotpath/who/WxH[/variant...]/threads:N.
 struct BenchmarkName {
   std::string hot_path;
-  std::string who;       // a backend (reference, simd, opencl) or a peer (opencv, pcl-fpfh, ...)
-  std::string shape;     // everything between `who` and threads: size and variants
+  std::string who;    // a backend (reference, simd, opencl) or a peer (opencv, pcl-fpfh, ...)
+  std::string shape;  // everything between `who` and threads: size and variants
   int threads = 1;
   bool valid = false;
 };

@@ -58,7 +58,6 @@ std::string format_comparison(const Comparison& comparison, const CompareOptions
 std::string comparison_json(const Comparison& comparison, const CompareOptions& options);
 
 // A bar chart of each median's change in percent, coloured by verdict, with the threshold drawn as lines.
-void write_comparison_chart(const Comparison& comparison, const CompareOptions& options,
-                            const std::string& png_path);
+void write_comparison_chart(const Comparison& comparison, const CompareOptions& options, const std::string& png_path);
 
 }  // namespace weft::harness

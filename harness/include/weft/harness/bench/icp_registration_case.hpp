@@ -11,9 +11,9 @@
 namespace weft::harness {
 
 struct IcpRegistrationCase {
-  TriangleMesh target;                   // 20 000 triangles (bumpy_blob 100 × 100)
-  std::vector<Eigen::Vector3f> source;   // 10 001 vertices of another tessellation, moved by `motion`
-  RigidTransform motion;                 // what was applied: ICP should find its inverse
+  TriangleMesh target;                  // 20 000 triangles (bumpy_blob 100 × 100)
+  std::vector<Eigen::Vector3f> source;  // 10 001 vertices of another tessellation, moved by `motion`
+  RigidTransform motion;                // what was applied: ICP should find its inverse
 };
 
 // Seeded; `angle_rad` and `offset_m` size the motion.

@@ -12,7 +12,7 @@ struct InstructionCount {
   std::string name;
   double per_iteration = 0;  // instructions executed by one iteration of the benchmark's timed loop
   std::int64_t iterations = 0;
-  std::string skipped;       // why it was not counted (empty when counted)
+  std::string skipped;  // why it was not counted (empty when counted)
 };
 
 // Runs each benchmark that matches `filter` alone in `benchmarks_binary` (weft_benchmarks) under

@@ -13,11 +13,11 @@ namespace weft::harness {
 
 struct RandomForestShape {
   int trees = 10;
-  int max_depth = 20;          // no leaf deeper
-  double split_chance = 0.8;   // of a node above max_depth becoming a split
+  int max_depth = 20;         // no leaf deeper
+  double split_chance = 0.8;  // of a node above max_depth becoming a split
   int max_nodes_per_tree = 4000;
   int viewpoints = 1;
-  bool dense = false;          // offsets in pixel·metres (dense mode) rather than box fractions (view mode)
+  bool dense = false;  // offsets in pixel·metres (dense mode) rather than box fractions (view mode)
 };
 
 // One random split node of `shape` (its left child unset): a test, channel, viewpoint, offsets, threshold.

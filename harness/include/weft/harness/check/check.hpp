@@ -19,13 +19,13 @@ struct CheckOptions {
 struct CheckResult {
   HotPath hot_path = HotPath::integral;
   Backend backend = Backend::reference;
-  bool usable = true;          // false: the backend cannot run here (skipped, reason in `failure`)
+  bool usable = true;  // false: the backend cannot run here (skipped, reason in `failure`)
   int cases = 0;
-  double max_abs_error = 0;    // over every compared value
+  double max_abs_error = 0;  // over every compared value
   double max_rel_error = 0;
-  std::string tolerance{};     // how close the backend must be, in words ("bit-exact", "|Δ| ≤ 4ε·|x|")
+  std::string tolerance{};  // how close the backend must be, in words ("bit-exact", "|Δ| ≤ 4ε·|x|")
   bool passed = true;
-  std::string failure{};       // the first failing case, reproducible from its description
+  std::string failure{};  // the first failing case, reproducible from its description
 };
 
 // Checks one backend of one hot path; the reference itself is checked against properties instead.

@@ -15,15 +15,14 @@ namespace weft::harness {
 struct NormalFrame {
   std::string description;  // where the depth came from
   OrganizedCloud cloud;
-  Image<float> normals;     // normals::normal_planes planes, NaN where no normal
+  Image<float> normals;  // normals::normal_planes planes, NaN where no normal
   int points_with_normal = 0;
 };
 
 // A 16-bit millimetre depth PNG as a depth frame (Kinect focal length, principal point at the centre):
 // load_depth_input's rules (empty `path`: the CloPeMa frame, or a generated one when it is absent; width and
 // height > 0 resample to that size).
-engine::DepthFrame load_depth_frame(const std::string& path, int width, int height,
-                                    std::string* description = nullptr);
+engine::DepthFrame load_depth_frame(const std::string& path, int width, int height, std::string* description = nullptr);
 
 // Its cloud and normals (normals::compute with default parameters in the backend ctx picks).
 NormalFrame normal_frame(const engine::DepthFrame& frame, const ExecutionContext& ctx = {});

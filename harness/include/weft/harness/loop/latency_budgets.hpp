@@ -9,12 +9,12 @@
 namespace weft::harness {
 
 struct LatencyBudget {
-  std::string stage;        // weft's name of the stage, e.g. "finddd_dense_o13"
-  std::string kind;         // "perception" (weft computes it) or "robot" (a motion the robot makes)
+  std::string stage;  // weft's name of the stage, e.g. "finddd_dense_o13"
+  std::string kind;   // "perception" (weft computes it) or "robot" (a motion the robot makes)
   std::string description;
   std::optional<double> paper_ms;  // the paper's figure (the upper end of a range); none when it gives none
-  std::string paper_text;   // the figure as the paper states it
-  std::string source;       // seed file and section or table
+  std::string paper_text;          // the figure as the paper states it
+  std::string source;              // seed file and section or table
   std::optional<double> goal_ms;   // weft's target; none for robot motions
 };
 

@@ -40,8 +40,8 @@ struct LoopRow {
   LatencyBudget budget;
   bool implemented = false;
   int samples = 0;
-  double median_ms = 0;  // wall time
-  std::string absent = "not implemented";  // what the wall column says when the stage did not run
+  double median_ms = 0;                     // wall time
+  std::string absent = "not implemented";   // what the wall column says when the stage did not run
   std::optional<double> simulated_robot_s;  // robot time its motions charged (weft robot), all actions
   int robot_actions = 0;                    // times the robot stage ran
   // Perception: median / paper figure; robot: simulated time per action / paper figure (0 when missing).
@@ -51,9 +51,9 @@ struct LoopRow {
 struct LoopReport {
   std::string scene;
   std::vector<std::string> frames;
-  std::vector<LoopRow> rows;  // every stage of the budget file, in its order
+  std::vector<LoopRow> rows;                                             // every stage of the budget file, in its order
   std::string simulated_robot_time = "no simulated robot (weft robot)";  // for rows without robot time
-  std::vector<std::string> notes;  // printed after the table and kept in the JSON
+  std::vector<std::string> notes;                                        // printed after the table and kept in the JSON
 };
 
 LoopReport run_loop(const LoopOptions& options);

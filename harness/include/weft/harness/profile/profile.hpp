@@ -38,11 +38,11 @@ struct ProfileOptions {
   std::string hot_path = "integral";
   std::string backend = "best";  // reference, simd, opencl or best
   double seconds = 5;
-  int width = 0;                 // 0: the input's own size
+  int width = 0;  // 0: the input's own size
   int height = 0;
-  std::string input;             // see load_depth_input()
-  int threads = 0;               // 0: every core
-  std::uint64_t seed = 1;        // of a generated frame
+  std::string input;       // see load_depth_input()
+  int threads = 0;         // 0: every core
+  std::uint64_t seed = 1;  // of a generated frame
 };
 
 struct ProfileReport {

@@ -10,9 +10,9 @@
 namespace weft::harness {
 
 struct RobotOptions {
-  std::string scene = "pile-3";  // pile-N: N garments (1–5) dropped into a pile
-  std::uint64_t seed = 1;        // the pile, sensor noise, faults and the forest
-  double fault_rate = 0;         // probability of a dropped frame, a grasp slip and an IK failure per event
+  std::string scene = "pile-3";    // pile-N: N garments (1–5) dropped into a pile
+  std::uint64_t seed = 1;          // the pile, sensor noise, faults and the forest
+  double fault_rate = 0;           // probability of a dropped frame, a grasp slip and an IK failure per event
   float vertex_spacing_m = 0.02f;  // the garments' mesh resolution (coarser runs faster)
 };
 

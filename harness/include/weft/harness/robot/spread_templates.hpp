@@ -14,7 +14,7 @@ namespace weft::harness {
 // Per distinct type in `class_names` (the part before '/'): the outer contour of make_garment(type, seed)
 // seen from its front, rasterized at `cell_m` and traced as the loop traces the laid garment, `points`
 // points, counter-clockwise, metres in the garment frame. Throws weft::Error for an unknown type.
-std::map<std::string, engine::Contour2> spread_templates(const std::vector<std::string>& class_names, std::uint64_t seed,
-                                                         int points = 240, double cell_m = 0.005);
+std::map<std::string, engine::Contour2> spread_templates(const std::vector<std::string>& class_names,
+                                                         std::uint64_t seed, int points = 240, double cell_m = 0.005);
 
 }  // namespace weft::harness
