@@ -13,3 +13,6 @@ target_include_directories(weft_reference PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(weft_reference PUBLIC weft_core)
 weft_set_warnings(weft_reference)
+# Functions start on a cache line so a reference row's time does not depend on where the linker puts it
+# (the branchy Zhang-Suen reference ran 30 % slower when hot_paths.def changed the link order).
+target_compile_options(weft_reference PRIVATE -falign-functions=64)
