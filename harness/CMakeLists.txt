@@ -33,7 +33,12 @@ add_library(weft_harness
   loop/perception_loop.cpp
   loop/perception_stages.cpp
   robot/robot_run.cpp
+  robot/garment_knowledge.cpp
   robot/spread_templates.cpp
+  trials/episode_verdict.cpp
+  trials/fold_episode.cpp
+  trials/trial_report.cpp
+  trials/trial_run.cpp
   report/comparison_chart.cpp
   report/gnuplot.cpp
   report/speedup_chart.cpp
@@ -81,7 +86,8 @@ add_executable(weft
   cli/read_surface.cpp
   cli/trace_option.cpp
   cli/arf_command.cpp
-  cli/robot_command.cpp)
+  cli/robot_command.cpp
+  cli/trials_command.cpp)
 target_link_libraries(weft PRIVATE weft_harness weft_hw_emul CLI11::CLI11 nlohmann_json::nlohmann_json)
 weft_set_warnings(weft)
 
@@ -96,3 +102,4 @@ target_link_libraries(weft_harness PRIVATE pcl_registration)
 target_link_libraries(weft_harness PUBLIC ${WEFT_OPENCV_ML})
 # `weft thin` reads and writes PNGs (thin_command.cpp).
 target_link_libraries(weft PRIVATE weft_io)
+target_link_libraries(weft_harness PRIVATE OpenMP::OpenMP_CXX)  # trials run one renderer thread per episode

@@ -7,6 +7,7 @@ add_library(weft_hw_emul
   src/cloth_simulation.cpp
   src/cloth_world.cpp
   src/fault_injector.cpp
+  src/fold_truth.cpp
   src/ir_range_sensor.cpp
   src/jaw_gripper.cpp
   src/kinematic_arm.cpp

@@ -34,5 +34,6 @@ Command add_register_command(CLI::App& weft);
 Command add_regrasp_command(CLI::App& weft);
 Command add_arf_command(CLI::App& weft);
 Command add_robot_command(CLI::App& weft);
+Command add_trials_command(CLI::App& weft);
 
 }  // namespace weft::cli

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
       weft::cli::add_profile_command(weft),  weft::cli::add_loop_command(weft),
       weft::cli::add_finddd_command(weft),   weft::cli::add_register_command(weft),
       weft::cli::add_regrasp_command(weft),  weft::cli::add_arf_command(weft),
-      weft::cli::add_robot_command(weft),
+      weft::cli::add_robot_command(weft),    weft::cli::add_trials_command(weft),
   };
   try {
     weft.parse(argc, argv);

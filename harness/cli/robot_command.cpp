@@ -1,5 +1,6 @@
 // `weft robot [--scene pile-3] [--seed S] [--faults RATE] [--json F] [--chart F.png] [--trace F]`: the
-// simulated robot loop for one garment from a pile, with its latency report.
+// simulated robot loop for one garment from a pile, with its latency report and verdict; exits 1 when the
+// garment was not folded.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -34,7 +35,8 @@ int run_robot(const RobotArgs& args) {
     harness::write_loop_chart(run.report, chart);
     std::printf("chart: %s\n", chart.c_str());
   }
-  return exit_ok;
+  std::printf("%s\n", run.folded ? "folded" : "not folded (exit 1): the verdict above names the stage that failed");
+  return run.folded ? exit_ok : exit_failed;
 }
 
 }  // namespace

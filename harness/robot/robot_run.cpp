@@ -9,10 +9,11 @@
 
 #include "weft/core/error.hpp"
 #include "weft/engine/tasks/robot_loop.hpp"
-#include "weft/harness/arf/arf_dataset.hpp"
 #include "weft/harness/profile/profile.hpp"
-#include "weft/harness/robot/spread_templates.hpp"
+#include "weft/harness/robot/garment_knowledge.hpp"
+#include "weft/harness/trials/episode_verdict.hpp"
 #include "weft/hw_emul/cloth_scenarios.hpp"
+#include "weft/hw_emul/fold_truth.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
 namespace weft::harness {
@@ -30,28 +31,6 @@ std::vector<hw_emul::Garment> pile(const std::string& scene, std::uint64_t seed,
   for (int i = 0; i < scene[5] - '0'; ++i)
     garments.push_back(hw_emul::make_garment(types[(seed + i) % 4], seed * 7 + i, options));
   return hw_emul::drop_and_crumple(garments, seed);
-}
-
-// A small forest on procedural hanging garments (as weft loop's arf_unfolding_view stage trains one), with
-// action-selection nodes so the loop asks for views.
-struct Knowledge {
-  engine::ArfModel model;
-  arf::ValidForest forest;
-  std::vector<std::string> names;
-};
-
-Knowledge train_knowledge(std::uint64_t seed) {
-  ArfDatasetOptions data;
-  data.instances_per_class = 3;
-  data.seed = seed;
-  const ArfDataset garments = synthetic_hanging_garments(data);
-  engine::ArfTrainingParameters p;
-  p.trees = 20;
-  p.tests_per_node = 40;
-  p.seed = seed;
-  engine::ArfModel model = engine::train_arf(garments.garments, garments.samples, garments.classes, p);
-  arf::ValidForest forest(model.forest);
-  return {std::move(model), std::move(forest), arf_class_names()};
 }
 
 LoopRow report_row(const LatencyBudget& budget, const engine::RobotLoopResult& r, const engine::SimulatedClock& clock) {
@@ -89,33 +68,33 @@ std::string median_note(const engine::RobotLoopResult& r, const std::string& sta
   return text;
 }
 
-// The emulator's ground truth, which the engine never sees: the type of the garment with the most of its
-// mesh on the folding area at the end (the one the loop laid), to set against the forest's class.
-std::string laid_truth(hw_emul::Workcell& cell) {
-  std::string type;
-  std::size_t most = 0;
-  for (const hw_emul::Garment& g : cell.world().garments()) {
-    const auto inside = static_cast<std::size_t>(std::count_if(
-        g.mesh.vertices.begin(), g.mesh.vertices.end(),
-        [&](const Eigen::Vector3f& v) { return cell.folding_area().contains(v.head<2>().cast<double>()); }));
-    if (inside > most) most = inside, type = hw_emul::to_string(g.type);
-  }
-  const std::string truth = "hw_emul truth (not seen by the engine): ";
-  return most == 0 ? truth + "no garment on the folding area"
-                   : truth + "the garment most on the folding area is a " + type;
+// The emulator's ground truth, which the engine never sees: the garment on the folding area and its fold.
+std::string truth_note(const hw_emul::FoldTruth& truth) {
+  const std::string prefix = "hw_emul truth (not seen by the engine): ";
+  if (truth.reason == "no garment on the folding area") return prefix + truth.reason;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "the garment most on the folding area is a %s, %s (corners within %.1f cm, %.0f %% of its flat area)",
+                std::string(hw_emul::to_string(truth.type)).c_str(),
+                truth.folded ? "folded" : ("not folded: " + truth.reason).c_str(), truth.corner_spread_m * 100,
+                truth.footprint_share * 100);
+  return prefix + line;
 }
 
-std::vector<std::string> notes(const engine::RobotLoopResult& r, hw_emul::Workcell& cell) {
+std::vector<std::string> notes(const engine::RobotLoopResult& r, const EpisodeVerdict& verdict,
+                               const hw_emul::FoldTruth& truth, hw_emul::Workcell& cell) {
   std::vector<std::string> out;
+  out.push_back("verdict: " + verdict.summary());
+  for (const auto& s : verdict.stages)
+    out.push_back("  stage " + s.stage + ": " + (s.passed ? "passed" : "failed: " + s.reason));
   char line[512];
   std::snprintf(line, sizeof line,
-                "robot loop %s%s: garment class %s, %d pick attempts, %d candidates rejected by IK, %d views, "
-                "%d spreading steps, %d folds",
-                r.completed ? "completed" : "stopped: ", r.completed ? "" : r.stopped.c_str(),
+                "robot loop: garment class %s, %d pick attempts, %d candidates rejected by IK, %d views, "
+                "%d spreading steps, %d folds confirmed",
                 r.garment_class.empty() ? "-" : r.garment_class.c_str(), r.pick_attempts, r.unreachable, r.views,
                 r.spreading_steps, r.folds);
   out.push_back(line);
-  out.push_back(laid_truth(cell));
+  out.push_back(truth_note(truth));
   hw_emul::FaultInjector& f = cell.faults();
   std::snprintf(line, sizeof line,
                 "faults injected: %d dropped frames, %d grasp slips, %d IK failures; handled: %d frames captured "
@@ -131,10 +110,6 @@ std::vector<std::string> notes(const engine::RobotLoopResult& r, hw_emul::Workce
                         median_note(r, "garment_extent", "laid garment's extent (is a garment on the table?)")}) {
     if (!n.empty()) out.push_back(n);
   }
-  out.push_back(
-      "not implemented: the search for a second "
-      "desired grasp point (the pick point is kept), the holding arm of a spreading step (p_h is planned, not "
-      "pressed)");
   for (const auto& e : r.events) {
     std::snprintf(line, sizeof line, "  [robot %7.1f s] %s", e.robot_time_s, e.what.c_str());
     out.push_back(line);
@@ -142,7 +117,7 @@ std::vector<std::string> notes(const engine::RobotLoopResult& r, hw_emul::Workce
   return out;
 }
 
-nlohmann::json robot_json(const engine::RobotLoopResult& r, hw_emul::Workcell& cell) {
+nlohmann::json robot_json(const engine::RobotLoopResult& r, const EpisodeVerdict& verdict, hw_emul::Workcell& cell) {
   std::vector<std::string> stage_of(cell.clock().log().size());
   for (const auto& span : r.spans) std::fill(stage_of.begin() + span.first, stage_of.begin() + span.end, span.stage);
   nlohmann::json log = nlohmann::json::array();
@@ -153,8 +128,15 @@ nlohmann::json robot_json(const engine::RobotLoopResult& r, hw_emul::Workcell& c
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : r.events) events.push_back({{"robot_time_s", e.robot_time_s}, {"what", e.what}});
   hw_emul::FaultInjector& f = cell.faults();
-  return {{"completed", r.completed},
-          {"stopped", r.stopped},
+  nlohmann::json stages = nlohmann::json::array();
+  for (const auto& s : verdict.stages)
+    stages.push_back({{"stage", s.stage}, {"passed", s.passed}, {"reason", s.reason}});
+  return {{"folded", verdict.success()},
+          {"verdict", verdict.summary()},
+          {"failed_stage", verdict.failed_stage},
+          {"engine_folded", verdict.engine_folded},
+          {"truth_folded", verdict.truth_folded},
+          {"stages", stages},
           {"garment_class", r.garment_class},
           {"pick_attempts", r.pick_attempts},
           {"unreachable", r.unreachable},
@@ -186,10 +168,11 @@ RobotRun run_robot(const RobotOptions& options) {
   hw_emul::Workcell cell(
       hw_emul::on_pile_area(pile(options.scene, options.seed, options.vertex_spacing_m), cell_options.layout),
       cell_options);
-  const Knowledge knowledge = train_knowledge(options.seed);
-  const engine::RobotLoopResult result = engine::run_garment_loop(
-      cell, {&knowledge.model, &knowledge.forest, knowledge.names, spread_templates(knowledge.names, options.seed)}, {},
-      ExecutionContext::from_environment());
+  const TrainedKnowledge knowledge = train_knowledge(options.seed, options.seed);
+  const engine::RobotLoopResult result =
+      engine::run_garment_loop(cell, knowledge.view(), {}, ExecutionContext::from_environment());
+  const hw_emul::FoldTruth truth = hw_emul::fold_truth(cell);
+  const EpisodeVerdict verdict = judge_episode(result, truth, std::nullopt);
 
   RobotRun run;
   run.report.scene = options.scene;
@@ -198,9 +181,10 @@ RobotRun run_robot(const RobotOptions& options) {
   run.report.simulated_robot_time = "-";
   for (const LatencyBudget& budget : latency_budgets())
     run.report.rows.push_back(report_row(budget, result, cell.clock()));
-  run.report.notes = notes(result, cell);
+  run.report.notes = notes(result, verdict, truth, cell);
+  run.folded = verdict.success();
   nlohmann::json json = nlohmann::json::parse(loop_json(run.report));
-  json["robot"] = robot_json(result, cell);
+  json["robot"] = robot_json(result, verdict, cell);
   run.json = json.dump(2) + "\n";
   return run;
 }

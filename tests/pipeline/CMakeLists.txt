@@ -53,3 +53,7 @@ weft_add_test(ridge_rendered_test LABEL pipeline SOURCES ridge_rendered_test.cpp
   LIBRARIES weft_engine weft_hw_emul)
 weft_add_test(ridge_pile_seeds_test LABEL slow SOURCES ridge_pile_seeds_test.cpp mesh_crests.cpp pile_ridge_probe.cpp
   LIBRARIES weft_engine weft_hw_emul)
+# weft trials on 2 episodes (issue 17 part 0): contract, honest verdicts, thread-count independence (≈ 70 s).
+weft_add_test(trials_cli_test LABEL pipeline SOURCES trials_cli_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
+target_compile_definitions(trials_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
+add_dependencies(trials_cli_test weft)

@@ -1,4 +1,4 @@
-// `weft robot` end to end on a small pile: the loop completes and spreads by contour analysis, each robot
+// `weft robot` end to end on a small pile: the loop runs to its verdict and spreads by contour analysis, each robot
 // stage's simulated time is exactly the action durations its clock entries charged, a fault run reports what it
 // injected and how the loop handled it, and the JSON and trace validate.
 #include <gtest/gtest.h>
@@ -41,20 +41,33 @@ const RobotRun& clean_run() {
   static const RobotRun r = [] {
     const fs::path json = scratch("robot.json"), trace = scratch("robot-trace.json");
     RobotRun run{weft::testing_cli::run_weft(small + " --json " + json.string() + " --trace " + trace.string()), {}};
-    if (run.cli.exit_code == 0) run.json = read_json(json);
+    if (run.cli.exit_code == 0 || run.cli.exit_code == 1) run.json = read_json(json);
     return run;
   }();
   return r;
 }
 
 // One test for the clean run: ctest runs every TEST in its own process, and the loop is the costly part.
-TEST(RobotCli, CompletesTheLoopChargesEachStageItsDurationsAndTraces) {
+TEST(RobotCli, RunsToAVerdictChargesEachStageItsDurationsAndTraces) {
   const RobotRun& r = clean_run();
-  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.output;
-  EXPECT_TRUE(r.json["robot"]["completed"].get<bool>()) << r.cli.output;
-  for (const char* text :
-       {"pile_grasp_point", "arf_unfolding_view", "robot_whole_garment", "not implemented", "robot loop completed",
-        "hw_emul truth (not seen by the engine): the garment most on the folding area is a "}) {
+  ASSERT_TRUE(r.cli.exit_code == 0 || r.cli.exit_code == 1) << r.cli.output;
+  // Exit 0 only when the garment was folded; otherwise the verdict names the stage that failed.
+  const nlohmann::json& robot = r.json["robot"];
+  EXPECT_EQ(r.cli.exit_code, robot["folded"].get<bool>() ? 0 : 1) << r.cli.output;
+  const std::string verdict = robot["verdict"];
+  EXPECT_NE(r.cli.output.find("verdict: " + verdict), std::string::npos) << r.cli.output;
+  if (!robot["folded"].get<bool>()) {
+    EXPECT_EQ(verdict.rfind("failed at " + robot["failed_stage"].get<std::string>() + ": ", 0), 0u) << verdict;
+  }
+  // The stages ran in seed 002's order; recognition (judged by truth) follows pick-up.
+  std::vector<std::string> order;
+  for (const auto& s : robot["stages"]) order.push_back(s["stage"]);
+  ASSERT_GE(order.size(), 3u) << robot["stages"].dump();
+  EXPECT_EQ(order[0], "pick_up");
+  EXPECT_EQ(order[1], "recognition");
+  EXPECT_EQ(order[2], "unfolding");
+  for (const char* text : {"pile_grasp_point", "arf_unfolding_view", "robot_whole_garment",
+                           "hw_emul truth (not seen by the engine): the garment most on the folding area is a "}) {
     EXPECT_NE(r.cli.output.find(text), std::string::npos) << text << "\n" << r.cli.output;
   }
   EXPECT_GE(r.json["robot"]["pick_attempts"].get<int>(), 1);
@@ -62,7 +75,6 @@ TEST(RobotCli, CompletesTheLoopChargesEachStageItsDurationsAndTraces) {
   // Seed 002 §V: the laid garment's contour is analysed before each stroke and once after the last; at most
   // three strokes (§VII-B).
   const int strokes = r.json["robot"]["spreading_steps"].get<int>();
-  EXPECT_GE(strokes, 0);
   EXPECT_LE(strokes, 3);
   EXPECT_NE(r.cli.output.find("spreading analysis 1: largest deformation"), std::string::npos) << r.cli.output;
   for (const auto& row : r.json["stages"]) {
@@ -120,7 +132,7 @@ TEST(RobotCli, CompletesTheLoopChargesEachStageItsDurationsAndTraces) {
 TEST(RobotCli, AFaultRunReportsItsRetries) {
   const fs::path a = scratch("faults.json");
   const CliRun first = weft::testing_cli::run_weft(small + " --faults 0.2 --json " + a.string());
-  ASSERT_EQ(first.exit_code, 0) << first.output;
+  ASSERT_TRUE(first.exit_code == 0 || first.exit_code == 1) << first.output;
   const nlohmann::json robot = read_json(a)["robot"];
   const auto& injected = robot["faults_injected"];
   EXPECT_GT(

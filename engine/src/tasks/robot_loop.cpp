@@ -31,6 +31,16 @@ struct Extent {
   bool empty() const { return !(x1 > x0 && y1 > y0); }
 };
 
+std::string centimetres(double m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", m * 100);
+  return text;
+}
+
+std::string table_point(const Eigen::Vector2d& p) {
+  return "(" + centimetres(p.x()) + ", " + centimetres(p.y()) + ") cm";
+}
+
 class LoopRun {
  public:
   LoopRun(GarmentRobot& robot, const GarmentKnowledge& knowledge, const RobotLoopParams& params,
@@ -44,6 +54,7 @@ class LoopRun {
 
  private:
   void event(const std::string& what) { result_.events.push_back({robot_.clock().now_s(), what}); }
+  void judge(const std::string& stage, bool passed, const std::string& reason = {});
   void robot_stage(const std::string& stage, const std::function<void()>& motions);
   RgbdFrame capture();
   bool pick_from_pile();
@@ -55,9 +66,9 @@ class LoopRun {
   bool regrasp_near(const Eigen::Vector3f& estimate, const std::vector<Eigen::Vector3f>& cloth);
   bool lay_flat();
   Extent laid_extent();
-  void spread();
+  StageVerdict spread();
   std::optional<SpreadingStroke> spreading_analysis(const Contour2& templ, int step);
-  void fold(const std::string& garment_type);
+  StageVerdict fold(const std::string& garment_type);
   bool holding_both() { return robot_.gripper(0).holding() && robot_.gripper(1).holding(); }
   void let_go();
 
@@ -66,11 +77,24 @@ class LoopRun {
   RobotLoopParams params_;
   ExecutionContext ctx_;
   RobotLoopResult result_;
+  std::string stage_ = "pick_up";  // the stage running, which a camera that fails for good fails
   TablePlane table_;
   RgbdFrame before_laying_;   // the table without the laid garment: folding learns its colours from it
   Eigen::AlignedBox2d area_;  // the robot's folding area, where the garment is laid
   int other_arm() const { return params_.pick_arm == 0 ? 1 : 0; }
 };
+
+// A stage judged again (after a restart) keeps its place in the order and takes the new verdict.
+void LoopRun::judge(const std::string& stage, bool passed, const std::string& reason) {
+  if (!passed) event("stage " + stage + " failed: " + reason);
+  for (StageVerdict& v : result_.verdicts) {
+    if (v.stage == stage) {
+      v = {stage, passed, reason};
+      return;
+    }
+  }
+  result_.verdicts.push_back({stage, passed, reason});
+}
 
 void LoopRun::robot_stage(const std::string& stage, const std::function<void()>& motions) {
   const trace::Scope scope(stage, "robot");
@@ -335,41 +359,33 @@ Extent LoopRun::laid_extent() {
 
 // Seed 002 §V: match the laid garment's contour to its type's template and brush out the largest
 // deformation (Algorithm 2), then look again, until nothing is deformed beyond d_thresh or after
-// max_spreading_steps strokes. The other arm's holding point p_h is reported, not pressed: the robot's
-// spreading step moves the brush only.
-void LoopRun::spread() {
+// max_spreading_steps strokes. The other arm's holding point p_h is planned, not pressed (the robot's
+// spreading step moves the brush only), so a garment that needed strokes fails the stage for that step.
+StageVerdict LoopRun::spread() {
   const std::string type = result_.garment_class.substr(0, result_.garment_class.find('/'));
   const auto templ = knowledge_.spread_templates.find(type);
-  if (templ == knowledge_.spread_templates.end()) {
-    event("spreading skipped: no spread-out template of a " + type);
-    return;
-  }
+  if (templ == knowledge_.spread_templates.end()) return {"spreading", false, "no spread-out template of a " + type};
   for (int step = 0;; ++step) {
     const std::optional<SpreadingStroke> stroke = spreading_analysis(templ->second, step);
-    if (!stroke) return;
-    if (step == params_.max_spreading_steps) {
-      event("spreading stopped after " + std::to_string(step) + " strokes, still deformed");
-      return;
+    if (!stroke && result_.deformation_m < 0) return {"spreading", false, "no garment contour seen on the table"};
+    if (!stroke && step == 0) return {"spreading", true, {}};
+    if (!stroke) {
+      return {"spreading", false,
+              "not implemented: the holding arm does not press p_h during the " + std::to_string(step) +
+                  " strokes (eq. 10)"};
     }
+    const std::string still = "largest deformation " + centimetres(result_.deformation_m) + " cm exceeds d_thresh " +
+                              centimetres(params_.spreading.deformation.threshold_m) + " cm";
+    if (step == params_.max_spreading_steps)
+      return {"spreading", false, still + " after " + std::to_string(step) + " strokes"};
     if ((stroke->end - stroke->start).norm() < params_.min_stroke_m) {
-      event("spreading stopped: the stroke has no length, still deformed");
-      return;
+      return {"spreading", false, still + " and the stroke has no length"};
     }
     robot_stage("robot_spreading_step", [&] {
       robot_.spreading_step({stroke->start.x(), stroke->start.y(), 0}, {stroke->end.x(), stroke->end.y(), 0});
       ++result_.spreading_steps;
     });
   }
-}
-
-std::string centimetres(double m) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f", m * 100);
-  return text;
-}
-
-std::string table_point(const Eigen::Vector2d& p) {
-  return "(" + centimetres(p.x()) + ", " + centimetres(p.y()) + ") cm";
 }
 
 // One look at the table: C_g, Algorithm 2 against the template, each step timed; the stroke to make, or none
@@ -381,6 +397,7 @@ std::optional<SpreadingStroke> LoopRun::spreading_analysis(const Contour2& templ
   const Contour2 garment =
       table_contour(frame.depth, fit_table_plane(cloud), robot_.table_camera_pose(), params_.spreading_contour);
   const double contour_ms = contour_timer.stop();
+  result_.deformation_m = -1;
   if (garment.empty()) {
     event("spreading: no garment contour on the table");
     return std::nullopt;
@@ -389,6 +406,7 @@ std::optional<SpreadingStroke> LoopRun::spreading_analysis(const Contour2& templ
   const SpreadingPlan plan = plan_spreading(garment, templ, params_.spreading);
   result_.perception_ms["spreading_contour"].push_back(contour_ms + plan_timer.stop());
   for (const auto& [name, ms] : plan.stage_ms) result_.perception_ms["spreading_" + name].push_back(ms);
+  result_.deformation_m = plan.deformation.max_distance_m;
   const std::string look = "spreading analysis " + std::to_string(step + 1) + ": largest deformation " +
                            centimetres(plan.deformation.max_distance_m) + " cm";
   if (!plan.stroke) {
@@ -400,8 +418,9 @@ std::optional<SpreadingStroke> LoopRun::spreading_analysis(const Contour2& templ
   return plan.stroke;
 }
 
-// Seed 002 §VI: folding pose estimation, the type's folds, each checked by perception (garment_folding.hpp).
-void LoopRun::fold(const std::string& garment_type) {
+// Seed 002 §VI: folding pose estimation, the type's folds, each checked by perception (garment_folding.hpp);
+// the stage passes when every planned fold was confirmed.
+StageVerdict LoopRun::fold(const std::string& garment_type) {
   FoldingHooks hooks;
   hooks.capture = [&] { return capture(); };
   hooks.event = [&](const std::string& what) { event(what); };
@@ -413,8 +432,11 @@ void LoopRun::fold(const std::string& garment_type) {
   folding.outline.area = area_;
   const FoldingOutcome outcome = fold_laid_garment(robot_, garment_type, before_laying_, hooks, folding);
   result_.folds = outcome.succeeded;
-  event("folding: " + std::to_string(outcome.succeeded) + " of " + std::to_string(outcome.planned) +
-        " folds confirmed");
+  const std::string confirmed =
+      std::to_string(outcome.succeeded) + " of " + std::to_string(outcome.planned) + " folds confirmed by perception";
+  event("folding: " + confirmed);
+  const bool all = outcome.planned > 0 && outcome.succeeded == outcome.planned;
+  return {"folding", all, all ? std::string() : confirmed};
 }
 
 RobotLoopResult LoopRun::run() {
@@ -422,35 +444,45 @@ RobotLoopResult LoopRun::run() {
     return stages();
   } catch (const Error& e) {
     if (e.code() != ErrorCode::device_failure) throw;
-    result_.stopped = std::string("camera: ") + e.what() + " (after every retry)";
+    judge(stage_, false, std::string("camera: ") + e.what() + " (after every retry)");
     return result_;
   }
 }
 
 RobotLoopResult LoopRun::stages() {
-  for (int restart = 0; restart <= params_.max_restarts; ++restart) {
+  for (int restart = 0;; ++restart) {
+    stage_ = "pick_up";
     if (!pick_from_pile()) {
-      result_.stopped = "pick-up: no candidate came up within the retries";
+      judge("pick_up", false,
+            "no candidate came up within " + std::to_string(1 + params_.grasp_check.max_retries) + " attempts");
       return result_;
     }
+    judge("pick_up", true);
+    stage_ = "unfolding";
     if (find_and_regrasp() && holding_both() && lay_flat()) break;
     ++result_.lost_garment;
     event("garment lost or not regrasped: back to the pile");
     let_go();
     if (restart == params_.max_restarts) {
-      result_.stopped = "unfolding: the garment was lost more often than the restarts allow";
+      judge("unfolding", false,
+            "the garment was lost or not regrasped " + std::to_string(result_.lost_garment) + " times (" +
+                std::to_string(params_.max_restarts) + " restarts allowed)");
       return result_;
     }
   }
-  const Extent laid = laid_extent();
-  if (laid.empty()) {
-    result_.stopped = "spreading: no garment seen on the table";
+  if (laid_extent().empty()) {
+    judge("unfolding", false, "no garment seen on the folding area after laying it");
     return result_;
   }
-  spread();
-  const std::string type = result_.garment_class.substr(0, result_.garment_class.find('/'));
-  fold(type);
-  result_.completed = true;
+  judge("unfolding", false,
+        "not implemented: the regrasp at the lowest point and the search for the second desired grasp point "
+        "(§IV); the garment was laid between its pile pick point and one estimated point");
+  stage_ = "spreading";
+  const StageVerdict spreading = spread();
+  judge(spreading.stage, spreading.passed, spreading.reason);
+  stage_ = "folding";
+  const StageVerdict folding = fold(result_.garment_class.substr(0, result_.garment_class.find('/')));
+  judge(folding.stage, folding.passed, folding.reason);
   return result_;
 }
 
@@ -458,6 +490,15 @@ RobotLoopResult LoopRun::stages() {
 
 int folds_for(const std::string& garment_type) {
   return garment_type == "towel" || garment_type == "shorts" || garment_type == "trousers" ? 2 : 3;
+}
+
+bool RobotLoopResult::folded() const {
+  return first_failure() == nullptr && !verdicts.empty() && verdicts.back().stage == "folding";
+}
+
+const StageVerdict* RobotLoopResult::first_failure() const {
+  const auto failed = std::find_if(verdicts.begin(), verdicts.end(), [](const StageVerdict& v) { return !v.passed; });
+  return failed == verdicts.end() ? nullptr : &*failed;
 }
 
 double RobotLoopResult::robot_s(const std::string& stage, const SimulatedClock& clock) const {

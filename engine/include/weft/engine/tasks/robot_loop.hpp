@@ -62,22 +62,37 @@ struct RobotStageSpan {
   std::size_t first = 0, end = 0;
 };
 
+// One stage's verdict by the engine's own checks. The stages, in seed 002's order: "pick_up" (§III),
+// "unfolding" (§IV: views, regrasps, lay flat), "spreading" (§V) and "folding" (§VI). A step of the paper
+// the loop does not carry out fails its stage.
+struct StageVerdict {
+  std::string stage;
+  bool passed = false;
+  std::string reason;  // why it failed; empty when it passed
+};
+
 struct RobotLoopResult {
-  bool completed = false;
-  std::string stopped;                                       // why it stopped, when it did not complete
+  // In the order the stages ran. After a failed stage the loop goes on where the garment allows it (a
+  // deformed garment can still be folded), so later stages are judged too; it stops when it cannot.
+  std::vector<StageVerdict> verdicts;
   std::map<std::string, std::vector<double>> perception_ms;  // per perception stage: wall ms of each call
   std::vector<RobotStageSpan> spans;
   std::vector<RobotLoopEvent> events;
   std::string garment_class;  // the forest's estimate
   int pick_attempts = 0, unreachable = 0, frames_dropped = 0, lost_garment = 0, ik_interruptions = 0;
   int views = 0, spreading_steps = 0, folds = 0;
+  double deformation_m = -1;  // the last spreading analysis's largest deformation; -1 when none was seen
 
+  // The engine's own verdict: every stage ran up to folding and passed.
+  bool folded() const;
+  // The first stage that failed, or nullptr.
+  const StageVerdict* first_failure() const;
   double robot_s(const std::string& stage, const SimulatedClock& clock) const;  // summed over its spans
   int actions(const std::string& stage) const;  // spans of the stage that charged robot time
 };
 
-// Runs the loop on `robot` until the garment is folded, or until a stage cannot go on (the result says
-// which and why; faults beyond the retries end the loop this way rather than by throwing). Throws
+// Runs the loop on `robot` until the garment is folded, or until a stage cannot go on (its verdict says
+// why; faults beyond the retries end the loop this way rather than by throwing). Throws
 // weft::Error for bad parameters, a robot with fewer than two arms or knowledge without a forest.
 RobotLoopResult run_garment_loop(GarmentRobot& robot, const GarmentKnowledge& knowledge,
                                  const RobotLoopParams& params = {}, const ExecutionContext& ctx = {});

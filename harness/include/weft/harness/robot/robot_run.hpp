@@ -18,7 +18,8 @@ struct RobotOptions {
 
 struct RobotRun {
   LoopReport report;
-  std::string json;  // loop_json's fields and a "robot" object: outcome, counts, faults, events, clock log
+  bool folded = false;  // the engine's checks and hw_emul's truth both say the garment was folded
+  std::string json;     // loop_json's fields and a "robot" object: verdict, stages, counts, faults, events, clock log
 };
 
 // Throws weft::Error for an unknown scene or a rate outside [0, 1].

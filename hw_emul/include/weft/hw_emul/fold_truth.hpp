@@ -1,0 +1,46 @@
+// hw_emul's truth about a folding episode, which the engine never sees: which garment lies on the folding
+// area, of what type, and whether it is folded as a garment of that type should be (seed 002 Fig. 1i–k,
+// Fig. 11). Judged from the cloth's mesh and the garment's own landmarks, not from anything the engine saw.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+
+#include "weft/hw_emul/garment.hpp"
+
+namespace weft::hw_emul {
+
+class Workcell;
+
+struct FoldTruthParams {
+  double on_area_fraction = 0.9;  // this share of the garment's vertices on the folding area: it lies there
+  // Folded in half twice (towels, the lower body) or sides in then in half (the upper body), its four outer
+  // corners (below) stack: each this close to their mean. Seed 002 gives no tolerance; a quarter of a
+  // towel's 40 cm width is what a fold 5 cm off its line leaves.
+  double corner_stack_m = 0.12;
+  // Two folds leave a quarter of the flat area, three about a fifth; a crumpled, unfolded garment covers far
+  // more than this share of its flat area.
+  double max_footprint_share = 0.4;
+  double footprint_cell_m = 0.01;  // raster of the top-down footprint
+};
+
+struct FoldTruth {
+  bool garment_on_area = false;
+  GarmentType type = GarmentType::towel;  // of the garment most on the folding area
+  bool folded = false;
+  double corner_spread_m = 0;  // the four corners' largest distance from their mean
+  double footprint_share = 0;  // top-down footprint over the flat area (half the two-layer mesh's area)
+  std::string reason;          // why it is not folded; empty when it is
+};
+
+// The four landmarks that a correctly folded garment of `type` stacks: a towel's corners; the lower body's
+// leg hems' outer corners and waist corners; the upper body's hem corners and shoulders. Throws weft::Error
+// for a cap, which is not folded.
+std::array<const char*, 4> folded_corner_landmarks(GarmentType type);
+
+// Judges the garment most on `cell`'s folding area. Not folded when no garment lies there, a gripper still
+// holds cloth, its corners do not stack or its footprint is too large.
+FoldTruth fold_truth(Workcell& cell, const FoldTruthParams& params = {});
+
+}  // namespace weft::hw_emul

@@ -1,0 +1,106 @@
+// `weft trials` end to end on 2 episodes: the JSON contract, verdicts that agree with their own stages and
+// truth, a tally that does not depend on how many episodes run at once, and bad input exiting 2.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_runner.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using weft::testing_cli::CliRun;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("weft-trials-cli-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+struct TrialsRun {
+  CliRun cli;
+  nlohmann::json json;
+};
+
+TrialsRun run_trials(const std::string& jobs) {
+  const fs::path json = scratch("trials-" + jobs + ".json");
+  TrialsRun run{weft::testing_cli::run_weft("trials --task fold-from-pile --trials 2 --seed 3 --jobs " + jobs +
+                                            " --json " + json.string()),
+                {}};
+  if (run.cli.exit_code == 0) run.json = nlohmann::json::parse(std::ifstream(json));
+  return run;
+}
+
+// Everything but wall times, which a run's machine decides.
+nlohmann::json outcomes(nlohmann::json j) {
+  j.erase("wall_s");
+  j.erase("perception_share");
+  for (auto& e : j["episodes"]) e.erase("perception_s");
+  return j;
+}
+
+// One test for the costly runs (ctest runs every TEST in its own process).
+TEST(TrialsCli, KeepsTheContractJudgesHonestlyAndIgnoresTheThreadCount) {
+  const TrialsRun two = run_trials("2");
+  ASSERT_EQ(two.cli.exit_code, 0) << two.cli.output;  // 0: the trials ran, whatever their outcomes
+  const nlohmann::json& j = two.json;
+  for (const char* key : {"task", "seed", "trials", "successes", "wilson95", "stages", "by_type", "failures",
+                          "disagreements", "robot_s_mean", "perception_share"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["task"], "fold-from-pile");
+  EXPECT_EQ(j["trials"].get<int>(), 2);
+  ASSERT_EQ(j["episodes"].size(), 2u);
+  EXPECT_EQ(j["episodes"][0]["type"], "towel");  // round-robin over towel, shorts, tshirt
+  EXPECT_EQ(j["episodes"][1]["type"], "shorts");
+  int successes = 0;
+  for (const auto& e : j["episodes"]) {
+    // A success needs the engine's check and truth to agree; a failure names its first failed stage.
+    const bool success = e["success"].get<bool>();
+    EXPECT_EQ(success, e["engine_folded"].get<bool>() && e["truth_folded"].get<bool>()) << e.dump();
+    EXPECT_EQ(e["truth_folded"].get<bool>() && !e["truth"]["folded"].get<bool>(), false) << e.dump();
+    successes += success ? 1 : 0;
+    const std::string verdict = e["verdict"];
+    if (success) {
+      EXPECT_EQ(verdict, "folded");
+      for (const auto& s : e["stages"]) EXPECT_TRUE(s["passed"].get<bool>()) << e.dump();
+    } else {
+      std::string first;
+      for (const auto& s : e["stages"]) {
+        if (!s["passed"].get<bool>()) {
+          first = "failed at " + s["stage"].get<std::string>() + ": " + s["reason"].get<std::string>();
+          break;
+        }
+      }
+      EXPECT_EQ(verdict, first) << e.dump();
+    }
+    EXPECT_GT(e["robot_s"].get<double>(), 0);
+  }
+  EXPECT_EQ(j["successes"].get<int>(), successes);
+  const double lo = j["wilson95"][0], hi = j["wilson95"][1];
+  EXPECT_TRUE(lo <= successes / 2.0 && successes / 2.0 <= hi) << j["wilson95"];
+  // Every episode is picked up or fails there: pick_up's trials are all the episodes.
+  EXPECT_EQ(j["stages"]["pick_up"]["trials"].get<int>(), 2);
+  EXPECT_NE(two.cli.output.find("seed 002 Table III"), std::string::npos) << two.cli.output;
+  EXPECT_NE(two.cli.output.find("76/96"), std::string::npos);
+
+  const TrialsRun one = run_trials("1");
+  ASSERT_EQ(one.cli.exit_code, 0) << one.cli.output;
+  EXPECT_EQ(outcomes(one.json), outcomes(two.json));
+}
+
+TEST(TrialsCli, BadInputExitsTwoNamingIt) {
+  const CliRun task = weft::testing_cli::run_weft("trials --task fold-a-sock --trials 1");
+  EXPECT_EQ(task.exit_code, 2);
+  EXPECT_NE(task.output.find("fold-a-sock"), std::string::npos) << task.output;
+  EXPECT_EQ(weft::testing_cli::run_weft("trials --types cap --trials 1").exit_code, 2);
+  EXPECT_EQ(weft::testing_cli::run_weft("trials --types sock --trials 1").exit_code, 2);
+  EXPECT_EQ(weft::testing_cli::run_weft("trials --trials 0").exit_code, 2);
+  EXPECT_EQ(weft::testing_cli::run_weft("trials --faults 2").exit_code, 2);
+}
+
+}  // namespace
