@@ -116,6 +116,19 @@ bool Workcell::regrasp(int a, const Eigen::Isometry3d& pose) {
   return jaws.close();
 }
 
+void Workcell::hand_over(int from, int to, double height_m) {
+  require(from != to && gripper(to).holding(), ErrorCode::invalid_argument,
+          "hand over: the receiving arm must hold the garment");
+  require(height_m > 0.05 && height_m < 1.2, ErrorCode::invalid_argument,
+          "hand over: the height must be in (0.05, 1.2) m");
+  gripper(from).open();
+  const Eigen::Isometry3d back = arm(from).tool_pose() * Eigen::Translation3d(0, 0, -0.1);
+  Eigen::Isometry3d up = arm(to).tool_pose();
+  up.translation().z() = height_m;
+  move_arms({from, to}, {back, up}, options_.durations.free_move_s);
+  world_.settle(120);
+}
+
 void Workcell::rotate_for_viewpoint(int a, double angle_rad) {
   arm(a).rotate_gripper(angle_rad,
                         std::abs(angle_rad) / (2 * std::numbers::pi) * options_.durations.rotation_per_turn_s);

@@ -61,9 +61,11 @@ class LoopRun {
   std::vector<RankedGrasp> pile_grasps(const DepthFrame& frame);
   Eigen::Vector3d grasp_point(const RankedGrasp& grasp, const OrganizedCloud& cloud);
   bool try_pick(const RankedGrasp& grasp, const OrganizedCloud& cloud, const DepthFrame& before, int attempt);
+  bool regrasp_lowest();
   bool find_and_regrasp();
   void turn(int arm, double angle_rad);
-  bool regrasp_near(const Eigen::Vector3f& estimate, const std::vector<Eigen::Vector3f>& cloth);
+  bool regrasp_near(int arm, const Eigen::Vector3f& estimate, const std::vector<Eigen::Vector3f>& cloth,
+                    const std::string& what);
   bool lay_flat();
   Extent laid_extent();
   StageVerdict spread();
@@ -238,16 +240,51 @@ HeldView held_view(const DepthFrame& frame, const TablePlane& table) {
   return view;
 }
 
+// Seed 002 §IV, Fig. 1b: the other arm regrasps the hanging garment's lowest point and the pick arm lets go,
+// so that the garment hangs from one of its possible lowest points, which are the forest's classes.
+bool LoopRun::regrasp_lowest() {
+  const RgbdFrame frame = capture();
+  const HeldView view = held_view(frame.depth, table_);
+  if (view.cloth.empty()) {
+    event("lowest point: the held garment is not in view");
+    return false;
+  }
+  const Eigen::Isometry3d camera = robot_.table_camera_pose();
+  const auto world_z = [&](const Eigen::Vector3f& p) { return (camera * p.cast<double>()).z(); };
+  const auto lowest = std::min_element(view.cloth.begin(), view.cloth.end(),
+                                       [&](const auto& a, const auto& b) { return world_z(a) < world_z(b); });
+  if (!regrasp_near(other_arm(), *lowest, view.cloth, "the lowest point")) return false;
+  // As high as the arm reaches, up to hang_height_m, so the garment hangs free of the table.
+  Arm& holder = robot_.arm(other_arm());
+  Eigen::Isometry3d up = holder.tool_pose();
+  const double start = up.translation().z();
+  double height = params_.hang_height_m;
+  for (; height > start; height -= 0.05) {
+    up.translation().z() = height;
+    if (holder.reachable(up)) break;
+  }
+  try {
+    robot_.hand_over(params_.pick_arm, other_arm(), std::max(height, start));
+    event("hand over: the garment hangs from its lowest point, the gripper " +
+          centimetres(std::max(height, start)) + " cm above the table");
+  } catch (const Error& e) {
+    ++result_.ik_interruptions;
+    event(std::string("hand over interrupted (") + e.what() + ")");
+  }
+  return robot_.gripper(other_arm()).holding() && !robot_.gripper(params_.pick_arm).holding();
+}
+
 // Seed 002 §IV-C, Algorithm 1: the forest asks for viewpoints (rotations of the held garment about the
 // gripper axis), classifies it and estimates the desired grasp point in the start view's camera frame.
 bool LoopRun::find_and_regrasp() {
-  const int arm = params_.pick_arm, viewpoints = knowledge_.forest->viewpoints();
+  const int arm = other_arm(), viewpoints = knowledge_.forest->viewpoints();  // it holds the lowest point
   const double step = 2 * std::numbers::pi / viewpoints;
   std::map<int, HeldView> views;
   int at = 0;  // the relative viewpoint the garment is turned to
   double emulation_ms = 0;
   bool regrasped = false;
   robot_stage("robot_two_grasp_points", [&] {
+    if (!regrasp_lowest()) return;
     const ArfViewSource source = [&](int k) {
       StageTimer emulation_timer(nullptr, "arf_view_emulation", "emulation");
       turn(arm, std::remainder(k * step, 2 * std::numbers::pi) - std::remainder(at * step, 2 * std::numbers::pi));
@@ -273,7 +310,7 @@ bool LoopRun::find_and_regrasp() {
     result_.garment_class = knowledge_.class_names.at(static_cast<std::size_t>(estimate.garment_class));
     event("ARF: " + std::to_string(estimate.views) + " views, class " + result_.garment_class);
     turn(arm, -std::remainder(at * step, 2 * std::numbers::pi));  // back to the start view, where g was estimated
-    regrasped = regrasp_near(estimate.grasp, views.at(0).cloth);
+    regrasped = regrasp_near(params_.pick_arm, estimate.grasp, views.at(0).cloth, "the estimated grasp point");
   });
   return regrasped;
 }
@@ -287,9 +324,10 @@ void LoopRun::turn(int arm, double angle_rad) {
   }
 }
 
-// The estimated point snapped to the nearest seen cloth point; when the other arm cannot get there (IK),
-// the next cloth points in order of distance are candidates.
-bool LoopRun::regrasp_near(const Eigen::Vector3f& estimate, const std::vector<Eigen::Vector3f>& cloth) {
+// `arm` regrasps at the point (camera frame) snapped to the nearest seen cloth point; when it cannot get
+// there (IK) or closes on nothing, the next cloth points in order of distance are candidates.
+bool LoopRun::regrasp_near(int arm, const Eigen::Vector3f& estimate, const std::vector<Eigen::Vector3f>& cloth,
+                           const std::string& what) {
   std::vector<Eigen::Vector3f> order = cloth;
   std::stable_sort(order.begin(), order.end(), [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
     return (a - estimate).squaredNorm() < (b - estimate).squaredNorm();
@@ -301,14 +339,14 @@ bool LoopRun::regrasp_near(const Eigen::Vector3f& estimate, const std::vector<Ei
     if (i >= order.size()) break;
     const Eigen::Vector3d target = camera * order[i].cast<double>();
     try {
-      if (robot_.regrasp(other_arm(), pointing_down(target, jaws_across_sheet_rad))) {
-        event("regrasp at the estimated grasp point (candidate " + std::to_string(attempt + 1) + ")");
+      if (robot_.regrasp(arm, pointing_down(target, jaws_across_sheet_rad))) {
+        event("regrasp at " + what + " (candidate " + std::to_string(attempt + 1) + ")");
         return true;
       }
-      event("regrasp candidate " + std::to_string(attempt + 1) + ": nothing between the jaws");
+      event("regrasp at " + what + ", candidate " + std::to_string(attempt + 1) + ": nothing between the jaws");
     } catch (const Error& e) {
       ++result_.ik_interruptions;
-      event("regrasp candidate " + std::to_string(attempt + 1) + " skipped (" + e.what() + ")");
+      event("regrasp at " + what + ", candidate " + std::to_string(attempt + 1) + " skipped (" + e.what() + ")");
     }
   }
   return false;
@@ -475,8 +513,8 @@ RobotLoopResult LoopRun::stages() {
     return result_;
   }
   judge("unfolding", false,
-        "not implemented: the regrasp at the lowest point and the search for the second desired grasp point "
-        "(§IV); the garment was laid between its pile pick point and one estimated point");
+        "not implemented: the search for the second desired grasp point (§IV); the garment was laid between its "
+        "lowest point and the estimated desired point");
   stage_ = "spreading";
   const StageVerdict spreading = spread();
   judge(spreading.stage, spreading.passed, spreading.reason);

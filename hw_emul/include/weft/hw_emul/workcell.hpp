@@ -60,6 +60,9 @@ class Workcell final : public engine::GarmentRobot {
   bool grasp_from_pile(int arm, const Eigen::Vector3d& point, double jaw_yaw_rad, double lift_m = 0.6) override;
   // Seed 002 §IV: a regrasp of a hanging garment with the open gripper at `pose`.
   bool regrasp(int arm, const Eigen::Isometry3d& pose) override;
+  // Seed 002 Fig. 1b–c: `from_arm` opens and draws back 10 cm along its fingers while `to_arm` rises to
+  // `height_m`, in one free move; then the garment settles, hanging from `to_arm`.
+  void hand_over(int from_arm, int to_arm, double height_m) override;
   // Turns the held garment about the gripper axis to show the cameras another side.
   void rotate_for_viewpoint(int arm, double angle_rad) override;
   // Seed 003 §V / seed 002 Fig. 1e–f: with both arms holding, lift the grippers to `height_m` `width_m`

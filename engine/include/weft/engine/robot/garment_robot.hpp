@@ -32,6 +32,9 @@ class GarmentRobot {
   virtual bool grasp_from_pile(int arm, const Eigen::Vector3d& point, double jaw_yaw_rad, double lift_m) = 0;
   // Seed 002 §IV: open, move to `pose` (a hanging garment's desired grasp point), close.
   virtual bool regrasp(int arm, const Eigen::Isometry3d& pose) = 0;
+  // Seed 002 Fig. 1b–c: `from_arm` lets go of a garment that `to_arm` holds too and draws back, and `to_arm`
+  // rises to `height_m` above the table, so the garment hangs from `to_arm` alone.
+  virtual void hand_over(int from_arm, int to_arm, double height_m) = 0;
   // Turns the held garment about the gripper axis to show the camera another side.
   virtual void rotate_for_viewpoint(int arm, double angle_rad) = 0;
   // With both arms holding: stretch the garment `width_m` wide at `height_m`, lay it flat and let go.

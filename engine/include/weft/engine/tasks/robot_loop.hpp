@@ -1,7 +1,7 @@
 // The robot loop for one garment from a pile (seed 002 §VII): capture the pile, select and try grasps with
-// the depth-difference check and at most 3 retries, show the lifted garment to the camera from the
-// viewpoints Active Random Forests ask for, regrasp at the estimated grasp point, lay the garment flat,
-// spread and fold it. Perception is timed in wall milliseconds; every robot motion is charged to the
+// the depth-difference check and at most 3 retries, regrasp its lowest point with the other arm and let
+// the pick arm go, show the hanging garment to the camera from the viewpoints Active Random Forests ask
+// for, regrasp at the estimated grasp point, lay the garment flat, spread and fold it. Perception is timed in wall milliseconds; every robot motion is charged to the
 // robot's SimulatedClock, and the loop records which clock entries each robot stage charged.
 #pragma once
 
@@ -24,6 +24,7 @@ struct RobotLoopParams {
   GraspCheckParams grasp_check;
   int pick_arm = 0;  // picks from the pile; the other arm regrasps
   double lift_m = 0.5;
+  double hang_height_m = 0.9;  // the lowest point's arm lifts the garment this high, so it hangs free for the views
   int max_frame_retries = 5;   // captures after a dropped frame before giving up
   int max_motion_retries = 3;  // an action interrupted by an IK failure is tried again this many times
   int max_restarts = 3;        // times the loop goes back to the pile after the garment was lost
