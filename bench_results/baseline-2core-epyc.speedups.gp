@@ -1,4 +1,4 @@
-set terminal pngcairo size 1224,800 noenhanced
+set terminal pngcairo size 2016,800 noenhanced
 set output 'bench_results/baseline-2core-epyc.speedups.png'
 set title 'Speed-up of each fast backend (median real time; 1 = as fast; above 1 = faster)'
 set datafile missing 'NaN'
