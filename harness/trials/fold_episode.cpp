@@ -1,6 +1,8 @@
 // A fold-from-pile episode (fold_episode.hpp).
 #include "weft/harness/trials/fold_episode.hpp"
 
+#include <chrono>
+
 #include "weft/hw_emul/cloth_scenarios.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
@@ -21,6 +23,7 @@ double uniform(std::uint64_t& state) { return static_cast<double>(next(state) >>
 
 FoldEpisodeResult run_fold_episode(const FoldEpisodeSpec& spec, const TrainedKnowledge& knowledge,
                                    const ExecutionContext& ctx) {
+  const auto start = std::chrono::steady_clock::now();
   std::uint64_t state = spec.seed;
   FoldEpisodeResult result;
   result.spec = spec;
@@ -45,6 +48,7 @@ FoldEpisodeResult run_fold_episode(const FoldEpisodeSpec& spec, const TrainedKno
     if (stage.rfind("spreading_", 0) == 0 && stage != "spreading_contour") continue;  // parts of spreading_contour
     for (double ms : calls) result.perception_s += ms / 1000;
   }
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

@@ -80,8 +80,9 @@ std::string trials_table(const TrialSummary& s) {
   }
   std::snprintf(line, sizeof line,
                 "\ndisagreements: engine said folded, truth did not: %d; truth saw folded, engine did not: %d\n"
-                "robot time: %.0f s a garment on average (paper: 480 s); perception: %.3f %% of it (target ≤ 1 %%)\n",
-                s.engine_only, s.truth_only, s.robot_s_mean, 100 * s.perception_share);
+                "robot time: %.0f s a garment on average (paper: 480 s); perception: %.3f %% of it (target ≤ 1 %%)\n"
+                "wall time: %.1f s an episode on one core on average (target ≤ 20 s)\n",
+                s.engine_only, s.truth_only, s.robot_s_mean, 100 * s.perception_share, s.episode_wall_s_mean);
   out << line;
   return out.str();
 }
@@ -119,7 +120,8 @@ std::string trials_json(const TrialSummary& s) {
                           {"corner_spread_m", e.truth.corner_spread_m},
                           {"footprint_share", e.truth.footprint_share}}},
                         {"robot_s", e.robot_s},
-                        {"perception_s", e.perception_s}});
+                        {"perception_s", e.perception_s},
+                        {"wall_s", e.wall_s}});
   }
   const auto ci = wilson95(s.total.successes, s.total.trials);
   const nlohmann::json json = {{"task", s.options.task},
@@ -135,6 +137,7 @@ std::string trials_json(const TrialSummary& s) {
                                {"perception_share", s.perception_share},
                                {"fault_rate", s.options.fault_rate},
                                {"wall_s", s.wall_s},
+                               {"episode_wall_s_mean", s.episode_wall_s_mean},
                                {"episodes", episodes}};
   return json.dump(2) + "\n";
 }

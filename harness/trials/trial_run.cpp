@@ -129,6 +129,7 @@ TrialSummary run_trials(const TrialOptions& options,
   for (const FoldEpisodeResult& e : summary.episodes) {
     tally(summary, e);
     robot_s += e.robot_s, perception_s += e.perception_s;
+    summary.episode_wall_s_mean += e.wall_s / static_cast<double>(specs.size());
   }
   summary.robot_s_mean = robot_s / static_cast<double>(specs.size());
   summary.perception_share = robot_s > 0 ? perception_s / robot_s : 0;

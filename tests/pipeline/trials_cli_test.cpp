@@ -37,9 +37,8 @@ TrialsRun run_trials(const std::string& jobs) {
 
 // Everything but wall times, which a run's machine decides.
 nlohmann::json outcomes(nlohmann::json j) {
-  j.erase("wall_s");
-  j.erase("perception_share");
-  for (auto& e : j["episodes"]) e.erase("perception_s");
+  for (const char* key : {"wall_s", "episode_wall_s_mean", "perception_share"}) j.erase(key);
+  for (auto& e : j["episodes"]) e.erase("perception_s"), e.erase("wall_s");
   return j;
 }
 

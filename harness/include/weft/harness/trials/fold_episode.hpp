@@ -25,6 +25,7 @@ struct FoldEpisodeResult {
   hw_emul::FoldTruth truth;  // hw_emul's, after the episode
   double robot_s = 0;        // simulated robot time
   double perception_s = 0;   // wall time of the loop's perception stages
+  double wall_s = 0;         // the whole episode's wall time: pile, physics, rendering and perception
 };
 
 // Runs the episode with `knowledge` (trained on other seeds). `ctx` is the engine's kernels' context; the

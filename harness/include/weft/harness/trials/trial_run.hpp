@@ -41,8 +41,9 @@ struct TrialSummary {
   int engine_only = 0;                                         // the engine said folded, truth did not
   int truth_only = 0;                                          // truth saw it folded, the engine did not
   double robot_s_mean = 0;
-  double perception_share = 0;  // perception wall time over simulated robot time, all episodes together
-  double wall_s = 0;
+  double perception_share = 0;     // perception wall time over simulated robot time, all episodes together
+  double wall_s = 0;               // the whole run, the forest's training included
+  double episode_wall_s_mean = 0;  // one episode on one core
 };
 
 std::vector<std::string> trial_tasks();  // the tasks `weft trials` runs
