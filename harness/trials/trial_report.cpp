@@ -54,7 +54,7 @@ nlohmann::json stages_json(const std::map<std::string, Tally>& stages) {
 
 std::string trials_table(const TrialSummary& s) {
   std::ostringstream out;
-  char line[256];
+  char line[512];  // the closing lines run to about 300 characters
   out << s.options.task << ": " << s.options.trials << " episodes, seed " << s.options.seed << ", fault rate "
       << s.options.fault_rate << ", " << format_duration(s.wall_s) << " wall\n\n";
   std::snprintf(line, sizeof line, "%-10s %-36s %s\n", "garment", "weft: folded  rate  wilson95", "seed 002 Table III");
