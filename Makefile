@@ -19,9 +19,11 @@ build: configure
 # latency report and verdict, every perception stage that exists timed against the papers' latency budgets
 # on frames of the pile and on recorded Kinect frames, and a 4-episode fold-from-pile trial (tables, JSON,
 # charts and Chrome traces in build/$(PRESET)/), after the table of which backends this machine can run.
+# The loop's forests are trained first when build/$(PRESET)/cache lacks them (loop_forest, minutes, once).
 # `weft robot` exits 1 when the garment was not folded: the run goes on to show every report, and stops
 # only for bad input (2) or an internal error (3).
 run: build
+	cmake --build --preset $(PRESET) --target loop_forest
 	$(WEFT) backends
 	$(WEFT) robot --scene pile-3 --seed 2 --json build/$(PRESET)/robot-pile-3.json --trace build/$(PRESET)/robot-pile-3.trace.json || test $$? -eq 1
 	$(WEFT) loop --scene pile-3 --json build/$(PRESET)/loop-pile-3.json --trace build/$(PRESET)/loop-pile-3.trace.json

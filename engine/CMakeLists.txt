@@ -16,6 +16,7 @@ add_library(weft_engine
   src/recognition/arf_model.cpp
   src/recognition/arf_training.cpp
   src/recognition/descriptor_clusters.cpp
+  src/recognition/hanging_view.cpp
   src/recognition/mean_curvature.cpp
   src/spreading/contour_alignment.cpp
   src/spreading/contour_matching.cpp

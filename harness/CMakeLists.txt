@@ -90,6 +90,11 @@ add_executable(weft
   cli/trials_command.cpp)
 target_link_libraries(weft PRIVATE weft_harness weft_hw_emul CLI11::CLI11 nlohmann_json::nlohmann_json)
 weft_set_warnings(weft)
+# The robot loop's trained forests (harness/robot/garment_knowledge.hpp), trained when their cache files are
+# missing (minutes on 2 cores, once per knowledge_data_version); `make run` builds this target.
+add_custom_target(loop_forest COMMAND weft arf cache --dir ${CMAKE_BINARY_DIR}/cache
+                  COMMENT "weft arf cache: the robot loop's forest" VERBATIM)
+add_dependencies(loop_forest weft)
 
 add_executable(weft_benchmarks bench/benchmarks_main.cpp)
 target_link_libraries(weft_benchmarks PRIVATE weft_harness benchmark::benchmark)

@@ -11,18 +11,21 @@
 #include <thread>
 
 #include "weft/core/error.hpp"
-#include "weft/engine/recognition/mean_curvature.hpp"
+#include "weft/engine/recognition/hanging_view.hpp"
+#include "weft/engine/tasks/robot_loop.hpp"
 #include "weft/harness/check/random_cases.hpp"
 #include "weft/hw_emul/cloth_scenarios.hpp"
 #include "weft/hw_emul/depth_renderer.hpp"
 #include "weft/hw_emul/garment.hpp"
 #include "weft/hw_emul/scene.hpp"
+#include "weft/hw_emul/workcell.hpp"
 
 namespace weft::harness {
 namespace {
 constexpr float visible_within_m = 0.02f;  // a grasp point is seen when the surface at its pixel is this close
 constexpr float plane_radius_m = 0.06f;    // the surface plane around the grasp point: vertices this close
 constexpr float inside_radius_m = 0.15f;   // which side is the garment's inside: vertices this close
+constexpr int lowest_point_draws = 3;      // random first grasps tried before hanging from the landmark itself
 
 const Eigen::Vector3f world_down{0, 0, -1};
 
@@ -42,9 +45,47 @@ std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
   return x ^ (x >> 31);
 }
 
-// Instance i of class c: its own seed, proportions (make_garment's ±8 %), size and material, and which of
-// the symmetric lowest points holds it.
-Configuration settle(const HwEmulArfOptions& o, int c, int i) {
+// The lowest point of Fig. 3c, (class, which of its symmetric landmarks), of `type` nearest to `vertex` on
+// the flat garment.
+std::pair<int, std::size_t> nearest_lowest_point(const hw_emul::Garment& flat, const std::string& type, int vertex) {
+  std::pair<int, std::size_t> best{-1, 0};
+  float nearest = INFINITY;
+  const auto& classes = hw_emul_arf_classes();
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    if (classes[c].garment_type != type) continue;
+    for (std::size_t h = 0; h < classes[c].held_landmarks.size(); ++h) {
+      const float d =
+          (flat.mesh.vertices[flat.landmarks.at(classes[c].held_landmarks[h])] - flat.mesh.vertices[vertex]).norm();
+      if (d < nearest) nearest = d, best = {static_cast<int>(c), h};
+    }
+  }
+  return best;
+}
+
+// The lowest vertex of a garment held up in the workcell.
+int lowest_vertex(hw_emul::Workcell& cell) {
+  const auto& v = cell.world().simulation().positions();  // the workcell's only garment
+  return static_cast<int>(
+      std::min_element(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.z() < b.z(); }) - v.begin());
+}
+
+// Arm 1 regrasps the hanging garment at its lowest point, the fingertips just below it so the tip is
+// between the jaws (as the loop does), or higher on the cloth; throws weft::Error when it cannot.
+void regrasp(hw_emul::Workcell& cell, const Eigen::Vector3d& point) {
+  for (double above_m : {-engine::lowest_point_reach_m, 0.0, 0.02}) {
+    if (cell.regrasp(1, engine::pointing_down(point + Eigen::Vector3d(0, 0, above_m), std::numbers::pi / 2))) return;
+  }
+  throw Error(ErrorCode::invalid_argument, "the regrasp closed on nothing");
+}
+
+// Instance i of class c: its own seed, proportions (make_garment's ±8 %), size and material. It comes to
+// hang from its lowest point the way the robot loop brings it there (seed 002 Fig. 1a–b), in a workcell of
+// its own with the loop's jaw grippers: dropped crumpled on the table, picked at a random point, held up at
+// the viewing point, regrasped by the other arm at its lowest vertex and handed over. A pick whose lowest
+// vertex is nearer another class's lowest point is dropped and another drawn; after lowest_point_draws the
+// garment is lifted by class c's landmark itself, and when no regrasp closes on cloth even then, it is
+// hung from that landmark in the air (hw_emul::hang).
+Configuration settle_at_lowest_point(const HwEmulArfOptions& o, int c, int i) {
   const HwEmulArfClass& k = hw_emul_arf_classes()[c];
   CaseRandom random(mix(mix(o.seed, static_cast<std::uint64_t>(c)), static_cast<std::uint64_t>(i)));
   hw_emul::GarmentOptions shape;
@@ -52,14 +93,77 @@ Configuration settle(const HwEmulArfOptions& o, int c, int i) {
   shape.size_scale = static_cast<float>(random.uniform(0.9, 1.1));
   const hw_emul::Garment flat =
       hw_emul::make_garment(hw_emul::parse_garment_type(k.garment_type), random.bits(), shape);
+  hw_emul::WorkcellOptions w;
+  w.seed = random.bits();
   // Limp to stiff fabric. (The areal density would change nothing: XPBD's hanging shape does not depend
   // on a uniform mass scale.)
-  hw_emul::ClothParameters cloth;
-  cloth.bend_compliance = static_cast<float>(std::exp(random.uniform(std::log(1e-4), std::log(8e-4))));
-  const std::size_t held = static_cast<std::size_t>(i) % k.held_landmarks.size();
+  w.cloth.bend_compliance = static_cast<float>(std::exp(random.uniform(std::log(1e-4), std::log(8e-4))));
+  hw_emul::Workcell cell(hw_emul::on_pile_area(hw_emul::drop_and_crumple({flat}, random.bits(), w.cloth)), w);
+  const Eigen::Vector3d view_point = o.gripper.cast<double>();
+  const auto position = [&](int vertex) -> Eigen::Vector3d {
+    return cell.world().simulation().positions()[static_cast<std::size_t>(vertex)].cast<double>();
+  };
+  std::size_t held = static_cast<std::size_t>(i) % k.held_landmarks.size();
+  for (int draw = 0; draw <= lowest_point_draws && !cell.gripper(1).holding(); ++draw) {
+    const bool last = draw == lowest_point_draws;  // no draw came: lift it by the landmark itself
+    const int picked =
+        last ? flat.landmarks.at(k.held_landmarks[held]) : static_cast<int>(random.bits() % flat.mesh.vertices.size());
+    const double yaw = random.uniform(0, std::numbers::pi);
+    try {
+      if (!cell.grasp_from_pile(0, position(picked), yaw, 0.5)) throw Error(ErrorCode::invalid_argument, "missed");
+      cell.hold_up(0, view_point);
+      const int lowest = last ? picked : lowest_vertex(cell);
+      const auto [nearest_class, nearest_held] = nearest_lowest_point(flat, k.garment_type, lowest);
+      if (nearest_class != c && !last) throw Error(ErrorCode::invalid_argument, "another class");
+      if (!last) held = nearest_held;
+      regrasp(cell, position(lowest));
+    } catch (const Error&) {  // out of reach, closed on nothing, or another class's lowest point: next draw
+      for (int a = 0; a < 2; ++a) cell.gripper(a).open();
+      cell.world().settle();
+    }
+  }
   Configuration out;
   out.garment_class = c;
-  out.hanging = hw_emul::hang(flat, {k.held_landmarks[held]}, {o.gripper}, cloth, o.crumple_m, random.bits());
+  if (cell.gripper(1).holding()) {
+    cell.hand_over(0, 1, view_point);
+    out.hanging = cell.world().garments().front();
+  } else {  // no regrasp closed on cloth: hung from the landmark in the air instead
+    out.hanging = hw_emul::hang(flat, {k.held_landmarks[held]}, {o.gripper}, w.cloth, o.crumple_m, random.bits());
+  }
+  out.grasp_vertex = flat.landmarks.at(k.grasp_landmarks[held]);
+  out.turn_rad = static_cast<float>(random.uniform(0, 2 * std::numbers::pi_v<float>));
+  out.sensor_seed = random.bits();
+  return out;
+}
+
+// Instance i of second-point class c (hw_emul_second_point_classes): as the loop holds it once the first
+// desired point is grasped and the lowest point let go, lifted by that point and held up at the viewing
+// point, or hung from it in the air when the lift closes on nothing.
+Configuration settle_at_first_point(const HwEmulArfOptions& o, int c, int i) {
+  const HwEmulArfClass& k = hw_emul_second_point_classes()[c];
+  CaseRandom random(mix(mix(o.seed, static_cast<std::uint64_t>(c) + 1000), static_cast<std::uint64_t>(i)));
+  hw_emul::GarmentOptions shape;
+  shape.vertex_spacing_m = o.vertex_spacing_m;
+  shape.size_scale = static_cast<float>(random.uniform(0.9, 1.1));
+  const hw_emul::Garment flat =
+      hw_emul::make_garment(hw_emul::parse_garment_type(k.garment_type), random.bits(), shape);
+  hw_emul::WorkcellOptions w;
+  w.seed = random.bits();
+  w.cloth.bend_compliance = static_cast<float>(std::exp(random.uniform(std::log(1e-4), std::log(8e-4))));
+  hw_emul::Workcell cell(hw_emul::on_pile_area(hw_emul::drop_and_crumple({flat}, random.bits(), w.cloth)), w);
+  const std::size_t held = static_cast<std::size_t>(i) % k.held_landmarks.size();
+  const int first = flat.landmarks.at(k.held_landmarks[held]);
+  Configuration out;
+  out.garment_class = c;
+  try {
+    const Eigen::Vector3d at = cell.world().simulation().positions()[static_cast<std::size_t>(first)].cast<double>();
+    if (!cell.grasp_from_pile(0, at, random.uniform(0, std::numbers::pi), 0.5))
+      throw Error(ErrorCode::invalid_argument, "missed");
+    cell.hold_up(0, o.gripper.cast<double>());
+    out.hanging = cell.world().garments().front();
+  } catch (const Error&) {  // out of reach or closed on nothing
+    out.hanging = hw_emul::hang(flat, {k.held_landmarks[held]}, {o.gripper}, w.cloth, o.crumple_m, random.bits());
+  }
   out.grasp_vertex = flat.landmarks.at(k.grasp_landmarks[held]);
   out.turn_rad = static_cast<float>(random.uniform(0, 2 * std::numbers::pi_v<float>));
   out.sensor_seed = random.bits();
@@ -100,13 +204,13 @@ Eigen::Vector3f pose_vector(const TriangleMesh& mesh, int vertex) {
 }
 
 // Whether the rendered surface near the point's pixel is the point itself.
-bool visible(const hw_emul::RenderedFrame& frame, const CameraIntrinsics& camera, const Eigen::Vector3f& point) {
+bool visible(const Image<float>& true_depth_m, const CameraIntrinsics& camera, const Eigen::Vector3f& point) {
   if (!(point.z() > 0)) return false;
   const int u = static_cast<int>(std::lround(camera.fx * point.x() / point.z() + camera.cx));
   const int v = static_cast<int>(std::lround(camera.fy * point.y() / point.z() + camera.cy));
   for (int y = std::max(0, v - 1); y <= std::min(camera.height - 1, v + 1); ++y) {
     for (int x = std::max(0, u - 1); x <= std::min(camera.width - 1, u + 1); ++x) {
-      if (std::abs(frame.true_depth_m.at(x, y) - point.z()) < visible_within_m) return true;
+      if (std::abs(true_depth_m.at(x, y) - point.z()) < visible_within_m) return true;
     }
   }
   return false;
@@ -118,6 +222,11 @@ engine::ArfGarmentViews render_views(const HwEmulArfOptions& o, const Configurat
   const Eigen::Vector3f pose = pose_vector(g.hanging.mesh, g.grasp_vertex);
   hw_emul::SensorModel sensor;
   sensor.enabled = o.sensor_noise;
+  // The table top z = 0 in the camera frame, where hanging_view measures heights from.
+  const Eigen::Vector3f up = camera_to_world.linear().transpose() * Eigen::Vector3f::UnitZ();
+  engine::TablePlane table;
+  table.nx = up.x(), table.ny = up.y(), table.nz = up.z();
+  table.d = camera_to_world.translation().z();
   engine::ArfGarmentViews out;
   out.garment_class = g.garment_class;
   for (int v = 0; v < o.viewpoints; ++v) {
@@ -125,25 +234,20 @@ engine::ArfGarmentViews render_views(const HwEmulArfOptions& o, const Configurat
     hw_emul::Scene scene;
     scene.camera = o.camera;
     scene.camera_to_world = camera_to_world;
+    hw_emul::add_table(scene, 1.6f, 1.2f);
     hw_emul::add_garment(scene, g.hanging, turn);
-    const hw_emul::RenderedFrame frame = hw_emul::DepthRenderer(scene).render(mix(g.sensor_seed, v), sensor);
-    Image<float> depth(o.camera.width, o.camera.height, 1, std::numeric_limits<float>::quiet_NaN());
-    int x0 = o.camera.width, y0 = o.camera.height, x1 = -1, y1 = -1;
-    for (int y = 0; y < o.camera.height; ++y) {
-      for (int x = 0; x < o.camera.width; ++x) {
-        const std::uint16_t mm = frame.depth_mm.at(x, y);
-        if (mm == 0) continue;
-        depth.at(x, y) = 0.001f * mm;
-        x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
-      }
-    }
-    require(x1 >= 0, ErrorCode::invalid_argument, "hw_emul ARF data: a hanging garment is out of the camera's view");
-    out.views.push_back(engine::arf_view_channels(depth.view(), static_cast<float>(o.camera.fx)));
-    out.boxes.push_back({x0, y0, x1 - x0 + 1, y1 - y0 + 1});
+    hw_emul::RenderedFrame frame = hw_emul::DepthRenderer(scene).render(mix(g.sensor_seed, v), sensor);
+    const Image<float> true_depth = frame.true_depth_m;
+    engine::HangingView view = engine::hanging_view(hw_emul::to_rgbd_frame(std::move(frame), o.camera).depth, table,
+                                                    world_to_camera * o.gripper);
+    require(view.box.width > 0, ErrorCode::invalid_argument,
+            "hw_emul ARF data: a hanging garment is out of the camera's view");
+    out.views.push_back(std::move(view.channels));
+    out.boxes.push_back(view.box);
     const Eigen::Vector3f grasp = world_to_camera * (turn * g.hanging.mesh.vertices[g.grasp_vertex]);
     out.grasp.push_back(grasp);
     out.pose.push_back(world_to_camera.linear() * (turn.linear() * pose));
-    out.grasp_visible.push_back(visible(frame, o.camera, grasp) ? 1 : 0);
+    out.grasp_visible.push_back(visible(true_depth, o.camera, grasp) ? 1 : 0);
   }
   return out;
 }
@@ -194,6 +298,27 @@ const std::vector<HwEmulArfClass>& hw_emul_arf_classes() {
   return classes;
 }
 
+// Seed 002 Fig. 1c–d: held by the first desired point, the garment is grasped by the second; the two
+// stretch it flat between them. For the towel the corner next to the first along a short edge, for tops
+// the other shoulder, for bottoms the other waist corner (weft's reading of the figure, as above).
+const std::vector<HwEmulArfClass>& hw_emul_second_point_classes() {
+  static const std::vector<HwEmulArfClass> classes{
+      {"towel",
+       "towel",
+       {"corner_a", "corner_b", "corner_c", "corner_d"},
+       {"corner_b", "corner_a", "corner_d", "corner_c"}},
+      {"tshirt", "tshirt", {"left_shoulder", "right_shoulder"}, {"right_shoulder", "left_shoulder"}},
+      {"shirt", "shirt", {"left_shoulder", "right_shoulder"}, {"right_shoulder", "left_shoulder"}},
+      {"shorts", "shorts", {"left_waist", "right_waist"}, {"right_waist", "left_waist"}},
+      {"trousers", "trousers", {"left_waist", "right_waist"}, {"right_waist", "left_waist"}},
+  };
+  return classes;
+}
+
+const std::vector<HwEmulArfClass>& hw_emul_classes(const HwEmulArfOptions& options) {
+  return options.second_point ? hw_emul_second_point_classes() : hw_emul_arf_classes();
+}
+
 ArfDataset hw_emul_hanging_garments(const HwEmulArfOptions& o) {
   require(o.instances_per_class >= 1 && o.viewpoints >= 1 && o.viewpoints <= 256 && o.threads >= 0,
           ErrorCode::invalid_argument, "hw_emul ARF data: options out of range");
@@ -201,13 +326,14 @@ ArfDataset hw_emul_hanging_garments(const HwEmulArfOptions& o) {
   const Eigen::Vector3f forward = (o.camera_target - o.camera_eye).normalized();
   require(std::abs(forward.z()) < 1e-4f, ErrorCode::invalid_argument,
           "hw_emul ARF data: the camera must look level, so the gripper axis is its y axis");
-  const int classes = static_cast<int>(hw_emul_arf_classes().size());
+  const int classes = static_cast<int>(hw_emul_classes(o).size());
   const int count = classes * o.instances_per_class;
   std::vector<engine::ArfGarmentViews> garments(static_cast<std::size_t>(count));
   const int threads = o.threads > 0 ? o.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   for_each_parallel(count, std::min(threads, count), [&](int j) {
     // Instance-major order, as synthetic_hanging_garments: a prefix of instances is a smaller data set.
-    const Configuration g = settle(o, j % classes, j / classes);
+    const Configuration g = o.second_point ? settle_at_first_point(o, j % classes, j / classes)
+                                           : settle_at_lowest_point(o, j % classes, j / classes);
     garments[static_cast<std::size_t>(j)] = render_views(o, g);
   });
 

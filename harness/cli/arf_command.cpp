@@ -1,7 +1,8 @@
 // `weft arf evaluate [...]`: trains an Active Random Forest and a plain Random Forest on hanging garments
 // (procedural, or hw_emul's rendered cloth with --data hw_emul), infers on held-out ones and prints (and
 // with --out writes its section of) Table I of seed 002 beside the paper's. Fixed seeds give the same
-// accuracies on any machine and thread count.
+// accuracies on any machine and thread count. `weft arf cache [--dir D]` trains the robot loop's forest
+// when its cache file is missing (the build runs it, so runs and tests find it there).
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -12,6 +13,7 @@
 #include "commands.hpp"
 #include "weft/core/error.hpp"
 #include "weft/harness/arf/arf_evaluation.hpp"
+#include "weft/harness/robot/garment_knowledge.hpp"
 
 namespace weft::cli {
 namespace {
@@ -103,7 +105,19 @@ Command add_arf_command(CLI::App& weft) {
   evaluate->add_option("--save-model", a->options.save_model, "write the trained ARF here");
   evaluate->add_option("--out", a->out,
                        "also write the table's section into this file (e.g. bench_results/arf_table1.md)");
-  return {app, [a] { return run_evaluate(*a); }};
+  CLI::App* cache = app->add_subcommand("cache", "train the robot loop's forest unless its cache file exists");
+  auto dir = std::make_shared<std::string>(harness::default_knowledge_cache());
+  auto knowing = std::make_shared<harness::KnowledgeOptions>();
+  cache->add_option("--dir", *dir, "the cache folder")->capture_default_str();
+  cache->add_option("--train-instances", knowing->instances_per_class, "training garments per forest class")
+      ->check(CLI::Range(1, 200))
+      ->capture_default_str();
+  return {app, [a, cache, dir, knowing] {
+            if (!cache->parsed()) return run_evaluate(*a);
+            harness::cached_knowledge(*knowing, *dir,
+                                      [](const std::string& what) { std::printf("%s\n", what.c_str()); });
+            return exit_ok;
+          }};
 }
 
 }  // namespace weft::cli

@@ -47,8 +47,7 @@ Command add_robot_command(CLI::App& weft) {
       weft.add_subcommand("robot", "Run the simulated robot loop for one garment from a pile, with its latency report");
   app->add_option("--scene", args->options.scene, "pile-1 … pile-5: that many garments dropped into a pile")
       ->capture_default_str();
-  app->add_option("--seed", args->options.seed, "Seed of the pile, sensor noise, faults and forest")
-      ->capture_default_str();
+  app->add_option("--seed", args->options.seed, "Seed of the pile, sensor noise and faults")->capture_default_str();
   app->add_option("--faults", args->options.fault_rate,
                   "Probability of a dropped frame, grasp slip and IK failure per event")
       ->check(CLI::Range(0.0, 1.0))
@@ -56,6 +55,11 @@ Command add_robot_command(CLI::App& weft) {
   app->add_option("--spacing", args->options.vertex_spacing_m,
                   "Garment mesh vertex spacing in metres (coarser is faster)")
       ->check(CLI::Range(0.01, 0.06))
+      ->capture_default_str();
+  app->add_option("--cache", args->options.cache_dir, "Folder of the cached trained forest")->capture_default_str();
+  app->add_option("--train-instances", args->options.train_instances,
+                  "Training garments per forest class (fewer trains faster and recognises worse)")
+      ->check(CLI::Range(1, 200))
       ->capture_default_str();
   app->add_option("--json", args->json_path, "Write the report as JSON here (and the chart next to it as .png)");
   app->add_option("--chart", args->chart_path, "Write the budget-vs-measured chart (PNG, gnuplot) here");

@@ -68,6 +68,11 @@ Command add_trials_command(CLI::App& weft) {
   app->add_option("--spacing", args->options.vertex_spacing_m, "Garment mesh vertex spacing in metres")
       ->check(CLI::Range(0.01, 0.06))
       ->capture_default_str();
+  app->add_option("--cache", args->options.cache_dir, "Folder of the cached trained forest")->capture_default_str();
+  app->add_option("--train-instances", args->options.train_instances,
+                  "Training garments per forest class (fewer trains faster and recognises worse)")
+      ->check(CLI::Range(1, 200))
+      ->capture_default_str();
   app->add_option("--jobs", args->options.jobs, "Episodes at once (0: one per core); the tally does not depend on it")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

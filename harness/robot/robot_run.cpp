@@ -168,7 +168,10 @@ RobotRun run_robot(const RobotOptions& options) {
   hw_emul::Workcell cell(
       hw_emul::on_pile_area(pile(options.scene, options.seed, options.vertex_spacing_m), cell_options.layout),
       cell_options);
-  const TrainedKnowledge knowledge = train_knowledge(options.seed, options.seed);
+  KnowledgeOptions knowing;
+  knowing.instances_per_class = options.train_instances;
+  const TrainedKnowledge knowledge = cached_knowledge(
+      knowing, options.cache_dir, [](const std::string& what) { std::fprintf(stderr, "%s\n", what.c_str()); });
   const engine::RobotLoopResult result =
       engine::run_garment_loop(cell, knowledge.view(), {}, ExecutionContext::from_environment());
   const hw_emul::FoldTruth truth = hw_emul::fold_truth(cell);

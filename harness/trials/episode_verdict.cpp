@@ -35,8 +35,11 @@ EpisodeVerdict judge_episode(const engine::RobotLoopResult& loop, const hw_emul:
   }
   v.engine_folded = loop.folded();
   v.truth_folded = truth.folded && recognised && recognised->passed;
-  // The folding stage passes only when truth sees the garment folded too.
+  // Unfolding passes only when truth saw it laid between desired points, folding only when truth sees the
+  // garment folded too.
   for (engine::StageVerdict& s : v.stages) {
+    if (s.stage == "unfolding" && s.passed && !truth.laid_at_desired_points)
+      s = {"unfolding", false, truth.laid_reason};
     if (s.stage == "folding" && s.passed && !truth.folded) s = {"folding", false, "hw_emul truth: " + truth.reason};
   }
   const auto failed =

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 #include <thread>
 
@@ -16,8 +17,6 @@ namespace {
 
 // The forest's procedural training garments and the templates' database garments come from these seeds;
 // an episode's garments come from splitmix64 of (trial seed, episode), so they are disjoint by seed.
-constexpr std::uint64_t training_seed = 0x7472'6169'6e00ull;
-constexpr std::uint64_t template_seed = 0x6461'7461'6200ull;
 
 std::uint64_t episode_seed(std::uint64_t seed, int episode) {
   std::uint64_t z = seed * 0x100000001b3ull + 0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(episode + 1);
@@ -94,7 +93,10 @@ TrialSummary run_trials(const TrialOptions& options,
                         const std::function<void(int done, const FoldEpisodeResult&)>& on_episode) {
   const std::vector<FoldEpisodeSpec> specs = schedule_episodes(options);
   const auto start = std::chrono::steady_clock::now();
-  const TrainedKnowledge knowledge = train_knowledge(training_seed, template_seed);
+  KnowledgeOptions knowing;
+  knowing.instances_per_class = options.train_instances;
+  const TrainedKnowledge knowledge = cached_knowledge(
+      knowing, options.cache_dir, [](const std::string& what) { std::fprintf(stderr, "%s\n", what.c_str()); });
   TrialSummary summary;
   summary.options = options;
   summary.episodes.resize(specs.size());

@@ -75,6 +75,23 @@ std::string centimetres(double m) {
   return text;
 }
 
+void judge_laying(FoldTruth& truth, const std::vector<LaidGrasp>& laid, const FoldTruthParams& params) {
+  if (laid.size() < 2 || laid[0].landmark.empty() || laid[1].landmark.empty()) {
+    truth.laid_reason = "truth: the garment was not laid from two grippers";
+    return;
+  }
+  for (const auto& [a, b] : desired_point_pairs(truth.type)) {
+    const bool ab = laid[0].landmark == a && laid[1].landmark == b, ba = laid[0].landmark == b && laid[1].landmark == a;
+    if ((ab || ba) && std::max(laid[0].distance_m, laid[1].distance_m) <= params.desired_point_m) {
+      truth.laid_at_desired_points = true;
+      return;
+    }
+  }
+  truth.laid_reason = "truth: laid between " + laid[0].landmark + " (" + centimetres(laid[0].distance_m) +
+                      " away) and " + laid[1].landmark + " (" + centimetres(laid[1].distance_m) +
+                      "), not a pair of desired points";
+}
+
 }  // namespace
 
 std::array<const char*, 4> folded_corner_landmarks(GarmentType type) {
@@ -102,6 +119,7 @@ FoldTruth fold_truth(Workcell& cell, const FoldTruthParams& params) {
   }
   if (laid == nullptr) {
     truth.reason = "no garment on the folding area";
+    truth.laid_reason = "truth: " + truth.reason;
     return truth;
   }
   truth.type = laid->type;
@@ -125,7 +143,22 @@ FoldTruth fold_truth(Workcell& cell, const FoldTruthParams& params) {
   } else {
     truth.folded = true;
   }
+  judge_laying(truth, cell.laid_between(), params);
   return truth;
+}
+
+std::vector<std::array<const char*, 2>> desired_point_pairs(GarmentType type) {
+  switch (type) {
+    case GarmentType::towel: return {{"corner_a", "corner_b"}, {"corner_c", "corner_d"}};
+    case GarmentType::shorts:
+    case GarmentType::trousers: return {{"left_waist", "right_waist"}};
+    case GarmentType::tshirt:
+    case GarmentType::shirt:
+    case GarmentType::polo:
+    case GarmentType::sweater: return {{"left_shoulder", "right_shoulder"}};
+    case GarmentType::cap: break;
+  }
+  throw Error(ErrorCode::invalid_argument, "fold truth: a cap is not laid flat");
 }
 
 }  // namespace weft::hw_emul

@@ -50,6 +50,10 @@ Workcell::Workcell(std::vector<Garment> garments, const WorkcellOptions& options
   base_camera_ = std::make_unique<WorkcellCamera>(
       world_, kinect, look_at(options.layout.camera_eye, options.layout.camera_target, {0, 1, 0}), options.seed,
       &faults_);
+  view_camera_ = std::make_unique<WorkcellCamera>(
+      world_, view_camera_intrinsics,
+      look_at(options.layout.view_camera_eye, options.layout.view_camera_target, {0, 0, 1}), options.seed + 7919,
+      &faults_);
   brush_ = world_.add_prop("brush", parked_brush());
   // A dropped pile (drop_and_crumple stops after 6 s of physics) still slumps by centimetres in its first
   // second: let it come to rest before the robot looks at it, or each grasp is planned on a surface that
@@ -116,17 +120,29 @@ bool Workcell::regrasp(int a, const Eigen::Isometry3d& pose) {
   return jaws.close();
 }
 
-void Workcell::hand_over(int from, int to, double height_m) {
+void Workcell::hold_up(int a, const Eigen::Vector3d& point) {
+  require(gripper(a).holding(), ErrorCode::invalid_argument, "hold up: the arm holds nothing");
+  require(point.allFinite() && point.z() > 0.05 && point.z() < 1.4, ErrorCode::invalid_argument,
+          "hold up: the point must be finite and 0.05–1.4 m above the table");
+  Eigen::Isometry3d up = arm(a).tool_pose();
+  up.translation() = point;
+  move_arms({a}, {up}, options_.durations.free_move_s);
+  world_.settle(600);
+}
+
+void Workcell::hand_over(int from, int to, const Eigen::Vector3d& hold_point) {
   require(from != to && gripper(to).holding(), ErrorCode::invalid_argument,
           "hand over: the receiving arm must hold the garment");
-  require(height_m > 0.05 && height_m < 1.2, ErrorCode::invalid_argument,
-          "hand over: the height must be in (0.05, 1.2) m");
+  require(hold_point.allFinite() && hold_point.z() > 0.05 && hold_point.z() < 1.4, ErrorCode::invalid_argument,
+          "hand over: the hold point must be finite and 0.05–1.4 m above the table");
   gripper(from).open();
-  const Eigen::Isometry3d back = arm(from).tool_pose() * Eigen::Translation3d(0, 0, -0.1);
+  // Up and aside, towards its own end of the table (arm 0 is the left one), out of the receiving arm's way.
+  const Eigen::Isometry3d back =
+      Eigen::Translation3d((from == 0 ? -0.25 : 0.25), 0, 0) * arm(from).tool_pose() * Eigen::Translation3d(0, 0, -0.1);
   Eigen::Isometry3d up = arm(to).tool_pose();
-  up.translation().z() = height_m;
+  up.translation() = hold_point;
   move_arms({from, to}, {back, up}, options_.durations.free_move_s);
-  world_.settle(120);
+  world_.settle(600);
 }
 
 void Workcell::rotate_for_viewpoint(int a, double angle_rad) {
@@ -170,9 +186,25 @@ void Workcell::stretch_and_lay_flat(double width_m, double height) {
             0.2 * motion_s);
   move_arms({0, 1}, {pointing_down({x - width_m / 2, end_y, low}, 0), pointing_down({x + width_m / 2, end_y, low}, 0)},
             0.5 * motion_s);
+  laid_between_ = {nearest_landmark(0), nearest_landmark(1)};
   gripper(0).open();
   gripper(1).open();
   world_.settle();
+}
+
+LaidGrasp Workcell::nearest_landmark(int a) {
+  LaidGrasp nearest{"", INFINITY};
+  const std::vector<int> held = gripper(a).held_objects();
+  if (held.empty()) return nearest;
+  const Garment g = world_.garments()[static_cast<std::size_t>(held.front() - 1)];
+  const Eigen::Vector3f tip = arm(a).tool_pose().translation().cast<float>();
+  for (const auto& [name, vertex] : g.landmarks) {
+    const Eigen::Vector3f at =
+        world_.simulation().positions()[static_cast<std::size_t>(world_.particle(held.front(), name))];
+    const double d = (at - tip).norm();
+    if (d < nearest.distance_m) nearest = {name, d};
+  }
+  return nearest;
 }
 
 void Workcell::spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <map>
 #include <numbers>
+#include <set>
 
 #include "weft/harness/arf/arf_evaluation.hpp"
 #include "weft/harness/arf/arf_hw_emul_dataset.hpp"
@@ -50,6 +51,29 @@ TEST(ArfHwEmulData, ClassesAreFigure3cLowestPoints) {
   // §IV: two lowest points for shorts and T-shirts, one for shirts, trousers and towels.
   EXPECT_EQ(per_type,
             (std::map<std::string, int>{{"shirt", 1}, {"shorts", 2}, {"towel", 1}, {"trousers", 1}, {"tshirt", 2}}));
+}
+
+// Fig. 1c–d: the second forest's garments hang from a first desired point (one the first forest's classes
+// point to) and are labelled with another point of the same garment.
+TEST(ArfHwEmulData, SecondPointClassesHangFromAFirstDesiredPoint) {
+  std::map<std::string, std::set<std::string>> first_points;
+  for (const harness::HwEmulArfClass& k : harness::hw_emul_arf_classes()) {
+    first_points[k.garment_type].insert(k.grasp_landmarks.begin(), k.grasp_landmarks.end());
+  }
+  ASSERT_EQ(harness::hw_emul_second_point_classes().size(), first_points.size());  // one class per type
+  for (const harness::HwEmulArfClass& k : harness::hw_emul_second_point_classes()) {
+    ASSERT_EQ(k.held_landmarks.size(), k.grasp_landmarks.size()) << k.name;
+    for (std::size_t h = 0; h < k.held_landmarks.size(); ++h) {
+      EXPECT_TRUE(first_points[k.garment_type].count(k.held_landmarks[h])) << k.name << ": " << k.held_landmarks[h];
+      EXPECT_NE(k.held_landmarks[h], k.grasp_landmarks[h]) << k.name;
+    }
+  }
+  harness::HwEmulArfOptions o = tiny(1003, 1, 0);
+  o.second_point = true;
+  const harness::ArfDataset d = harness::hw_emul_hanging_garments(o);
+  EXPECT_EQ(d.classes, 5);
+  ASSERT_EQ(d.garments.size(), 5u);
+  for (const engine::ArfGarmentViews& g : d.garments) EXPECT_GT(g.boxes[0].width, 2) << g.garment_class;
 }
 
 TEST(ArfHwEmulData, LabelsAgreeWithViewsAndTurns) {

@@ -29,8 +29,9 @@ nlohmann::json read_json(const fs::path& path) {
   return nlohmann::json::parse(file);
 }
 
-// The small, fixed run every test here shares: one garment, a coarse mesh.
-const std::string small = "robot --scene pile-1 --seed 3 --spacing 0.03";
+// The small, fixed run every test here shares: one garment, a coarse mesh, the small forests (the
+// small_loop_forest fixture trains them).
+const std::string small = "robot --scene pile-1 --seed 3 --spacing 0.03 --train-instances 3";
 
 struct RobotRun {
   CliRun cli;

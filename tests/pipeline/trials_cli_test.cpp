@@ -28,9 +28,10 @@ struct TrialsRun {
 
 TrialsRun run_trials(const std::string& jobs) {
   const fs::path json = scratch("trials-" + jobs + ".json");
-  TrialsRun run{weft::testing_cli::run_weft("trials --task fold-from-pile --trials 2 --seed 3 --jobs " + jobs +
-                                            " --json " + json.string()),
-                {}};
+  TrialsRun run{
+      weft::testing_cli::run_weft("trials --task fold-from-pile --trials 2 --seed 3 --train-instances 3 --jobs " +
+                                  jobs + " --json " + json.string()),
+      {}};
   if (run.cli.exit_code == 0) run.json = nlohmann::json::parse(std::ifstream(json));
   return run;
 }

@@ -22,6 +22,7 @@ hw_emul::FoldTruth folded_truth(GarmentType type = GarmentType::towel) {
   t.garment_on_area = true;
   t.type = type;
   t.folded = true;
+  t.laid_at_desired_points = true;
   return t;
 }
 
@@ -60,6 +61,15 @@ TEST(EpisodeVerdict, TruthFailsAFoldTheEngineConfirmed) {
   EXPECT_FALSE(v.success());
   EXPECT_TRUE(v.engine_folded);
   EXPECT_EQ(v.summary(), "failed at folding: hw_emul truth: its corners do not stack");
+}
+
+TEST(EpisodeVerdict, TruthFailsAnUnfoldingLaidBetweenTheWrongPoints) {
+  hw_emul::FoldTruth truth = folded_truth();
+  truth.laid_at_desired_points = false;
+  truth.laid_reason = "truth: laid between corner_a (2.0 cm away) and corner_c (3.0 cm), not a pair of desired points";
+  const EpisodeVerdict v = judge_episode(all_passed(), truth, GarmentType::towel);
+  EXPECT_FALSE(v.success());
+  EXPECT_EQ(v.summary(), "failed at unfolding: " + truth.laid_reason);
 }
 
 TEST(EpisodeVerdict, ATowelFoldedAsATShirtFailsAtRecognition) {

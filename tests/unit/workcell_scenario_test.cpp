@@ -12,6 +12,7 @@
 
 #include "weft/core/error.hpp"
 #include "weft/hw_emul/cloth_scenarios.hpp"
+#include "weft/hw_emul/fold_truth.hpp"
 #include "weft/hw_emul/scene_files.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
@@ -98,6 +99,15 @@ TEST(WorkcellScenario, StretchedBetweenTwoGrippersAndLaidFlat) {
   EXPECT_NEAR((landmark(cell, "corner_a") - landmark(cell, "corner_d")).norm(), 0.95 * edge, 0.06);
   EXPECT_GT((landmark(cell, "corner_b") - landmark(cell, "corner_c")).norm(), 0.4);  // the far edge spread too
   EXPECT_GT((landmark(cell, "corner_b") - landmark(cell, "corner_a")).norm(), 0.3);  // lying at length, not bunched
+  // hw_emul's truth of the lay-flat: each gripper let go at the corner it held; a long edge's corners are
+  // not the desired pair, a short edge's (fold_truth.hpp).
+  ASSERT_EQ(cell.laid_between().size(), 2u);
+  EXPECT_EQ(cell.laid_between()[0].landmark, "corner_d");
+  EXPECT_EQ(cell.laid_between()[1].landmark, "corner_a");
+  for (const LaidGrasp& g : cell.laid_between()) EXPECT_LT(g.distance_m, 0.05) << g.landmark;
+  const FoldTruth truth = fold_truth(cell);
+  EXPECT_FALSE(truth.laid_at_desired_points);
+  EXPECT_NE(truth.laid_reason.find("laid between corner_d"), std::string::npos) << truth.laid_reason;
   // Laid on the folding area, clear of where the pile lies, and in the base camera's view.
   const Eigen::AlignedBox2d area = cell.folding_area();
   const WorkcellCamera& camera = cell.base_camera();

@@ -99,18 +99,19 @@ TEST(Workcell, AHandOverLeavesTheGarmentHangingFromTheOtherArm) {
   Workcell cell({towel_on_table(5)});
   ASSERT_TRUE(cell.grasp_from_pile(0, on_cloth(cell, {-0.2, 0, 0.002}), 0.0, 0.0));
   ASSERT_TRUE(cell.grasp_from_pile(1, on_cloth(cell, {0.2, 0, 0.002}), 0.0, 0.0));
-  EXPECT_THROW(cell.hand_over(1, 1, 0.6), Error);  // an arm cannot hand over to itself
+  const Eigen::Vector3d hold(0.3, 0.0, 0.6);
+  EXPECT_THROW(cell.hand_over(1, 1, hold), Error);  // an arm cannot hand over to itself
   const double before = cell.clock().now_s();
-  cell.hand_over(0, 1, 0.6);
+  cell.hand_over(0, 1, hold);
   EXPECT_FALSE(cell.gripper(0).holding());
   EXPECT_TRUE(cell.gripper(1).holding());
-  EXPECT_NEAR(cell.arm(1).tool_pose().translation().z(), 0.6, 1e-6);
+  EXPECT_LT((cell.arm(1).tool_pose().translation() - hold).norm(), 1e-6);
   // Opening the jaws, then one free move of both arms (hw_emul's assumed durations).
   EXPECT_NEAR(cell.clock().now_s() - before, cell.durations().gripper_actuation_s + cell.durations().free_move_s, 1e-9);
   float top = -1;
   for (const auto& x : cell.world().simulation().positions()) top = std::max(top, x.z());
-  EXPECT_GT(top, 0.5f);                            // the towel came up with arm 1
-  EXPECT_THROW(cell.hand_over(1, 0, 0.6), Error);  // arm 0 holds nothing to receive it with
+  EXPECT_GT(top, 0.5f);                             // the towel came up with arm 1
+  EXPECT_THROW(cell.hand_over(1, 0, hold), Error);  // arm 0 holds nothing to receive it with
 }
 
 TEST(Workcell, ClosingOnTheBareTableGraspsNothing) {

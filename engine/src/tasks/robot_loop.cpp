@@ -17,12 +17,12 @@
 #include "weft/engine/folding/garment_folding.hpp"
 #include "weft/engine/perception/table_plane.hpp"
 #include "weft/engine/recognition/arf_inference.hpp"
-#include "weft/engine/recognition/mean_curvature.hpp"
+#include "weft/engine/recognition/hanging_view.hpp"
 
 namespace weft::engine {
 namespace {
-constexpr float held_above_table_m = 0.12f;  // a held garment is what stands this far above the table
-constexpr double jaws_across_sheet_rad = std::numbers::pi / 2;  // a regrasp closes the jaws across the hanging sheet
+// A regrasp without a pose estimate closes the jaws along the view camera's axis, across a sheet facing it.
+constexpr double jaws_across_sheet_rad = std::numbers::pi / 2;
 constexpr double retry_spacing_m = 0.03;  // a retry grasps at least this far from every point already tried
 
 // The laid garment's extent on the folding area, in world x and y: whether a garment lies there at all.
@@ -56,7 +56,8 @@ class LoopRun {
   void event(const std::string& what) { result_.events.push_back({robot_.clock().now_s(), what}); }
   void judge(const std::string& stage, bool passed, const std::string& reason = {});
   void robot_stage(const std::string& stage, const std::function<void()>& motions);
-  RgbdFrame capture();
+  RgbdFrame capture() { return capture(robot_.table_camera()); }
+  RgbdFrame capture(RgbdCamera& camera);
   bool pick_from_pile();
   std::vector<RankedGrasp> pile_grasps(const DepthFrame& frame);
   Eigen::Vector3d grasp_point(const RankedGrasp& grasp, const OrganizedCloud& cloud);
@@ -64,8 +65,14 @@ class LoopRun {
   bool regrasp_lowest();
   bool find_and_regrasp();
   void turn(int arm, double angle_rad);
+  // `estimate` and `cloth` are in the frame of the camera at `camera`.
   bool regrasp_near(int arm, const Eigen::Vector3f& estimate, const std::vector<Eigen::Vector3f>& cloth,
-                    const std::string& what);
+                    const Eigen::Isometry3d& camera, const std::string& what, double below_m = 0,
+                    double jaw_yaw_rad = jaws_across_sheet_rad);
+  std::optional<ArfEstimate> look(int arm, const ArfModel& model, const arf::ValidForest& forest,
+                                  std::vector<Eigen::Vector3f>& start_cloth);
+  double jaw_yaw(const Eigen::Vector3f& pose);
+  HangingView held_view(const DepthFrame& frame, const Eigen::Isometry3d& camera, int arm);
   bool lay_flat();
   Extent laid_extent();
   StageVerdict spread();
@@ -105,10 +112,10 @@ void LoopRun::robot_stage(const std::string& stage, const std::function<void()>&
   result_.spans.push_back({stage, first, robot_.clock().log().size()});
 }
 
-RgbdFrame LoopRun::capture() {
+RgbdFrame LoopRun::capture(RgbdCamera& camera) {
   for (int attempt = 0;; ++attempt) {
     try {
-      return robot_.table_camera().capture();
+      return camera.capture();
     } catch (const Error& e) {
       if (e.code() != ErrorCode::device_failure || attempt >= params_.max_frame_retries) throw;
       ++result_.frames_dropped;
@@ -212,61 +219,53 @@ Eigen::Vector3d LoopRun::grasp_point(const RankedGrasp& grasp, const OrganizedCl
   return robot_.table_camera_pose() * Eigen::Vector3d(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v));
 }
 
-// The garment's cloth points (camera frame) and its ARF view: depth and mean curvature where it stands
-// above the table, NaN elsewhere.
-struct HeldView {
-  Image<float> channels;
-  arf::GarmentBox box;
-  std::vector<Eigen::Vector3f> cloth;
-};
+// The table plane, fitted in the table camera's frame, in the frame of a camera at `camera` (both → world).
+TablePlane plane_in(const TablePlane& table, const Eigen::Isometry3d& table_camera, const Eigen::Isometry3d& camera) {
+  const Eigen::Isometry3f to_table = (table_camera.inverse() * camera).cast<float>();
+  const Eigen::Vector3f n(table.nx, table.ny, table.nz);
+  const Eigen::Vector3f nv = to_table.linear().transpose() * n;
+  TablePlane out = table;
+  out.nx = nv.x(), out.ny = nv.y(), out.nz = nv.z();
+  out.d = n.dot(to_table.translation()) + table.d;
+  return out;
+}
 
-HeldView held_view(const DepthFrame& frame, const TablePlane& table) {
-  const OrganizedCloud cloud = to_cloud(frame);
-  const Image<float> height = height_map(cloud, table);
-  Image<float> depth(cloud.width(), cloud.height(), 1);
-  HeldView view;
-  int x0 = cloud.width(), y0 = cloud.height(), x1 = -1, y1 = -1;
-  for (int y = 0; y < cloud.height(); ++y) {
-    for (int x = 0; x < cloud.width(); ++x) {
-      const bool held = height.at(x, y) > held_above_table_m;
-      depth.at(x, y) = held ? cloud.z.at(x, y) : std::numeric_limits<float>::quiet_NaN();
-      if (!held) continue;
-      view.cloth.emplace_back(cloud.x.at(x, y), cloud.y.at(x, y), cloud.z.at(x, y));
-      x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
-    }
-  }
-  view.channels = arf_view_channels(depth.view(), static_cast<float>(frame.camera.fx));
-  view.box = x1 < 0 ? arf::GarmentBox{0, 0, 0, 0} : arf::GarmentBox{x0, y0, x1 - x0 + 1, y1 - y0 + 1};
-  return view;
+// The garment hanging from `arm` in a frame of the camera at `camera`.
+HangingView LoopRun::held_view(const DepthFrame& frame, const Eigen::Isometry3d& camera, int arm) {
+  const TablePlane table = plane_in(table_, robot_.table_camera_pose(), camera);
+  const Eigen::Vector3f gripper = (camera.inverse() * robot_.arm(arm).tool_pose().translation()).cast<float>();
+  return hanging_view(frame, table, gripper);
 }
 
 // Seed 002 §IV, Fig. 1b: the other arm regrasps the hanging garment's lowest point and the pick arm lets go,
 // so that the garment hangs from one of its possible lowest points, which are the forest's classes.
 bool LoopRun::regrasp_lowest() {
-  const RgbdFrame frame = capture();
-  const HeldView view = held_view(frame.depth, table_);
+  // Held up before the view camera, where the forest's training views were taken, so that it hangs free
+  // and its lowest point is seen.
+  const Eigen::Vector3d hold = robot_.viewing_point();
+  try {
+    robot_.hold_up(params_.pick_arm, hold);
+    event("held up at the viewing point " + table_point(hold.head<2>()) + ", " + centimetres(hold.z()) +
+          " cm above the table");
+  } catch (const Error& e) {
+    ++result_.ik_interruptions;
+    event(std::string("hold up interrupted (") + e.what() + ")");
+    return false;
+  }
+  const RgbdFrame frame = capture(robot_.view_camera());
+  const Eigen::Isometry3d camera = robot_.view_camera_pose();
+  const HangingView view = held_view(frame.depth, camera, params_.pick_arm);
   if (view.cloth.empty()) {
     event("lowest point: the held garment is not in view");
     return false;
   }
-  const Eigen::Isometry3d camera = robot_.table_camera_pose();
   const auto world_z = [&](const Eigen::Vector3f& p) { return (camera * p.cast<double>()).z(); };
   const auto lowest = std::min_element(view.cloth.begin(), view.cloth.end(),
                                        [&](const auto& a, const auto& b) { return world_z(a) < world_z(b); });
-  if (!regrasp_near(other_arm(), *lowest, view.cloth, "the lowest point")) return false;
-  // As high as the arm reaches, up to hang_height_m, so the garment hangs free of the table.
-  Arm& holder = robot_.arm(other_arm());
-  Eigen::Isometry3d up = holder.tool_pose();
-  const double start = up.translation().z();
-  double height = params_.hang_height_m;
-  for (; height > start; height -= 0.05) {
-    up.translation().z() = height;
-    if (holder.reachable(up)) break;
-  }
+  if (!regrasp_near(other_arm(), *lowest, view.cloth, camera, "the lowest point", lowest_point_reach_m)) return false;
   try {
-    robot_.hand_over(params_.pick_arm, other_arm(), std::max(height, start));
-    event("hand over: the garment hangs from its lowest point, the gripper " +
-          centimetres(std::max(height, start)) + " cm above the table");
+    robot_.hand_over(params_.pick_arm, other_arm(), hold);
+    event("hand over: the garment hangs from its lowest point at the viewing point");
   } catch (const Error& e) {
     ++result_.ik_interruptions;
     event(std::string("hand over interrupted (") + e.what() + ")");
@@ -274,43 +273,81 @@ bool LoopRun::regrasp_lowest() {
   return robot_.gripper(other_arm()).holding() && !robot_.gripper(params_.pick_arm).holding();
 }
 
-// Seed 002 §IV-C, Algorithm 1: the forest asks for viewpoints (rotations of the held garment about the
-// gripper axis), classifies it and estimates the desired grasp point in the start view's camera frame.
-bool LoopRun::find_and_regrasp() {
-  const int arm = other_arm(), viewpoints = knowledge_.forest->viewpoints();  // it holds the lowest point
-  const double step = 2 * std::numbers::pi / viewpoints;
-  std::map<int, HeldView> views;
+// Seed 002 §IV-C, Algorithm 1: `forest` asks for viewpoints (rotations of the garment `arm` holds about the
+// gripper axis) and estimates the class, the desired grasp point g and the pose p in the start view's
+// camera frame; the garment is turned back to the start view, and `start_cloth` receives its points there.
+// Nothing when a view could not be taken.
+std::optional<ArfEstimate> LoopRun::look(int arm, const ArfModel& model, const arf::ValidForest& forest,
+                                         std::vector<Eigen::Vector3f>& start_cloth) {
+  const double step = 2 * std::numbers::pi / forest.viewpoints();
+  const Eigen::Isometry3d camera = robot_.view_camera_pose();
+  std::map<int, HangingView> views;
   int at = 0;  // the relative viewpoint the garment is turned to
   double emulation_ms = 0;
+  const ArfViewSource source = [&](int k) {
+    StageTimer emulation_timer(nullptr, "arf_view_emulation", "emulation");
+    turn(arm, std::remainder(k * step, 2 * std::numbers::pi) - std::remainder(at * step, 2 * std::numbers::pi));
+    at = k;
+    const RgbdFrame frame = capture(robot_.view_camera());
+    emulation_ms += emulation_timer.stop();
+    views[k] = held_view(frame.depth, camera, arm);
+    if (views[k].box.width == 0) throw Error(ErrorCode::invalid_argument, "the held garment is not in view");
+    return arf::ViewInput{views[k].channels.view(), views[k].box};
+  };
+  StageTimer views_timer(nullptr, "arf_unfolding");
+  ArfEstimate estimate;
+  try {
+    estimate = infer_active(model, forest, source, ctx_);
+  } catch (const Error& e) {  // a view the robot could not turn to, or one without the garment
+    ++result_.ik_interruptions;
+    event(std::string("views interrupted (") + e.what() + ")");
+    return std::nullopt;
+  }
+  const double per_view = (views_timer.stop() - emulation_ms) / std::max(1, estimate.views);
+  for (int v = 0; v < estimate.views; ++v) result_.perception_ms["arf_unfolding_view"].push_back(per_view);
+  result_.views += estimate.views;
+  turn(arm, -std::remainder(at * step, 2 * std::numbers::pi));  // back to the start view, where g was estimated
+  start_cloth = std::move(views.at(0).cloth);
+  return estimate;
+}
+
+// The jaws close across the sheet at the desired point: p lies in the surface plane, parallel to the ground
+// (seed 002 §IV, Fig. 3a), so the closing direction is p turned a quarter about the vertical.
+double LoopRun::jaw_yaw(const Eigen::Vector3f& pose) {
+  const Eigen::Vector3d p = robot_.view_camera_pose().linear() * pose.cast<double>();
+  return std::atan2(p.y(), p.x()) + std::numbers::pi / 2;
+}
+
+// Seed 002 §IV, Fig. 1b–d: the lowest point regrasped, the first forest classifies the garment and finds the
+// first desired point, which the pick arm grasps; the other arm lets go of the lowest point, the garment is
+// held up again, and the second forest finds the second desired point, which the other arm grasps.
+bool LoopRun::find_and_regrasp() {
   bool regrasped = false;
   robot_stage("robot_two_grasp_points", [&] {
     if (!regrasp_lowest()) return;
-    const ArfViewSource source = [&](int k) {
-      StageTimer emulation_timer(nullptr, "arf_view_emulation", "emulation");
-      turn(arm, std::remainder(k * step, 2 * std::numbers::pi) - std::remainder(at * step, 2 * std::numbers::pi));
-      at = k;
-      const RgbdFrame frame = capture();
-      emulation_ms += emulation_timer.stop();
-      views[k] = held_view(frame.depth, table_);
-      if (views[k].box.width == 0) throw Error(ErrorCode::invalid_argument, "the held garment is not in view");
-      return arf::ViewInput{views[k].channels.view(), views[k].box};
-    };
-    StageTimer views_timer(nullptr, "arf_unfolding");
-    ArfEstimate estimate;
+    std::vector<Eigen::Vector3f> cloth;
+    const Eigen::Isometry3d camera = robot_.view_camera_pose();
+    const std::optional<ArfEstimate> first = look(other_arm(), *knowledge_.model, *knowledge_.forest, cloth);
+    if (!first) return;
+    result_.garment_class = knowledge_.class_names.at(static_cast<std::size_t>(first->garment_class));
+    event("ARF: " + std::to_string(first->views) + " views, class " + result_.garment_class);
+    if (!regrasp_near(params_.pick_arm, first->grasp, cloth, camera, "the first desired point", 0,
+                      jaw_yaw(first->pose)))
+      return;
     try {
-      estimate = infer_active(*knowledge_.model, *knowledge_.forest, source, ctx_);
-    } catch (const Error& e) {  // a view the robot could not turn to, or one without the garment
+      robot_.hand_over(other_arm(), params_.pick_arm, robot_.viewing_point());
+      event("hand over: the garment hangs from its first desired point at the viewing point");
+    } catch (const Error& e) {
       ++result_.ik_interruptions;
-      event(std::string("views interrupted (") + e.what() + ")");
+      event(std::string("hand over interrupted (") + e.what() + ")");
       return;
     }
-    const double per_view = (views_timer.stop() - emulation_ms) / std::max(1, estimate.views);
-    for (int v = 0; v < estimate.views; ++v) result_.perception_ms["arf_unfolding_view"].push_back(per_view);
-    result_.views += estimate.views;
-    result_.garment_class = knowledge_.class_names.at(static_cast<std::size_t>(estimate.garment_class));
-    event("ARF: " + std::to_string(estimate.views) + " views, class " + result_.garment_class);
-    turn(arm, -std::remainder(at * step, 2 * std::numbers::pi));  // back to the start view, where g was estimated
-    regrasped = regrasp_near(params_.pick_arm, estimate.grasp, views.at(0).cloth, "the estimated grasp point");
+    const std::optional<ArfEstimate> second =
+        look(params_.pick_arm, *knowledge_.second_model, *knowledge_.second_forest, cloth);
+    if (!second) return;
+    event("ARF (second desired point): " + std::to_string(second->views) + " views");
+    regrasped =
+        regrasp_near(other_arm(), second->grasp, cloth, camera, "the second desired point", 0, jaw_yaw(second->pose));
   });
   return regrasped;
 }
@@ -324,22 +361,23 @@ void LoopRun::turn(int arm, double angle_rad) {
   }
 }
 
-// `arm` regrasps at the point (camera frame) snapped to the nearest seen cloth point; when it cannot get
-// there (IK) or closes on nothing, the next cloth points in order of distance are candidates.
+// `arm` regrasps at the point (camera frame) snapped to the nearest seen cloth point, the fingertips
+// `below_m` under it; when it cannot get there (IK) or closes on nothing, the next cloth points in order of
+// distance are candidates.
 bool LoopRun::regrasp_near(int arm, const Eigen::Vector3f& estimate, const std::vector<Eigen::Vector3f>& cloth,
-                           const std::string& what) {
+                           const Eigen::Isometry3d& camera, const std::string& what, double below_m,
+                           double jaw_yaw_rad) {
   std::vector<Eigen::Vector3f> order = cloth;
   std::stable_sort(order.begin(), order.end(), [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
     return (a - estimate).squaredNorm() < (b - estimate).squaredNorm();
   });
-  const Eigen::Isometry3d camera = robot_.table_camera_pose();
   const std::size_t stride = std::max<std::size_t>(1, order.size() / 16);  // candidates a few cm apart
   for (int attempt = 0; attempt <= params_.max_motion_retries; ++attempt) {
     const std::size_t i = static_cast<std::size_t>(attempt) * stride;
     if (i >= order.size()) break;
-    const Eigen::Vector3d target = camera * order[i].cast<double>();
+    const Eigen::Vector3d target = camera * order[i].cast<double>() - Eigen::Vector3d(0, 0, below_m);
     try {
-      if (robot_.regrasp(arm, pointing_down(target, jaws_across_sheet_rad))) {
+      if (robot_.regrasp(arm, pointing_down(target, jaw_yaw_rad))) {
         event("regrasp at " + what + " (candidate " + std::to_string(attempt + 1) + ")");
         return true;
       }
@@ -512,9 +550,7 @@ RobotLoopResult LoopRun::stages() {
     judge("unfolding", false, "no garment seen on the folding area after laying it");
     return result_;
   }
-  judge("unfolding", false,
-        "not implemented: the search for the second desired grasp point (§IV); the garment was laid between its "
-        "lowest point and the estimated desired point");
+  judge("unfolding", true);
   stage_ = "spreading";
   const StageVerdict spreading = spread();
   judge(spreading.stage, spreading.passed, spreading.reason);
@@ -557,8 +593,11 @@ RobotLoopResult run_garment_loop(GarmentRobot& robot, const GarmentKnowledge& kn
                                  const ExecutionContext& ctx) {
   require(robot.arm_count() >= 2, ErrorCode::invalid_argument, "robot loop: needs a dual-arm robot");
   require(knowledge.model != nullptr && knowledge.forest != nullptr &&
-              knowledge.class_names.size() == static_cast<std::size_t>(knowledge.model->classes),
-          ErrorCode::invalid_argument, "robot loop: needs a trained forest and a name for each of its classes");
+              knowledge.class_names.size() == static_cast<std::size_t>(knowledge.model->classes) &&
+              knowledge.second_model != nullptr && knowledge.second_forest != nullptr &&
+              knowledge.second_class_names.size() == static_cast<std::size_t>(knowledge.second_model->classes),
+          ErrorCode::invalid_argument,
+          "robot loop: needs both trained forests (lowest point, second point) and a name for each of their classes");
   require(params.pick_arm == 0 || params.pick_arm == 1, ErrorCode::invalid_argument,
           "robot loop: pick_arm must be 0 or 1");
   require(

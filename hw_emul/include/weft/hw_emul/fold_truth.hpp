@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <string>
+#include <vector>
 
 #include "weft/hw_emul/garment.hpp"
 
@@ -23,6 +24,8 @@ struct FoldTruthParams {
   // more than this share of its flat area.
   double max_footprint_share = 0.4;
   double footprint_cell_m = 0.01;  // raster of the top-down footprint
+  // A desired point was grasped when the gripper let go this close to it (seed 002 §VII-B's 10 cm).
+  double desired_point_m = 0.10;
 };
 
 struct FoldTruth {
@@ -32,7 +35,14 @@ struct FoldTruth {
   double corner_spread_m = 0;  // the four corners' largest distance from their mean
   double footprint_share = 0;  // top-down footprint over the flat area (half the two-layer mesh's area)
   std::string reason;          // why it is not folded; empty when it is
+  // Seed 002 Fig. 1e–f: the garment was stretched and laid between a pair of its desired points.
+  bool laid_at_desired_points = false;
+  std::string laid_reason;  // why not; empty when it was
 };
+
+// The pairs of landmarks a garment of `type` is laid flat between (seed 002 Fig. 1d–f): a towel's short
+// edge's corners, a top's shoulders, a lower body's waist corners. Throws weft::Error for a cap.
+std::vector<std::array<const char*, 2>> desired_point_pairs(GarmentType type);
 
 // The four landmarks that a correctly folded garment of `type` stacks: a towel's corners; the lower body's
 // leg hems' outer corners and waist corners; the upper body's hem corners and shoulders. Throws weft::Error

@@ -1,11 +1,12 @@
 // The emulated workcell of seed 002: a dual-arm robot (or a single arm) with jaw grippers, IR range sensors
-// and wrist cameras, a base camera over the table, the cloth world, the simulated clock and the fault
-// injector. Its composite actions are the robot motions the papers time: each charges the clock the
-// duration of ActionDurations, split over its motions.
+// and wrist cameras, a base camera over the table, a level view camera at the robot base, the cloth world, the
+// simulated clock and the fault injector. Its composite actions are the robot motions the papers time: each charges the
+// clock the duration of ActionDurations, split over its motions.
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "weft/engine/robot/garment_robot.hpp"
@@ -20,6 +21,13 @@
 #include "weft/hw_emul/workcell_layout.hpp"
 
 namespace weft::hw_emul {
+
+// hw_emul's truth about a lay-flat, which the engine never sees: the landmark nearest each gripper's
+// fingertips when it let go, and how far it was.
+struct LaidGrasp {
+  std::string landmark;
+  double distance_m = 0;
+};
 
 struct WorkcellOptions {
   std::uint64_t seed = 0;  // sensor noise and faults
@@ -51,6 +59,9 @@ class Workcell final : public engine::GarmentRobot {
   engine::RgbdCamera& table_camera() override { return *base_camera_; }
   Eigen::Isometry3d table_camera_pose() override { return base_camera_->pose().cast<double>(); }
   Eigen::AlignedBox2d folding_area() override { return options_.layout.folding_area; }
+  engine::RgbdCamera& view_camera() override { return *view_camera_; }
+  Eigen::Isometry3d view_camera_pose() override { return view_camera_->pose().cast<double>(); }
+  Eigen::Vector3d viewing_point() override { return options_.layout.viewing_point; }
 
   // A tool pose with the fingers pointing straight down at `point` and the jaws closing along the
   // table direction at `jaw_yaw_rad` from x.
@@ -60,15 +71,19 @@ class Workcell final : public engine::GarmentRobot {
   bool grasp_from_pile(int arm, const Eigen::Vector3d& point, double jaw_yaw_rad, double lift_m = 0.6) override;
   // Seed 002 §IV: a regrasp of a hanging garment with the open gripper at `pose`.
   bool regrasp(int arm, const Eigen::Isometry3d& pose) override;
-  // Seed 002 Fig. 1b–c: `from_arm` opens and draws back 10 cm along its fingers while `to_arm` rises to
-  // `height_m`, in one free move; then the garment settles, hanging from `to_arm`.
-  void hand_over(int from_arm, int to_arm, double height_m) override;
+  // Seed 002 Fig. 1a–b: one free move of `arm` to `point`, then the garment settles hanging from it.
+  void hold_up(int arm, const Eigen::Vector3d& point) override;
+  // Seed 002 Fig. 1b–c: `from_arm` opens and draws back 10 cm up and 25 cm aside while `to_arm` carries the
+  // garment to `hold_point`, in one free move; then the garment settles, hanging from `to_arm`.
+  void hand_over(int from_arm, int to_arm, const Eigen::Vector3d& hold_point) override;
   // Turns the held garment about the gripper axis to show the cameras another side.
   void rotate_for_viewpoint(int arm, double angle_rad) override;
   // Seed 003 §V / seed 002 Fig. 1e–f: with both arms holding, lift the grippers to `height_m` `width_m`
   // apart so the garment hangs stretched between them, then lay it flat on the folding area (the layout's
   // laying_x, from laying_far_y towards the robot) and let go.
   void stretch_and_lay_flat(double width_m, double height_m = 0.6) override;
+  // Per arm, what it held at the last lay-flat (empty before any).
+  const std::vector<LaidGrasp>& laid_between() const { return laid_between_; }
   // Seed 002 §V: sweep a brush (a capsule lying on the table) from `from` to `to`.
   void spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to) override;
   // Seed 002 §VI: a g-fold. Every holding arm moves its grasped point along a triangle to its mirror image
@@ -77,6 +92,7 @@ class Workcell final : public engine::GarmentRobot {
 
  private:
   std::size_t index(int arm) const;  // throws weft::Error for an arm that does not exist
+  LaidGrasp nearest_landmark(int arm);
   void move_arms(const std::vector<int>& arms, const std::vector<Eigen::Isometry3d>& targets, double duration_s);
 
   WorkcellOptions options_;
@@ -88,7 +104,9 @@ class Workcell final : public engine::GarmentRobot {
   std::vector<std::unique_ptr<EmulatedRangeSensor>> range_sensors_;
   std::vector<std::unique_ptr<WorkcellCamera>> wrist_cameras_;
   std::unique_ptr<WorkcellCamera> base_camera_;
+  std::unique_ptr<WorkcellCamera> view_camera_;
   int brush_ = -1;
+  std::vector<LaidGrasp> laid_between_;
 };
 
 }  // namespace weft::hw_emul

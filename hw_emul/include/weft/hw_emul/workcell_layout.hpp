@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "weft/core/camera.hpp"
 #include "weft/hw_emul/garment.hpp"
 
 namespace weft::hw_emul {
@@ -21,7 +22,16 @@ struct WorkcellLayout {
   // of the table, both the pile and the folding area (from 0.9 m it saw 1.15 m across: one or the other).
   Eigen::Vector3f camera_eye{0.05f, -0.35f, 1.35f};
   Eigen::Vector3f camera_target{0.05f, 0.05f, 0};
+  // Where a garment is held up to be seen hanging (seed 002 §IV), between the arms and as high as both reach,
+  // and the level camera at the robot base that sees it (Kinect v1 at 320 × 240, fx 262.5): 1.3 m in front
+  // of it, the camera's 49° vertical field spans the table top to the gripper.
+  Eigen::Vector3d viewing_point{0.1, -0.2, 1.15};
+  Eigen::Vector3f view_camera_eye{0.1f, -1.5f, 0.6f};
+  Eigen::Vector3f view_camera_target{0.1f, -0.2f, 0.6f};
 };
+
+// The view camera's intrinsics (Kinect v1's depth stream at 320 × 240).
+inline constexpr CameraIntrinsics view_camera_intrinsics{262.5, 262.5, 159.5, 119.5, 320, 240};
 
 // `garments` (a pile settled on the table, e.g. from drop_and_crumple) shifted across the table so that
 // their bounding box is centred on the layout's pile centre: the physics of a pile on a level table does

@@ -25,6 +25,11 @@ class GarmentRobot {
   // The free part of the table (world x, y) where stretch_and_lay_flat lays a garment, in the table
   // camera's view and clear of the pile: perception of the laid garment looks only there.
   virtual Eigen::AlignedBox2d folding_area() = 0;
+  // Seed 002 §IV: the level camera at the robot base that sees a garment held up at viewing_point()
+  // (world), and where that camera is.
+  virtual RgbdCamera& view_camera() = 0;
+  virtual Eigen::Isometry3d view_camera_pose() = 0;
+  virtual Eigen::Vector3d viewing_point() = 0;
 
   // Each motion below charges the clock its duration; a pose the arm cannot reach (or an IK failure) throws
   // weft::Error and leaves the arm where the motion stopped.
@@ -32,9 +37,11 @@ class GarmentRobot {
   virtual bool grasp_from_pile(int arm, const Eigen::Vector3d& point, double jaw_yaw_rad, double lift_m) = 0;
   // Seed 002 §IV: open, move to `pose` (a hanging garment's desired grasp point), close.
   virtual bool regrasp(int arm, const Eigen::Isometry3d& pose) = 0;
+  // Seed 002 Fig. 1a–b: `arm` carries the garment it holds to `point` (world) and lets it hang still.
+  virtual void hold_up(int arm, const Eigen::Vector3d& point) = 0;
   // Seed 002 Fig. 1b–c: `from_arm` lets go of a garment that `to_arm` holds too and draws back, and `to_arm`
-  // rises to `height_m` above the table, so the garment hangs from `to_arm` alone.
-  virtual void hand_over(int from_arm, int to_arm, double height_m) = 0;
+  // carries it to `hold_point` (world), so the garment hangs from `to_arm` alone.
+  virtual void hand_over(int from_arm, int to_arm, const Eigen::Vector3d& hold_point) = 0;
   // Turns the held garment about the gripper axis to show the camera another side.
   virtual void rotate_for_viewpoint(int arm, double angle_rad) = 0;
   // With both arms holding: stretch the garment `width_m` wide at `height_m`, lay it flat and let go.

@@ -1,8 +1,9 @@
 // The robot loop for one garment from a pile (seed 002 §VII): capture the pile, select and try grasps with
 // the depth-difference check and at most 3 retries, regrasp its lowest point with the other arm and let
-// the pick arm go, show the hanging garment to the camera from the viewpoints Active Random Forests ask
-// for, regrasp at the estimated grasp point, lay the garment flat, spread and fold it. Perception is timed in wall milliseconds; every robot motion is charged to the
-// robot's SimulatedClock, and the loop records which clock entries each robot stage charged.
+// the pick arm go, hold the garment up before the view camera and show it from the viewpoints Active Random
+// Forests ask for, regrasp at the estimated grasp point, lay the garment flat, spread and fold it. Perception is timed
+// in wall milliseconds; every robot motion is charged to the robot's SimulatedClock, and the loop records which clock
+// entries each robot stage charged.
 #pragma once
 
 #include <map>
@@ -24,7 +25,6 @@ struct RobotLoopParams {
   GraspCheckParams grasp_check;
   int pick_arm = 0;  // picks from the pile; the other arm regrasps
   double lift_m = 0.5;
-  double hang_height_m = 0.9;  // the lowest point's arm lifts the garment this high, so it hangs free for the views
   int max_frame_retries = 5;   // captures after a dropped frame before giving up
   int max_motion_retries = 3;  // an action interrupted by an IK failure is tried again this many times
   int max_restarts = 3;        // times the loop goes back to the pile after the garment was lost
@@ -37,11 +37,20 @@ struct RobotLoopParams {
   double min_stroke_m = 0.01;  // a shorter stroke sweeps nothing: eqs. (8)–(9) give none when v_m points at p_g
 };
 
-// What the loop knows about garments: the trained forest and its class names, "type/lowest point".
+// A regrasp of a hanging garment's lowest point puts the fingertips this far below it, so that the tip is
+// between the jaws rather than at their edge.
+inline constexpr double lowest_point_reach_m = 0.02;
+
+// What the loop knows about garments: the trained forests and their class names. The first sees the garment
+// hanging from its lowest point: classes "type/lowest point", its grasp point the first desired point. The
+// second sees it hanging from that point: classes the types, its grasp point the second desired point.
 struct GarmentKnowledge {
   const ArfModel* model = nullptr;
   const arf::ValidForest* forest = nullptr;
   std::vector<std::string> class_names;
+  const ArfModel* second_model = nullptr;
+  const arf::ValidForest* second_forest = nullptr;
+  std::vector<std::string> second_class_names;
   // Seed 002 §V's templates: per garment type (the class name before '/'), the contour C_t of a spread-out
   // garment of that type, closed and counter-clockwise, in metres and any pose. A type without one is not
   // spread.

@@ -6,14 +6,17 @@
 #include <string>
 
 #include "weft/harness/loop/perception_loop.hpp"
+#include "weft/harness/robot/garment_knowledge.hpp"
 
 namespace weft::harness {
 
 struct RobotOptions {
   std::string scene = "pile-3";    // pile-N: N garments (1–5) dropped into a pile
-  std::uint64_t seed = 1;          // the pile, sensor noise, faults and the forest
+  std::uint64_t seed = 1;          // the pile, sensor noise and faults (the forest has its own fixed seed)
   double fault_rate = 0;           // probability of a dropped frame, a grasp slip and an IK failure per event
   float vertex_spacing_m = 0.02f;  // the garments' mesh resolution (coarser runs faster)
+  int train_instances = KnowledgeOptions{}.instances_per_class;  // the forest's garments per class
+  std::string cache_dir = default_knowledge_cache();             // where the trained forest is kept
 };
 
 struct RobotRun {

@@ -13,12 +13,14 @@
 namespace weft::harness {
 
 struct EpisodeVerdict {
-  // pick_up, recognition (judged by truth: the forest's type against the picked garment's), unfolding,
-  // spreading, folding: those the episode reached, in that order.
+  // pick_up, recognition (judged by truth: the forest's type against the picked garment's), unfolding
+  // (passed only when truth saw it laid between a pair of desired points), spreading, folding: those the
+  // episode reached, in that order.
   std::vector<engine::StageVerdict> stages;
   bool engine_folded = false;  // every engine stage passed up to folding
   bool truth_folded = false;   // hw_emul: folded as its true type is, and recognised as that type
-  bool success() const { return engine_folded && truth_folded; }
+  // Both say folded, and no stage failed (truth fails an unfolding laid between the wrong points).
+  bool success() const { return engine_folded && truth_folded && failed_stage.empty(); }
   std::string failed_stage;  // the first failing stage; "folding" when only truth disagrees
   std::string reason;
   std::string summary() const;  // "folded", or "failed at <stage>: <reason>"

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "weft/harness/robot/garment_knowledge.hpp"
 #include "weft/harness/trials/fold_episode.hpp"
 
 namespace weft::harness {
@@ -22,7 +23,9 @@ struct TrialOptions {
                                           hw_emul::GarmentType::tshirt};
   double fault_rate = 0;
   float vertex_spacing_m = 0.02f;
-  int jobs = 0;  // episodes at once; 0: one per core
+  int jobs = 0;                                                  // episodes at once; 0: one per core
+  int train_instances = KnowledgeOptions{}.instances_per_class;  // the forest's garments per class
+  std::string cache_dir = default_knowledge_cache();             // where the trained forest is kept
 };
 
 struct Tally {
