@@ -148,7 +148,9 @@ std::string data_line(const ArfEvaluation& e, const ArfEvaluationOptions& o) {
     const HwEmulArfOptions& t = o.hw_emul_train;
     std::snprintf(line, sizeof(line),
                   "Data: hw_emul's garments (harness/arf/arf_hw_emul_dataset.cpp) held by each lowest point of Fig. "
-                  "3c, settled with the XPBD cloth (vertex spacing %.0f mm, start bumps %.0f mm) and rendered by the "
+                  "3c, brought there as the robot loop brings them, each in a workcell of its own with the XPBD "
+                  "cloth (vertex spacing %.0f mm; start bumps %.0f mm where hung in the air instead), cut out by "
+                  "engine::hanging_view and rendered by the "
                   "Embree Kinect model at %dx%d (fx %.2f) from %d turns of the gripper, the camera level at the "
                   "robot base %.2f m away; 7 classes; %d training samples (%d garments per class, seed %llu), %d "
                   "test samples (%d other garments per class, seed %llu); desired grasp point visible in %.0f %% "

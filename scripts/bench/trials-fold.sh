@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Issue 17's reported trials of fold-from-pile, on seeds never tuned on, every core: 60 episodes on seed 1,
-# 18 on seed 7 (as recorded on 2026-12-18; the 60 issue 17 asks for on seed 7 took longer than was left).
+# 60 on seed 7.
 # Writes bench_results/trials_fold-seed{1,7}.{json,txt,png}; bench_results/trials_fold.md quotes them.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -10,4 +10,4 @@ run() {
     | tee "bench_results/trials_fold-seed$1.txt"
 }
 run 1 60
-run 7 18
+run 7 60

@@ -29,8 +29,8 @@ struct KnowledgeOptions {
   // draw their garments from their own seeds through other mixes).
   std::uint64_t training_seed = 0x7472'6169'6e00ull;
   std::uint64_t template_seed = 0x6461'7461'6200ull;
-  // Garments per forest class: 24 gives 93 % class accuracy on held-out garments in about a minute on 2 cores
-  // (bench_results/arf_table1.md, "the loop's views").
+  // Garments per forest class (Table I on them: bench_results/arf_table1.md, hw_emul section). 24 take
+  // about 10 minutes (the lowest point's forest) and 3 (the second point's) on 2 cores.
   int instances_per_class = 24;
   int threads = 0;  // 0: every core; the knowledge does not depend on it
 };
