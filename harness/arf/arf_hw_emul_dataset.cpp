@@ -62,6 +62,33 @@ std::pair<int, std::size_t> nearest_lowest_point(const hw_emul::Garment& flat, c
   return best;
 }
 
+// One training garment's draws, in this order: size, shape and colour, the workcell's seed, the fabric's
+// stiffness, the drop; and the garment dropped crumpled on the pile area, ready for a workcell.
+struct Instance {
+  hw_emul::Garment flat;
+  hw_emul::WorkcellOptions cell;
+  std::vector<hw_emul::Garment> dropped;
+};
+
+Instance draw_instance(const HwEmulArfOptions& o, const std::string& type, CaseRandom& random) {
+  hw_emul::GarmentOptions shape;
+  shape.vertex_spacing_m = o.vertex_spacing_m;
+  shape.size_scale = static_cast<float>(random.uniform(0.9, 1.1));
+  Instance g;
+  g.flat = hw_emul::make_garment(hw_emul::parse_garment_type(type), random.bits(), shape);
+  g.cell.seed = random.bits();
+  // Limp to stiff fabric. (The areal density would change nothing: XPBD's hanging shape does not depend
+  // on a uniform mass scale.)
+  g.cell.cloth.bend_compliance = static_cast<float>(std::exp(random.uniform(std::log(1e-4), std::log(8e-4))));
+  g.dropped = hw_emul::on_pile_area(hw_emul::drop_and_crumple({g.flat}, random.bits(), g.cell.cloth));
+  return g;
+}
+
+// Where a vertex of the workcell's only garment is now.
+Eigen::Vector3d vertex_position(hw_emul::Workcell& cell, int vertex) {
+  return cell.world().simulation().positions()[static_cast<std::size_t>(vertex)].cast<double>();
+}
+
 // The lowest vertex of a garment held up in the workcell.
 int lowest_vertex(hw_emul::Workcell& cell) {
   const auto& v = cell.world().simulation().positions();  // the workcell's only garment
@@ -88,21 +115,12 @@ void regrasp(hw_emul::Workcell& cell, const Eigen::Vector3d& point) {
 Configuration settle_at_lowest_point(const HwEmulArfOptions& o, int c, int i) {
   const HwEmulArfClass& k = hw_emul_arf_classes()[c];
   CaseRandom random(mix(mix(o.seed, static_cast<std::uint64_t>(c)), static_cast<std::uint64_t>(i)));
-  hw_emul::GarmentOptions shape;
-  shape.vertex_spacing_m = o.vertex_spacing_m;
-  shape.size_scale = static_cast<float>(random.uniform(0.9, 1.1));
-  const hw_emul::Garment flat =
-      hw_emul::make_garment(hw_emul::parse_garment_type(k.garment_type), random.bits(), shape);
-  hw_emul::WorkcellOptions w;
-  w.seed = random.bits();
-  // Limp to stiff fabric. (The areal density would change nothing: XPBD's hanging shape does not depend
-  // on a uniform mass scale.)
-  w.cloth.bend_compliance = static_cast<float>(std::exp(random.uniform(std::log(1e-4), std::log(8e-4))));
-  hw_emul::Workcell cell(hw_emul::on_pile_area(hw_emul::drop_and_crumple({flat}, random.bits(), w.cloth)), w);
+  const Instance g = draw_instance(o, k.garment_type, random);
+  const hw_emul::Garment& flat = g.flat;
+  const hw_emul::WorkcellOptions& w = g.cell;
+  hw_emul::Workcell cell(g.dropped, w);
   const Eigen::Vector3d view_point = o.gripper.cast<double>();
-  const auto position = [&](int vertex) -> Eigen::Vector3d {
-    return cell.world().simulation().positions()[static_cast<std::size_t>(vertex)].cast<double>();
-  };
+  const auto position = [&](int vertex) { return vertex_position(cell, vertex); };
   std::size_t held = static_cast<std::size_t>(i) % k.held_landmarks.size();
   for (int draw = 0; draw <= lowest_point_draws && !cell.gripper(1).holding(); ++draw) {
     const bool last = draw == lowest_point_draws;  // no draw came: lift it by the landmark itself
@@ -142,22 +160,16 @@ Configuration settle_at_lowest_point(const HwEmulArfOptions& o, int c, int i) {
 Configuration settle_at_first_point(const HwEmulArfOptions& o, int c, int i) {
   const HwEmulArfClass& k = hw_emul_second_point_classes()[c];
   CaseRandom random(mix(mix(o.seed, static_cast<std::uint64_t>(c) + 1000), static_cast<std::uint64_t>(i)));
-  hw_emul::GarmentOptions shape;
-  shape.vertex_spacing_m = o.vertex_spacing_m;
-  shape.size_scale = static_cast<float>(random.uniform(0.9, 1.1));
-  const hw_emul::Garment flat =
-      hw_emul::make_garment(hw_emul::parse_garment_type(k.garment_type), random.bits(), shape);
-  hw_emul::WorkcellOptions w;
-  w.seed = random.bits();
-  w.cloth.bend_compliance = static_cast<float>(std::exp(random.uniform(std::log(1e-4), std::log(8e-4))));
-  hw_emul::Workcell cell(hw_emul::on_pile_area(hw_emul::drop_and_crumple({flat}, random.bits(), w.cloth)), w);
+  const Instance g = draw_instance(o, k.garment_type, random);
+  const hw_emul::Garment& flat = g.flat;
+  const hw_emul::WorkcellOptions& w = g.cell;
+  hw_emul::Workcell cell(g.dropped, w);
   const std::size_t held = static_cast<std::size_t>(i) % k.held_landmarks.size();
   const int first = flat.landmarks.at(k.held_landmarks[held]);
   Configuration out;
   out.garment_class = c;
   try {
-    const Eigen::Vector3d at = cell.world().simulation().positions()[static_cast<std::size_t>(first)].cast<double>();
-    if (!cell.grasp_from_pile(0, at, random.uniform(0, std::numbers::pi), 0.5))
+    if (!cell.grasp_from_pile(0, vertex_position(cell, first), random.uniform(0, std::numbers::pi), 0.5))
       throw Error(ErrorCode::invalid_argument, "missed");
     cell.hold_up(0, o.gripper.cast<double>());
     out.hanging = cell.world().garments().front();
