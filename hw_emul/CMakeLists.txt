@@ -6,6 +6,7 @@ add_library(weft_hw_emul
   src/cloth_scenarios.cpp
   src/cloth_simulation.cpp
   src/cloth_world.cpp
+  src/dihedral_angle.cpp
   src/fault_injector.cpp
   src/fold_truth.cpp
   src/ir_range_sensor.cpp

@@ -77,9 +77,8 @@ Instance draw_instance(const HwEmulArfOptions& o, const std::string& type, CaseR
   Instance g;
   g.flat = hw_emul::make_garment(hw_emul::parse_garment_type(type), random.bits(), shape);
   g.cell.seed = random.bits();
-  // Limp to stiff fabric. (The areal density would change nothing: XPBD's hanging shape does not depend
-  // on a uniform mass scale.)
-  g.cell.cloth.bend_compliance = static_cast<float>(std::exp(random.uniform(std::log(1e-4), std::log(8e-4))));
+  // Limp to stiff fabric: flexural rigidity from 0.4 to 3.2 times the default light cotton's.
+  g.cell.cloth.bending_rigidity_nm = static_cast<float>(std::exp(random.uniform(std::log(4e-6), std::log(3.2e-5))));
   g.dropped = hw_emul::on_pile_area(hw_emul::drop_and_crumple({g.flat}, random.bits(), g.cell.cloth));
   return g;
 }

@@ -8,8 +8,10 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include "weft/core/error.hpp"
+#include "weft/hw_emul/dihedral_angle.hpp"
 
 namespace weft::hw_emul {
 namespace {
@@ -21,17 +23,18 @@ Edge ordered(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
 ClothSimulation::ClothSimulation(const TriangleMesh& rest, const ClothParameters& p) : topology_(rest), p_(p) {
   validate(rest, "cloth mesh");
-  require(p.substeps > 0 && p.frame_dt_s > 0 && p.areal_density_kg_m2 > 0, ErrorCode::invalid_argument,
-          "cloth parameters need positive substeps, frame time and density");
+  require(p.substeps > 0 && p.frame_dt_s > 0 && p.areal_density_kg_m2 > 0 && p.bending_rigidity_nm > 0 &&
+              p.bending_every > 0,
+          ErrorCode::invalid_argument,
+          "cloth parameters need positive substeps, frame time, density, bending rigidity and bending interval");
   const std::size_t n = rest.vertices.size();
   x_ = rest.vertices;
   v_.assign(n, Eigen::Vector3f::Zero());
   previous_ = x_;
   std::vector<float> mass(n, 0.0f);
-  // Stretch: one distance constraint per edge. Bending: one between the far corners of two triangles that
-  // share an edge — it resists folding along that edge (the "bending as distance" approximation).
-  std::map<Edge, int> opposite;  // edge → far corner of the first triangle seen on it
-  std::map<Edge, bool> seen;
+  // Stretch: one distance constraint per edge. Bending: one dihedral-angle hinge per edge two triangles
+  // share, held at its rest angle.
+  std::map<Edge, std::pair<int, float>> first_side;  // edge → the far corner and area of the first triangle on it
   neighbours_.assign(n, {});
   for (const Eigen::Vector3i& t : rest.triangles) {
     const float area =
@@ -39,21 +42,31 @@ ClothSimulation::ClothSimulation(const TriangleMesh& rest, const ClothParameters
     for (int k = 0; k < 3; ++k) {
       mass[t[k]] += p.areal_density_kg_m2 * area / 3;
       const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
-      const Edge e = ordered(a, b);
-      if (!seen[e]) {
-        seen[e] = true;
+      const auto [side, first] = first_side.try_emplace(ordered(a, b), c, area);
+      if (first) {
         constraints_.push_back({a, b, (rest.vertices[a] - rest.vertices[b]).norm(), p.stretch_compliance});
         neighbours_[a].push_back(b);
         neighbours_[b].push_back(a);
-        opposite[e] = c;
-      } else if (const int d = opposite[e]; d != c) {
-        constraints_.push_back({c, d, (rest.vertices[c] - rest.vertices[d]).norm(), p.bend_compliance});
+      } else if (const int d = side->second.first; d != c) {
+        add_hinge(rest, b, a, d, c, side->second.second + area);  // (b, a, d) is the first triangle's order
       }
     }
   }
   inverse_mass_.resize(n);
   for (std::size_t i = 0; i < n; ++i) inverse_mass_[i] = mass[i] > 0 ? 1.0f / mass[i] : 0.0f;
   free_inverse_mass_ = inverse_mass_;
+}
+
+// Discrete-shell bending (Grinspun et al. 2003): a hinge over an edge e between triangles of areas A₁ and
+// A₂ stores ½ k (θ − θ₀)² with k = 3 B |e|² / (2 (A₁ + A₂)), the continuum's ½ B κ² over the strip the hinge
+// stands for. XPBD takes its compliance 1/k.
+void ClothSimulation::add_hinge(const TriangleMesh& rest, int a, int b, int c, int d, float areas) {
+  const DihedralAngle at_rest = dihedral_angle(rest.vertices[a], rest.vertices[b], rest.vertices[c], rest.vertices[d]);
+  if (at_rest.degenerate) return;
+  const float length2 = (rest.vertices[a] - rest.vertices[b]).squaredNorm();
+  // Solved every bending_every substeps, each time with that many substeps' worth of stiffness.
+  const float stiffness = 3 * p_.bending_rigidity_nm * length2 / (2 * areas) * static_cast<float>(p_.bending_every);
+  hinges_.push_back({{a, b, c, d}, at_rest.angle, 1 / stiffness});
 }
 
 void ClothSimulation::attach(int vertex, const Eigen::Vector3f& position) {
@@ -113,6 +126,22 @@ void ClothSimulation::solve_distance(const Distance& c, float h) {
   const Eigen::Vector3f correction = (delta_lambda / length) * d;
   x_[c.a] += wa * correction;
   x_[c.b] -= wb * correction;
+}
+
+// XPBD on C = θ − θ₀ (Macklin et al. 2016, eq. 18), the angle's difference taken the short way round.
+void ClothSimulation::solve_hinge(const Hinge& hinge, float h) {
+  const auto& v = hinge.vertices;
+  const DihedralAngle now = dihedral_angle(x_[v[0]], x_[v[1]], x_[v[2]], x_[v[3]]);
+  if (now.degenerate) return;
+  float w = 0;
+  for (int k = 0; k < 4; ++k) w += inverse_mass_[v[k]] * now.gradient[k].squaredNorm();
+  if (w == 0) return;
+  constexpr float pi = std::numbers::pi_v<float>;
+  float c = now.angle - hinge.rest_angle;  // both in (−π, π]: one turn at most brings it back
+  if (c > pi) c -= 2 * pi;
+  if (c < -pi) c += 2 * pi;
+  const float delta_lambda = -c / (w + hinge.compliance / (h * h));
+  for (int k = 0; k < 4; ++k) x_[v[k]] += (inverse_mass_[v[k]] * delta_lambda) * now.gradient[k];
 }
 
 void ClothSimulation::collide_table(int i) {
@@ -217,7 +246,7 @@ void ClothSimulation::push_apart(int i, int j) {
   x_[j] -= inverse_mass_[j] * push;
 }
 
-void ClothSimulation::substep(float h) {
+void ClothSimulation::substep(float h, bool bend) {
   for (std::size_t i = 0; i < x_.size(); ++i) {
     previous_[i] = x_[i];
     if (inverse_mass_[i] == 0) continue;
@@ -225,6 +254,9 @@ void ClothSimulation::substep(float h) {
     x_[i] += h * v_[i];
   }
   for (const auto& [vertex, target] : attachments_) x_[vertex] = target;
+  if (bend) {  // before stretch: the edges' lengths have the last word
+    for (const Hinge& hinge : hinges_) solve_hinge(hinge, h);
+  }
   for (const Distance& c : constraints_) solve_distance(c, h);
   for (int i = 0; i < static_cast<int>(x_.size()); ++i) {
     collide_table(i);
@@ -236,7 +268,7 @@ void ClothSimulation::substep(float h) {
 
 void ClothSimulation::step() {
   const float h = p_.frame_dt_s / static_cast<float>(p_.substeps);
-  for (int s = 0; s < p_.substeps; ++s) substep(h);
+  for (int s = 0; s < p_.substeps; ++s) substep(h, s % p_.bending_every == 0);
   collide_self();  // once a frame: the push-apart is positional, velocities follow next substep
   for (int i = 0; i < static_cast<int>(x_.size()); ++i) collide_table(i);  // a push may not sink into the table
   for (const auto& x : x_) {

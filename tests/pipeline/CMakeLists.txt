@@ -63,3 +63,4 @@ weft_add_test(trials_cli_test LABEL pipeline FIXTURE small_loop_forest SOURCES t
   LIBRARIES nlohmann_json::nlohmann_json)
 target_compile_definitions(trials_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(trials_cli_test weft)
+weft_add_test(cloth_folding_test LABEL pipeline SOURCES cloth_folding_test.cpp LIBRARIES weft_hw_emul)

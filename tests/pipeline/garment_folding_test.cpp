@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "weft/engine/folding/garment_folding.hpp"
+#include "weft/hw_emul/fold_truth.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
 namespace weft {
@@ -23,6 +24,7 @@ hw_emul::Garment laid_flat(hw_emul::GarmentType type, std::uint64_t seed, const 
 
 struct Folded {
   engine::FoldingOutcome outcome;
+  hw_emul::FoldTruth truth;
   std::vector<std::string> events;
   std::vector<double> pose_ms;
 };
@@ -47,22 +49,27 @@ Folded fold(hw_emul::GarmentType type, const std::string& model, std::uint64_t s
     if (stage == "folding_pose") out.pose_ms.push_back(ms);
   };
   out.outcome = engine::fold_laid_garment(cell, model, background, hooks);
+  out.truth = hw_emul::fold_truth(cell);
   return out;
 }
 
-// The towel's first fold (far half over the near one) is confirmed; its second, across the folded half,
-// moves and turns the four-layer stack in hw_emul's frictionless layers (IoU ≈ 0.66 for this seed) and is
-// reported as not folded.
-TEST(GarmentFolding, ATowelLaidFlatIsFoldedInHalfAndTheFoldConfirmed) {
+// A towel's two folds (the far half over the near one, then across) and the shorts' two (the left leg over
+// the right, then the legs up to the waist) are each confirmed by perception, and hw_emul's truth agrees
+// that the garment is folded.
+TEST(GarmentFolding, ATowelLaidFlatIsFoldedTwiceAndEachFoldConfirmed) {
   const Folded f = fold(hw_emul::GarmentType::towel, "towel", 3);
   EXPECT_EQ(f.outcome.planned, 2);
   EXPECT_EQ(f.outcome.attempted, 2);
-  EXPECT_GE(f.outcome.succeeded, 1);
+  EXPECT_EQ(f.outcome.succeeded, 2);
   EXPECT_EQ(f.pose_ms.size(), 3u);  // before the first fold and after each
-  bool first_confirmed = false;
-  for (const std::string& e : f.events)
-    first_confirmed |= e.rfind("fold 1: ", 0) == 0 && e.find(": folded") != std::string::npos;
-  EXPECT_TRUE(first_confirmed);
+  EXPECT_TRUE(f.truth.folded) << f.truth.reason;
+}
+
+TEST(GarmentFolding, ShortsLaidFlatAreFoldedTwiceAndEachFoldConfirmed) {
+  const Folded f = fold(hw_emul::GarmentType::shorts, "shorts", 3);
+  EXPECT_EQ(f.outcome.planned, 2);
+  EXPECT_EQ(f.outcome.succeeded, 2);
+  EXPECT_TRUE(f.truth.folded) << f.truth.reason;
 }
 
 TEST(GarmentFolding, AnUnknownTypeEndsTheStageWithAnEvent) {

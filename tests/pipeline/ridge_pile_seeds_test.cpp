@@ -1,13 +1,11 @@
 // pile-3 with seeds 1 and 3 (label slow: each seed drops and crumples three garments), rendered smooth: the
 // pruned ridge points (refined onto the crest, as `weft pickup` ranks them) against the meshes' own crests,
-// as ridge_rendered_test.cpp checks seed 2. Measured with the default level-1 ridge pyramid (exact depth
-// and Kinect seeds 1–2): seed 1, 16–17 points (23–26 before the refinement's straightness check), all on a
-// mesh crest, 94 % within 1 px of the cap's middle (the strict figure: all but one point per shot), 94–100 %
-// within 10°; seed 3, 60–67 points (85–95 before it), 98–100 % on a mesh crest, of those 98–99 % within
-// 3 px, 97–98 % within 1 px, 96–98 % within 1 px of the top's own stretch, 97–100 % within 10°. Every scale
-// at full resolution: seed 1 all within 1 px and 10°, seed 3 95–100 % and 98–100 %. Before the crest became the middle
-// of the top's 2 mm and the direction a straight fit over the jaw's width: 25–92 points, 81–91 % within 1 px, 70–96 %
-// within 10°. Checked: the floors of expect_on_the_mesh_crests (pile_ridge_probe.hpp), at least 12 points.
+// as ridge_rendered_test.cpp checks seed 2. Measured with dihedral bending and the default level-1 ridge
+// pyramid (exact depth and Kinect seeds 1–2): seed 1, 29–35 points (52–53 before the refinement's
+// straightness check), 94–100 % on a mesh crest, of those 97–100 % within 1 px of the cap's middle, all within
+// 3 px, 97–100 % within 10°; seed 3, 54–64 points (95–105 before it), 94–96 % on a mesh crest, of those
+// 96–100 % within 1 px, 98–100 % within 3 px, 92–96 % within 10°. Checked: the floors of
+// expect_on_the_mesh_crests (pile_ridge_probe.hpp), at least 12 points.
 #include <gtest/gtest.h>
 
 #include <string>

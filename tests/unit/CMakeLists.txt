@@ -36,6 +36,7 @@ gtest_discover_tests(no_opencl_test PROPERTIES LABELS unit
 weft_add_test(garment_test LABEL unit SOURCES garment_test.cpp LIBRARIES weft_hw_emul)
 weft_add_test(depth_renderer_test LABEL unit SOURCES depth_renderer_test.cpp LIBRARIES weft_hw_emul)
 weft_add_test(cloth_test LABEL unit SOURCES cloth_test.cpp LIBRARIES weft_hw_emul)
+weft_add_test(dihedral_angle_test LABEL unit SOURCES dihedral_angle_test.cpp LIBRARIES weft_hw_emul)
 weft_add_test(ridge_test LABEL unit SOURCES ridge_test.cpp LIBRARIES weft_kernels weft_harness)
 weft_add_test(crest_cliff_test LABEL unit SOURCES crest_cliff_test.cpp LIBRARIES weft_engine)
 weft_add_test(crest_top_test LABEL unit SOURCES crest_top_test.cpp LIBRARIES weft_engine)

@@ -19,14 +19,14 @@
 namespace weft::hw_emul {
 namespace {
 
-GarmentOptions coarse() {
+GarmentOptions coarse(float spacing_m = 0.04f) {
   GarmentOptions o;
-  o.vertex_spacing_m = 0.04f;
+  o.vertex_spacing_m = spacing_m;
   return o;
 }
 
-Garment towel_at(std::uint64_t seed, const Eigen::Vector3f& centre) {
-  Garment towel = make_garment(GarmentType::towel, seed, coarse());
+Garment towel_at(std::uint64_t seed, const Eigen::Vector3f& centre, float spacing_m = 0.04f) {
+  Garment towel = make_garment(GarmentType::towel, seed, coarse(spacing_m));
   Eigen::Vector3f middle = Eigen::Vector3f::Zero();
   for (const auto& v : towel.mesh.vertices) middle += v;
   middle /= static_cast<float>(towel.mesh.vertices.size());
@@ -85,7 +85,8 @@ TEST(WorkcellScenario, ATowelHangsOverARail) {
 }
 
 TEST(WorkcellScenario, StretchedBetweenTwoGrippersAndLaidFlat) {
-  Workcell cell({towel_at(2, {0, 0, 0.002f})});
+  // The trials' 2 cm between vertices: coarser meshes' limp hinges keep a crease 3–6 cm high.
+  Workcell cell({towel_at(2, {0, 0, 0.002f}, 0.02f)});
   // Both corners of one short side, grasped where the towel lies (no lift: the second grasp needs the cloth
   // where the first left it).
   ASSERT_TRUE(cell.grasp_from_pile(0, landmark(cell, "corner_d"), 0.0, 0.0));

@@ -1,9 +1,10 @@
 // Cloth physics by extended position-based dynamics (XPBD; Macklin, Müller & Chentanez 2016, with the small-
-// steps scheme of Macklin et al. 2019): stretch and bending constraints with compliance, attachments to
+// steps scheme of Macklin et al. 2019): stretch constraints and dihedral bending with compliance, attachments to
 // grippers, gravity, damping, a table with friction, and particle-level self-collision.
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -17,9 +18,14 @@ struct ClothParameters {
   int substeps = 12;                  // XPBD substeps per frame (one constraint pass each)
   float areal_density_kg_m2 = 0.15f;  // mass per area: 0.15 kg/m² is a light cotton jersey
   float stretch_compliance = 1e-8f;   // inverse stiffness of the edges (m/N): near-inextensible cloth
-  float bend_compliance = 2e-4f;      // inverse stiffness against folding: larger = limper
-  float damping_per_s = 2.5f;         // fraction of velocity lost per second (air drag and internal friction)
-  float table_height_m = 0.0f;        // the table's top; NaN for no table
+  // Flexural rigidity B (N·m): bending moment per width over curvature. KES-FB2 bending tests put light
+  // cotton shirting and jersey at 0.05–0.3 gf·cm²/cm; 0.2 gf·cm²/cm is 2e-5 N·m (hw_emul/README.md).
+  float bending_rigidity_nm = 2e-5f;
+  // The hinges are solved every this many substeps, with as many substeps' stiffness: bending is soft, and a
+  // hinge costs several times a stretch constraint (the step's time: bench_results/).
+  int bending_every = 1;
+  float damping_per_s = 2.5f;   // fraction of velocity lost per second (air drag and internal friction)
+  float table_height_m = 0.0f;  // the table's top; NaN for no table
   float friction = 0.6f;  // table and props: slip below friction × contact depth sticks, faster slip loses this share
   float thickness_m = 0.003f;  // particles keep at least this distance from the table and each other
   Eigen::Vector3f gravity{0, 0, -9.81f};
@@ -55,8 +61,15 @@ class ClothSimulation {
     float rest;
     float compliance;
   };
-  void substep(float h);
+  void substep(float h, bool bend);
+  struct Hinge {
+    std::array<int, 4> vertices;  // the shared edge's ends, then the far corners (dihedral_angle.hpp's order)
+    float rest_angle;
+    float compliance;
+  };
+  void add_hinge(const TriangleMesh& rest, int a, int b, int c, int d, float areas);
   void solve_distance(const Distance& c, float h);
+  void solve_hinge(const Hinge& hinge, float h);
   void collide_table(int i);
   void collide_capsules(int i);
   void apply_friction(int i, const Eigen::Vector3f& normal, float depth);
@@ -68,6 +81,7 @@ class ClothSimulation {
   std::vector<Eigen::Vector3f> x_, v_, previous_;
   std::vector<float> inverse_mass_, free_inverse_mass_;
   std::vector<Distance> constraints_;
+  std::vector<Hinge> hinges_;
   std::vector<std::pair<int, Eigen::Vector3f>> attachments_;
   std::vector<Capsule> colliders_;
   std::vector<std::vector<int>> neighbours_;  // particles joined by an edge: never pushed apart
