@@ -13,6 +13,9 @@ namespace weft::hw_emul {
 namespace {
 constexpr double joint_step_m = 0.05;  // arms moving together take turns every 5 cm
 constexpr float brush_radius_m = 0.015f, brush_half_length_m = 0.1f;
+// Closed fingertips pressing cloth onto the table hold what lies under them (2 cm fingers, 4 cm long) by
+// friction: emulated as the cloth within this radius and this height of the table staying where it is.
+constexpr float press_radius_m = 0.02f, press_height_m = 0.012f;
 
 Capsule parked_brush() {  // off the table's near-left corner, out of the cameras' way
   return {{-0.75f, -0.7f, 0.3f}, {-0.75f, -0.5f, 0.3f}, brush_radius_m};
@@ -207,10 +210,21 @@ LaidGrasp Workcell::nearest_landmark(int a) {
   return nearest;
 }
 
-void Workcell::spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+void Workcell::spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Vector3d& hold) {
   const Eigen::Vector3d sweep = to - from;
   require(from.allFinite() && to.allFinite() && sweep.head<2>().norm() > 1e-3, ErrorCode::invalid_argument,
           "spreading step: needs two distinct finite points on the table");
+  require(hold.allFinite(), ErrorCode::invalid_argument, "spreading step: the holding point must be finite");
+  ClothSimulation& cloth = world_.simulation();
+  std::vector<int> pressed;
+  for (int i = 0; i < static_cast<int>(cloth.positions().size()); ++i) {
+    const Eigen::Vector3f& x = cloth.positions()[static_cast<std::size_t>(i)];
+    if (x.z() < press_height_m && (x.head<2>().cast<double>() - hold.head<2>()).norm() < press_radius_m &&
+        !cloth.attached(i)) {
+      pressed.push_back(i);
+      cloth.attach(i, x);
+    }
+  }
   const Eigen::Vector3f across =
       Eigen::Vector3f(static_cast<float>(-sweep.y()), static_cast<float>(sweep.x()), 0).normalized();
   const auto brush_at = [&](const Eigen::Vector3d& centre) {
@@ -232,6 +246,7 @@ void Workcell::spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d
     world_.step(1);
   }
   world_.move_prop(brush_, parked_brush());
+  for (int i : pressed) cloth.release(i);
   world_.settle();
 }
 

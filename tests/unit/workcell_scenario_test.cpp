@@ -167,11 +167,39 @@ TEST(WorkcellScenario, TheBrushPushesTheClothAlongItsSweep) {
   ASSERT_LT(min_x(), -0.28f);
   // A long stroke, past the towel's middle: a short one only compresses the edge, which springs back once
   // the brush lifts (the stretch constraints resist compression as much as stretch).
-  cell.spreading_step({-0.45, 0, 0}, {0.1, 0, 0});
+  cell.spreading_step({-0.45, 0, 0}, {0.1, 0, 0}, {-0.6, 0, 0});  // held off the towel: nothing pressed
   EXPECT_DOUBLE_EQ(cell.clock().now_s(), cell.durations().spreading_step_s);
   expect_sane(cell.world());
   EXPECT_GT(mean_x() - x0, 0.03);
   EXPECT_GT(min_x(), -0.2f);  // the towel's edge went ahead of the brush
+}
+
+// Eq. (10)'s holding arm: the cloth pressed under its fingertips stays put while the brush drags the rest;
+// held off the towel, the same cloth is dragged along with it.
+TEST(WorkcellScenario, TheHoldingArmKeepsTheClothUnderItStill) {
+  const Eigen::Vector2d hold(-0.2, 0);
+  const auto dragged = [&](const Eigen::Vector3d& press) {
+    Workcell cell({towel_at(5, {0, 0, 0.002f}, 0.02f)});  // the trials' mesh: fingertips cover particles
+    std::vector<int> near;
+    const std::vector<Eigen::Vector3f> before = cell.world().simulation().positions();
+    for (int i = 0; i < static_cast<int>(before.size()); ++i) {
+      if ((before[static_cast<std::size_t>(i)].head<2>().cast<double>() - hold).norm() < 0.02) near.push_back(i);
+    }
+    EXPECT_FALSE(near.empty());
+    cell.spreading_step({-0.12, 0, 0}, {0.25, 0, 0}, press);
+    expect_sane(cell.world());
+    double moved = 0;
+    for (int i : near) {
+      moved = std::max(moved, static_cast<double>((cell.world().simulation().positions()[static_cast<std::size_t>(i)] -
+                                                   before[static_cast<std::size_t>(i)])
+                                                      .head<2>()
+                                                      .norm()));
+    }
+    return moved;
+  };
+  const double held = dragged({hold.x(), hold.y(), 0}), free = dragged({-0.8, 0, 0});
+  EXPECT_LT(held, 0.005);  // pressed still; after the release it settles by a few millimetres at most
+  EXPECT_GT(free, 0.02);   // without the press the stroke drags it along
 }
 
 TEST(WorkcellScenario, AGFoldLaysTheFarEdgeOntoTheNearHalf) {

@@ -435,8 +435,7 @@ Extent LoopRun::laid_extent() {
 
 // Seed 002 §V: match the laid garment's contour to its type's template and brush out the largest
 // deformation (Algorithm 2), then look again, until nothing is deformed beyond d_thresh or after
-// max_spreading_steps strokes. The other arm's holding point p_h is planned, not pressed (the robot's
-// spreading step moves the brush only), so a garment that needed strokes fails the stage for that step.
+// max_spreading_steps strokes; the other arm presses the garment down at p_h during each stroke (eq. 10).
 StageVerdict LoopRun::spread() {
   const std::string type = result_.garment_class.substr(0, result_.garment_class.find('/'));
   const auto templ = knowledge_.spread_templates.find(type);
@@ -444,12 +443,7 @@ StageVerdict LoopRun::spread() {
   for (int step = 0;; ++step) {
     const std::optional<SpreadingStroke> stroke = spreading_analysis(templ->second, step);
     if (!stroke && result_.deformation_m < 0) return {"spreading", false, "no garment contour seen on the table"};
-    if (!stroke && step == 0) return {"spreading", true, {}};
-    if (!stroke) {
-      return {"spreading", false,
-              "not implemented: the holding arm does not press p_h during the " + std::to_string(step) +
-                  " strokes (eq. 10)"};
-    }
+    if (!stroke) return {"spreading", true, {}};
     const std::string still = "largest deformation " + centimetres(result_.deformation_m) + " cm exceeds d_thresh " +
                               centimetres(params_.spreading.deformation.threshold_m) + " cm";
     if (step == params_.max_spreading_steps)
@@ -458,7 +452,8 @@ StageVerdict LoopRun::spread() {
       return {"spreading", false, still + " and the stroke has no length"};
     }
     robot_stage("robot_spreading_step", [&] {
-      robot_.spreading_step({stroke->start.x(), stroke->start.y(), 0}, {stroke->end.x(), stroke->end.y(), 0});
+      robot_.spreading_step({stroke->start.x(), stroke->start.y(), 0}, {stroke->end.x(), stroke->end.y(), 0},
+                            {stroke->hold.x(), stroke->hold.y(), 0});
       ++result_.spreading_steps;
     });
   }

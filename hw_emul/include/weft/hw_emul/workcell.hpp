@@ -84,8 +84,9 @@ class Workcell final : public engine::GarmentRobot {
   void stretch_and_lay_flat(double width_m, double height_m = 0.6) override;
   // Per arm, what it held at the last lay-flat (empty before any).
   const std::vector<LaidGrasp>& laid_between() const { return laid_between_; }
-  // Seed 002 §V: sweep a brush (a capsule lying on the table) from `from` to `to`.
-  void spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to) override;
+  // Seed 002 §V: sweep a brush (a capsule lying on the table) from `from` to `to`, the cloth within the
+  // closed fingertips' reach of `hold` pressed still on the table for the stroke.
+  void spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Vector3d& hold) override;
   // Seed 002 §VI: a g-fold. Every holding arm moves its grasped point along a triangle to its mirror image
   // across the fold line (a point and a direction on the table) and holds it there; open the grippers next.
   void fold(const Eigen::Vector2d& line_point, const Eigen::Vector2d& line_direction) override;

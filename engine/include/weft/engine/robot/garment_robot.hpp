@@ -46,8 +46,9 @@ class GarmentRobot {
   virtual void rotate_for_viewpoint(int arm, double angle_rad) = 0;
   // With both arms holding: stretch the garment `width_m` wide at `height_m`, lay it flat and let go.
   virtual void stretch_and_lay_flat(double width_m, double height_m) = 0;
-  // Seed 002 §V: a brush stroke on the table from `from` to `to`.
-  virtual void spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to) = 0;
+  // Seed 002 §V, eq. (10): a brush stroke on the table from `from` to `to` while the other arm presses the
+  // cloth onto the table at `hold`, so the stroke spreads the garment instead of dragging it along.
+  virtual void spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Vector3d& hold) = 0;
   // Seed 002 §VI: every holding arm takes its grasped point across the fold line to its mirror image.
   virtual void fold(const Eigen::Vector2d& line_point, const Eigen::Vector2d& line_direction) = 0;
 };
