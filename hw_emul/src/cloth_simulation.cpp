@@ -23,10 +23,9 @@ Edge ordered(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
 ClothSimulation::ClothSimulation(const TriangleMesh& rest, const ClothParameters& p) : topology_(rest), p_(p) {
   validate(rest, "cloth mesh");
-  require(p.substeps > 0 && p.frame_dt_s > 0 && p.areal_density_kg_m2 > 0 && p.bending_rigidity_nm > 0 &&
-              p.bending_every > 0,
+  require(p.substeps > 0 && p.frame_dt_s > 0 && p.areal_density_kg_m2 > 0 && p.bending_rigidity_nm > 0,
           ErrorCode::invalid_argument,
-          "cloth parameters need positive substeps, frame time, density, bending rigidity and bending interval");
+          "cloth parameters need positive substeps, frame time, density and bending rigidity");
   const std::size_t n = rest.vertices.size();
   x_ = rest.vertices;
   v_.assign(n, Eigen::Vector3f::Zero());
@@ -64,8 +63,7 @@ void ClothSimulation::add_hinge(const TriangleMesh& rest, int a, int b, int c, i
   const DihedralAngle at_rest = dihedral_angle(rest.vertices[a], rest.vertices[b], rest.vertices[c], rest.vertices[d]);
   if (at_rest.degenerate) return;
   const float length2 = (rest.vertices[a] - rest.vertices[b]).squaredNorm();
-  // Solved every bending_every substeps, each time with that many substeps' worth of stiffness.
-  const float stiffness = 3 * p_.bending_rigidity_nm * length2 / (2 * areas) * static_cast<float>(p_.bending_every);
+  const float stiffness = 3 * p_.bending_rigidity_nm * length2 / (2 * areas);
   hinges_.push_back({{a, b, c, d}, at_rest.angle, 1 / stiffness});
 }
 
@@ -246,7 +244,7 @@ void ClothSimulation::push_apart(int i, int j) {
   x_[j] -= inverse_mass_[j] * push;
 }
 
-void ClothSimulation::substep(float h, bool bend) {
+void ClothSimulation::substep(float h) {
   for (std::size_t i = 0; i < x_.size(); ++i) {
     previous_[i] = x_[i];
     if (inverse_mass_[i] == 0) continue;
@@ -254,9 +252,7 @@ void ClothSimulation::substep(float h, bool bend) {
     x_[i] += h * v_[i];
   }
   for (const auto& [vertex, target] : attachments_) x_[vertex] = target;
-  if (bend) {  // before stretch: the edges' lengths have the last word
-    for (const Hinge& hinge : hinges_) solve_hinge(hinge, h);
-  }
+  for (const Hinge& hinge : hinges_) solve_hinge(hinge, h);  // before stretch: the edges' lengths have the last word
   for (const Distance& c : constraints_) solve_distance(c, h);
   for (int i = 0; i < static_cast<int>(x_.size()); ++i) {
     collide_table(i);
@@ -268,7 +264,7 @@ void ClothSimulation::substep(float h, bool bend) {
 
 void ClothSimulation::step() {
   const float h = p_.frame_dt_s / static_cast<float>(p_.substeps);
-  for (int s = 0; s < p_.substeps; ++s) substep(h, s % p_.bending_every == 0);
+  for (int s = 0; s < p_.substeps; ++s) substep(h);
   collide_self();  // once a frame: the push-apart is positional, velocities follow next substep
   for (int i = 0; i < static_cast<int>(x_.size()); ++i) collide_table(i);  // a push may not sink into the table
   for (const auto& x : x_) {

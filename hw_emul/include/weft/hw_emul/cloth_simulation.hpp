@@ -21,9 +21,6 @@ struct ClothParameters {
   // Flexural rigidity B (N·m): bending moment per width over curvature. KES-FB2 bending tests put light
   // cotton shirting and jersey at 0.05–0.3 gf·cm²/cm; 0.2 gf·cm²/cm is 2e-5 N·m (hw_emul/README.md).
   float bending_rigidity_nm = 2e-5f;
-  // The hinges are solved every this many substeps, with as many substeps' stiffness: bending is soft, and a
-  // hinge costs several times a stretch constraint (the step's time: bench_results/).
-  int bending_every = 1;
   float damping_per_s = 2.5f;   // fraction of velocity lost per second (air drag and internal friction)
   float table_height_m = 0.0f;  // the table's top; NaN for no table
   float friction = 0.6f;  // table and props: slip below friction × contact depth sticks, faster slip loses this share
@@ -61,7 +58,7 @@ class ClothSimulation {
     float rest;
     float compliance;
   };
-  void substep(float h, bool bend);
+  void substep(float h);
   struct Hinge {
     std::array<int, 4> vertices;  // the shared edge's ends, then the far corners (dihedral_angle.hpp's order)
     float rest_angle;
