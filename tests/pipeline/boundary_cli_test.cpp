@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "../scratch_path.hpp"
 #include "cli_runner.hpp"
 #include "weft/io/image_io.hpp"
 
@@ -17,9 +18,7 @@ using weft::testing_cli::CliRun;
 
 CliRun run(const std::string& arguments) { return weft::testing_cli::run_weft(arguments); }
 
-std::string temp(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("weft_boundary_cli_test_" + name)).string();
-}
+std::string temp(const std::string& name) { return testing_scratch::scratch_path("weft_boundary_cli_test_", name); }
 
 TEST(BoundaryCli, FindsAndDrawsTheCapOpening) {
   const std::string dir = temp("scene");

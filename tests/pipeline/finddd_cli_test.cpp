@@ -9,6 +9,7 @@
 #include <string>
 #include <tuple>
 
+#include "../scratch_path.hpp"
 #include "cli_runner.hpp"
 #include "weft/io/image_io.hpp"
 
@@ -20,7 +21,7 @@ const std::string polo = std::string(WEFT_TEST_DATA_DIR) + "/clopema/cloD01158.p
 testing_cli::CliRun run(const std::string& arguments) { return testing_cli::run_weft(arguments); }
 
 std::string temp_png(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("weft_finddd_cli_test_" + name + ".png")).string();
+  return testing_scratch::scratch_path("weft_finddd_cli_test_", name + ".png");
 }
 
 std::string bytes_of(const std::string& path) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "../scratch_path.hpp"
 #include "cli_runner.hpp"
 #include "weft/io/image_io.hpp"
 
@@ -13,9 +14,7 @@ namespace {
 
 const std::string polo = std::string(WEFT_TEST_DATA_DIR) + "/clopema/cloD01158.png";
 
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("weft_pickup_test_" + name)).string();
-}
+std::string temp_path(const std::string& name) { return testing_scratch::scratch_path("weft_pickup_test_", name); }
 
 TEST(PickupCli, RanksGraspsOnThePoloAndDrawsThem) {
   if (!std::filesystem::exists(polo)) GTEST_SKIP() << polo << " is absent";

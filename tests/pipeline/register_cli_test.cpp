@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "../scratch_path.hpp"
 #include "cli_runner.hpp"
 #include "weft/engine/registration/mesh_scaling.hpp"
 #include "weft/harness/check/icp_cases.hpp"
@@ -19,9 +20,7 @@ namespace {
 
 using weft::testing_cli::CliRun;
 
-std::string temp(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("weft_register_test_" + name)).string();
-}
+std::string temp(const std::string& name) { return testing_scratch::scratch_path("weft_register_test_", name); }
 
 // The source is the target's surface, re-tessellated, shrunk to 80 % and moved by 15° and 5 cm.
 struct Files {

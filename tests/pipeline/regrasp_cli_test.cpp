@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../scratch_path.hpp"
 #include "cli_runner.hpp"
 #include "weft/engine/regrasp/regrasp_objective.hpp"
 #include "weft/hw_emul/garment.hpp"
@@ -21,9 +22,7 @@ namespace {
 
 using weft::testing_cli::CliRun;
 
-std::string temp(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("weft_regrasp_test_" + name)).string();
-}
+std::string temp(const std::string& name) { return testing_scratch::scratch_path("weft_regrasp_test_", name); }
 
 struct Files {
   std::string reference = temp("reference.obj"), reconstruction = temp("reconstruction.ply");

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "../scratch_path.hpp"
 #include "../usable_backend_test.hpp"
 #include "cli_runner.hpp"
 #include "weft/io/image_io.hpp"
@@ -22,7 +23,7 @@ using weft::testing_cli::CliRun;
 CliRun run(const std::string& arguments) { return weft::testing_cli::run_weft(arguments); }
 
 std::string temp_png(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("weft_thin_test_" + name + ".png")).string();
+  return testing_scratch::scratch_path("weft_thin_test_", name + ".png");
 }
 
 using ThinCli = UsableBackendTest<HotPath::zhang_suen>;

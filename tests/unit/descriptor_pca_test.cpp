@@ -9,6 +9,7 @@
 #include <iterator>
 #include <string>
 
+#include "../scratch_path.hpp"
 #include "weft/core/error.hpp"
 #include "weft/harness/check/finddd_cases.hpp"
 #include "weft/kernels/descriptor_pca.hpp"
@@ -33,9 +34,7 @@ finddd::PcaFitParams fit33() {
   return fit;
 }
 
-std::string temp_file(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("weft_pca_test_" + name)).string();
-}
+std::string temp_file(const std::string& name) { return testing_scratch::scratch_path("weft_pca_test_", name); }
 
 std::string read_bytes(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
