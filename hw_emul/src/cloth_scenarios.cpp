@@ -19,11 +19,13 @@ float uniform(std::mt19937_64& random, float lo, float hi) {
   return lo + (hi - lo) * static_cast<float>(random() >> 11) * 0x1.0p-53f;
 }
 
-// Compresses the garment around its centre and adds smooth seeded bumps: the start of a crumple.
-std::vector<Eigen::Vector3f> crumpled_start(const Garment& g, std::mt19937_64& random, float drop_height) {
+// Compresses the garment's flat pattern around its centre and adds smooth seeded bumps: the start of a
+// crumple.
+std::vector<Eigen::Vector3f> crumpled_start(const std::vector<Eigen::Vector3f>& pattern, std::mt19937_64& random,
+                                            float drop_height) {
   Eigen::Vector3f centre = Eigen::Vector3f::Zero();
-  for (const auto& v : g.mesh.vertices) centre += v;
-  centre /= static_cast<float>(g.mesh.vertices.size());
+  for (const auto& v : pattern) centre += v;
+  centre /= static_cast<float>(pattern.size());
   const float squeeze = uniform(random, 0.55f, 0.75f);
   const float yaw = uniform(random, -3.14159f, 3.14159f);
   const Eigen::Matrix2f turn = Eigen::Rotation2Df(yaw).toRotationMatrix();
@@ -31,7 +33,7 @@ std::vector<Eigen::Vector3f> crumpled_start(const Garment& g, std::mt19937_64& r
   for (int k = 0; k < 3; ++k)
     phase[k] = uniform(random, 0, 6.28f), kx[k] = uniform(random, -25, 25), ky[k] = uniform(random, -25, 25);
   std::vector<Eigen::Vector3f> start;
-  for (const auto& v : g.mesh.vertices) {
+  for (const auto& v : pattern) {
     const Eigen::Vector2f planar = turn * (squeeze * Eigen::Vector2f(v.x() - centre.x(), v.y() - centre.y()));
     float bump = 0;
     for (int k = 0; k < 3; ++k) bump += 0.02f * std::sin(kx[k] * v.x() + ky[k] * v.y() + phase[k]);
@@ -50,8 +52,9 @@ Combined combine(const std::vector<Garment>& garments) {
   for (const Garment& g : garments) {
     const int offset = static_cast<int>(c.mesh.vertices.size());
     c.first_vertex.push_back(offset);
-    c.mesh.vertices.insert(c.mesh.vertices.end(), g.mesh.vertices.begin(), g.mesh.vertices.end());
-    for (const auto& t : g.mesh.triangles) c.mesh.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
+    const TriangleMesh rest = rest_mesh(g);
+    c.mesh.vertices.insert(c.mesh.vertices.end(), rest.vertices.begin(), rest.vertices.end());
+    for (const auto& t : rest.triangles) c.mesh.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
   }
   return c;
 }
@@ -66,16 +69,17 @@ std::vector<Garment> drop_and_crumple(const std::vector<Garment>& garments, std:
   ClothSimulation sim(combined.mesh, parameters);
   std::vector<Eigen::Vector3f> start;
   for (std::size_t i = 0; i < garments.size(); ++i) {
-    const auto part = crumpled_start(garments[i], random, 0.06f + 0.08f * static_cast<float>(i));
+    const auto part = crumpled_start(rest_mesh(garments[i]).vertices, random, 0.06f + 0.08f * static_cast<float>(i));
     start.insert(start.end(), part.begin(), part.end());
   }
   sim.set_positions(start);
   sim.step_until_settled(settled_speed_m_s, max_settle_frames);
-  std::vector<Garment> settled = garments;
+  std::vector<Garment> settled;
   for (std::size_t i = 0; i < garments.size(); ++i) {
-    for (std::size_t v = 0; v < garments[i].mesh.vertices.size(); ++v) {
-      settled[i].mesh.vertices[v] = sim.positions()[combined.first_vertex[i] + v];
-    }
+    const auto first = sim.positions().begin() + combined.first_vertex[i];
+    settled.push_back(moved_to(
+        garments[i],
+        std::vector<Eigen::Vector3f>(first, first + static_cast<std::ptrdiff_t>(garments[i].mesh.vertices.size()))));
   }
   return settled;
 }
@@ -94,10 +98,11 @@ Garment hang(const Garment& garment, const std::vector<std::string>& grasped,
   p.table_height_m = std::numeric_limits<float>::quiet_NaN();  // hanging in the air
   // Start from the flat garment stood upright, turned in its plane so that its centre hangs straight below
   // the first grasp: it then settles without a long pendulum swing.
-  const Eigen::Vector3f anchor = garment.mesh.vertices.at(garment.landmarks.at(grasped[0]));
+  const TriangleMesh rest = rest_mesh(garment);
+  const Eigen::Vector3f anchor = rest.vertices.at(garment.landmarks.at(grasped[0]));
   Eigen::Vector3f centre = Eigen::Vector3f::Zero();
-  for (const auto& v : garment.mesh.vertices) centre += v;
-  centre /= static_cast<float>(garment.mesh.vertices.size());
+  for (const auto& v : rest.vertices) centre += v;
+  centre /= static_cast<float>(rest.vertices.size());
   const Eigen::Vector2f down = (centre - anchor).head<2>();
   const Eigen::Matrix2f turn =
       Eigen::Rotation2Df(-std::numbers::pi_v<float> / 2 - std::atan2(down.y(), down.x())).toRotationMatrix();
@@ -106,19 +111,17 @@ Garment hang(const Garment& garment, const std::vector<std::string>& grasped,
   for (int k = 0; k < 3; ++k)
     phase[k] = uniform(random, 0, 6.28f), kx[k] = uniform(random, -12, 12), ky[k] = uniform(random, -12, 12);
   std::vector<Eigen::Vector3f> start;
-  for (const auto& v : garment.mesh.vertices) {
+  for (const auto& v : rest.vertices) {
     const Eigen::Vector2f planar = turn * (v - anchor).head<2>();
     float bump = 0;  // moves the anchor too; attach() pins it to the gripper
     for (int k = 0; k < 3; ++k) bump += crumple_m * std::sin(kx[k] * v.x() + ky[k] * v.y() + phase[k]);
     start.emplace_back(planar.x() + grippers[0].x(), v.z() + bump + grippers[0].y(), planar.y() + grippers[0].z());
   }
-  ClothSimulation sim(garment.mesh, p);
+  ClothSimulation sim(rest, p);
   sim.set_positions(start);
   for (std::size_t k = 0; k < grasped.size(); ++k) sim.attach(garment.landmarks.at(grasped[k]), grippers[k]);
   sim.step_until_settled(settled_speed_m_s, max_settle_frames);
-  Garment hanging = garment;
-  hanging.mesh.vertices = sim.positions();
-  return hanging;
+  return moved_to(garment, sim.positions());
 }
 
 }  // namespace weft::hw_emul

@@ -233,4 +233,23 @@ Garment make_garment(GarmentType type, std::uint64_t seed, const GarmentOptions&
   return g;
 }
 
+TriangleMesh rest_mesh(const Garment& garment) {
+  TriangleMesh rest = garment.mesh;
+  if (!garment.rest_vertices.empty()) {
+    require(garment.rest_vertices.size() == rest.vertices.size(), ErrorCode::size_mismatch,
+            "garment: rest shape and mesh have different vertex counts");
+    rest.vertices = garment.rest_vertices;
+  }
+  return rest;
+}
+
+Garment moved_to(const Garment& garment, const std::vector<Eigen::Vector3f>& positions) {
+  require(positions.size() == garment.mesh.vertices.size(), ErrorCode::size_mismatch,
+          "garment: wrong number of positions");
+  Garment moved = garment;
+  if (moved.rest_vertices.empty()) moved.rest_vertices = garment.mesh.vertices;
+  moved.mesh.vertices = positions;
+  return moved;
+}
+
 }  // namespace weft::hw_emul

@@ -30,9 +30,9 @@ nlohmann::json read_json(const fs::path& path) {
 }
 
 // The small, fixed run every test here shares: one garment, a coarse mesh, the small forests (the
-// small_loop_forest fixture trains them). Seed 1: a garment the pick-up finds a ridge on, so that every
-// stage runs (seed 3's lies too flat for one since the cloth bends as fabric does).
-const std::string small = "robot --scene pile-1 --seed 1 --spacing 0.03 --train-instances 3";
+// small_loop_forest fixture trains them). Seed 4: a garment the pick-up lifts and the loop carries through
+// every stage (seeds 1, 2, 5 and 7 end at the pick-up since the cloth springs back to its flat pattern).
+const std::string small = "robot --scene pile-1 --seed 4 --spacing 0.03 --train-instances 3";
 
 struct RobotRun {
   CliRun cli;

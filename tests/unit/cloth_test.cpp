@@ -1,5 +1,6 @@
 // Cloth physics sanity: hanging cloth stays on its gripper and barely stretches, dropped cloth rests on the
-// table without passing through it, nothing becomes NaN, and the same seed gives the same cloth.
+// table without passing through it and keeps its flat pattern as its rest shape, nothing becomes NaN, and
+// the same seed gives the same cloth.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +8,7 @@
 
 #include "weft/core/error.hpp"
 #include "weft/hw_emul/cloth_scenarios.hpp"
+#include "weft/hw_emul/cloth_world.hpp"
 #include "weft/hw_emul/scene.hpp"
 
 namespace weft::hw_emul {
@@ -69,6 +71,30 @@ TEST(Cloth, DroppedGarmentsRestOnTheTableNotBelowIt) {
     EXPECT_LT(max_edge_stretch(garments[0].mesh, pile[0].mesh), 1.1);
   }
   EXPECT_LT(top, 0.15f);  // settled, not floating where it was dropped from
+}
+
+// How far a garment hanging from `landmark` reaches below it.
+float hanging_length(const Garment& hanging, const std::string& landmark) {
+  float lowest = INFINITY;
+  for (const auto& v : hanging.mesh.vertices) lowest = std::min(lowest, v.z());
+  return hanging.mesh.vertices[hanging.landmarks.at(landmark)].z() - lowest;
+}
+
+TEST(Cloth, ACrumpledGarmentLiftedBySleeveHangsAsLongAsAFlatOne) {
+  const Garment shirt = make_garment(GarmentType::tshirt, 8, coarse());
+  const Garment crumpled = drop_and_crumple({shirt}, 9).front();
+  ASSERT_EQ(crumpled.rest_vertices, shirt.mesh.vertices);  // the pattern, not the crumple, is its rest shape
+  ClothParameters air;
+  air.table_height_m = NAN;
+  ClothWorld world({crumpled}, air);
+  const int sleeve = world.particle(1, "right_sleeve_end");
+  world.simulation().attach(sleeve, world.simulation().positions()[static_cast<std::size_t>(sleeve)]);
+  world.settle(900);
+  const Garment lifted = world.garments().front();
+  EXPECT_EQ(lifted.rest_vertices, shirt.mesh.vertices);
+  const float flat = hanging_length(hang(shirt, {"right_sleeve_end"}, {{0, 0, 1.5f}}, air), "right_sleeve_end");
+  // Measured 0.84 m for both; with the crumple as its rest shape (the bug this guards) it hung 0.74 m.
+  EXPECT_NEAR(hanging_length(lifted, "right_sleeve_end"), flat, 0.05f * flat);
 }
 
 TEST(Cloth, SameSeedSameCloth) {

@@ -28,7 +28,15 @@ struct Garment {
   std::map<std::string, int> landmarks;      // name → vertex index (front layer): "left_shoulder", ...
   Eigen::Vector3f colour{0.6f, 0.6f, 0.6f};  // linear RGB in [0, 1]
   int stripe_count = 0;                      // 0: plain; n: n darker stripes across the UV's v axis
+  // The shape the cloth's stretch and bending return to, the pattern as sewn and laid flat, where
+  // mesh.vertices are not it (dropped, hung, folded); empty: mesh.vertices are the rest shape.
+  std::vector<Eigen::Vector3f> rest_vertices;
 };
+
+// The garment's triangles at its rest shape: what a cloth simulation of it is built from.
+TriangleMesh rest_mesh(const Garment& garment);
+// `garment` with its vertices moved to `positions`, its rest shape kept.
+Garment moved_to(const Garment& garment, const std::vector<Eigen::Vector3f>& positions);
 
 struct GarmentOptions {
   float size_scale = 1.0f;         // 1 = an adult medium
