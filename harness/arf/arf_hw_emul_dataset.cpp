@@ -8,6 +8,7 @@
 #include <exception>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <thread>
 
 #include "weft/core/error.hpp"
@@ -26,6 +27,9 @@ constexpr float visible_within_m = 0.02f;  // a grasp point is seen when the sur
 constexpr float plane_radius_m = 0.06f;    // the surface plane around the grasp point: vertices this close
 constexpr float inside_radius_m = 0.15f;   // which side is the garment's inside: vertices this close
 constexpr int lowest_point_draws = 3;      // random first grasps tried before hanging from the landmark itself
+// A lowest vertex this far (on the flat garment) from every lowest point of Fig. 3c hangs the garment from
+// none of the forest's classes, so its draw is rejected rather than labelled with the nearest one.
+constexpr float lowest_point_radius_m = 0.08f;
 
 const Eigen::Vector3f world_down{0, 0, -1};
 
@@ -45,18 +49,23 @@ std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
   return x ^ (x >> 31);
 }
 
-// The lowest point of Fig. 3c, (class, which of its symmetric landmarks), of `type` nearest to `vertex` on
-// the flat garment.
-std::pair<int, std::size_t> nearest_lowest_point(const hw_emul::Garment& flat, const std::string& type, int vertex) {
-  std::pair<int, std::size_t> best{-1, 0};
-  float nearest = INFINITY;
+// The lowest point of Fig. 3c of `type` nearest to `vertex` on the flat garment: its class, which of its
+// symmetric landmarks, and how far.
+struct NearestLowestPoint {
+  int garment_class = -1;
+  std::size_t held = 0;
+  float distance_m = INFINITY;
+};
+
+NearestLowestPoint nearest_lowest_point(const hw_emul::Garment& flat, const std::string& type, int vertex) {
+  NearestLowestPoint best;
   const auto& classes = hw_emul_arf_classes();
   for (std::size_t c = 0; c < classes.size(); ++c) {
     if (classes[c].garment_type != type) continue;
     for (std::size_t h = 0; h < classes[c].held_landmarks.size(); ++h) {
       const float d =
           (flat.mesh.vertices[flat.landmarks.at(classes[c].held_landmarks[h])] - flat.mesh.vertices[vertex]).norm();
-      if (d < nearest) nearest = d, best = {static_cast<int>(c), h};
+      if (d < best.distance_m) best = {static_cast<int>(c), h, d};
     }
   }
   return best;
@@ -108,42 +117,43 @@ void regrasp(hw_emul::Workcell& cell, const Eigen::Vector3d& point) {
 // hang from its lowest point the way the robot loop brings it there (seed 002 Fig. 1a–b), in a workcell of
 // its own with the loop's jaw grippers: dropped crumpled on the table, picked at a random point, held up at
 // the viewing point, regrasped by the other arm at its lowest vertex and handed over. A pick whose lowest
-// vertex is nearer another class's lowest point is dropped and another drawn; after lowest_point_draws the
-// garment is lifted by class c's landmark itself, and when no regrasp closes on cloth even then, it is
-// hung from that landmark in the air (hw_emul::hang).
+// vertex is nearer another class's lowest point, or far from every one, is given up and another drawn,
+// from the garment as it was dropped (not as the failed pick left it, draped over an arm); after
+// lowest_point_draws the garment is lifted by class c's landmark itself, and when no regrasp closes on
+// cloth even then, it is hung from that landmark in the air (hw_emul::hang).
 Configuration settle_at_lowest_point(const HwEmulArfOptions& o, int c, int i) {
   const HwEmulArfClass& k = hw_emul_arf_classes()[c];
   CaseRandom random(mix(mix(o.seed, static_cast<std::uint64_t>(c)), static_cast<std::uint64_t>(i)));
   const Instance g = draw_instance(o, k.garment_type, random);
   const hw_emul::Garment& flat = g.flat;
   const hw_emul::WorkcellOptions& w = g.cell;
-  hw_emul::Workcell cell(g.dropped, w);
+  std::optional<hw_emul::Workcell> cell;
   const Eigen::Vector3d view_point = o.gripper.cast<double>();
-  const auto position = [&](int vertex) { return vertex_position(cell, vertex); };
+  const auto position = [&](int vertex) { return vertex_position(*cell, vertex); };
   std::size_t held = static_cast<std::size_t>(i) % k.held_landmarks.size();
-  for (int draw = 0; draw <= lowest_point_draws && !cell.gripper(1).holding(); ++draw) {
+  for (int draw = 0; draw <= lowest_point_draws && !(cell && cell->gripper(1).holding()); ++draw) {
     const bool last = draw == lowest_point_draws;  // no draw came: lift it by the landmark itself
     const int picked =
         last ? flat.landmarks.at(k.held_landmarks[held]) : static_cast<int>(random.bits() % flat.mesh.vertices.size());
     const double yaw = random.uniform(0, std::numbers::pi);
+    cell.emplace(g.dropped, w);
     try {
-      if (!cell.grasp_from_pile(0, position(picked), yaw, 0.5)) throw Error(ErrorCode::invalid_argument, "missed");
-      cell.hold_up(0, view_point);
-      const int lowest = last ? picked : lowest_vertex(cell);
-      const auto [nearest_class, nearest_held] = nearest_lowest_point(flat, k.garment_type, lowest);
-      if (nearest_class != c && !last) throw Error(ErrorCode::invalid_argument, "another class");
-      if (!last) held = nearest_held;
-      regrasp(cell, position(lowest));
+      if (!cell->grasp_from_pile(0, position(picked), yaw, 0.5)) throw Error(ErrorCode::invalid_argument, "missed");
+      cell->hold_up(0, view_point);
+      const int lowest = last ? picked : lowest_vertex(*cell);
+      const NearestLowestPoint nearest = nearest_lowest_point(flat, k.garment_type, lowest);
+      if (!last && nearest.distance_m > lowest_point_radius_m) throw Error(ErrorCode::invalid_argument, "no class");
+      if (!last && nearest.garment_class != c) throw Error(ErrorCode::invalid_argument, "another class");
+      if (!last) held = nearest.held;
+      regrasp(*cell, position(lowest));
     } catch (const Error&) {  // out of reach, closed on nothing, or another class's lowest point: next draw
-      for (int a = 0; a < 2; ++a) cell.gripper(a).open();
-      cell.world().settle();
     }
   }
   Configuration out;
   out.garment_class = c;
-  if (cell.gripper(1).holding()) {
-    cell.hand_over(0, 1, view_point);
-    out.hanging = cell.world().garments().front();
+  if (cell->gripper(1).holding()) {
+    cell->hand_over(0, 1, view_point);
+    out.hanging = cell->world().garments().front();
   } else {  // no regrasp closed on cloth: hung from the landmark in the air instead
     out.hanging = hw_emul::hang(flat, {k.held_landmarks[held]}, {o.gripper}, w.cloth, o.crumple_m, random.bits());
   }

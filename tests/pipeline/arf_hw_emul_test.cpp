@@ -81,9 +81,10 @@ TEST(ArfHwEmulData, LabelsAgreeWithViewsAndTurns) {
   ASSERT_EQ(d.classes, 7);
   ASSERT_EQ(d.garments.size(), 7u);
   ASSERT_EQ(d.samples.size(), 7u * 6);
-  int visible = 0;
+  int visible = 0, near_gripper = 0;
   for (const engine::ArfGarmentViews& g : d.garments) {
     ASSERT_EQ(g.views.size(), 6u);
+    near_gripper += (g.grasp[0] - d.gripper).norm() < 0.10f ? 1 : 0;
     for (int v = 0; v < 6; ++v) {
       const arf::GarmentBox& b = g.boxes[v];
       EXPECT_TRUE(b.x >= 0 && b.y >= 0 && b.width > 2 && b.height > 4 && b.x + b.width <= 80 && b.y + b.height <= 60);
@@ -105,6 +106,11 @@ TEST(ArfHwEmulData, LabelsAgreeWithViewsAndTurns) {
       }
     }
   }
+  // Held within 8 cm of a lowest point of Fig. 3c, the desired point is ≥ 25 cm of cloth from the gripper
+  // (the shorts' waist corners are the nearest pair), so it hangs away from it. One of the seven here, a
+  // towel, hangs with its desired corner 3 cm from the gripper: two corners hanging side by side and grasped
+  // together would explain it (not checked).
+  EXPECT_LE(near_gripper, 1);
   // Most views show the desired point, not all (the garment hides it from some sides).
   EXPECT_GT(visible, 7 * 6 / 3);
   EXPECT_LT(visible, 7 * 6);
