@@ -84,6 +84,15 @@ std::vector<Garment> drop_and_crumple(const std::vector<Garment>& garments, std:
   return settled;
 }
 
+Garment laid_flat(const Garment& garment, const Eigen::Vector2f& centre) {
+  Eigen::Vector3f lo = garment.mesh.vertices.front(), hi = lo;
+  for (const auto& v : garment.mesh.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  const Eigen::Vector3f shift(centre.x() - (lo.x() + hi.x()) / 2, centre.y() - (lo.y() + hi.y()) / 2, 0.002f - lo.z());
+  Garment laid = garment;
+  for (auto& v : laid.mesh.vertices) v += shift;
+  return laid;
+}
+
 Garment hang(const Garment& garment, const std::vector<std::string>& grasped,
              const std::vector<Eigen::Vector3f>& grippers, const ClothParameters& parameters, float crumple_m,
              std::uint64_t crumple_seed) {

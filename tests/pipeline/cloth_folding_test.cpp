@@ -6,21 +6,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "weft/hw_emul/cloth_scenarios.hpp"
 #include "weft/hw_emul/fold_truth.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
 namespace weft::hw_emul {
 namespace {
-
-Garment laid_flat(GarmentType type, std::uint64_t seed) {
-  Garment g = make_garment(type, seed);
-  Eigen::Vector3f lo = g.mesh.vertices[0], hi = lo;
-  for (const auto& v : g.mesh.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
-  const Eigen::Vector3f shift =
-      Eigen::Vector3f(0, 0.05f, 0.002f) - Eigen::Vector3f((lo.x() + hi.x()) / 2, (lo.y() + hi.y()) / 2, lo.z());
-  for (auto& v : g.mesh.vertices) v += shift;
-  return g;
-}
 
 Eigen::Vector2d where(Workcell& cell, const std::string& landmark) {
   return cell.world()
@@ -58,7 +49,7 @@ void g_fold(Workcell& cell, std::vector<Eigen::Vector2d> grasps, const Eigen::Ve
 }
 
 TEST(ClothFolding, ATowelFoldedInHalfTwiceStacksItsCorners) {
-  Workcell cell({laid_flat(GarmentType::towel, 3)});
+  Workcell cell({laid_flat(make_garment(GarmentType::towel, 3), {0, 0.05f})});
   cell.world().settle();
   // The long side (corner_d → corner_a) in half: the c–d edge onto the a–b edge.
   const Eigen::Vector2d a = where(cell, "corner_a"), b = where(cell, "corner_b");
@@ -78,7 +69,7 @@ TEST(ClothFolding, ATowelFoldedInHalfTwiceStacksItsCorners) {
 // not checked: without friction between cloth layers it drags a folded-in sleeve back out (measured: 43 % of
 // the flat area covered, over fold truth's 40 %).
 TEST(ClothFolding, AT_ShirtsSidesGoInWithTheirSleeves) {
-  Workcell cell({laid_flat(GarmentType::tshirt, 3)});
+  Workcell cell({laid_flat(make_garment(GarmentType::tshirt, 3), {0, 0.05f})});
   cell.world().settle();
   const Eigen::Vector2d bl = where(cell, "left_bottom_corner"), br = where(cell, "right_bottom_corner");
   const Eigen::Vector2d sl = where(cell, "left_shoulder"), sr = where(cell, "right_shoulder");

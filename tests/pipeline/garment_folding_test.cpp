@@ -6,21 +6,12 @@
 #include <cstdio>
 
 #include "weft/engine/folding/garment_folding.hpp"
+#include "weft/hw_emul/cloth_scenarios.hpp"
 #include "weft/hw_emul/fold_truth.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
 namespace weft {
 namespace {
-
-hw_emul::Garment laid_flat(hw_emul::GarmentType type, std::uint64_t seed, const Eigen::Vector3f& centre) {
-  hw_emul::Garment g = hw_emul::make_garment(type, seed);
-  Eigen::Vector3f lo = g.mesh.vertices[0], hi = lo;
-  for (const auto& v : g.mesh.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
-  // Front up (the garment frame's z out of the front is the world's up), its bottom lying lowest.
-  const Eigen::Vector3f shift = centre - Eigen::Vector3f((lo.x() + hi.x()) / 2, (lo.y() + hi.y()) / 2, lo.z() - 0.002f);
-  for (auto& v : g.mesh.vertices) v += shift;
-  return g;
-}
 
 struct Folded {
   engine::FoldingOutcome outcome;
@@ -31,11 +22,11 @@ struct Folded {
 
 Folded fold(hw_emul::GarmentType type, const std::string& model, std::uint64_t seed) {
   // The table without the garment: the same garment far off the camera's view.
-  hw_emul::Workcell empty({laid_flat(type, seed, {3.0f, 0, 0})});
+  hw_emul::Workcell empty({hw_emul::laid_flat(hw_emul::make_garment(type, seed), {3.0f, 0})});
   const engine::RgbdFrame background = empty.table_camera().capture();
   hw_emul::WorkcellOptions options;
   options.seed = seed;
-  hw_emul::Workcell cell({laid_flat(type, seed, {0, 0.05f, 0})}, options);
+  hw_emul::Workcell cell({hw_emul::laid_flat(hw_emul::make_garment(type, seed), {0, 0.05f})}, options);
   cell.world().settle();
   Folded out;
   engine::FoldingHooks hooks;

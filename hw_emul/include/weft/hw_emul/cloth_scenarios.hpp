@@ -18,6 +18,10 @@ namespace weft::hw_emul {
 std::vector<Garment> drop_and_crumple(const std::vector<Garment>& garments, std::uint64_t seed,
                                       const ClothParameters& parameters = {});
 
+// A flat garment laid on the table front up (its frame's z, out of the front, is the world's up), the
+// middle of its footprint at `centre` (x, y) and its lowest vertex 2 mm above the table top.
+Garment laid_flat(const Garment& garment, const Eigen::Vector2f& centre);
+
 // A garment held at the named landmarks by grippers at the given world positions, hanging under gravity
 // until it settles. The garment's mesh comes back in its hanging, world-frame shape. A `crumple_m` > 0
 // bends the flat start out of its plane by seeded smooth bumps of that amplitude, so the garment settles
