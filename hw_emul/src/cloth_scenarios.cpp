@@ -42,31 +42,14 @@ std::vector<Eigen::Vector3f> crumpled_start(const std::vector<Eigen::Vector3f>& 
   return start;
 }
 
-struct Combined {
-  TriangleMesh mesh;
-  std::vector<int> first_vertex;  // per garment
-};
-
-Combined combine(const std::vector<Garment>& garments) {
-  Combined c;
-  for (const Garment& g : garments) {
-    const int offset = static_cast<int>(c.mesh.vertices.size());
-    c.first_vertex.push_back(offset);
-    const TriangleMesh rest = rest_mesh(g);
-    c.mesh.vertices.insert(c.mesh.vertices.end(), rest.vertices.begin(), rest.vertices.end());
-    for (const auto& t : rest.triangles) c.mesh.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
-  }
-  return c;
-}
-
 }  // namespace
 
 std::vector<Garment> drop_and_crumple(const std::vector<Garment>& garments, std::uint64_t seed,
                                       const ClothParameters& parameters) {
   require(!garments.empty(), ErrorCode::invalid_argument, "drop_and_crumple needs at least one garment");
   std::mt19937_64 random(seed);
-  const Combined combined = combine(garments);
-  ClothSimulation sim(combined.mesh, parameters);
+  std::vector<int> first_vertex;
+  ClothSimulation sim(combined_rest_mesh(garments, first_vertex), parameters);
   std::vector<Eigen::Vector3f> start;
   for (std::size_t i = 0; i < garments.size(); ++i) {
     const auto part = crumpled_start(rest_mesh(garments[i]).vertices, random, 0.06f + 0.08f * static_cast<float>(i));
@@ -76,7 +59,7 @@ std::vector<Garment> drop_and_crumple(const std::vector<Garment>& garments, std:
   sim.step_until_settled(settled_speed_m_s, max_settle_frames);
   std::vector<Garment> settled;
   for (std::size_t i = 0; i < garments.size(); ++i) {
-    const auto first = sim.positions().begin() + combined.first_vertex[i];
+    const auto first = sim.positions().begin() + first_vertex[i];
     settled.push_back(moved_to(
         garments[i],
         std::vector<Eigen::Vector3f>(first, first + static_cast<std::ptrdiff_t>(garments[i].mesh.vertices.size()))));

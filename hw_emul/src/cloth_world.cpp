@@ -9,19 +9,11 @@
 namespace weft::hw_emul {
 namespace {
 
-// Every garment's rest shape in one mesh, the simulation's rest state: a dropped garment springs back
-// towards its sewn pattern, not towards the crumple it was dropped in.
-TriangleMesh combined_rest_mesh(const std::vector<Garment>& garments, std::vector<int>& first_particle) {
+// Every garment's rest shape, the simulation's rest state: a dropped garment springs back towards its sewn
+// pattern, not towards the crumple it was dropped in.
+TriangleMesh world_rest_mesh(const std::vector<Garment>& garments, std::vector<int>& first_particle) {
   require(!garments.empty(), ErrorCode::invalid_argument, "a cloth world needs at least one garment");
-  TriangleMesh all;
-  for (const Garment& g : garments) {
-    const int offset = static_cast<int>(all.vertices.size());
-    first_particle.push_back(offset);
-    const TriangleMesh rest = rest_mesh(g);
-    all.vertices.insert(all.vertices.end(), rest.vertices.begin(), rest.vertices.end());
-    for (const auto& t : rest.triangles) all.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
-  }
-  return all;
+  return combined_rest_mesh(garments, first_particle);
 }
 
 }  // namespace
@@ -29,13 +21,13 @@ TriangleMesh combined_rest_mesh(const std::vector<Garment>& garments, std::vecto
 ClothWorld::ClothWorld(std::vector<Garment> garments, const ClothParameters& parameters)
     : garments_(std::move(garments)),
       parameters_(parameters),
-      simulation_(combined_rest_mesh(garments_, first_particle_), parameters) {
+      simulation_(world_rest_mesh(garments_, first_particle_), parameters) {
   require(std::isnan(parameters.table_height_m) || parameters.table_height_m == 0, ErrorCode::invalid_argument,
           "cloth world: the table's top is z = 0 (or NaN for no table)");
   std::vector<Eigen::Vector3f> now;
   for (Garment& g : garments_) {
     now.insert(now.end(), g.mesh.vertices.begin(), g.mesh.vertices.end());
-    g = moved_to(g, g.mesh.vertices);  // keeps the rest shape with the garment for garments()
+    if (g.rest_vertices.empty()) g.rest_vertices = g.mesh.vertices;  // garments() hands it on
   }
   simulation_.set_positions(now);
 }

@@ -243,6 +243,18 @@ TriangleMesh rest_mesh(const Garment& garment) {
   return rest;
 }
 
+TriangleMesh combined_rest_mesh(const std::vector<Garment>& garments, std::vector<int>& first_vertex) {
+  TriangleMesh all;
+  for (const Garment& g : garments) {
+    const int offset = static_cast<int>(all.vertices.size());
+    first_vertex.push_back(offset);
+    const TriangleMesh rest = rest_mesh(g);
+    all.vertices.insert(all.vertices.end(), rest.vertices.begin(), rest.vertices.end());
+    for (const auto& t : rest.triangles) all.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
+  }
+  return all;
+}
+
 Garment moved_to(const Garment& garment, const std::vector<Eigen::Vector3f>& positions) {
   require(positions.size() == garment.mesh.vertices.size(), ErrorCode::size_mismatch,
           "garment: wrong number of positions");

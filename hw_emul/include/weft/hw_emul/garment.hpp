@@ -35,6 +35,9 @@ struct Garment {
 
 // The garment's triangles at its rest shape: what a cloth simulation of it is built from.
 TriangleMesh rest_mesh(const Garment& garment);
+// Every garment's rest shape in one mesh, in order (one simulation of several garments is built from it);
+// `first_vertex` receives where each garment's vertices start.
+TriangleMesh combined_rest_mesh(const std::vector<Garment>& garments, std::vector<int>& first_vertex);
 // `garment` with its vertices moved to `positions`, its rest shape kept.
 Garment moved_to(const Garment& garment, const std::vector<Eigen::Vector3f>& positions);
 
