@@ -2,6 +2,7 @@
 # and the loops that compose them (tasks/).
 add_library(weft_engine
   src/perception/depth_frame.cpp
+  src/perception/surface_normal.cpp
   src/perception/table_plane.cpp
   src/robot/garment_robot.cpp
   src/robot/robot_clock.cpp

@@ -9,6 +9,7 @@ weft_add_test(simple_cycles_test LABEL unit SOURCES simple_cycles_test.cpp LIBRA
 weft_add_test(boundary_steps_test LABEL unit SOURCES boundary_steps_test.cpp LIBRARIES weft_engine)
 weft_add_test(boundary_grasp_test LABEL unit SOURCES boundary_grasp_test.cpp LIBRARIES weft_engine)
 weft_add_test(pickup_grasp_test LABEL unit SOURCES pickup_grasp_test.cpp LIBRARIES weft_engine)
+weft_add_test(surface_normal_test LABEL unit SOURCES surface_normal_test.cpp LIBRARIES weft_engine)
 weft_add_test(folding_pose_test LABEL unit SOURCES folding_pose_test.cpp LIBRARIES weft_engine)
 weft_add_test(spreading_test LABEL unit SOURCES spreading_test.cpp LIBRARIES weft_engine OpenMP::OpenMP_CXX)
 weft_add_test(finddd_test LABEL unit SOURCES finddd_test.cpp LIBRARIES weft_kernels weft_harness)

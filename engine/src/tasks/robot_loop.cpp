@@ -15,6 +15,7 @@
 #include "weft/core/stage_timer.hpp"
 #include "weft/core/trace.hpp"
 #include "weft/engine/folding/garment_folding.hpp"
+#include "weft/engine/perception/surface_normal.hpp"
 #include "weft/engine/perception/table_plane.hpp"
 #include "weft/engine/recognition/arf_inference.hpp"
 #include "weft/engine/recognition/hanging_view.hpp"
@@ -23,6 +24,8 @@ namespace weft::engine {
 namespace {
 // A regrasp without a pose estimate closes the jaws along the view camera's axis, across a sheet facing it.
 constexpr double jaws_across_sheet_rad = std::numbers::pi / 2;
+// The seen cloth within this of a regrasp's target gives the sheet's normal there: the jaws' 8 cm opening.
+constexpr float sheet_patch_m = 0.04f;
 constexpr double retry_spacing_m = 0.03;  // a retry grasps at least this far from every point already tried
 
 // The laid garment's extent on the folding area, in world x and y: whether a garment lies there at all.
@@ -363,7 +366,9 @@ void LoopRun::turn(int arm, double angle_rad) {
 
 // `arm` regrasps at the point (camera frame) snapped to the nearest seen cloth point, the fingertips
 // `below_m` under it; when it cannot get there (IK) or closes on nothing, the next cloth points in order of
-// distance are candidates.
+// distance are candidates. The jaws close across the sheet: along the normal of the cloth seen around the
+// candidate, made horizontal (p of §IV lies in that surface plane, so this is p turned a quarter); the
+// given yaw serves where the patch lies nearly flat.
 bool LoopRun::regrasp_near(int arm, const Eigen::Vector3f& estimate, const std::vector<Eigen::Vector3f>& cloth,
                            const Eigen::Isometry3d& camera, const std::string& what, double below_m,
                            double jaw_yaw_rad) {
@@ -376,8 +381,13 @@ bool LoopRun::regrasp_near(int arm, const Eigen::Vector3f& estimate, const std::
     const std::size_t i = static_cast<std::size_t>(attempt) * stride;
     if (i >= order.size()) break;
     const Eigen::Vector3d target = camera * order[i].cast<double>() - Eigen::Vector3d(0, 0, below_m);
+    double yaw = jaw_yaw_rad;
+    if (const auto normal = surface_normal_near(cloth, order[i], sheet_patch_m)) {
+      const Eigen::Vector3d n = camera.linear() * normal->cast<double>();
+      if (n.head<2>().norm() > 0.5) yaw = std::atan2(n.y(), n.x());
+    }
     try {
-      if (robot_.regrasp(arm, pointing_down(target, jaw_yaw_rad))) {
+      if (robot_.regrasp(arm, pointing_down(target, yaw))) {
         event("regrasp at " + what + " (candidate " + std::to_string(attempt + 1) + ")");
         return true;
       }
