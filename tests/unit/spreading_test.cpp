@@ -198,6 +198,46 @@ TEST(TableContour, AnAreaKeepsOnlyTheClothInsideIt) {
   EXPECT_TRUE(weft::engine::table_contour(frame, table, down, params).empty());
 }
 
+// Cloth lying flat (2 mm, under any height threshold) is found by a mask made otherwise (colour): C_g is
+// that mask's border on the table, where pixels without depth are left out; a mask of the wrong size is an
+// error, an empty one gives no contour.
+TEST(TableContour, AMaskGivesTheContourOfClothTooFlatForDepth) {
+  weft::engine::DepthFrame frame;
+  frame.camera = weft::CameraIntrinsics{100, 100, 63.5, 31.5, 128, 64};
+  frame.depth = weft::Image<std::uint16_t>(128, 64, 1);
+  weft::Image<std::uint8_t> mask(128, 64, 1);
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 128; ++x) {
+      const bool cloth = x >= 60 && x <= 100 && y >= 10 && y <= 40;
+      frame.depth.at(x, y) = cloth ? 998 : 1000;
+      mask.at(x, y) = cloth ? 255 : 0;
+    }
+  }
+  frame.depth.at(60, 10) = 0;  // a border pixel the sensor did not measure
+  const weft::engine::TablePlane table{0, 0, -1, 1.0f, 128 * 64};
+  Eigen::Isometry3d down = Eigen::Isometry3d::Identity();
+  down.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  down.translation() = Eigen::Vector3d(0, 0, 1);
+  EXPECT_TRUE(weft::engine::table_contour(frame, table, down).empty());  // 2 mm is under the 6 mm threshold
+  const Contour2 c = weft::engine::mask_contour(mask.view(), frame, down, 40);
+  ASSERT_EQ(c.size(), 40u);
+  // Pixels 60…100 and 10…40 at 0.998 m through fx = fy = 100 (cx 63.5, cy 31.5), image y = world −y; the
+  // cloud is float, so within a micrometre.
+  for (const auto& p : c) {
+    EXPECT_TRUE(p.allFinite());
+    EXPECT_GE(p.x(), (60 - 63.5) * 0.00998 - 1e-6);
+    EXPECT_LE(p.x(), (100 - 63.5) * 0.00998 + 1e-6);
+    EXPECT_GE(p.y(), -(40 - 31.5) * 0.00998 - 1e-6);
+    EXPECT_LE(p.y(), -(10 - 31.5) * 0.00998 + 1e-6);
+  }
+  double twice_area = 0;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    twice_area += c[i].x() * c[(i + 1) % 40].y() - c[(i + 1) % 40].x() * c[i].y();
+  EXPECT_GT(twice_area, 0);  // counter-clockwise
+  EXPECT_THROW(weft::engine::mask_contour(weft::Image<std::uint8_t>(64, 64, 1).view(), frame, down, 40), weft::Error);
+  EXPECT_TRUE(weft::engine::mask_contour(weft::Image<std::uint8_t>(128, 64, 1).view(), frame, down, 40).empty());
+}
+
 TEST(SpreadingPlan, BadInputIsAnError) {
   const Contour2 line = {{0, 0}, {1, 0}};
   EXPECT_THROW(weft::engine::idsc(line), weft::Error);

@@ -44,12 +44,10 @@ class FoldingRun {
  public:
   FoldingRun(GarmentRobot& robot, const RgbdFrame& background, const FoldingHooks& hooks, const FoldingParams& params)
       : robot_(robot), hooks_(hooks), params_(params) {
-    const OrganizedCloud cloud = to_cloud(background.depth);
-    camera_ = {background.depth.camera, robot.table_camera_pose(), fit_table_plane(cloud)};
-    const Image<std::uint8_t> table = folding::on_table(background, camera_, params.outline);
-    folding::ColourMixtureParams mixture;
-    mixture.components = params.background_components;
-    background_ = folding::train_colour_mixture(background.rgb.view(), table.view(), mixture);
+    folding::TableBackground table = folding::learn_table_background(background, robot.table_camera_pose(),
+                                                                     params.outline, params.background_components);
+    camera_ = table.camera;
+    background_ = std::move(table.colours);
   }
 
   void fold(const std::string& type, FoldingOutcome& outcome);  // outcome counts as it goes

@@ -49,13 +49,29 @@ Image<std::uint8_t> on_table(const engine::RgbdFrame& frame, const TableCamera& 
   return region;
 }
 
-GarmentOutline garment_outline(const engine::RgbdFrame& frame, const ColourMixture& background,
-                               const TableCamera& camera, const OutlineParams& params) {
+TableBackground learn_table_background(const engine::RgbdFrame& empty, const Eigen::Isometry3d& camera_pose,
+                                       const OutlineParams& params, int components) {
+  TableBackground table;
+  table.camera = {empty.depth.camera, camera_pose, engine::fit_table_plane(engine::to_cloud(empty.depth))};
+  const Image<std::uint8_t> on = on_table(empty, table.camera, params);
+  ColourMixtureParams mixture;
+  mixture.components = components;
+  table.colours = train_colour_mixture(empty.rgb.view(), on.view(), mixture);
+  return table;
+}
+
+Image<std::uint8_t> garment_mask(const engine::RgbdFrame& frame, const ColourMixture& background,
+                                 const TableCamera& camera, const OutlineParams& params) {
   require(frame.rgb.width() == frame.depth.depth.width() && frame.rgb.height() == frame.depth.depth.height(),
           ErrorCode::size_mismatch, "garment outline: colour and depth differ in size");
-  GarmentOutline out;
   const Image<std::uint8_t> region = on_table(frame, camera, params);
-  out.mask = largest_region(segment_garment(frame.rgb.view(), region.view(), background, params.segmentation).view());
+  return largest_region(segment_garment(frame.rgb.view(), region.view(), background, params.segmentation).view());
+}
+
+GarmentOutline garment_outline(const engine::RgbdFrame& frame, const ColourMixture& background,
+                               const TableCamera& camera, const OutlineParams& params) {
+  GarmentOutline out;
+  out.mask = garment_mask(frame, background, camera, params);
   out.contour = moore_contour(out.mask.view());
   std::vector<Eigen::Vector2d> table;
   for (const contour::Pixel& p : out.contour) {

@@ -79,15 +79,22 @@ Contour2 table_contour(const DepthFrame& frame, const TablePlane& table, const E
       mask.at(x, y) = cloth && (!params.area || inside()) ? 1 : 0;
     }
   }
-  const std::vector<Eigen::Vector2i> border = outer_border(mask.view());
+  return mask_contour(mask.view(), frame, camera_to_world, params.points);
+}
+
+Contour2 mask_contour(ConstImageView<std::uint8_t> mask, const DepthFrame& frame,
+                      const Eigen::Isometry3d& camera_to_world, int points) {
+  require(mask.width == frame.depth.width() && mask.height == frame.depth.height(), ErrorCode::size_mismatch,
+          "mask_contour: the mask and the depth frame differ in size");
+  const OrganizedCloud cloud = to_cloud(frame);
   Contour2 world;
-  for (const Eigen::Vector2i& p : border) {
+  for (const Eigen::Vector2i& p : outer_border(mask)) {
     const Eigen::Vector3d camera(cloud.x.at(p.x(), p.y()), cloud.y.at(p.x(), p.y()), cloud.z.at(p.x(), p.y()));
-    world.push_back((camera_to_world * camera).head<2>());
+    if (camera.allFinite()) world.push_back((camera_to_world * camera).head<2>());
   }
   if (world.size() < 3) return {};
   // The turn of the traced border depends on how the camera looks at the table: set it in world terms.
-  return counter_clockwise(resample_closed(world, params.points));
+  return counter_clockwise(resample_closed(world, points));
 }
 
 }  // namespace weft::engine

@@ -48,6 +48,23 @@ Eigen::Vector2d table_pixel(const TableCamera& camera, const Eigen::Vector2d& po
 Image<std::uint8_t> on_table(const engine::RgbdFrame& frame, const TableCamera& camera,
                              const OutlineParams& params = {});
 
+// What the table camera knows of the table without the garment: where it is and its colours (§VI-A's
+// mixture, over the pixels on the table within the params' area).
+struct TableBackground {
+  TableCamera camera;
+  ColourMixture colours;
+};
+
+// Learns the table from `empty`, a frame of the camera at `camera_pose` (camera → world) without the
+// garment. Throws weft::Error as train_colour_mixture does.
+TableBackground learn_table_background(const engine::RgbdFrame& empty, const Eigen::Isometry3d& camera_pose,
+                                       const OutlineParams& params, int components);
+
+// The garment's region in `frame` (0/255): the largest region of its segmentation against the background's
+// colours, among the pixels on the table. All 0 when none is garment. Throws weft::Error for mismatched sizes.
+Image<std::uint8_t> garment_mask(const engine::RgbdFrame& frame, const ColourMixture& background,
+                                 const TableCamera& camera, const OutlineParams& params = {});
+
 // Segments `frame` against the `background` colours and traces and simplifies the garment contour. The
 // polygon is empty when fewer than max(N, max_samples / 4) contour pixels meet the table (no garment, or a
 // speck). Throws weft::Error for mismatched frame sizes.

@@ -34,6 +34,13 @@ Contour2 resample_closed(const Contour2& polyline, int points);
 // The same contour, counter-clockwise (positive signed area), starting at the same point.
 Contour2 counter_clockwise(Contour2 contour);
 
+// C_g of a garment region found otherwise (e.g. by colour, seed 002 §VI-A, which sees cloth lying too flat
+// for its height to show): the outer border of `mask`'s largest region, each border pixel's point of `frame`
+// (those with depth) taken to the world by `camera_to_world`, resampled to `points` points, counter-clockwise.
+// Empty when fewer than three border pixels have depth.
+Contour2 mask_contour(ConstImageView<std::uint8_t> mask, const DepthFrame& frame,
+                      const Eigen::Isometry3d& camera_to_world, int points);
+
 // C_g from a frame of the table camera: pixels more than min_height_m above `table` (and inside the params'
 // area, if any) form the mask; each
 // point of its outer border is taken to the world frame by `camera_to_world` and its (x, y) kept (the
