@@ -90,9 +90,9 @@ std::vector<std::string> notes(const engine::RobotLoopResult& r, const EpisodeVe
   char line[512];
   std::snprintf(line, sizeof line,
                 "robot loop: garment class %s, %d pick attempts, %d candidates rejected by IK, %d views, "
-                "%d spreading steps, %d folds confirmed",
+                "%d lays not unfolded (unfolded again), %d spreading steps, %d folds confirmed",
                 r.garment_class.empty() ? "-" : r.garment_class.c_str(), r.pick_attempts, r.unreachable, r.views,
-                r.spreading_steps, r.folds);
+                r.deformed_lays, r.spreading_steps, r.folds);
   out.push_back(line);
   out.push_back(truth_note(truth));
   hw_emul::FaultInjector& f = cell.faults();
@@ -102,12 +102,13 @@ std::vector<std::string> notes(const engine::RobotLoopResult& r, const EpisodeVe
                 f.injected(hw_emul::Fault::dropped_frame), f.injected(hw_emul::Fault::grasp_slip),
                 f.injected(hw_emul::Fault::ik_failure), r.frames_dropped, r.ik_interruptions, r.lost_garment);
   out.push_back(line);
-  for (const auto& n : {median_note(r, "grasp_check", "grasp check (depth difference)"),
-                        median_note(r, "spreading_table_contour", "spreading: the laid garment's contour"),
-                        median_note(r, "spreading_idsc", "spreading: IDSC of garment and template"),
-                        median_note(r, "spreading_matching", "spreading: DP matching and similarity fit"),
-                        median_note(r, "spreading_deformation", "spreading: deformation windows and stroke"),
-                        median_note(r, "garment_extent", "laid garment's extent (is a garment on the table?)")}) {
+  for (const auto& n :
+       {median_note(r, "grasp_check", "grasp check (depth difference)"),
+        median_note(r, "spreading_table_contour", "spreading: the laid garment's contour"),
+        median_note(r, "spreading_idsc", "spreading: IDSC of garment and template"),
+        median_note(r, "spreading_matching", "spreading: DP matching and similarity fit"),
+        median_note(r, "spreading_deformation", "spreading: deformation windows and stroke"),
+        median_note(r, "laid_garment", "the laid garment seen by colour (is a garment on the table?)")}) {
     if (!n.empty()) out.push_back(n);
   }
   for (const auto& e : r.events) {
@@ -143,6 +144,7 @@ nlohmann::json robot_json(const engine::RobotLoopResult& r, const EpisodeVerdict
           {"frames_dropped", r.frames_dropped},
           {"motions_interrupted", r.ik_interruptions},
           {"garment_lost", r.lost_garment},
+          {"deformed_lays", r.deformed_lays},
           {"views", r.views},
           {"spreading_steps", r.spreading_steps},
           {"folds", r.folds},

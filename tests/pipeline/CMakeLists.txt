@@ -53,6 +53,7 @@ add_dependencies(robot_cli_test weft)
 weft_add_test(arf_hw_emul_test LABEL pipeline SOURCES arf_hw_emul_test.cpp LIBRARIES weft_harness)
 # The folding stage on hw_emul: a towel laid flat, folded and checked by perception (≈ 10 s on an idle core).
 weft_add_test(garment_folding_test LABEL pipeline SOURCES garment_folding_test.cpp LIBRARIES weft_engine weft_hw_emul)
+weft_add_test(laid_deformation_test LABEL pipeline SOURCES laid_deformation_test.cpp LIBRARIES weft_engine weft_hw_emul weft_harness)
 # Ridge points on cloth settled over rods and on pile-3, against crests taken from the settled meshes.
 weft_add_test(ridge_rendered_test LABEL pipeline SOURCES ridge_rendered_test.cpp mesh_crests.cpp pile_ridge_probe.cpp
   LIBRARIES weft_engine weft_hw_emul)

@@ -19,6 +19,7 @@
 #include "weft/engine/perception/table_plane.hpp"
 #include "weft/engine/recognition/arf_inference.hpp"
 #include "weft/engine/recognition/hanging_view.hpp"
+#include "weft/engine/spreading/table_contour.hpp"
 
 namespace weft::engine {
 namespace {
@@ -28,17 +29,14 @@ constexpr double jaws_across_sheet_rad = std::numbers::pi / 2;
 constexpr float sheet_patch_m = 0.04f;
 constexpr double retry_spacing_m = 0.03;  // a retry grasps at least this far from every point already tried
 
-// The laid garment's extent on the folding area, in world x and y: whether a garment lies there at all.
-struct Extent {
-  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  bool empty() const { return !(x1 > x0 && y1 > y0); }
-};
-
 std::string centimetres(double m) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f", m * 100);
   return text;
 }
+
+// The garment type a class names: "tshirt" of "tshirt/sleeve".
+std::string type_of(const std::string& garment_class) { return garment_class.substr(0, garment_class.find('/')); }
 
 std::string table_point(const Eigen::Vector2d& p) {
   return "(" + centimetres(p.x()) + ", " + centimetres(p.y()) + ") cm";
@@ -49,7 +47,7 @@ class LoopRun {
   LoopRun(GarmentRobot& robot, const GarmentKnowledge& knowledge, const RobotLoopParams& params,
           const ExecutionContext& ctx)
       : robot_(robot), knowledge_(knowledge), params_(params), ctx_(ctx), area_(robot.folding_area()) {
-    params_.spreading_contour.area = area_;  // the garment is laid there; what lies elsewhere is the pile
+    laid_outline_.area = area_;  // the garment is laid there; what lies elsewhere is the pile
   }
 
   RobotLoopResult run();
@@ -62,9 +60,11 @@ class LoopRun {
   RgbdFrame capture() { return capture(robot_.table_camera()); }
   RgbdFrame capture(RgbdCamera& camera);
   bool pick_from_pile();
+  bool pick_laid_garment();
+  std::optional<Eigen::Vector3d> highest_laid_point(const RgbdFrame& frame, const std::vector<Eigen::Vector3d>& tried);
   std::vector<RankedGrasp> pile_grasps(const DepthFrame& frame);
   Eigen::Vector3d grasp_point(const RankedGrasp& grasp, const OrganizedCloud& cloud);
-  bool try_pick(const RankedGrasp& grasp, const OrganizedCloud& cloud, const DepthFrame& before, int attempt);
+  bool try_pick(const Eigen::Vector3d& point, double jaw_yaw_rad, const DepthFrame& before, int attempt);
   bool regrasp_lowest();
   bool find_and_regrasp();
   void turn(int arm, double angle_rad);
@@ -77,7 +77,8 @@ class LoopRun {
   double jaw_yaw(const Eigen::Vector3f& pose);
   HangingView held_view(const DepthFrame& frame, const Eigen::Isometry3d& camera, int arm);
   bool lay_flat();
-  Extent laid_extent();
+  Contour2 laid_contour(const RgbdFrame& frame);
+  std::optional<double> laid_deformation();
   StageVerdict spread();
   std::optional<SpreadingStroke> spreading_analysis(const Contour2& templ, int step);
   StageVerdict fold(const std::string& garment_type);
@@ -91,7 +92,9 @@ class LoopRun {
   RobotLoopResult result_;
   std::string stage_ = "pick_up";  // the stage running, which a camera that fails for good fails
   TablePlane table_;
-  RgbdFrame before_laying_;   // the table without the laid garment: folding learns its colours from it
+  RgbdFrame before_laying_;  // the table without the laid garment: folding learns its colours from it
+  std::optional<folding::TableBackground> table_background_;  // … as spreading does, learned when laying
+  folding::OutlineParams laid_outline_;
   Eigen::AlignedBox2d area_;  // the robot's folding area, where the garment is laid
   int other_arm() const { return params_.pick_arm == 0 ? 1 : 0; }
 };
@@ -135,18 +138,14 @@ void LoopRun::let_go() {
 
 // Seed 002 §III-D: grasp, lift, and compare the depth image with the one before; a change under the
 // threshold (the garment did not come up, or slipped out) or an empty gripper means the next candidate.
-bool LoopRun::try_pick(const RankedGrasp& grasp, const OrganizedCloud& cloud, const DepthFrame& before, int attempt) {
-  const Eigen::Vector3d world = grasp_point(grasp, cloud);
-  // Jaws across the fold: along the ridge's normal, taken from the image (y down) to the table (y away
-  // from the table camera, which looks down at it).
-  const double yaw = std::atan2(-grasp.candidate.point.normal_y, grasp.candidate.point.normal_x);
+bool LoopRun::try_pick(const Eigen::Vector3d& point, double jaw_yaw_rad, const DepthFrame& before, int attempt) {
   ++result_.pick_attempts;
   bool held = false;
   // A motion that failed (an IK failure) is planned again from where the arm stopped, at most
   // max_motion_retries times, before the candidate is given up: the failure may be the solver's, not the pose's.
   for (int motion = 0;; ++motion) {
     try {
-      held = robot_.grasp_from_pile(params_.pick_arm, world, yaw, params_.lift_m);
+      held = robot_.grasp_from_pile(params_.pick_arm, point, jaw_yaw_rad, params_.lift_m);
       break;
     } catch (const Error& e) {
       ++result_.ik_interruptions;
@@ -191,10 +190,54 @@ bool LoopRun::pick_from_pile() {
         break;
       }
       tried.push_back(grasp_point(*fresh, cloud));
-      picked = try_pick(*fresh, cloud, before.depth, attempt);
+      // Jaws across the fold: along the ridge's normal, taken from the image (y down) to the table (y away
+      // from the table camera, which looks down at it).
+      const double yaw = std::atan2(-fresh->candidate.point.normal_y, fresh->candidate.point.normal_x);
+      picked = try_pick(tried.back(), yaw, before.depth, attempt);
     }
   });
   return picked;
+}
+
+// An unfolding restarted (seed 002 §VIII): the laid garment is picked up again from the folding area where it
+// stands highest, seen by colour as laid_contour sees it (a garment laid nearly flat has no ridge for §III's
+// candidates); each retry at the highest point at least retry_spacing_m from those tried.
+bool LoopRun::pick_laid_garment() {
+  std::vector<Eigen::Vector3d> tried;
+  bool picked = false;
+  robot_stage("robot_grasp_from_pile", [&] {
+    for (int attempt = 1; attempt <= 1 + params_.grasp_check.max_retries && !picked; ++attempt) {
+      const RgbdFrame before = capture();
+      const std::optional<Eigen::Vector3d> top = highest_laid_point(before, tried);
+      if (!top) {
+        event("pick attempt " + std::to_string(attempt) + ": no untried point of the laid garment left");
+        break;
+      }
+      tried.push_back(*top);
+      picked = try_pick(*top, jaws_across_sheet_rad, before.depth, attempt);
+    }
+  });
+  return picked;
+}
+
+std::optional<Eigen::Vector3d> LoopRun::highest_laid_point(const RgbdFrame& frame,
+                                                           const std::vector<Eigen::Vector3d>& tried) {
+  const Image<std::uint8_t> mask =
+      folding::garment_mask(frame, table_background_->colours, table_background_->camera, laid_outline_);
+  const OrganizedCloud cloud = to_cloud(frame.depth);
+  const Eigen::Isometry3d camera = robot_.table_camera_pose();
+  std::optional<Eigen::Vector3d> top;
+  for (int y = 0; y < cloud.height(); ++y) {
+    for (int x = 0; x < cloud.width(); ++x) {
+      if (mask.at(x, y) == 0) continue;
+      const Eigen::Vector3d w = camera * Eigen::Vector3d(cloud.x.at(x, y), cloud.y.at(x, y), cloud.z.at(x, y));
+      if (!w.allFinite() || (top && w.z() <= top->z())) continue;
+      if (std::any_of(tried.begin(), tried.end(), [&](const auto& t) { return (t - w).norm() < retry_spacing_m; }))
+        continue;
+      top = w;
+    }
+  }
+  return top;
 }
 
 // Seed 002 §III's grasp candidates on the pile, reachable by the pick arm's inverse kinematics.
@@ -406,6 +449,8 @@ bool LoopRun::lay_flat() {
   const double width = std::clamp(apart, 0.25, params_.max_stretch_width_m);
   bool laid = false;
   before_laying_ = capture();
+  table_background_ = folding::learn_table_background(before_laying_, robot_.table_camera_pose(), laid_outline_,
+                                                      FoldingParams{}.background_components);
   robot_stage("robot_place_flat", [&] {
     for (int attempt = 0; attempt <= params_.max_motion_retries && !laid; ++attempt) {
       try {
@@ -422,32 +467,32 @@ bool LoopRun::lay_flat() {
   return laid;
 }
 
-Extent LoopRun::laid_extent() {
+// C_g, the laid garment's contour on the folding area, from its colour against the table before it was laid
+// (§VI-A's segmentation): cloth lying flat stands too little above the table for its depth to show it.
+Contour2 LoopRun::laid_contour(const RgbdFrame& frame) {
+  const Image<std::uint8_t> mask =
+      folding::garment_mask(frame, table_background_->colours, table_background_->camera, laid_outline_);
+  return mask_contour(mask.view(), frame.depth, robot_.table_camera_pose(), params_.contour_points);
+}
+
+// The laid garment's largest deformation from its type's template (Algorithm 2's first look, before any
+// stroke); nothing when no garment is seen on the folding area. A type without a template counts as spread.
+std::optional<double> LoopRun::laid_deformation() {
   const RgbdFrame frame = capture();
-  StageTimer extent_timer(&result_.perception_ms["garment_extent"], "garment_extent");
-  const OrganizedCloud cloud = to_cloud(frame.depth);
-  const TablePlane table = fit_table_plane(cloud);
-  const Image<float> height = height_map(cloud, table);
-  const Eigen::Isometry3d camera = robot_.table_camera_pose();
-  Extent e;
-  for (int y = 0; y < cloud.height(); ++y) {
-    for (int x = 0; x < cloud.width(); ++x) {
-      if (!(height.at(x, y) > params_.cloth_min_height_m)) continue;
-      const Eigen::Vector3d w = camera * Eigen::Vector3d(cloud.x.at(x, y), cloud.y.at(x, y), cloud.z.at(x, y));
-      if (!area_.contains(w.head<2>())) continue;  // the rest of the pile
-      e.x0 = std::min(e.x0, w.x()), e.x1 = std::max(e.x1, w.x()), e.y0 = std::min(e.y0, w.y()),
-      e.y1 = std::max(e.y1, w.y());
-    }
-  }
-  extent_timer.stop();
-  return e;
+  StageTimer seen_timer(&result_.perception_ms["laid_garment"], "laid_garment");
+  const Contour2 garment = laid_contour(frame);
+  seen_timer.stop();
+  if (garment.empty()) return std::nullopt;
+  const auto templ = knowledge_.spread_templates.find(type_of(result_.garment_class));
+  if (templ == knowledge_.spread_templates.end()) return 0.0;
+  return plan_spreading(garment, templ->second, params_.spreading).deformation.max_distance_m;
 }
 
 // Seed 002 §V: match the laid garment's contour to its type's template and brush out the largest
 // deformation (Algorithm 2), then look again, until nothing is deformed beyond d_thresh or after
 // max_spreading_steps strokes; the other arm presses the garment down at p_h during each stroke (eq. 10).
 StageVerdict LoopRun::spread() {
-  const std::string type = result_.garment_class.substr(0, result_.garment_class.find('/'));
+  const std::string type = type_of(result_.garment_class);
   const auto templ = knowledge_.spread_templates.find(type);
   if (templ == knowledge_.spread_templates.end()) return {"spreading", false, "no spread-out template of a " + type};
   for (int step = 0;; ++step) {
@@ -474,9 +519,7 @@ StageVerdict LoopRun::spread() {
 std::optional<SpreadingStroke> LoopRun::spreading_analysis(const Contour2& templ, int step) {
   const RgbdFrame frame = capture();
   StageTimer contour_timer(&result_.perception_ms["spreading_table_contour"], "spreading_table_contour");
-  const OrganizedCloud cloud = to_cloud(frame.depth);
-  const Contour2 garment =
-      table_contour(frame.depth, fit_table_plane(cloud), robot_.table_camera_pose(), params_.spreading_contour);
+  const Contour2 garment = laid_contour(frame);
   const double contour_ms = contour_timer.stop();
   result_.deformation_m = -1;
   if (garment.empty()) {
@@ -530,37 +573,61 @@ RobotLoopResult LoopRun::run() {
   }
 }
 
+// Seed 002 §VIII's fail-safe: a garment laid deformed beyond what spreading mends was not unfolded (laid
+// between points other than its desired pair); it is picked up from the folding area and unfolded again.
+// Laid but still not unfolded after the last restart, it is spread and folded as it lies, and judged.
 RobotLoopResult LoopRun::stages() {
+  bool again_from_table = false, unfolded = false;
   for (int restart = 0;; ++restart) {
     stage_ = "pick_up";
-    if (!pick_from_pile()) {
+    if (!(again_from_table ? pick_laid_garment() : pick_from_pile())) {
+      if (again_from_table) {  // it still lies there: spread and fold it as it lies
+        judge("unfolding", false,
+              "laid deformed " + centimetres(result_.deformation_m) +
+                  " cm, and the laid garment could not be picked up again");
+        break;
+      }
       judge("pick_up", false,
             "no candidate came up within " + std::to_string(1 + params_.grasp_check.max_retries) + " attempts");
       return result_;
     }
     judge("pick_up", true);
     stage_ = "unfolding";
-    if (find_and_regrasp() && holding_both() && lay_flat()) break;
-    ++result_.lost_garment;
-    event("garment lost or not regrasped: back to the pile");
-    let_go();
+    std::string why;
+    again_from_table = false;
+    if (find_and_regrasp() && holding_both() && lay_flat()) {
+      const std::optional<double> deformation = laid_deformation();
+      if (!deformation) {
+        judge("unfolding", false, "no garment seen on the folding area after laying it");
+        return result_;
+      }
+      result_.deformation_m = *deformation;
+      unfolded = *deformation <= params_.unfolded_max_deformation_m;
+      if (unfolded) break;
+      ++result_.deformed_lays;
+      again_from_table = true;
+      why = "laid deformed " + centimetres(*deformation) + " cm (more than " +
+            centimetres(params_.unfolded_max_deformation_m) + " cm): not unfolded";
+    } else {
+      ++result_.lost_garment;
+      why = "garment lost or not regrasped";
+      let_go();
+    }
     if (restart == params_.max_restarts) {
       judge("unfolding", false,
-            "the garment was lost or not regrasped " + std::to_string(result_.lost_garment) + " times (" +
-                std::to_string(params_.max_restarts) + " restarts allowed)");
-      return result_;
+            why + " after " + std::to_string(restart + 1) + " tries (" + std::to_string(params_.max_restarts) +
+                " restarts allowed)");
+      if (!again_from_table) return result_;
+      break;  // laid, if not unfolded: spreading and folding are still tried and judged
     }
+    event(why + (again_from_table ? ": unfolded again from the folding area" : ": back to the pile"));
   }
-  if (laid_extent().empty()) {
-    judge("unfolding", false, "no garment seen on the folding area after laying it");
-    return result_;
-  }
-  judge("unfolding", true);
+  if (unfolded) judge("unfolding", true);
   stage_ = "spreading";
   const StageVerdict spreading = spread();
   judge(spreading.stage, spreading.passed, spreading.reason);
   stage_ = "folding";
-  const StageVerdict folding = fold(result_.garment_class.substr(0, result_.garment_class.find('/')));
+  const StageVerdict folding = fold(type_of(result_.garment_class));
   judge(folding.stage, folding.passed, folding.reason);
   return result_;
 }

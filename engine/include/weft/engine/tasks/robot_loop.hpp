@@ -15,7 +15,6 @@
 #include "weft/engine/recognition/arf_model.hpp"
 #include "weft/engine/robot/garment_robot.hpp"
 #include "weft/engine/spreading/spreading_plan.hpp"
-#include "weft/engine/spreading/table_contour.hpp"
 #include "weft/kernels/arf.hpp"
 
 namespace weft::engine {
@@ -27,14 +26,18 @@ struct RobotLoopParams {
   double lift_m = 0.5;
   int max_frame_retries = 5;   // captures after a dropped frame before giving up
   int max_motion_retries = 3;  // an action interrupted by an IK failure is tried again this many times
-  int max_restarts = 3;        // times the loop goes back to the pile after the garment was lost
+  int max_restarts = 3;        // times the unfolding starts again: the garment lost, or laid not unfolded
+  // Seed 002 §VIII's fail-safe: laid with a larger deformation from its template than this (Algorithm 2's
+  // first look), the garment was not unfolded and is unfolded again. Laid flat by their desired points,
+  // hw_emul's towels, shorts and T-shirts deform 3–7 cm; laid by a diagonal, a leg and the crotch, or the
+  // waist's sides, 10–22 cm (tests/pipeline/laid_deformation_test.cpp).
+  double unfolded_max_deformation_m = 0.09;
   double lay_flat_height_m = 0.6;
-  double max_stretch_width_m = 0.7;      // as wide as the robot's folding area allows beside the pile
-  float cloth_min_height_m = 0.006f;     // the laid garment's extent: pixels this far above the table
-  TableContourParams spreading_contour;  // C_g of the laid garment (seed 002 §V)
-  SpreadingParams spreading;             // Algorithm 2
-  int max_spreading_steps = 3;           // seed 002 §VII-B: "the spreading process is executed at most three times"
-  double min_stroke_m = 0.01;  // a shorter stroke sweeps nothing: eqs. (8)–(9) give none when v_m points at p_g
+  double max_stretch_width_m = 0.7;  // as wide as the robot's folding area allows beside the pile
+  int contour_points = 240;          // N_c of the laid garment's contour C_g (seed 002 §VII-B)
+  SpreadingParams spreading;         // Algorithm 2
+  int max_spreading_steps = 3;       // seed 002 §VII-B: "the spreading process is executed at most three times"
+  double min_stroke_m = 0.01;        // a shorter stroke sweeps nothing: eqs. (8)–(9) give none when v_m points at p_g
 };
 
 // A regrasp of a hanging garment's lowest point puts the fingertips this far below it, so that the tip is
@@ -90,6 +93,7 @@ struct RobotLoopResult {
   std::vector<RobotLoopEvent> events;
   std::string garment_class;  // the forest's estimate
   int pick_attempts = 0, unreachable = 0, frames_dropped = 0, lost_garment = 0, ik_interruptions = 0;
+  int deformed_lays = 0;  // lays judged not unfolded (unfolded_max_deformation_m), each unfolded again
   int views = 0, spreading_steps = 0, folds = 0;
   double deformation_m = -1;  // the last spreading analysis's largest deformation; -1 when none was seen
 

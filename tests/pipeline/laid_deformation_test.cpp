@@ -1,0 +1,101 @@
+// Seed 002 §VIII's fail-safe as the robot loop judges a lay: a garment stretched between two of its points and
+// laid on hw_emul's table is seen by colour against the table without it (it lies too flat for depth), and
+// its contour's largest deformation from its type's template (Algorithm 2) is under the loop's
+// unfolded_max_deformation_m when laid by its desired points and over it when laid by others. Fixed seeds.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "weft/engine/folding/garment_folding.hpp"
+#include "weft/engine/spreading/spreading_plan.hpp"
+#include "weft/engine/spreading/table_contour.hpp"
+#include "weft/engine/tasks/robot_loop.hpp"
+#include "weft/harness/robot/garment_knowledge.hpp"
+#include "weft/harness/robot/spread_templates.hpp"
+#include "weft/hw_emul/cloth_scenarios.hpp"
+#include "weft/hw_emul/fold_truth.hpp"
+#include "weft/hw_emul/workcell.hpp"
+
+namespace weft {
+namespace {
+
+Eigen::Vector3d landmark(hw_emul::Workcell& cell, const std::string& name) {
+  const hw_emul::Garment g = cell.world().garments().front();  // garments() is a copy
+  return g.mesh.vertices[static_cast<std::size_t>(g.landmarks.at(name))].cast<double>();
+}
+
+double enclosed_area(const engine::Contour2& c) {
+  double twice = 0;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    twice += c[i].x() * c[(i + 1) % c.size()].y() - c[(i + 1) % c.size()].x() * c[i].y();
+  return 0.5 * std::abs(twice);
+}
+
+struct Lay {
+  bool truth_desired = false;  // hw_emul's truth: laid between a pair of desired points
+  double deformation_m = -1;
+  double depth_share = -1;  // the area depth alone (cloth 6 mm above the table) sees, over the colour's
+};
+
+// The garment of `type` lies flat on the folding area; each arm grasps one landmark where it lies, and the
+// two stretch it (as wide as they are apart, within the loop's bounds) and lay it, as the loop does.
+Lay lay(hw_emul::GarmentType type, const std::string& a, const std::string& b, std::uint64_t seed) {
+  const hw_emul::Garment garment = hw_emul::make_garment(type, seed);
+  hw_emul::Workcell empty({hw_emul::laid_flat(garment, {3.0f, 0})});  // the same garment out of view
+  const engine::RgbdFrame background = empty.table_camera().capture();
+  hw_emul::Workcell cell({hw_emul::laid_flat(garment, {0.34f, 0.05f})});
+  EXPECT_TRUE(cell.grasp_from_pile(0, landmark(cell, a), 0.0, 0.0)) << a;
+  EXPECT_TRUE(cell.grasp_from_pile(1, landmark(cell, b), 0.0, 0.0)) << b;
+  const engine::RobotLoopParams params;
+  const double apart = (cell.arm(0).tool_pose().translation() - cell.arm(1).tool_pose().translation()).norm();
+  cell.stretch_and_lay_flat(std::clamp(apart, 0.25, params.max_stretch_width_m), params.lay_flat_height_m);
+
+  folding::OutlineParams outline;
+  outline.area = cell.folding_area();
+  const folding::TableBackground table = folding::learn_table_background(background, cell.table_camera_pose(), outline,
+                                                                         engine::FoldingParams{}.background_components);
+  const engine::RgbdFrame frame = cell.table_camera().capture();
+  const Image<std::uint8_t> mask = folding::garment_mask(frame, table.colours, table.camera, outline);
+  const engine::Contour2 contour = engine::mask_contour(mask.view(), frame.depth, cell.table_camera_pose(), 240);
+  EXPECT_EQ(contour.size(), 240u) << "the laid garment is seen";
+  const engine::Contour2 by_depth = engine::table_contour(frame.depth, table.camera.plane, cell.table_camera_pose());
+  const std::string name(hw_emul::to_string(type));
+  const engine::Contour2 templ = harness::spread_templates({name}, harness::KnowledgeOptions{}.template_seed).at(name);
+  Lay out;
+  out.truth_desired = hw_emul::fold_truth(cell).laid_at_desired_points;
+  out.depth_share = enclosed_area(by_depth) / enclosed_area(contour);
+  if (contour.size() == 240u)
+    out.deformation_m = engine::plan_spreading(contour, templ, params.spreading).deformation.max_distance_m;
+  std::printf("%s laid by %s and %s: largest deformation %.1f cm\n", name.c_str(), a.c_str(), b.c_str(),
+              100 * out.deformation_m);
+  return out;
+}
+
+const double bound_m = engine::RobotLoopParams{}.unfolded_max_deformation_m;
+
+TEST(LaidDeformation, ATowelLaidByAShortEdgeIsUnfoldedAndByADiagonalIsNot) {
+  const Lay edge = lay(hw_emul::GarmentType::towel, "corner_a", "corner_b", 11);
+  EXPECT_TRUE(edge.truth_desired);
+  EXPECT_GE(edge.deformation_m, 0);
+  EXPECT_LT(edge.deformation_m, bound_m);
+  EXPECT_LT(edge.depth_share, 0.1) << "laid flat, it is too thin for depth to see";
+  const Lay diagonal = lay(hw_emul::GarmentType::towel, "corner_a", "corner_c", 11);
+  EXPECT_FALSE(diagonal.truth_desired);
+  EXPECT_GT(diagonal.deformation_m, bound_m);
+}
+
+TEST(LaidDeformation, AT_ShirtLaidByItsShouldersIsUnfoldedAndByItsWaistIsNot) {
+  const Lay shoulders = lay(hw_emul::GarmentType::tshirt, "left_shoulder", "right_shoulder", 12);
+  EXPECT_TRUE(shoulders.truth_desired);
+  EXPECT_GE(shoulders.deformation_m, 0);
+  EXPECT_LT(shoulders.deformation_m, bound_m);
+  EXPECT_LT(shoulders.depth_share, 0.1) << "laid flat, it is too thin for depth to see";
+  const Lay waist = lay(hw_emul::GarmentType::tshirt, "waist_right", "waist_left", 12);
+  EXPECT_FALSE(waist.truth_desired);
+  EXPECT_GT(waist.deformation_m, bound_m);
+}
+
+}  // namespace
+}  // namespace weft
