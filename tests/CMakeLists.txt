@@ -7,17 +7,23 @@ set(WEFT_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data CACHE PATH "Real fra
 
 # weft_add_test(NAME LABEL label SOURCES ... [LIBRARIES ...])
 # FIXTURE names a ctest fixture the test's cases need (e.g. small_loop_forest, tests/pipeline/CMakeLists.txt).
+# COST: a rough run time in seconds. ctest starts the costliest tests first, so that on a clean clone (no
+# timings from an earlier run) a long test does not run alone at the end.
 function(weft_add_test name)
-  cmake_parse_arguments(ARG "" "LABEL;FIXTURE" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL;FIXTURE;COST" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${ARG_LIBRARIES})
   target_compile_definitions(${name} PRIVATE WEFT_TEST_DATA_DIR="${WEFT_TEST_DATA_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   weft_set_warnings(${name})
+  if(NOT ARG_COST)
+    set(ARG_COST 0)
+  endif()
   if(ARG_FIXTURE)
-    gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} FIXTURES_REQUIRED ${ARG_FIXTURE} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} COST ${ARG_COST} FIXTURES_REQUIRED ${ARG_FIXTURE}
+                         DISCOVERY_TIMEOUT 60)
   else()
-    gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} COST ${ARG_COST} DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()
 

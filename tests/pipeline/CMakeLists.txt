@@ -45,7 +45,7 @@ add_dependencies(regrasp_cli_test weft)
 add_test(NAME small_loop_forest COMMAND weft arf cache --train-instances 3 --dir ${CMAKE_BINARY_DIR}/cache)
 set_tests_properties(small_loop_forest PROPERTIES LABELS pipeline FIXTURES_SETUP small_loop_forest)
 # weft robot end to end: the simulated robot loop on a one-garment pile (two runs, ≈ 15 s each on 2 idle cores).
-weft_add_test(robot_cli_test LABEL pipeline FIXTURE small_loop_forest SOURCES robot_cli_test.cpp
+weft_add_test(robot_cli_test LABEL pipeline FIXTURE small_loop_forest COST 150 SOURCES robot_cli_test.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 target_compile_definitions(robot_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(robot_cli_test weft)
@@ -59,8 +59,9 @@ weft_add_test(ridge_rendered_test LABEL pipeline SOURCES ridge_rendered_test.cpp
   LIBRARIES weft_engine weft_hw_emul)
 weft_add_test(ridge_pile_seeds_test LABEL slow SOURCES ridge_pile_seeds_test.cpp mesh_crests.cpp pile_ridge_probe.cpp
   LIBRARIES weft_engine weft_hw_emul)
-# weft trials on 2 episodes (issue 17 part 0): contract, honest verdicts, thread-count independence (≈ 70 s).
-weft_add_test(trials_cli_test LABEL pipeline FIXTURE small_loop_forest SOURCES trials_cli_test.cpp
+# weft trials on 2 episodes (issue 17 part 0): contract, honest verdicts, thread-count independence; the
+# longest test (each episode may unfold up to four times).
+weft_add_test(trials_cli_test LABEL pipeline FIXTURE small_loop_forest COST 600 SOURCES trials_cli_test.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
 target_compile_definitions(trials_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
 add_dependencies(trials_cli_test weft)
