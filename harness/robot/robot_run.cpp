@@ -102,13 +102,12 @@ std::vector<std::string> notes(const engine::RobotLoopResult& r, const EpisodeVe
                 f.injected(hw_emul::Fault::dropped_frame), f.injected(hw_emul::Fault::grasp_slip),
                 f.injected(hw_emul::Fault::ik_failure), r.frames_dropped, r.ik_interruptions, r.lost_garment);
   out.push_back(line);
-  for (const auto& n :
-       {median_note(r, "grasp_check", "grasp check (depth difference)"),
-        median_note(r, "spreading_table_contour", "spreading: the laid garment's contour"),
-        median_note(r, "spreading_idsc", "spreading: IDSC of garment and template"),
-        median_note(r, "spreading_matching", "spreading: DP matching and similarity fit"),
-        median_note(r, "spreading_deformation", "spreading: deformation windows and stroke"),
-        median_note(r, "laid_garment", "the laid garment seen by colour (is a garment on the table?)")}) {
+  for (const auto& n : {median_note(r, "grasp_check", "grasp check (depth difference)"),
+                        median_note(r, "spreading_table_contour", "spreading: the laid garment's contour"),
+                        median_note(r, "spreading_idsc", "spreading: IDSC of garment and template"),
+                        median_note(r, "spreading_matching", "spreading: DP matching and similarity fit"),
+                        median_note(r, "spreading_deformation", "spreading: deformation windows and stroke"),
+                        median_note(r, "laid_garment", "unfolding check of a lay spreading did not go on from")}) {
     if (!n.empty()) out.push_back(n);
   }
   for (const auto& e : r.events) {

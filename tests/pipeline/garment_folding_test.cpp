@@ -39,7 +39,10 @@ Folded fold(hw_emul::GarmentType type, const std::string& model, std::uint64_t s
   hooks.perception_ms = [&](const std::string& stage, double ms) {
     if (stage == "folding_pose") out.pose_ms.push_back(ms);
   };
-  out.outcome = engine::fold_laid_garment(cell, model, background, hooks);
+  const engine::FoldingParams params;
+  const folding::TableBackground table = folding::learn_table_background(background, cell.table_camera_pose(),
+                                                                         params.outline, params.background_components);
+  out.outcome = engine::fold_laid_garment(cell, model, table, hooks, params);
   out.truth = hw_emul::fold_truth(cell);
   return out;
 }

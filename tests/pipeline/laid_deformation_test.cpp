@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -58,7 +59,8 @@ Lay lay(hw_emul::GarmentType type, const std::string& a, const std::string& b, s
                                                                          engine::FoldingParams{}.background_components);
   const engine::RgbdFrame frame = cell.table_camera().capture();
   const Image<std::uint8_t> mask = folding::garment_mask(frame, table.colours, table.camera, outline);
-  const engine::Contour2 contour = engine::mask_contour(mask.view(), frame.depth, cell.table_camera_pose(), 240);
+  const engine::Contour2 contour =
+      engine::mask_contour(mask.view(), engine::to_cloud(frame.depth), cell.table_camera_pose(), 240);
   EXPECT_EQ(contour.size(), 240u) << "the laid garment is seen";
   const engine::Contour2 by_depth = engine::table_contour(frame.depth, table.camera.plane, cell.table_camera_pose());
   const std::string name(hw_emul::to_string(type));
@@ -75,26 +77,27 @@ Lay lay(hw_emul::GarmentType type, const std::string& a, const std::string& b, s
 
 const double bound_m = engine::RobotLoopParams{}.unfolded_max_deformation_m;
 
+// Laid by `desired` (a pair of its desired points) the garment passes the loop's check and lies too flat for
+// depth to see; laid by `other` it fails the check.
+void expect_check_tells_apart(hw_emul::GarmentType type, std::array<const char*, 2> desired,
+                              std::array<const char*, 2> other, std::uint64_t seed) {
+  const Lay good = lay(type, desired[0], desired[1], seed);
+  EXPECT_TRUE(good.truth_desired);
+  EXPECT_GE(good.deformation_m, 0);
+  EXPECT_LT(good.deformation_m, bound_m);
+  EXPECT_LT(good.depth_share, 0.1) << "laid flat, it is too thin for depth to see";
+  const Lay bad = lay(type, other[0], other[1], seed);
+  EXPECT_FALSE(bad.truth_desired);
+  EXPECT_GT(bad.deformation_m, bound_m);
+}
+
 TEST(LaidDeformation, ATowelLaidByAShortEdgeIsUnfoldedAndByADiagonalIsNot) {
-  const Lay edge = lay(hw_emul::GarmentType::towel, "corner_a", "corner_b", 11);
-  EXPECT_TRUE(edge.truth_desired);
-  EXPECT_GE(edge.deformation_m, 0);
-  EXPECT_LT(edge.deformation_m, bound_m);
-  EXPECT_LT(edge.depth_share, 0.1) << "laid flat, it is too thin for depth to see";
-  const Lay diagonal = lay(hw_emul::GarmentType::towel, "corner_a", "corner_c", 11);
-  EXPECT_FALSE(diagonal.truth_desired);
-  EXPECT_GT(diagonal.deformation_m, bound_m);
+  expect_check_tells_apart(hw_emul::GarmentType::towel, {"corner_a", "corner_b"}, {"corner_a", "corner_c"}, 11);
 }
 
 TEST(LaidDeformation, AT_ShirtLaidByItsShouldersIsUnfoldedAndByItsWaistIsNot) {
-  const Lay shoulders = lay(hw_emul::GarmentType::tshirt, "left_shoulder", "right_shoulder", 12);
-  EXPECT_TRUE(shoulders.truth_desired);
-  EXPECT_GE(shoulders.deformation_m, 0);
-  EXPECT_LT(shoulders.deformation_m, bound_m);
-  EXPECT_LT(shoulders.depth_share, 0.1) << "laid flat, it is too thin for depth to see";
-  const Lay waist = lay(hw_emul::GarmentType::tshirt, "waist_right", "waist_left", 12);
-  EXPECT_FALSE(waist.truth_desired);
-  EXPECT_GT(waist.deformation_m, bound_m);
+  expect_check_tells_apart(hw_emul::GarmentType::tshirt, {"left_shoulder", "right_shoulder"},
+                           {"waist_right", "waist_left"}, 12);
 }
 
 }  // namespace

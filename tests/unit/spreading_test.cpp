@@ -219,7 +219,7 @@ TEST(TableContour, AMaskGivesTheContourOfClothTooFlatForDepth) {
   down.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();
   down.translation() = Eigen::Vector3d(0, 0, 1);
   EXPECT_TRUE(weft::engine::table_contour(frame, table, down).empty());  // 2 mm is under the 6 mm threshold
-  const Contour2 c = weft::engine::mask_contour(mask.view(), frame, down, 40);
+  const Contour2 c = weft::engine::mask_contour(mask.view(), weft::engine::to_cloud(frame), down, 40);
   ASSERT_EQ(c.size(), 40u);
   // Pixels 60…100 and 10…40 at 0.998 m through fx = fy = 100 (cx 63.5, cy 31.5), image y = world −y; the
   // cloud is float, so within a micrometre.
@@ -234,8 +234,12 @@ TEST(TableContour, AMaskGivesTheContourOfClothTooFlatForDepth) {
   for (std::size_t i = 0; i < c.size(); ++i)
     twice_area += c[i].x() * c[(i + 1) % 40].y() - c[(i + 1) % 40].x() * c[i].y();
   EXPECT_GT(twice_area, 0);  // counter-clockwise
-  EXPECT_THROW(weft::engine::mask_contour(weft::Image<std::uint8_t>(64, 64, 1).view(), frame, down, 40), weft::Error);
-  EXPECT_TRUE(weft::engine::mask_contour(weft::Image<std::uint8_t>(128, 64, 1).view(), frame, down, 40).empty());
+  EXPECT_THROW(
+      weft::engine::mask_contour(weft::Image<std::uint8_t>(64, 64, 1).view(), weft::engine::to_cloud(frame), down, 40),
+      weft::Error);
+  EXPECT_TRUE(
+      weft::engine::mask_contour(weft::Image<std::uint8_t>(128, 64, 1).view(), weft::engine::to_cloud(frame), down, 40)
+          .empty());
 }
 
 TEST(SpreadingPlan, BadInputIsAnError) {

@@ -42,13 +42,9 @@ std::vector<Eigen::Vector2d> nearest_rotation(const std::vector<Eigen::Vector2d>
 
 class FoldingRun {
  public:
-  FoldingRun(GarmentRobot& robot, const RgbdFrame& background, const FoldingHooks& hooks, const FoldingParams& params)
-      : robot_(robot), hooks_(hooks), params_(params) {
-    folding::TableBackground table = folding::learn_table_background(background, robot.table_camera_pose(),
-                                                                     params.outline, params.background_components);
-    camera_ = table.camera;
-    background_ = std::move(table.colours);
-  }
+  FoldingRun(GarmentRobot& robot, const folding::TableBackground& table, const FoldingHooks& hooks,
+             const FoldingParams& params)
+      : robot_(robot), hooks_(hooks), params_(params), table_(table) {}
 
   void fold(const std::string& type, FoldingOutcome& outcome);  // outcome counts as it goes
 
@@ -61,15 +57,14 @@ class FoldingRun {
   GarmentRobot& robot_;
   const FoldingHooks& hooks_;
   FoldingParams params_;
-  folding::TableCamera camera_;
-  folding::ColourMixture background_;
+  const folding::TableBackground& table_;
 };
 
 // Seed 002 §VI-A–B, timed as the "folding_pose" perception stage: segmentation, contour, polygon, Algorithm 3.
 std::optional<PoseEstimate> FoldingRun::estimate(const folding::PolygonModel& model) {
   PoseEstimate e{hooks_.capture(), {}, {}};
   StageTimer timer(nullptr, "folding_pose");
-  e.outline = folding::garment_outline(e.frame, background_, camera_, params_.outline);
+  e.outline = folding::garment_outline(e.frame, table_.colours, table_.camera, params_.outline);
   if (static_cast<int>(e.outline.polygon.size()) <= model.vertices()) return std::nullopt;
   e.fit = folding::fit_model(e.outline.polygon, model);
   hooks_.perception_ms("folding_pose", timer.stop());
@@ -78,9 +73,9 @@ std::optional<PoseEstimate> FoldingRun::estimate(const folding::PolygonModel& mo
 
 // The table plane's height (world z) under `point`.
 double FoldingRun::table_z(const Eigen::Vector2d& point) const {
-  const Eigen::Vector3d n =
-      camera_.pose.linear() * Eigen::Vector3d(camera_.plane.nx, camera_.plane.ny, camera_.plane.nz);
-  const double d = camera_.plane.d - n.dot(camera_.pose.translation());
+  const Eigen::Vector3d n = table_.camera.pose.linear() *
+                            Eigen::Vector3d(table_.camera.plane.nx, table_.camera.plane.ny, table_.camera.plane.nz);
+  const double d = table_.camera.plane.d - n.dot(table_.camera.pose.translation());
   return -(d + n.x() * point.x() + n.y() * point.y()) / n.z();
 }
 
@@ -88,14 +83,14 @@ double FoldingRun::table_z(const Eigen::Vector2d& point) const {
 // the table where nothing is seen.
 double FoldingRun::surface_z(const RgbdFrame& frame, const Eigen::Vector2d& point) const {
   const OrganizedCloud cloud = to_cloud(frame.depth);
-  const Eigen::Vector2d px = folding::table_pixel(camera_, point);
+  const Eigen::Vector2d px = folding::table_pixel(table_.camera, point);
   const int u0 = static_cast<int>(std::lround(px.x())), v0 = static_cast<int>(std::lround(px.y()));
   double highest = -INFINITY;
   for (int v = v0 - 2; v <= v0 + 2; ++v) {
     for (int u = u0 - 2; u <= u0 + 2; ++u) {
       if (u < 0 || v < 0 || u >= cloud.width() || v >= cloud.height() || !std::isfinite(cloud.z.at(u, v))) continue;
-      highest =
-          std::max(highest, (camera_.pose * Eigen::Vector3d(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v))).z());
+      highest = std::max(
+          highest, (table_.camera.pose * Eigen::Vector3d(cloud.x.at(u, v), cloud.y.at(u, v), cloud.z.at(u, v))).z());
     }
   }
   return std::isfinite(highest) ? highest : table_z(point);
@@ -190,7 +185,7 @@ void FoldingRun::fold(const std::string& type, FoldingOutcome& outcome) {
       moved = folding::rigid_alignment(predicted, nearest_rotation(after->fit.vertices, predicted));
       for (auto& p : expected) p = moved * p;
     }
-    const double iou = after ? folding::overlap(after->outline.mask.view(), expected, camera_) : 0.0;
+    const double iou = after ? folding::overlap(after->outline.mask.view(), expected, table_.camera) : 0.0;
     const bool confirmed = done && iou >= params_.min_overlap;
     outcome.succeeded += confirmed;
     hooks_.event(name + ": garment region against the folded model IoU " + std::to_string(iou).substr(0, 5) +
@@ -212,8 +207,9 @@ void FoldingRun::fold(const std::string& type, FoldingOutcome& outcome) {
 
 }  // namespace
 
-FoldingOutcome fold_laid_garment(GarmentRobot& robot, const std::string& garment_type, const RgbdFrame& background,
-                                 const FoldingHooks& hooks, const FoldingParams& params) {
+FoldingOutcome fold_laid_garment(GarmentRobot& robot, const std::string& garment_type,
+                                 const folding::TableBackground& table, const FoldingHooks& hooks,
+                                 const FoldingParams& params) {
   require(hooks.capture && hooks.event && hooks.robot_stage && hooks.perception_ms, ErrorCode::invalid_argument,
           "folding: every hook is needed");
   require(params.min_overlap > 0 && params.min_overlap <= 1 && params.grasp_inset_m >= 0 && params.grasp_lift_m > 0,
@@ -226,11 +222,11 @@ FoldingOutcome fold_laid_garment(GarmentRobot& robot, const std::string& garment
   }
   FoldingOutcome outcome;
   try {
-    FoldingRun run(robot, background, hooks, params);
+    FoldingRun run(robot, table, hooks, params);
     run.fold(garment_type, outcome);
   } catch (const Error& e) {
     if (e.code() == ErrorCode::device_failure) throw;  // the camera, after the loop's retries: the loop's to handle
-    hooks.event(std::string("folding stopped: ") + e.what());  // e.g. no table in the background frame to learn from
+    hooks.event(std::string("folding stopped: ") + e.what());  // e.g. a contour no model fits
   }
   return outcome;
 }

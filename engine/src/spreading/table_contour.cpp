@@ -79,14 +79,13 @@ Contour2 table_contour(const DepthFrame& frame, const TablePlane& table, const E
       mask.at(x, y) = cloth && (!params.area || inside()) ? 1 : 0;
     }
   }
-  return mask_contour(mask.view(), frame, camera_to_world, params.points);
+  return mask_contour(mask.view(), cloud, camera_to_world, params.points);
 }
 
-Contour2 mask_contour(ConstImageView<std::uint8_t> mask, const DepthFrame& frame,
+Contour2 mask_contour(ConstImageView<std::uint8_t> mask, const OrganizedCloud& cloud,
                       const Eigen::Isometry3d& camera_to_world, int points) {
-  require(mask.width == frame.depth.width() && mask.height == frame.depth.height(), ErrorCode::size_mismatch,
-          "mask_contour: the mask and the depth frame differ in size");
-  const OrganizedCloud cloud = to_cloud(frame);
+  require(mask.width == cloud.width() && mask.height == cloud.height(), ErrorCode::size_mismatch,
+          "mask_contour: the mask and the cloud differ in size");
   Contour2 world;
   for (const Eigen::Vector2i& p : outer_border(mask)) {
     const Eigen::Vector3d camera(cloud.x.at(p.x(), p.y()), cloud.y.at(p.x(), p.y()), cloud.z.at(p.x(), p.y()));

@@ -10,6 +10,7 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <utility>
 
 #include "weft/core/error.hpp"
 #include "weft/core/stage_timer.hpp"
@@ -35,6 +36,22 @@ std::string centimetres(double m) {
   return text;
 }
 
+// Where a pick grasps (world) and the jaws' yaw.
+struct PickTarget {
+  Eigen::Vector3d point;
+  double jaw_yaw_rad = 0;
+};
+
+// One look at the laid garment against its type's template (Algorithm 2), with the wall time of each part.
+struct LaidLook {
+  SpreadingPlan plan;
+  double contour_ms = 0, plan_ms = 0;
+};
+
+bool near_any(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& points, double radius) {
+  return std::any_of(points.begin(), points.end(), [&](const Eigen::Vector3d& q) { return (q - p).norm() < radius; });
+}
+
 // The garment type a class names: "tshirt" of "tshirt/sleeve".
 std::string type_of(const std::string& garment_class) { return garment_class.substr(0, garment_class.find('/')); }
 
@@ -47,7 +64,7 @@ class LoopRun {
   LoopRun(GarmentRobot& robot, const GarmentKnowledge& knowledge, const RobotLoopParams& params,
           const ExecutionContext& ctx)
       : robot_(robot), knowledge_(knowledge), params_(params), ctx_(ctx), area_(robot.folding_area()) {
-    laid_outline_.area = area_;  // the garment is laid there; what lies elsewhere is the pile
+    folding_.outline.area = area_;  // the garment is laid there; what lies elsewhere is the pile
   }
 
   RobotLoopResult run();
@@ -61,7 +78,10 @@ class LoopRun {
   RgbdFrame capture(RgbdCamera& camera);
   bool pick_from_pile();
   bool pick_laid_garment();
-  std::optional<Eigen::Vector3d> highest_laid_point(const RgbdFrame& frame, const std::vector<Eigen::Vector3d>& tried);
+  bool pick(const std::function<std::optional<PickTarget>(const RgbdFrame&, const std::vector<Eigen::Vector3d>&)>&
+                untried_target);
+  std::optional<PickTarget> pile_target(const RgbdFrame& frame, const std::vector<Eigen::Vector3d>& tried);
+  std::optional<PickTarget> highest_laid_point(const RgbdFrame& frame, const std::vector<Eigen::Vector3d>& tried);
   std::vector<RankedGrasp> pile_grasps(const DepthFrame& frame);
   Eigen::Vector3d grasp_point(const RankedGrasp& grasp, const OrganizedCloud& cloud);
   bool try_pick(const Eigen::Vector3d& point, double jaw_yaw_rad, const DepthFrame& before, int attempt);
@@ -78,6 +98,7 @@ class LoopRun {
   HangingView held_view(const DepthFrame& frame, const Eigen::Isometry3d& camera, int arm);
   bool lay_flat();
   Contour2 laid_contour(const RgbdFrame& frame);
+  std::optional<LaidLook> look_at_laid(const Contour2& templ);
   std::optional<double> laid_deformation();
   StageVerdict spread();
   std::optional<SpreadingStroke> spreading_analysis(const Contour2& templ, int step);
@@ -92,10 +113,12 @@ class LoopRun {
   RobotLoopResult result_;
   std::string stage_ = "pick_up";  // the stage running, which a camera that fails for good fails
   TablePlane table_;
-  RgbdFrame before_laying_;  // the table without the laid garment: folding learns its colours from it
-  std::optional<folding::TableBackground> table_background_;  // … as spreading does, learned when laying
-  folding::OutlineParams laid_outline_;
-  Eigen::AlignedBox2d area_;  // the robot's folding area, where the garment is laid
+  // The table without the laid garment, learned just before laying it: the laid garment is seen by its colour
+  // against it (the unfolding check, spreading, folding). None when it could not be learned.
+  std::optional<folding::TableBackground> table_background_;
+  std::optional<LaidLook> laid_look_;  // the unfolding check's look at the last lay: spreading's first
+  FoldingParams folding_;              // its outline's area is the folding area
+  Eigen::AlignedBox2d area_;           // the robot's folding area, where the garment is laid
   int other_arm() const { return params_.pick_arm == 0 ? 1 : 0; }
 };
 
@@ -169,72 +192,66 @@ bool LoopRun::try_pick(const Eigen::Vector3d& point, double jaw_yaw_rad, const D
   return picked;
 }
 
-// Each attempt looks at the pile afresh: a failed grasp and its lift disturb the pile, so grasps planned on
-// the first capture would close on cloth that has moved, and the depth check would compare against a scene
-// that no longer exists. Candidates near a point already tried are passed over.
-bool LoopRun::pick_from_pile() {
+// Each attempt looks afresh: a failed grasp and its lift disturb the cloth, so grasps planned on the first
+// capture would close on cloth that has moved, and the depth check would compare against a scene that no
+// longer exists. `untried_target` gives the attempt's grasp, away from the points already tried.
+bool LoopRun::pick(
+    const std::function<std::optional<PickTarget>(const RgbdFrame&, const std::vector<Eigen::Vector3d>&)>&
+        untried_target) {
   std::vector<Eigen::Vector3d> tried;
   bool picked = false;
   robot_stage("robot_grasp_from_pile", [&] {
     for (int attempt = 1; attempt <= 1 + params_.grasp_check.max_retries && !picked; ++attempt) {
       const RgbdFrame before = capture();
-      const std::vector<RankedGrasp> grasps = pile_grasps(before.depth);
-      const OrganizedCloud cloud = to_cloud(before.depth);
-      const auto fresh = std::find_if(grasps.begin(), grasps.end(), [&](const RankedGrasp& g) {
-        const Eigen::Vector3d w = grasp_point(g, cloud);
-        return std::none_of(tried.begin(), tried.end(),
-                            [&](const Eigen::Vector3d& t) { return (t - w).norm() < retry_spacing_m; });
-      });
-      if (fresh == grasps.end()) {
+      const std::optional<PickTarget> target = untried_target(before, tried);
+      if (!target) {
         event("pick attempt " + std::to_string(attempt) + ": no untried grasp candidate left");
         break;
       }
-      tried.push_back(grasp_point(*fresh, cloud));
-      // Jaws across the fold: along the ridge's normal, taken from the image (y down) to the table (y away
-      // from the table camera, which looks down at it).
-      const double yaw = std::atan2(-fresh->candidate.point.normal_y, fresh->candidate.point.normal_x);
-      picked = try_pick(tried.back(), yaw, before.depth, attempt);
+      tried.push_back(target->point);
+      picked = try_pick(target->point, target->jaw_yaw_rad, before.depth, attempt);
     }
   });
   return picked;
+}
+
+bool LoopRun::pick_from_pile() {
+  return pick([&](const RgbdFrame& frame, const auto& tried) { return pile_target(frame, tried); });
 }
 
 // An unfolding restarted (seed 002 §VIII): the laid garment is picked up again from the folding area where it
 // stands highest, seen by colour as laid_contour sees it (a garment laid nearly flat has no ridge for §III's
-// candidates); each retry at the highest point at least retry_spacing_m from those tried.
+// candidates).
 bool LoopRun::pick_laid_garment() {
-  std::vector<Eigen::Vector3d> tried;
-  bool picked = false;
-  robot_stage("robot_grasp_from_pile", [&] {
-    for (int attempt = 1; attempt <= 1 + params_.grasp_check.max_retries && !picked; ++attempt) {
-      const RgbdFrame before = capture();
-      const std::optional<Eigen::Vector3d> top = highest_laid_point(before, tried);
-      if (!top) {
-        event("pick attempt " + std::to_string(attempt) + ": no untried point of the laid garment left");
-        break;
-      }
-      tried.push_back(*top);
-      picked = try_pick(*top, jaws_across_sheet_rad, before.depth, attempt);
-    }
-  });
-  return picked;
+  return pick([&](const RgbdFrame& frame, const auto& tried) { return highest_laid_point(frame, tried); });
 }
 
-std::optional<Eigen::Vector3d> LoopRun::highest_laid_point(const RgbdFrame& frame,
-                                                           const std::vector<Eigen::Vector3d>& tried) {
+// The best-ranked of §III's pile grasps not near a point tried, the jaws across its fold: along the ridge's
+// normal, taken from the image (y down) to the table (y away from the table camera, which looks down at it).
+std::optional<PickTarget> LoopRun::pile_target(const RgbdFrame& frame, const std::vector<Eigen::Vector3d>& tried) {
+  const std::vector<RankedGrasp> grasps = pile_grasps(frame.depth);
+  const OrganizedCloud cloud = to_cloud(frame.depth);
+  for (const RankedGrasp& g : grasps) {
+    const Eigen::Vector3d w = grasp_point(g, cloud);
+    if (!near_any(w, tried, retry_spacing_m))
+      return PickTarget{w, std::atan2(-g.candidate.point.normal_y, g.candidate.point.normal_x)};
+  }
+  return std::nullopt;
+}
+
+std::optional<PickTarget> LoopRun::highest_laid_point(const RgbdFrame& frame,
+                                                      const std::vector<Eigen::Vector3d>& tried) {
   const Image<std::uint8_t> mask =
-      folding::garment_mask(frame, table_background_->colours, table_background_->camera, laid_outline_);
+      folding::garment_mask(frame, table_background_->colours, table_background_->camera, folding_.outline);
   const OrganizedCloud cloud = to_cloud(frame.depth);
   const Eigen::Isometry3d camera = robot_.table_camera_pose();
-  std::optional<Eigen::Vector3d> top;
+  std::optional<PickTarget> top;
   for (int y = 0; y < cloud.height(); ++y) {
     for (int x = 0; x < cloud.width(); ++x) {
       if (mask.at(x, y) == 0) continue;
       const Eigen::Vector3d w = camera * Eigen::Vector3d(cloud.x.at(x, y), cloud.y.at(x, y), cloud.z.at(x, y));
-      if (!w.allFinite() || (top && w.z() <= top->z())) continue;
-      if (std::any_of(tried.begin(), tried.end(), [&](const auto& t) { return (t - w).norm() < retry_spacing_m; }))
-        continue;
-      top = w;
+      if (w.allFinite() && (!top || w.z() > top->point.z()) && !near_any(w, tried, retry_spacing_m))
+        top = PickTarget{w, jaws_across_sheet_rad};
     }
   }
   return top;
@@ -448,9 +465,14 @@ bool LoopRun::lay_flat() {
   const double apart = (robot_.arm(0).tool_pose().translation() - robot_.arm(1).tool_pose().translation()).norm();
   const double width = std::clamp(apart, 0.25, params_.max_stretch_width_m);
   bool laid = false;
-  before_laying_ = capture();
-  table_background_ = folding::learn_table_background(before_laying_, robot_.table_camera_pose(), laid_outline_,
-                                                      FoldingParams{}.background_components);
+  table_background_.reset();
+  try {
+    table_background_ = folding::learn_table_background(capture(), robot_.table_camera_pose(), folding_.outline,
+                                                        folding_.background_components);
+  } catch (const Error& e) {
+    if (e.code() == ErrorCode::device_failure) throw;
+    event(std::string("the table's colours could not be learned (") + e.what() + ")");
+  }
   robot_stage("robot_place_flat", [&] {
     for (int attempt = 0; attempt <= params_.max_motion_retries && !laid; ++attempt) {
       try {
@@ -470,22 +492,40 @@ bool LoopRun::lay_flat() {
 // C_g, the laid garment's contour on the folding area, from its colour against the table before it was laid
 // (§VI-A's segmentation): cloth lying flat stands too little above the table for its depth to show it.
 Contour2 LoopRun::laid_contour(const RgbdFrame& frame) {
+  if (!table_background_) return {};
   const Image<std::uint8_t> mask =
-      folding::garment_mask(frame, table_background_->colours, table_background_->camera, laid_outline_);
-  return mask_contour(mask.view(), frame.depth, robot_.table_camera_pose(), params_.contour_points);
+      folding::garment_mask(frame, table_background_->colours, table_background_->camera, folding_.outline);
+  return mask_contour(mask.view(), to_cloud(frame.depth), robot_.table_camera_pose(), params_.contour_points);
+}
+
+// C_g of a fresh capture and Algorithm 2 against `templ`, timed; nothing when no garment is seen.
+std::optional<LaidLook> LoopRun::look_at_laid(const Contour2& templ) {
+  const RgbdFrame frame = capture();
+  LaidLook look;
+  StageTimer contour_timer(nullptr, "spreading_table_contour");
+  const Contour2 garment = laid_contour(frame);
+  look.contour_ms = contour_timer.stop();
+  if (garment.empty()) return std::nullopt;
+  StageTimer plan_timer(nullptr, "spreading_plan");
+  look.plan = plan_spreading(garment, templ, params_.spreading);
+  look.plan_ms = plan_timer.stop();
+  return look;
 }
 
 // The laid garment's largest deformation from its type's template (Algorithm 2's first look, before any
-// stroke); nothing when no garment is seen on the folding area. A type without a template counts as spread.
+// stroke, which spreading then starts from); nothing when no garment is seen on the folding area. A type
+// without a template counts as spread (spreading then fails for want of it).
 std::optional<double> LoopRun::laid_deformation() {
-  const RgbdFrame frame = capture();
-  StageTimer seen_timer(&result_.perception_ms["laid_garment"], "laid_garment");
-  const Contour2 garment = laid_contour(frame);
-  seen_timer.stop();
-  if (garment.empty()) return std::nullopt;
+  laid_look_.reset();
   const auto templ = knowledge_.spread_templates.find(type_of(result_.garment_class));
-  if (templ == knowledge_.spread_templates.end()) return 0.0;
-  return plan_spreading(garment, templ->second, params_.spreading).deformation.max_distance_m;
+  if (templ == knowledge_.spread_templates.end()) {
+    const RgbdFrame frame = capture();
+    StageTimer seen_timer(&result_.perception_ms["laid_garment"], "laid_garment");
+    return laid_contour(frame).empty() ? std::nullopt : std::optional<double>(0.0);
+  }
+  laid_look_ = look_at_laid(templ->second);
+  if (!laid_look_) return std::nullopt;
+  return laid_look_->plan.deformation.max_distance_m;
 }
 
 // Seed 002 §V: match the laid garment's contour to its type's template and brush out the largest
@@ -517,27 +557,25 @@ StageVerdict LoopRun::spread() {
 // One look at the table: C_g, Algorithm 2 against the template, each step timed; the stroke to make, or none
 // when the garment is spread enough or no contour is seen.
 std::optional<SpreadingStroke> LoopRun::spreading_analysis(const Contour2& templ, int step) {
-  const RgbdFrame frame = capture();
-  StageTimer contour_timer(&result_.perception_ms["spreading_table_contour"], "spreading_table_contour");
-  const Contour2 garment = laid_contour(frame);
-  const double contour_ms = contour_timer.stop();
+  std::optional<LaidLook> look =
+      step == 0 && laid_look_ ? std::exchange(laid_look_, std::nullopt) : look_at_laid(templ);
   result_.deformation_m = -1;
-  if (garment.empty()) {
+  if (!look) {
     event("spreading: no garment contour on the table");
     return std::nullopt;
   }
-  StageTimer plan_timer(nullptr, "spreading_plan");
-  const SpreadingPlan plan = plan_spreading(garment, templ, params_.spreading);
-  result_.perception_ms["spreading_contour"].push_back(contour_ms + plan_timer.stop());
+  const SpreadingPlan& plan = look->plan;
+  result_.perception_ms["spreading_table_contour"].push_back(look->contour_ms);
+  result_.perception_ms["spreading_contour"].push_back(look->contour_ms + look->plan_ms);
   for (const auto& [name, ms] : plan.stage_ms) result_.perception_ms["spreading_" + name].push_back(ms);
   result_.deformation_m = plan.deformation.max_distance_m;
-  const std::string look = "spreading analysis " + std::to_string(step + 1) + ": largest deformation " +
+  const std::string seen = "spreading analysis " + std::to_string(step + 1) + ": largest deformation " +
                            centimetres(plan.deformation.max_distance_m) + " cm";
   if (!plan.stroke) {
-    event(look + ", within d_thresh " + centimetres(params_.spreading.deformation.threshold_m) + " cm: spread");
+    event(seen + ", within d_thresh " + centimetres(params_.spreading.deformation.threshold_m) + " cm: spread");
     return std::nullopt;
   }
-  event(look + " at " + table_point(plan.deformation.centroid) + ": brush " + table_point(plan.stroke->start) + " → " +
+  event(seen + " at " + table_point(plan.deformation.centroid) + ": brush " + table_point(plan.stroke->start) + " → " +
         table_point(plan.stroke->end) + ", hold at " + table_point(plan.stroke->hold));
   return plan.stroke;
 }
@@ -552,9 +590,8 @@ StageVerdict LoopRun::fold(const std::string& garment_type) {
     robot_stage(stage, motions);
   };
   hooks.perception_ms = [&](const std::string& stage, double ms) { result_.perception_ms[stage].push_back(ms); };
-  FoldingParams folding;
-  folding.outline.area = area_;
-  const FoldingOutcome outcome = fold_laid_garment(robot_, garment_type, before_laying_, hooks, folding);
+  // Learned at the lay that got the loop here (a lay is judged only where it was).
+  const FoldingOutcome outcome = fold_laid_garment(robot_, garment_type, *table_background_, hooks, folding_);
   result_.folds = outcome.succeeded;
   const std::string confirmed =
       std::to_string(outcome.succeeded) + " of " + std::to_string(outcome.planned) + " folds confirmed by perception";
@@ -598,7 +635,9 @@ RobotLoopResult LoopRun::stages() {
     if (find_and_regrasp() && holding_both() && lay_flat()) {
       const std::optional<double> deformation = laid_deformation();
       if (!deformation) {
-        judge("unfolding", false, "no garment seen on the folding area after laying it");
+        judge("unfolding", false,
+              table_background_ ? "no garment seen on the folding area after laying it"
+                                : "the table's colours were not learned, so the laid garment cannot be seen");
         return result_;
       }
       result_.deformation_m = *deformation;
@@ -619,6 +658,10 @@ RobotLoopResult LoopRun::stages() {
                 " restarts allowed)");
       if (!again_from_table) return result_;
       break;  // laid, if not unfolded: spreading and folding are still tried and judged
+    }
+    if (again_from_table) {  // the check's look is not spreading's: it counts as the check's own
+      result_.perception_ms["laid_garment"].push_back(laid_look_->contour_ms + laid_look_->plan_ms);
+      laid_look_.reset();
     }
     event(why + (again_from_table ? ": unfolded again from the folding area" : ": back to the pile"));
   }

@@ -40,12 +40,13 @@ struct FoldingOutcome {
   int succeeded = 0;  // attempted folds whose result perception confirmed
 };
 
-// Folds the garment of `garment_type` lying on the robot's table. `background` is a frame of the table
-// without the garment (before it was laid), which the table colour mixture is learned from. An unknown
+// Folds the garment of `garment_type` lying on the robot's table. `table` was learned from a frame of the
+// table without the garment (before it was laid; folding::learn_table_background). An unknown
 // type, a garment not found on the table or a perception step that cannot go on (weft::Error other than a
 // device failure) ends the stage with an event, not an error; motions the robot cannot make skip that grasp
 // or fold with an event. The camera's device failures propagate.
-FoldingOutcome fold_laid_garment(GarmentRobot& robot, const std::string& garment_type, const RgbdFrame& background,
-                                 const FoldingHooks& hooks, const FoldingParams& params = {});
+FoldingOutcome fold_laid_garment(GarmentRobot& robot, const std::string& garment_type,
+                                 const folding::TableBackground& table, const FoldingHooks& hooks,
+                                 const FoldingParams& params = {});
 
 }  // namespace weft::engine

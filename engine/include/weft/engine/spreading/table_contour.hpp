@@ -35,10 +35,10 @@ Contour2 resample_closed(const Contour2& polyline, int points);
 Contour2 counter_clockwise(Contour2 contour);
 
 // C_g of a garment region found otherwise (e.g. by colour, seed 002 §VI-A, which sees cloth lying too flat
-// for its height to show): the outer border of `mask`'s largest region, each border pixel's point of `frame`
+// for its height to show): the outer border of `mask`'s largest region, each border pixel's point of `cloud`
 // (those with depth) taken to the world by `camera_to_world`, resampled to `points` points, counter-clockwise.
-// Empty when fewer than three border pixels have depth.
-Contour2 mask_contour(ConstImageView<std::uint8_t> mask, const DepthFrame& frame,
+// Empty when fewer than three border pixels have depth. Throws weft::Error when the sizes differ.
+Contour2 mask_contour(ConstImageView<std::uint8_t> mask, const OrganizedCloud& cloud,
                       const Eigen::Isometry3d& camera_to_world, int points);
 
 // C_g from a frame of the table camera: pixels more than min_height_m above `table` (and inside the params'
