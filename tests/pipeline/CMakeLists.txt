@@ -59,10 +59,15 @@ weft_add_test(ridge_rendered_test LABEL pipeline SOURCES ridge_rendered_test.cpp
   LIBRARIES weft_engine weft_hw_emul)
 weft_add_test(ridge_pile_seeds_test LABEL slow SOURCES ridge_pile_seeds_test.cpp mesh_crests.cpp pile_ridge_probe.cpp
   LIBRARIES weft_engine weft_hw_emul)
-# weft trials on 2 episodes (issue 17 part 0): contract, honest verdicts, thread-count independence; the
-# longest test (each episode may unfold up to four times).
+# weft trials on 2 episodes (issue 17 part 0): the contract and honest verdicts; the longest test of
+# `make test` (each episode may unfold up to four times). The same 2 episodes run one at a time and two at
+# once, for the tally's independence of the thread count, take twice as long: `make check`.
 weft_add_test(trials_cli_test LABEL pipeline FIXTURE small_loop_forest COST 600 SOURCES trials_cli_test.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
-target_compile_definitions(trials_cli_test PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
-add_dependencies(trials_cli_test weft)
+weft_add_test(trials_threads_test LABEL slow FIXTURE small_loop_forest COST 600 SOURCES trials_threads_test.cpp
+  LIBRARIES nlohmann_json::nlohmann_json)
+foreach(trials_test trials_cli_test trials_threads_test)
+  target_compile_definitions(${trials_test} PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
+  add_dependencies(${trials_test} weft)
+endforeach()
 weft_add_test(cloth_folding_test LABEL pipeline SOURCES cloth_folding_test.cpp LIBRARIES weft_hw_emul)

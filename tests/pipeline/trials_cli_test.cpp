@@ -1,51 +1,18 @@
 // `weft trials` end to end on 2 episodes: the JSON contract, verdicts that agree with their own stages and
-// truth, a tally that does not depend on how many episodes run at once, and bad input exiting 2.
+// truth, and bad input exiting 2 (trials_threads_test.cpp checks the tally against the thread count).
 #include <gtest/gtest.h>
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli_runner.hpp"
+#include "trials_runner.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
 using weft::testing_cli::CliRun;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("weft-trials-cli-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
-
-struct TrialsRun {
-  CliRun cli;
-  nlohmann::json json;
-};
-
-TrialsRun run_trials(const std::string& jobs) {
-  const fs::path json = scratch("trials-" + jobs + ".json");
-  TrialsRun run{
-      weft::testing_cli::run_weft("trials --task fold-from-pile --trials 2 --seed 3 --train-instances 3 --jobs " +
-                                  jobs + " --json " + json.string()),
-      {}};
-  if (run.cli.exit_code == 0) run.json = nlohmann::json::parse(std::ifstream(json));
-  return run;
-}
-
-// Everything but wall times, which a run's machine decides.
-nlohmann::json outcomes(nlohmann::json j) {
-  for (const char* key : {"wall_s", "episode_wall_s_mean", "perception_share"}) j.erase(key);
-  for (auto& e : j["episodes"]) e.erase("perception_s"), e.erase("wall_s");
-  return j;
-}
-
-// One test for the costly runs (ctest runs every TEST in its own process).
-TEST(TrialsCli, KeepsTheContractJudgesHonestlyAndIgnoresTheThreadCount) {
-  const TrialsRun two = run_trials("2");
+TEST(TrialsCli, KeepsTheContractAndJudgesHonestly) {
+  const weft::testing_cli::TrialsRun two = weft::testing_cli::run_two_trials("2");
   ASSERT_EQ(two.cli.exit_code, 0) << two.cli.output;  // 0: the trials ran, whatever their outcomes
   const nlohmann::json& j = two.json;
   for (const char* key : {"task", "seed", "trials", "successes", "wilson95", "stages", "by_type", "failures",
@@ -87,10 +54,6 @@ TEST(TrialsCli, KeepsTheContractJudgesHonestlyAndIgnoresTheThreadCount) {
   EXPECT_EQ(j["stages"]["pick_up"]["trials"].get<int>(), 2);
   EXPECT_NE(two.cli.output.find("seed 002 Table III"), std::string::npos) << two.cli.output;
   EXPECT_NE(two.cli.output.find("76/96"), std::string::npos);
-
-  const TrialsRun one = run_trials("1");
-  ASSERT_EQ(one.cli.exit_code, 0) << one.cli.output;
-  EXPECT_EQ(outcomes(one.json), outcomes(two.json));
 }
 
 TEST(TrialsCli, BadInputExitsTwoNamingIt) {
