@@ -1,6 +1,6 @@
 // XPBD cloth. Each substep predicts positions from velocities, projects every constraint once in a fixed
 // order (Gauss–Seidel, single-threaded, so the same input gives the same output bit for bit), and derives
-// velocities from the positional change.
+// velocities from the positional change. Pieces of cloth at rest far from anything moving sleep.
 #include "weft/hw_emul/cloth_simulation.hpp"
 
 #include <Eigen/Geometry>
@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <numeric>
 
 #include "weft/core/error.hpp"
 #include "weft/hw_emul/dihedral_angle.hpp"
@@ -18,6 +19,11 @@ namespace {
 
 using Edge = std::pair<int, int>;
 Edge ordered(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+
+Eigen::AlignedBox3f bounds(const Capsule& c) {
+  const Eigen::Vector3f r = Eigen::Vector3f::Constant(c.radius_m);
+  return {c.a.cwiseMin(c.b) - r, c.a.cwiseMax(c.b) + r};
+}
 
 }  // namespace
 
@@ -54,6 +60,45 @@ ClothSimulation::ClothSimulation(const TriangleMesh& rest, const ClothParameters
   inverse_mass_.resize(n);
   for (std::size_t i = 0; i < n; ++i) inverse_mass_[i] = mass[i] > 0 ? 1.0f / mass[i] : 0.0f;
   free_inverse_mass_ = inverse_mass_;
+  find_pieces();
+}
+
+// Pieces by union–find over the edges. Constraints go in piece order, stably: pieces share no particle, so
+// solving piece after piece gives the same bits as one pass over every constraint in the mesh's order.
+void ClothSimulation::find_pieces() {
+  const std::size_t n = x_.size();
+  std::vector<int> root(n);
+  std::iota(root.begin(), root.end(), 0);
+  const auto find = [&](int i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  for (const Distance& c : constraints_) root[find(c.a)] = find(c.b);
+  std::vector<int> piece_of_root(n, -1);
+  piece_of_.resize(n);
+  for (int i = 0; i < static_cast<int>(n); ++i) {
+    int& piece = piece_of_root[find(i)];
+    if (piece < 0) {
+      piece = static_cast<int>(pieces_.size());
+      pieces_.emplace_back();
+    }
+    piece_of_[i] = piece;
+    pieces_[piece].particles.push_back(i);
+  }
+  std::stable_sort(constraints_.begin(), constraints_.end(),
+                   [&](const Distance& l, const Distance& r) { return piece_of_[l.a] < piece_of_[r.a]; });
+  std::stable_sort(hinges_.begin(), hinges_.end(),
+                   [&](const Hinge& l, const Hinge& r) { return piece_of_[l.vertices[0]] < piece_of_[r.vertices[0]]; });
+  for (std::size_t k = 0; k < constraints_.size(); ++k) pieces_[piece_of_[constraints_[k].a]].distances_end = k + 1;
+  for (std::size_t k = 0; k < hinges_.size(); ++k) pieces_[piece_of_[hinges_[k].vertices[0]]].hinges_end = k + 1;
+  std::size_t distances = 0, hinges = 0;  // a piece without constraints gets an empty range
+  for (Piece& p : pieces_) {
+    p.distances_begin = distances;
+    p.distances_end = distances = std::max(distances, p.distances_end);
+    p.hinges_begin = hinges;
+    p.hinges_end = hinges = std::max(hinges, p.hinges_end);
+    for (int i : p.particles) p.box.extend(x_[i]);
+  }
 }
 
 // Discrete-shell bending (Grinspun et al. 2003): a hinge over an edge e between triangles of areas A₁ and
@@ -71,6 +116,7 @@ void ClothSimulation::attach(int vertex, const Eigen::Vector3f& position) {
   require(vertex >= 0 && vertex < static_cast<int>(x_.size()), ErrorCode::invalid_argument,
           "attach: vertex " + std::to_string(vertex) + " is not in the cloth");
   release(vertex);
+  wake(pieces_[piece_of_[vertex]]);
   attachments_.emplace_back(vertex, position);
   inverse_mass_[vertex] = 0;  // held: the gripper is infinitely heavier than cloth
   x_[vertex] = position;
@@ -92,6 +138,7 @@ int ClothSimulation::add_collider(const Capsule& capsule) {
   require(capsule.a.allFinite() && capsule.b.allFinite() && capsule.radius_m > 0, ErrorCode::invalid_argument,
           "collider: a capsule needs finite ends and a positive radius");
   colliders_.push_back(capsule);
+  wake_near(bounds(capsule));
   return static_cast<int>(colliders_.size()) - 1;
 }
 
@@ -100,7 +147,9 @@ void ClothSimulation::move_collider(int index, const Capsule& capsule) {
           "move_collider: no collider " + std::to_string(index));
   require(capsule.a.allFinite() && capsule.b.allFinite() && capsule.radius_m > 0, ErrorCode::invalid_argument,
           "collider: a capsule needs finite ends and a positive radius");
+  wake_near(bounds(colliders_[static_cast<std::size_t>(index)]));  // what it leaves may fall
   colliders_[static_cast<std::size_t>(index)] = capsule;
+  wake_near(bounds(capsule));
 }
 
 void ClothSimulation::set_positions(const std::vector<Eigen::Vector3f>& positions) {
@@ -108,6 +157,11 @@ void ClothSimulation::set_positions(const std::vector<Eigen::Vector3f>& position
   x_ = positions;
   previous_ = positions;
   for (auto& v : v_) v.setZero();
+  for (Piece& p : pieces_) {
+    wake(p);
+    p.box.setEmpty();
+    for (int i : p.particles) p.box.extend(x_[i]);
+  }
 }
 
 // XPBD distance constraint (Macklin et al. 2016, eq. 18 with α̃ = α / h²); λ restarts every substep, as
@@ -181,20 +235,20 @@ void ClothSimulation::collide_capsules(int i) {
   }
 }
 
-// Particles closer than the cloth's thickness and not joined by an edge are pushed apart. A spatial hash
-// with cells of one thickness finds the candidates: particles are counting-sorted by bucket into flat
+// Particles of awake cloth closer than two thicknesses and not joined by an edge are in contact this frame.
+// A spatial hash with cells of two thicknesses finds them: particles are counting-sorted by bucket into flat
 // arrays (rebuilt every frame, no per-frame allocation once sized), and each particle visits the distinct
-// buckets of its 27 neighbour cells in a fixed order, so the pushes are deterministic. (Particle-level only:
-// with a vertex spacing larger than the thickness, a triangle can still pass between two particles of
-// another layer.)
-void ClothSimulation::collide_self() {
-  const float d = p_.thickness_m;
+// buckets of its 27 neighbour cells in a fixed order, so the contacts come in the same order every run.
+// (Particle-level only: with a vertex spacing larger than the thickness, a triangle can still pass between
+// two particles of another layer.)
+void ClothSimulation::find_contacts() {
+  const float reach = 2 * p_.thickness_m, reach2 = reach * reach;
   const int n = static_cast<int>(x_.size());
   std::size_t buckets = 1;
   while (buckets < 2 * x_.size()) buckets <<= 1;
   const std::uint64_t mask = buckets - 1;
   const auto bucket = [&](const Eigen::Vector3f& q, int dx, int dy, int dz) {
-    const auto c = (q / d).array().floor().cast<std::int64_t>();
+    const auto c = (q / reach).array().floor().cast<std::int64_t>();
     const auto h =
         static_cast<std::uint64_t>(((c.x() + dx) * 73856093) ^ ((c.y() + dy) * 19349663) ^ ((c.z() + dz) * 83492791));
     return static_cast<int>(h & mask);
@@ -203,17 +257,16 @@ void ClothSimulation::collide_self() {
   cell_order_.resize(x_.size());
   cell_start_.assign(buckets + 1, 0);
   for (int i = 0; i < n; ++i) {
-    cell_key_[static_cast<std::size_t>(i)] = bucket(x_[static_cast<std::size_t>(i)], 0, 0, 0);
-    ++cell_start_[static_cast<std::size_t>(cell_key_[static_cast<std::size_t>(i)]) + 1];
+    cell_key_[i] = bucket(x_[i], 0, 0, 0);
+    ++cell_start_[static_cast<std::size_t>(cell_key_[i]) + 1];
   }
   for (std::size_t b = 0; b < buckets; ++b) cell_start_[b + 1] += cell_start_[b];
   cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
-  for (int i = 0; i < n; ++i) {  // in particle order within each bucket: a stable counting sort
-    cell_order_[static_cast<std::size_t>(
-        cell_fill_[static_cast<std::size_t>(cell_key_[static_cast<std::size_t>(i)])]++)] = i;
-  }
+  for (int i = 0; i < n; ++i) cell_order_[cell_fill_[cell_key_[i]]++] = i;  // stable: particle order in a bucket
+  contacts_.clear();
   std::array<int, 27> visited{};
   for (int i = 0; i < n; ++i) {
+    if (pieces_[piece_of_[i]].asleep) continue;
     int seen = 0;
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
@@ -221,9 +274,12 @@ void ClothSimulation::collide_self() {
           const int b = bucket(x_[i], dx, dy, dz);
           if (std::find(visited.begin(), visited.begin() + seen, b) != visited.begin() + seen) continue;  // a collision
           visited[static_cast<std::size_t>(seen++)] = b;
-          for (int k = cell_start_[static_cast<std::size_t>(b)]; k < cell_start_[static_cast<std::size_t>(b) + 1];
-               ++k) {
-            push_apart(i, cell_order_[static_cast<std::size_t>(k)]);
+          for (int k = cell_start_[b]; k < cell_start_[b + 1]; ++k) {
+            const int j = cell_order_[k];
+            // Each pair once: from its smaller awake particle, or from the awake one beside a sleeping one.
+            if ((j <= i && !pieces_[piece_of_[j]].asleep) || (x_[i] - x_[j]).squaredNorm() >= reach2) continue;
+            if (std::find(neighbours_[i].begin(), neighbours_[i].end(), j) != neighbours_[i].end()) continue;
+            contacts_.emplace_back(i, j);
           }
         }
       }
@@ -231,45 +287,127 @@ void ClothSimulation::collide_self() {
   }
 }
 
-void ClothSimulation::push_apart(int i, int j) {
-  if (j <= i) return;
+// A contact closer than the thickness is pushed apart, with Coulomb friction between the layers (Macklin et
+// al. 2014, eq. 24): relative slip this substep within friction·depth sticks, faster slip loses friction·depth
+// of it, so layers pressed together hold and layers barely touching (a hanging garment's) slide. Solved in
+// every substep, so the velocities that follow from positions see the contact, and cloth on cloth rests.
+void ClothSimulation::solve_contact(int i, int j) {
   const float d = p_.thickness_m;
   const Eigen::Vector3f delta = x_[i] - x_[j];
   const float dist = delta.norm();
-  const float w = inverse_mass_[i] + inverse_mass_[j];
+  // Sleeping cloth does not move: it is pushed against like the table.
+  const float wi = pieces_[piece_of_[i]].asleep ? 0 : inverse_mass_[i];
+  const float wj = pieces_[piece_of_[j]].asleep ? 0 : inverse_mass_[j];
+  const float w = wi + wj;
   if (dist >= d || dist < 1e-9f || w == 0) return;
-  if (std::find(neighbours_[i].begin(), neighbours_[i].end(), j) != neighbours_[i].end()) return;
-  const Eigen::Vector3f push = ((d - dist) / (dist * w)) * delta;
-  x_[i] += inverse_mass_[i] * push;
-  x_[j] -= inverse_mass_[j] * push;
+  const Eigen::Vector3f normal = delta / dist;
+  const float depth = d - dist;
+  x_[i] += (wi * depth / w) * normal;
+  x_[j] -= (wj * depth / w) * normal;
+  Eigen::Vector3f slip = (x_[i] - previous_[i]) - (x_[j] - previous_[j]);
+  slip -= slip.dot(normal) * normal;
+  const float slip_m = slip.norm(), grip_m = p_.friction * depth;
+  const Eigen::Vector3f held = slip_m <= grip_m ? slip : Eigen::Vector3f((grip_m / slip_m) * slip);
+  x_[i] -= (wi / w) * held;
+  x_[j] += (wj / w) * held;
 }
 
+// Only awake pieces move. Each particle's collisions and velocity depend on that particle alone, so they
+// share one pass.
 void ClothSimulation::substep(float h) {
-  for (std::size_t i = 0; i < x_.size(); ++i) {
-    previous_[i] = x_[i];
-    if (inverse_mass_[i] == 0) continue;
-    v_[i] += h * p_.gravity;
-    x_[i] += h * v_[i];
+  for (const Piece& piece : pieces_) {
+    if (piece.asleep) continue;
+    for (int i : piece.particles) {
+      previous_[i] = x_[i];
+      if (inverse_mass_[i] == 0) continue;
+      v_[i] += h * p_.gravity;
+      x_[i] += h * v_[i];
+    }
   }
   for (const auto& [vertex, target] : attachments_) x_[vertex] = target;
-  for (const Hinge& hinge : hinges_) solve_hinge(hinge, h);  // before stretch: the edges' lengths have the last word
-  for (const Distance& c : constraints_) solve_distance(c, h);
-  for (int i = 0; i < static_cast<int>(x_.size()); ++i) {
-    collide_table(i);
-    collide_capsules(i);
+  for (const Piece& piece : pieces_) {
+    if (piece.asleep) continue;
+    // Hinges before stretch: the edges' lengths have the last word.
+    for (std::size_t k = piece.hinges_begin; k < piece.hinges_end; ++k) solve_hinge(hinges_[k], h);
+    for (std::size_t k = piece.distances_begin; k < piece.distances_end; ++k) solve_distance(constraints_[k], h);
   }
+  for (const auto& [i, j] : contacts_) solve_contact(i, j);
   const float keep = std::max(0.0f, 1.0f - p_.damping_per_s * h);
-  for (std::size_t i = 0; i < x_.size(); ++i) v_[i] = keep * (x_[i] - previous_[i]) / h;
+  for (const Piece& piece : pieces_) {
+    if (piece.asleep) continue;
+    for (int i : piece.particles) {
+      collide_table(i);
+      collide_capsules(i);
+      v_[i] = keep * (x_[i] - previous_[i]) / h;
+    }
+  }
 }
 
 void ClothSimulation::step() {
   const float h = p_.frame_dt_s / static_cast<float>(p_.substeps);
+  find_contacts();
   for (int s = 0; s < p_.substeps; ++s) substep(h);
-  collide_self();  // once a frame: the push-apart is positional, velocities follow next substep
-  for (int i = 0; i < static_cast<int>(x_.size()); ++i) collide_table(i);  // a push may not sink into the table
-  for (const auto& x : x_) {
-    require(x.allFinite(), ErrorCode::invalid_argument, "cloth simulation diverged (non-finite position)");
+  for (const Piece& piece : pieces_) {
+    if (piece.asleep) continue;
+    for (int i : piece.particles) {
+      require(x_[i].allFinite(), ErrorCode::invalid_argument, "cloth simulation diverged (non-finite position)");
+    }
   }
+  update_sleep();
+}
+
+// After a frame: the awake pieces' bounds and calm counts; then a piece calm long enough with nothing moving
+// near falls asleep, and a sleeping piece that moving cloth came near wakes.
+void ClothSimulation::update_sleep() {
+  const float slow2 = p_.sleep_speed_m_s * p_.sleep_speed_m_s;
+  for (Piece& piece : pieces_) {
+    if (piece.asleep) continue;
+    piece.box.setEmpty();
+    bool calm = true;
+    for (int i : piece.particles) {
+      piece.box.extend(x_[i]);
+      calm = calm && v_[i].squaredNorm() < slow2 && inverse_mass_[i] == free_inverse_mass_[i];  // not held
+    }
+    piece.calm_frames = calm ? piece.calm_frames + 1 : 0;
+  }
+  for (Piece& piece : pieces_) {
+    if (piece.asleep || !ready_to_sleep(piece) || moving_near(piece.box)) continue;
+    piece.asleep = true;
+    for (int i : piece.particles) {
+      v_[i].setZero();
+      previous_[i] = x_[i];  // no slip against cloth resting on it
+    }
+  }
+  for (Piece& piece : pieces_) {
+    if (piece.asleep && moving_near(piece.box)) wake(piece);
+  }
+}
+
+bool ClothSimulation::moving_near(const Eigen::AlignedBox3f& box) const {
+  const Eigen::Vector3f margin = Eigen::Vector3f::Constant(p_.sleep_margin_m);
+  const Eigen::AlignedBox3f near(box.min() - margin, box.max() + margin);
+  return std::any_of(pieces_.begin(), pieces_.end(), [&](const Piece& other) {
+    return !other.asleep && !ready_to_sleep(other) && near.intersects(other.box);
+  });
+}
+
+void ClothSimulation::wake(Piece& piece) {
+  piece.asleep = false;
+  piece.calm_frames = 0;
+}
+
+void ClothSimulation::wake_near(const Eigen::AlignedBox3f& box) {
+  const Eigen::Vector3f margin = Eigen::Vector3f::Constant(p_.sleep_margin_m);
+  const Eigen::AlignedBox3f near(box.min() - margin, box.max() + margin);
+  for (Piece& piece : pieces_) {
+    if (piece.asleep && near.intersects(piece.box)) wake(piece);
+  }
+}
+
+bool ClothSimulation::asleep(int vertex) const {
+  require(vertex >= 0 && vertex < static_cast<int>(x_.size()), ErrorCode::invalid_argument,
+          "asleep: vertex " + std::to_string(vertex) + " is not in the cloth");
+  return pieces_[piece_of_[vertex]].asleep;
 }
 
 float ClothSimulation::max_speed() const {

@@ -28,19 +28,23 @@ float atan2_polynomial(float y, float x) {
 
 }  // namespace
 
+// Unnormalised: with n₁ = e × (c − a), n₂ = (a − b) × (d − b) and L = |e|, atan2 of e·(n₂ × n₁) and
+// L n₁·n₂ is the angle between the unit normals (both arguments carry the factor L |n₁| |n₂|), and a far
+// corner's height above the edge is |nᵢ| / L. One square root and three divisions: this is a hot loop of
+// the cloth step.
 DihedralAngle dihedral_angle(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c,
                              const Eigen::Vector3f& d) {
   DihedralAngle out;
   const Eigen::Vector3f edge = b - a;
-  const float length = edge.norm();
+  const float length2 = edge.squaredNorm();
   const Eigen::Vector3f n1 = edge.cross(c - a), n2 = (a - b).cross(d - b);
-  const float area1 = n1.norm(), area2 = n2.norm();  // twice each triangle's area
-  if (length < 1e-9f || area1 < 1e-12f || area2 < 1e-12f) return out;
-  const Eigen::Vector3f u1 = n1 / area1, u2 = n2 / area2, e = edge / length;
-  out.angle = atan2_polynomial(e.dot(u2.cross(u1)), u1.dot(u2));
-  const float h1 = area1 / length, h2 = area2 / length;  // the far corners' heights above the edge
-  const Eigen::Vector3f gc = u1 / h1, gd = u2 / h2;
-  const float sc = (c - a).dot(e) / length, sd = (d - a).dot(e) / length;  // their feet along the edge, a = 0, b = 1
+  const float area1_2 = n1.squaredNorm(), area2_2 = n2.squaredNorm();  // (twice each triangle's area)²
+  if (length2 < 1e-18f || area1_2 < 1e-24f || area2_2 < 1e-24f) return out;
+  const float length = std::sqrt(length2);
+  out.angle = atan2_polynomial(edge.dot(n2.cross(n1)), length * n1.dot(n2));
+  const Eigen::Vector3f gc = (length / area1_2) * n1, gd = (length / area2_2) * n2;  // uᵢ / hᵢ
+  const float inverse_length2 = 1 / length2;
+  const float sc = (c - a).dot(edge) * inverse_length2, sd = (d - a).dot(edge) * inverse_length2;  // feet: a = 0, b = 1
   out.gradient = {-(1 - sc) * gc - (1 - sd) * gd, -sc * gc - sd * gd, gc, gd};
   out.degenerate = false;
   return out;

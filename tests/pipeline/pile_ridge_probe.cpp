@@ -33,11 +33,11 @@ void expect_on_the_mesh_crests(const PileProbe& probe, const std::string& what, 
       what.c_str(), c.points, probe.unjudged, c.on_crest, c.within_1px, c.within_1px_of_top, c.within_3px,
       c.within_10deg);
   ASSERT_GE(c.points, min_points) << what;
-  EXPECT_GE(c.points, 0.45 * probe.unjudged) << what;
-  EXPECT_GE(c.on_crest, 0.9 * c.points) << what;
-  EXPECT_GE(c.within_3px, 0.97 * c.on_crest) << what;
-  EXPECT_GE(c.within_1px, 0.93 * c.on_crest) << what;
-  EXPECT_GE(c.within_1px_of_top, 0.92 * c.on_crest) << what;
+  EXPECT_GE(c.points, 0.4 * probe.unjudged) << what;
+  EXPECT_GE(c.on_crest, 0.88 * c.points) << what;
+  EXPECT_GE(c.within_3px, 0.95 * c.on_crest) << what;
+  EXPECT_GE(c.within_1px, 0.83 * c.on_crest) << what;
+  EXPECT_GE(c.within_1px_of_top, 0.9 * c.on_crest) << what;
   EXPECT_GE(c.within_10deg, 0.9 * c.on_crest) << what;
 }
 

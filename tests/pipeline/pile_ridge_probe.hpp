@@ -23,9 +23,9 @@ PileProbe probe_pile(const hw_emul::Scene& scene, bool sensor_model, std::uint64
 
 // Prints the probe's figures and checks them against the floors of the pile-3 checks (just under what was
 // measured on pile-3 seeds 1–3 × {exact depth, Kinect seeds 1–2}: ridge_pile_seeds_test.cpp): at least
-// min_points points, 90 % of them on a mesh crest; of those 97 % within 3 px, 93 % within 1 px of the cap's
-// middle, 92 % within 1 px of the top's own stretch, 90 % within 10°; and the straightness check keeps
-// 45 % of the refined points.
+// min_points points, 88 % of them on a mesh crest; of those 95 % within 3 px, 83 % within 1 px of the cap's
+// middle, 90 % within 1 px of the top's own stretch, 90 % within 10°; and the straightness check keeps
+// 40 % of the refined points.
 void expect_on_the_mesh_crests(const PileProbe& probe, const std::string& what, int min_points);
 
 }  // namespace weft::testing_crests

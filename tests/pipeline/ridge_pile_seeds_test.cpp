@@ -1,10 +1,10 @@
 // pile-3 with seeds 1 and 3 (label slow: each seed drops and crumples three garments), rendered smooth: the
 // pruned ridge points (refined onto the crest, as `weft pickup` ranks them) against the meshes' own crests,
-// as ridge_rendered_test.cpp checks seed 2. Measured with dihedral bending and the default level-1 ridge
-// pyramid (exact depth and Kinect seeds 1–2): seed 1, 29–35 points (52–53 before the refinement's
-// straightness check), 94–100 % on a mesh crest, of those 97–100 % within 1 px of the cap's middle, all within
-// 3 px, 97–100 % within 10°; seed 3, 54–64 points (95–105 before it), 94–96 % on a mesh crest, of those
-// 96–100 % within 1 px, 98–100 % within 3 px, 92–96 % within 10°. Checked: the floors of
+// as ridge_rendered_test.cpp checks seed 2. Measured with dihedral bending, friction between the layers and
+// the default level-1 ridge pyramid (exact depth and Kinect seeds 1–2): seed 1, 33–48 points (68–77 before
+// the refinement's straightness check), 90–97 % on a mesh crest, of those 90–93 % within 1 px of the cap's
+// middle, all within 3 px, 93–98 % within 10°; seed 3, 44–52 points (101–102 before it), 90–93 % on a mesh
+// crest, of those 94–100 % within 1 px, all within 3 px, 96–98 % within 10°. Checked: the floors of
 // expect_on_the_mesh_crests (pile_ridge_probe.hpp), at least 12 points.
 #include <gtest/gtest.h>
 

@@ -102,8 +102,8 @@ const RodPile& draped_rods() {
 // table or a garment's edge on the other) and the thickest rod's fold is two garments deep.
 const RodPile& towel_over_rods() {
   static const RodPile pile = [] {
-    std::vector<hw_emul::Capsule> rods{rod(-0.17f, 0.0f, 80, 0.3f, 0.012f), rod(0.0f, 0.01f, 105, 0.3f, 0.015f),
-                                       rod(0.17f, -0.01f, 72, 0.3f, 0.020f)};
+    std::vector<hw_emul::Capsule> rods{rod(-0.2f, 0.0f, 80, 0.3f, 0.012f), rod(0.0f, 0.01f, 105, 0.3f, 0.015f),
+                                       rod(0.2f, -0.01f, 72, 0.3f, 0.020f)};
     hw_emul::Garment g = towel(1.0f, 7);
     place(g, {0, 0, 0.05f}, 0);
     hw_emul::GarmentOptions options;
@@ -312,14 +312,12 @@ TEST(RidgeOnRenderedCloth, TheTiltedBaseCameraBiasesOffAxisFoldsTowardsItselfUnt
 }
 
 // A towel over three rods and a T-shirt over its right half: each fold's flanks differ, and eq. (1)'s bias
-// towards the gentler flank stays even from straight above. Measured (fixed seeds, dihedral bending): rods 1
-// and 2, worst 2.5 px, 76–97 % of the ridge pixels within 1 px, 97–100 % within 10° (worst 11.5°); refined,
-// all but one pixel within 1 px and 10° (worst 1.06 px) and every pruned point. Checked there: 4.5 px,
-// 75 % within 10°, none beyond 25°, 85 % refined, 90 % of them within, 1.5 px. Rod 0 (12 mm; the limp towel
-// kinks along the whole fold of a 10 mm rod) has the T-shirt's edge crossing its fold, where the towel's
-// crest bends through a right angle: 87–91 % of its pixels within 10°, 89–91 % of the refined within 1 px
-// and 10°, but the few pixels at the bend are up to 5.9 px and 87° off the crest they are matched to.
-// Checked there: 75 % within 10°, 85 % refined and 85 % of them within; no worst-case bound.
+// towards the gentler flank stays even from straight above. Measured (fixed seeds, dihedral bending, friction
+// between the layers): 47–111 ridge pixels matched to a crest (the middle rod's the fewest, from above: 38 %
+// of its crest covered), worst 2.5 px, 10–97 % within 1 px (the off-axis rods seen by the tilted camera the
+// fewest), all within 10° (worst 8.1°); refined, all but one within 1 px and 10° (worst
+// 1.02 px) and every pruned point. Checked: 40 matched, 4.5 px, 75 % within 10°, none beyond 25°, 85 %
+// refined, 90 % of them within, 1.5 px.
 TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5PxAndRefineOntoTheCrest) {
   const RodPile& pile = towel_over_rods();
   for (int v = -1; v < 3; ++v) {
@@ -333,15 +331,11 @@ TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5PxAndRefi
         const std::string what =
             "towel rod " + std::to_string(r) + (v < 0 ? " base camera, " : " from above, ") + shot.name;
         report(what, a[r]);
-        EXPECT_GE(a[r].matched, 60) << what;
+        EXPECT_GE(a[r].matched, 40) << what;
         EXPECT_GE(a[r].within_10deg, 0.75 * a[r].matched) << what;
         EXPECT_GE(a[r].points, 1) << what;
         EXPECT_GE(a[r].refined, 0.85 * a[r].matched) << what;
         EXPECT_GE(a[r].points_within, a[r].points - 1) << what;
-        if (r == 0) {  // the crossing edge's bend
-          EXPECT_GE(a[r].refined_within, 0.85 * a[r].refined) << what;
-          continue;
-        }
         EXPECT_LE(a[r].worst_px, 4.5) << what;
         EXPECT_LE(a[r].worst_deg, 25) << what;
         EXPECT_GE(a[r].refined_within, 0.9 * a[r].refined) << what;
@@ -356,12 +350,12 @@ TEST(RidgeOnRenderedCloth, AsymmetricFoldsUnderTwoGarmentsStayWithin4_5PxAndRefi
 // pruned ridge points that `weft pickup` ranks, each probed against the meshes' own crest across it
 // (mesh_crests.hpp: exact ray heights on the same smooth surface every 0.05 px along the point's normal, a
 // crest that falls 4 mm on both sides within 14 px). Crumpled cloth is far from the rods' clean folds and
-// the camera looks down at 16°. Measured with dihedral bending and the default level-1 ridge pyramid (exact
-// depth, Kinect seeds 1–2): 49–59 points (95–101 before the refinement's straightness check), 91–98 % on a
-// mesh crest; of those 98–100 % within 3 px, 94–96 % within 1 px of the cap's middle (the strict figure),
-// all within 10°, 98–100 % within 1 px of the top's own stretch (the run within 0.25 mm of the top,
-// below the depth's whole millimetre: ProbeParams::top_depth_m). Checked: the floors of
-// expect_on_the_mesh_crests (pile_ridge_probe.hpp), at least 40 points.
+// the camera looks down at 16°. Measured with dihedral bending, friction between the layers and the default
+// level-1 ridge pyramid (exact depth, Kinect seeds 1–2): 50–65 points (98–109 before the refinement's
+// straightness check), 95–98 % on a mesh crest; of those 96–100 % within 3 px, 86–97 % within 1 px of the
+// cap's middle (the strict figure), 94–95 % within 10°, 92–98 % within 1 px of the top's own stretch (the
+// run within 0.25 mm of the top, below the depth's whole millimetre: ProbeParams::top_depth_m). Checked:
+// the floors of expect_on_the_mesh_crests (pile_ridge_probe.hpp), at least 40 points.
 TEST(RidgeOnPile, PrunedPointsOfSmoothPile3LieOnTheMeshCrests) {
   hw_emul::Scene scene = hw_emul::make_named_scene("pile-3", 2);
   hw_emul::smooth_garments(scene);

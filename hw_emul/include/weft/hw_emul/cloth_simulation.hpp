@@ -1,9 +1,10 @@
 // Cloth physics by extended position-based dynamics (XPBD; Macklin, Müller & Chentanez 2016, with the small-
 // steps scheme of Macklin et al. 2019): stretch constraints and dihedral bending with compliance, attachments to
-// grippers, gravity, damping, a table with friction, and particle-level self-collision.
+// grippers, gravity, damping, a table with friction, and particle-level self-collision with friction.
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -23,9 +24,18 @@ struct ClothParameters {
   float bending_rigidity_nm = 2e-5f;
   float damping_per_s = 2.5f;   // fraction of velocity lost per second (air drag and internal friction)
   float table_height_m = 0.0f;  // the table's top; NaN for no table
-  float friction = 0.6f;  // table and props: slip below friction × contact depth sticks, faster slip loses this share
+  // Table and props: slip below friction × contact depth sticks, faster slip loses this share. Cloth on
+  // cloth: the same static part, and faster slip loses friction × depth of it (Coulomb).
+  float friction = 0.6f;
   float thickness_m = 0.003f;  // particles keep at least this distance from the table and each other
   Eigen::Vector3f gravity{0, 0, -9.81f};
+  // A piece of cloth (particles joined by edges: one garment) that nothing holds and that stays slower than
+  // sleep_speed_m_s for sleep_frames frames sleeps: it skips the substeps, as it is, until cloth that moves
+  // or a collider comes within sleep_margin_m of it. The rest of a pile then costs nothing while the robot
+  // works on one garment.
+  float sleep_speed_m_s = 0.005f;
+  int sleep_frames = 30;
+  float sleep_margin_m = 0.05f;
 };
 
 class ClothSimulation {
@@ -46,6 +56,7 @@ class ClothSimulation {
   void step();                                               // advances one frame
   void step_until_settled(float speed_m_s, int max_frames);  // stops once every particle is slower
   float max_speed() const;
+  bool asleep(int vertex) const;  // the vertex's piece of cloth sleeps (ClothParameters::sleep_speed_m_s)
 
   const std::vector<Eigen::Vector3f>& positions() const { return x_; }
   TriangleMesh mesh() const;  // the rest mesh's topology at the current positions
@@ -70,8 +81,22 @@ class ClothSimulation {
   void collide_table(int i);
   void collide_capsules(int i);
   void apply_friction(int i, const Eigen::Vector3f& normal, float depth);
-  void collide_self();
-  void push_apart(int i, int j);
+  void find_contacts();
+  void solve_contact(int i, int j);
+  // Particles joined by edges, with the ranges of constraints_ and hinges_ that act on them.
+  struct Piece {
+    std::vector<int> particles;
+    std::size_t distances_begin = 0, distances_end = 0, hinges_begin = 0, hinges_end = 0;
+    bool asleep = false;
+    int calm_frames = 0;      // frames in a row held by nothing and slower than sleep_speed_m_s
+    Eigen::AlignedBox3f box;  // its particles' bounds at the end of the last frame
+  };
+  void find_pieces();
+  bool ready_to_sleep(const Piece& piece) const { return piece.calm_frames >= p_.sleep_frames; }
+  bool moving_near(const Eigen::AlignedBox3f& box) const;  // an awake piece not ready to sleep is near the box
+  void wake(Piece& piece);
+  void wake_near(const Eigen::AlignedBox3f& box);
+  void update_sleep();
 
   TriangleMesh topology_;
   ClothParameters p_;
@@ -82,8 +107,11 @@ class ClothSimulation {
   std::vector<std::pair<int, Eigen::Vector3f>> attachments_;
   std::vector<Capsule> colliders_;
   std::vector<std::vector<int>> neighbours_;  // particles joined by an edge: never pushed apart
+  std::vector<Piece> pieces_;
+  std::vector<int> piece_of_;  // particle → its index in pieces_
   std::vector<int> cell_key_, cell_order_, cell_start_,
-      cell_fill_;  // collide_self's spatial hash, kept to reuse memory
+      cell_fill_;                              // find_contacts's spatial hash, kept to reuse memory
+  std::vector<std::pair<int, int>> contacts_;  // this frame's particle pairs near each other (i < j)
 };
 
 }  // namespace weft::hw_emul
