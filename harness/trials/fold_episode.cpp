@@ -44,6 +44,7 @@ FoldEpisodeResult run_fold_episode(const FoldEpisodeSpec& spec, const TrainedKno
   result.truth = hw_emul::fold_truth(cell);
   result.verdict = judge_episode(loop, result.truth, spec.type);
   result.robot_s = cell.clock().now_s();
+  result.events = loop.events;
   for (const auto& [stage, calls] : loop.perception_ms) {
     if (stage.rfind("spreading_", 0) == 0 && stage != "spreading_contour") continue;  // parts of spreading_contour
     for (double ms : calls) result.perception_s += ms / 1000;

@@ -105,6 +105,9 @@ std::string trials_json(const TrialSummary& s) {
     nlohmann::json stages = nlohmann::json::array();
     for (const auto& v : e.verdict.stages)
       stages.push_back({{"stage", v.stage}, {"passed", v.passed}, {"reason", v.reason}});
+    nlohmann::json events = nlohmann::json::array();
+    for (const engine::RobotLoopEvent& event : e.events)
+      events.push_back({{"robot_s", event.robot_time_s}, {"what", event.what}});
     episodes.push_back({{"type", hw_emul::to_string(e.spec.type)},
                         {"seed", e.spec.seed},
                         {"garments", e.garments},
@@ -121,7 +124,8 @@ std::string trials_json(const TrialSummary& s) {
                           {"footprint_share", e.truth.footprint_share}}},
                         {"robot_s", e.robot_s},
                         {"perception_s", e.perception_s},
-                        {"wall_s", e.wall_s}});
+                        {"wall_s", e.wall_s},
+                        {"events", events}});
   }
   const auto ci = wilson95(s.total.successes, s.total.trials);
   const nlohmann::json json = {{"task", s.options.task},

@@ -3,6 +3,7 @@
 // garment's new region overlapping the folded model (IoU ≥ 0.8). Fixed seeds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "weft/engine/folding/garment_folding.hpp"
@@ -20,13 +21,14 @@ struct Folded {
   std::vector<double> pose_ms;
 };
 
-Folded fold(hw_emul::GarmentType type, const std::string& model, std::uint64_t seed) {
+Folded fold(hw_emul::GarmentType type, const std::string& model, std::uint64_t seed,
+            const Eigen::Vector2f& where = {0, 0.05f}) {
   // The table without the garment: the same garment far off the camera's view.
   hw_emul::Workcell empty({hw_emul::laid_flat(hw_emul::make_garment(type, seed), {3.0f, 0})});
   const engine::RgbdFrame background = empty.table_camera().capture();
   hw_emul::WorkcellOptions options;
   options.seed = seed;
-  hw_emul::Workcell cell({hw_emul::laid_flat(hw_emul::make_garment(type, seed), {0, 0.05f})}, options);
+  hw_emul::Workcell cell({hw_emul::laid_flat(hw_emul::make_garment(type, seed), where)}, options);
   cell.world().settle();
   Folded out;
   engine::FoldingHooks hooks;
@@ -64,6 +66,19 @@ TEST(GarmentFolding, ShortsLaidFlatAreFoldedTwiceAndEachFoldConfirmed) {
   EXPECT_EQ(f.outcome.planned, 2);
   EXPECT_EQ(f.outcome.succeeded, 2);
   EXPECT_TRUE(f.truth.folded) << f.truth.reason;
+}
+
+// Laid further right, the towel's first fold ends beyond the left arm's reach: the flap is let go where the
+// arm stopped, the fold counts as tried, and perception judges what it did, as hw_emul's truth does (measured:
+// fold 1 IoU 0.71, not confirmed; fold 2 0.92; truth: not folded).
+TEST(GarmentFolding, AFoldThatEndsOutOfReachIsLetGoWhereTheArmStoppedAndJudgedByPerception) {
+  const Folded f = fold(hw_emul::GarmentType::towel, "towel", 3, {0.45f, 0.15f});
+  EXPECT_EQ(f.outcome.planned, 2);
+  EXPECT_EQ(f.outcome.attempted, 2);
+  const auto stopped = std::find_if(f.events.begin(), f.events.end(),
+                                    [](const std::string& e) { return e.find("stopped short") != std::string::npos; });
+  ASSERT_NE(stopped, f.events.end()) << "the fold was expected to end out of the left arm's reach";
+  EXPECT_EQ(f.outcome.succeeded == f.outcome.planned, f.truth.folded) << f.truth.reason;
 }
 
 TEST(GarmentFolding, AnUnknownTypeEndsTheStageWithAnEvent) {

@@ -46,6 +46,11 @@ TEST(TrialsCli, KeepsTheContractAndJudgesHonestly) {
       EXPECT_EQ(verdict, first) << e.dump();
     }
     EXPECT_GT(e["robot_s"].get<double>(), 0);
+    // The loop's log: the first event is the pile's look, and the times never go back.
+    ASSERT_FALSE(e["events"].empty()) << e.dump();
+    EXPECT_EQ(e["events"][0]["what"].get<std::string>().rfind("pile:", 0), 0u) << e["events"][0].dump();
+    for (std::size_t k = 1; k < e["events"].size(); ++k)
+      EXPECT_GE(e["events"][k]["robot_s"].get<double>(), e["events"][k - 1]["robot_s"].get<double>());
   }
   EXPECT_EQ(j["successes"].get<int>(), successes);
   const double lo = j["wilson95"][0], hi = j["wilson95"][1];

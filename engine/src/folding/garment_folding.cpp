@@ -97,7 +97,8 @@ double FoldingRun::surface_z(const RgbdFrame& frame, const Eigen::Vector2d& poin
 }
 
 // Seed 002 §VI-C: grasp the flap's far vertices (one arm each, the left arm the one further to −x), carry
-// them along the triangle to their mirror images, let go just above the cloth and rise while it settles.
+// them along the triangle to their mirror images (as far as the arms reach), let go just above the cloth and
+// rise while it settles. True when a gripper held cloth, so the fold was tried.
 bool FoldingRun::g_fold(const std::vector<Eigen::Vector2d>& grasps, const FoldLine& line, const RgbdFrame& frame) {
   std::vector<Eigen::Vector2d> order = grasps;
   std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.x() < b.x(); });
@@ -127,9 +128,9 @@ bool FoldingRun::g_fold(const std::vector<Eigen::Vector2d>& grasps, const FoldLi
   if (held) {
     try {
       robot_.fold(line.point, line.direction);
-    } catch (const Error& e) {
-      hooks_.event(std::string("g-fold interrupted (") + e.what() + ")");
-      held = false;
+    } catch (const Error& e) {  // the flap stops where the arms could still go; the check looks at what it did
+      if (e.code() == ErrorCode::device_failure) throw;
+      hooks_.event(std::string("g-fold stopped short (") + e.what() + "): the flap is let go where it is");
     }
   }
   for (int a = 0; a < robot_.arm_count(); ++a) {

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
+#include "weft/engine/tasks/robot_loop.hpp"
 #include "weft/harness/robot/garment_knowledge.hpp"
 #include "weft/harness/trials/episode_verdict.hpp"
 #include "weft/hw_emul/garment.hpp"
@@ -22,10 +24,11 @@ struct FoldEpisodeResult {
   FoldEpisodeSpec spec;
   int garments = 0;  // in the pile
   EpisodeVerdict verdict;
-  hw_emul::FoldTruth truth;  // hw_emul's, after the episode
-  double robot_s = 0;        // simulated robot time
-  double perception_s = 0;   // wall time of the loop's perception stages
-  double wall_s = 0;         // the whole episode's wall time: pile, physics, rendering and perception
+  hw_emul::FoldTruth truth;                    // hw_emul's, after the episode
+  double robot_s = 0;                          // simulated robot time
+  double perception_s = 0;                     // wall time of the loop's perception stages
+  double wall_s = 0;                           // the whole episode's wall time: pile, physics, rendering and perception
+  std::vector<engine::RobotLoopEvent> events;  // the loop's log, to read why an episode failed
 };
 
 // Runs the episode with `knowledge` (trained on other seeds). `ctx` is the engine's kernels' context; the
