@@ -89,14 +89,16 @@ void ClothSimulation::find_pieces() {
                    [&](const Distance& l, const Distance& r) { return piece_of_[l.a] < piece_of_[r.a]; });
   std::stable_sort(hinges_.begin(), hinges_.end(),
                    [&](const Hinge& l, const Hinge& r) { return piece_of_[l.vertices[0]] < piece_of_[r.vertices[0]]; });
-  for (std::size_t k = 0; k < constraints_.size(); ++k) pieces_[piece_of_[constraints_[k].a]].distances_end = k + 1;
-  for (std::size_t k = 0; k < hinges_.size(); ++k) pieces_[piece_of_[hinges_[k].vertices[0]]].hinges_end = k + 1;
-  std::size_t distances = 0, hinges = 0;  // a piece without constraints gets an empty range
-  for (Piece& p : pieces_) {
-    p.distances_begin = distances;
-    p.distances_end = distances = std::max(distances, p.distances_end);
-    p.hinges_begin = hinges;
-    p.hinges_end = hinges = std::max(hinges, p.hinges_end);
+  std::vector<std::size_t> distances(pieces_.size(), 0), hinges(pieces_.size(), 0);  // each piece's count
+  for (const Distance& c : constraints_) ++distances[piece_of_[c.a]];
+  for (const Hinge& h : hinges_) ++hinges[piece_of_[h.vertices[0]]];
+  std::size_t distance_end = 0, hinge_end = 0;
+  for (std::size_t k = 0; k < pieces_.size(); ++k) {
+    Piece& p = pieces_[k];
+    p.distances_begin = distance_end;
+    p.distances_end = distance_end += distances[k];
+    p.hinges_begin = hinge_end;
+    p.hinges_end = hinge_end += hinges[k];
     for (int i : p.particles) p.box.extend(x_[i]);
   }
 }
@@ -279,7 +281,8 @@ void ClothSimulation::find_contacts() {
             // Each pair once: from its smaller awake particle, or from the awake one beside a sleeping one.
             if ((j <= i && !pieces_[piece_of_[j]].asleep) || (x_[i] - x_[j]).squaredNorm() >= reach2) continue;
             if (std::find(neighbours_[i].begin(), neighbours_[i].end(), j) != neighbours_[i].end()) continue;
-            contacts_.emplace_back(i, j);
+            // Sleeping cloth does not move this frame: it is pushed against like the table.
+            contacts_.push_back({i, j, inverse_mass_[i], pieces_[piece_of_[j]].asleep ? 0.0f : inverse_mass_[j]});
           }
         }
       }
@@ -291,14 +294,11 @@ void ClothSimulation::find_contacts() {
 // al. 2014, eq. 24): relative slip this substep within friction·depth sticks, faster slip loses friction·depth
 // of it, so layers pressed together hold and layers barely touching (a hanging garment's) slide. Solved in
 // every substep, so the velocities that follow from positions see the contact, and cloth on cloth rests.
-void ClothSimulation::solve_contact(int i, int j) {
-  const float d = p_.thickness_m;
+void ClothSimulation::solve_contact(const Contact& c) {
+  const int i = c.i, j = c.j;
+  const float d = p_.thickness_m, wi = c.wi, wj = c.wj, w = wi + wj;
   const Eigen::Vector3f delta = x_[i] - x_[j];
   const float dist = delta.norm();
-  // Sleeping cloth does not move: it is pushed against like the table.
-  const float wi = pieces_[piece_of_[i]].asleep ? 0 : inverse_mass_[i];
-  const float wj = pieces_[piece_of_[j]].asleep ? 0 : inverse_mass_[j];
-  const float w = wi + wj;
   if (dist >= d || dist < 1e-9f || w == 0) return;
   const Eigen::Vector3f normal = delta / dist;
   const float depth = d - dist;
@@ -331,7 +331,7 @@ void ClothSimulation::substep(float h) {
     for (std::size_t k = piece.hinges_begin; k < piece.hinges_end; ++k) solve_hinge(hinges_[k], h);
     for (std::size_t k = piece.distances_begin; k < piece.distances_end; ++k) solve_distance(constraints_[k], h);
   }
-  for (const auto& [i, j] : contacts_) solve_contact(i, j);
+  for (const Contact& c : contacts_) solve_contact(c);
   const float keep = std::max(0.0f, 1.0f - p_.damping_per_s * h);
   for (const Piece& piece : pieces_) {
     if (piece.asleep) continue;
@@ -383,11 +383,15 @@ void ClothSimulation::update_sleep() {
   }
 }
 
-bool ClothSimulation::moving_near(const Eigen::AlignedBox3f& box) const {
+Eigen::AlignedBox3f ClothSimulation::near(const Eigen::AlignedBox3f& box) const {
   const Eigen::Vector3f margin = Eigen::Vector3f::Constant(p_.sleep_margin_m);
-  const Eigen::AlignedBox3f near(box.min() - margin, box.max() + margin);
+  return {box.min() - margin, box.max() + margin};
+}
+
+bool ClothSimulation::moving_near(const Eigen::AlignedBox3f& box) const {
+  const Eigen::AlignedBox3f around = near(box);
   return std::any_of(pieces_.begin(), pieces_.end(), [&](const Piece& other) {
-    return !other.asleep && !ready_to_sleep(other) && near.intersects(other.box);
+    return !other.asleep && !ready_to_sleep(other) && around.intersects(other.box);
   });
 }
 
@@ -397,10 +401,9 @@ void ClothSimulation::wake(Piece& piece) {
 }
 
 void ClothSimulation::wake_near(const Eigen::AlignedBox3f& box) {
-  const Eigen::Vector3f margin = Eigen::Vector3f::Constant(p_.sleep_margin_m);
-  const Eigen::AlignedBox3f near(box.min() - margin, box.max() + margin);
+  const Eigen::AlignedBox3f around = near(box);
   for (Piece& piece : pieces_) {
-    if (piece.asleep && near.intersects(piece.box)) wake(piece);
+    if (piece.asleep && around.intersects(piece.box)) wake(piece);
   }
 }
 

@@ -78,14 +78,14 @@ Lay lay(hw_emul::GarmentType type, const std::string& a, const std::string& b, s
 const double bound_m = engine::RobotLoopParams{}.unfolded_max_deformation_m;
 
 // Laid by `desired` (a pair of its desired points) the garment lies too flat for depth to see (measured: depth
-// sees 0.01 of the towel, 0.10 of the T-shirt, whose doubled sleeve ends stand out), and closer to its
-// template than laid by `other`, which fails the check.
+// sees none of the towel, 0.10 of the T-shirt, where layers lie doubled; checked: under 0.12), and
+// closer to its template than laid by `other`, which fails the check.
 Lay expect_desired_lay_closer(hw_emul::GarmentType type, std::array<const char*, 2> desired,
                               std::array<const char*, 2> other, std::uint64_t seed) {
   const Lay good = lay(type, desired[0], desired[1], seed);
   EXPECT_TRUE(good.truth_desired);
   EXPECT_GE(good.deformation_m, 0);
-  EXPECT_LT(good.depth_share, 0.2) << "laid flat, it is too thin for depth to see";
+  EXPECT_LT(good.depth_share, 0.12) << "laid flat, it is too thin for depth to see";
   const Lay bad = lay(type, other[0], other[1], seed);
   EXPECT_FALSE(bad.truth_desired);
   EXPECT_GT(bad.deformation_m, bound_m);

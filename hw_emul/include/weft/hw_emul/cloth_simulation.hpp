@@ -81,8 +81,13 @@ class ClothSimulation {
   void collide_table(int i);
   void collide_capsules(int i);
   void apply_friction(int i, const Eigen::Vector3f& normal, float depth);
+  // Two particles near each other this frame (i awake), with the inverse masses the contact moves them by.
+  struct Contact {
+    int i, j;
+    float wi, wj;
+  };
   void find_contacts();
-  void solve_contact(int i, int j);
+  void solve_contact(const Contact& c);
   // Particles joined by edges, with the ranges of constraints_ and hinges_ that act on them.
   struct Piece {
     std::vector<int> particles;
@@ -93,7 +98,8 @@ class ClothSimulation {
   };
   void find_pieces();
   bool ready_to_sleep(const Piece& piece) const { return piece.calm_frames >= p_.sleep_frames; }
-  bool moving_near(const Eigen::AlignedBox3f& box) const;  // an awake piece not ready to sleep is near the box
+  Eigen::AlignedBox3f near(const Eigen::AlignedBox3f& box) const;  // grown by sleep_margin_m
+  bool moving_near(const Eigen::AlignedBox3f& box) const;          // an awake piece not ready to sleep is near the box
   void wake(Piece& piece);
   void wake_near(const Eigen::AlignedBox3f& box);
   void update_sleep();
@@ -110,8 +116,8 @@ class ClothSimulation {
   std::vector<Piece> pieces_;
   std::vector<int> piece_of_;  // particle → its index in pieces_
   std::vector<int> cell_key_, cell_order_, cell_start_,
-      cell_fill_;                              // find_contacts's spatial hash, kept to reuse memory
-  std::vector<std::pair<int, int>> contacts_;  // this frame's particle pairs near each other (i < j)
+      cell_fill_;                  // find_contacts's spatial hash, kept to reuse memory
+  std::vector<Contact> contacts_;  // this frame's, each pair once
 };
 
 }  // namespace weft::hw_emul
