@@ -93,19 +93,19 @@ Lay expect_desired_lay_closer(hw_emul::GarmentType type, std::array<const char*,
   return good;
 }
 
-// Measured 4.5 cm against 21.3 cm.
+// Measured 2.0 cm against 21.7 cm.
 TEST(LaidDeformation, ATowelLaidByAShortEdgeIsUnfoldedAndByADiagonalIsNot) {
   const Lay good =
       expect_desired_lay_closer(hw_emul::GarmentType::towel, {"corner_a", "corner_b"}, {"corner_a", "corner_c"}, 11);
   EXPECT_LT(good.deformation_m, bound_m);
 }
 
-// Measured 11.7 cm against 13.1 cm: laid by its shoulders the shirt lies whole but its sleeves droop and the
-// hem's corner turns under, so the loop's check (9 cm) calls it not unfolded either way and the fail-safe
-// restarts from a good lay too (docs/status.md).
-TEST(LaidDeformation, AT_ShirtLaidByItsShouldersLiesCloserToItsTemplateThanByItsWaist) {
-  expect_desired_lay_closer(hw_emul::GarmentType::tshirt, {"left_shoulder", "right_shoulder"},
-                            {"waist_right", "waist_left"}, 12);
+// Measured 7.9 cm against 11.1 cm: laid by its shoulders the shirt lies whole, its hem short of the template where
+// a corner turned under.
+TEST(LaidDeformation, AT_ShirtLaidByItsShouldersIsUnfoldedAndByADiagonalIsNot) {
+  const Lay good = expect_desired_lay_closer(hw_emul::GarmentType::tshirt, {"left_shoulder", "right_shoulder"},
+                                             {"left_shoulder", "right_bottom_corner"}, 12);
+  EXPECT_LT(good.deformation_m, bound_m);
 }
 
 }  // namespace

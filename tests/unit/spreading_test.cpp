@@ -140,6 +140,24 @@ TEST(SpreadingPlan, AFoldedCornerGetsAStrokeTowardsIt) {
   EXPECT_FALSE(spread.stroke.has_value()) << spread.deformation.max_distance_m;
 }
 
+// A template inside the garment everywhere leaves nothing to brush out; one outside it everywhere is the
+// garment's deformation, as far as its points are apart (a 0.8 m square against 0.85 and 1.15 of it).
+TEST(SpreadingPlan, OnlyClothMissingFromTheTemplateCountsAsDeformed) {
+  const Contour2 garment = weft::engine::resample_closed({{0, 0}, {0.8, 0}, {0.8, 0.8}, {0, 0.8}}, 240);
+  const auto scaled = [&](double s) {
+    Contour2 c;
+    for (const Vector2d& p : garment) c.push_back(Vector2d(0.4, 0.4) + s * (p - Vector2d(0.4, 0.4)));
+    return c;
+  };
+  const auto inside = weft::engine::largest_deformation(garment, scaled(0.85));
+  EXPECT_FALSE(inside.found);
+  EXPECT_EQ(inside.max_distance_m, 0);
+  const auto outside = weft::engine::largest_deformation(garment, scaled(1.15));
+  ASSERT_TRUE(outside.found);
+  EXPECT_NEAR(outside.max_distance_m, 0.15 * 0.4 * std::sqrt(2.0), 1e-9);  // at a corner
+  EXPECT_GT(outside.mean_vector.dot(outside.centroid - Vector2d(0.4, 0.4)), 0) << "v_m points out";
+}
+
 TEST(SpreadingPlan, EquationsEightToTen) {
   weft::engine::Deformation d;
   d.found = true;

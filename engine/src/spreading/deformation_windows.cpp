@@ -17,9 +17,13 @@ Deformation largest_deformation(const Contour2& garment, const Contour2& aligned
   require(params.threshold_m >= 0, ErrorCode::invalid_argument, "deformation: the threshold must be ≥ 0");
   std::vector<Eigen::Vector2d> vectors(garment.size());
   Deformation d;
-  for (std::size_t i = 0; i < garment.size(); ++i) {
-    vectors[i] = aligned[i] - garment[i];
-    d.max_distance_m = std::max(d.max_distance_m, vectors[i].norm());
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d tangent =
+        garment[static_cast<std::size_t>((i + 1) % n)] - garment[static_cast<std::size_t>((i + n - 1) % n)];
+    const Eigen::Vector2d outward(tangent.y(), -tangent.x());  // of a counter-clockwise contour
+    const Eigen::Vector2d v = aligned[static_cast<std::size_t>(i)] - garment[static_cast<std::size_t>(i)];
+    vectors[static_cast<std::size_t>(i)] = v.dot(outward) > 0 ? v : Eigen::Vector2d::Zero();
+    d.max_distance_m = std::max(d.max_distance_m, vectors[static_cast<std::size_t>(i)].norm());
   }
   d.found = d.max_distance_m > params.threshold_m;
   if (!d.found) return d;
