@@ -175,6 +175,7 @@ RobotRun run_robot(const RobotOptions& options) {
       knowing, options.cache_dir, [](const std::string& what) { std::fprintf(stderr, "%s\n", what.c_str()); });
   const engine::RobotLoopResult result =
       engine::run_garment_loop(cell, knowledge.view(), {}, ExecutionContext::from_environment());
+  cell.world().settle();  // the robot has stopped: what it let go of in the air falls before truth looks
   const hw_emul::FoldTruth truth = hw_emul::fold_truth(cell);
   const EpisodeVerdict verdict = judge_episode(result, truth, std::nullopt);
 

@@ -41,10 +41,12 @@ FoldEpisodeResult run_fold_episode(const FoldEpisodeSpec& spec, const TrainedKno
   hw_emul::Workcell cell(hw_emul::on_pile_area(hw_emul::drop_and_crumple(garments, next(state)), cell_options.layout),
                          cell_options);
   const engine::RobotLoopResult loop = engine::run_garment_loop(cell, knowledge.view(), {}, ctx);
+  cell.world().settle();  // the robot has stopped: what it let go of in the air falls before truth looks
   result.truth = hw_emul::fold_truth(cell);
   result.verdict = judge_episode(loop, result.truth, spec.type);
   result.robot_s = cell.clock().now_s();
   result.events = loop.events;
+  result.grasps = cell.grasp_log();
   for (const auto& [stage, calls] : loop.perception_ms) {
     if (stage.rfind("spreading_", 0) == 0 && stage != "spreading_contour") continue;  // parts of spreading_contour
     for (double ms : calls) result.perception_s += ms / 1000;

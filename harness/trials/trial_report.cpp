@@ -108,6 +108,12 @@ std::string trials_json(const TrialSummary& s) {
     nlohmann::json events = nlohmann::json::array();
     for (const engine::RobotLoopEvent& event : e.events)
       events.push_back({{"robot_s", event.robot_time_s}, {"what", event.what}});
+    nlohmann::json grasps = nlohmann::json::array();
+    for (const hw_emul::GraspTruth& g : e.grasps)
+      grasps.push_back({{"robot_s", g.robot_s},
+                        {"arm", g.arm},
+                        {"landmark", g.nearest.landmark},
+                        {"distance_m", g.nearest.distance_m}});
     episodes.push_back({{"type", hw_emul::to_string(e.spec.type)},
                         {"seed", e.spec.seed},
                         {"garments", e.garments},
@@ -121,11 +127,13 @@ std::string trials_json(const TrialSummary& s) {
                           {"folded", e.truth.folded},
                           {"reason", e.truth.reason},
                           {"corner_spread_m", e.truth.corner_spread_m},
-                          {"footprint_share", e.truth.footprint_share}}},
+                          {"footprint_share", e.truth.footprint_share},
+                          {"height_m", e.truth.height_m}}},
                         {"robot_s", e.robot_s},
                         {"perception_s", e.perception_s},
                         {"wall_s", e.wall_s},
-                        {"events", events}});
+                        {"events", events},
+                        {"truth_grasps", grasps}});
   }
   const auto ci = wilson95(s.total.successes, s.total.trials);
   const nlohmann::json json = {{"task", s.options.task},

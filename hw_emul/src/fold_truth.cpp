@@ -128,11 +128,16 @@ FoldTruth fold_truth(Workcell& cell, const FoldTruthParams& params) {
   const double flat_area = mesh_area(laid->mesh) / (laid->type == GarmentType::towel ? 1 : 2);  // towels are one layer
   truth.footprint_share = footprint_area(laid->mesh, params.footprint_cell_m) / flat_area;
   truth.corner_spread_m = corner_spread(*laid);
+  const double table = std::isnan(cell.table_height_m()) ? 0.0 : cell.table_height_m();
+  for (const Eigen::Vector3f& v : laid->mesh.vertices) truth.height_m = std::max(truth.height_m, v.z() - table);
   const bool held = cell.gripper(0).holding() || (cell.arm_count() > 1 && cell.gripper(1).holding());
   if (!truth.garment_on_area) {
     truth.reason = "the " + std::string(to_string(laid->type)) + " lies partly off the folding area";
   } else if (held) {
     truth.reason = "a gripper still holds the garment";
+  } else if (truth.height_m > params.max_height_m) {
+    truth.reason = "it stands " + centimetres(truth.height_m) + " above the table (a folded one at most " +
+                   centimetres(params.max_height_m) + ")";
   } else if (truth.corner_spread_m > params.corner_stack_m) {
     truth.reason = "its corners do not stack: one lies " + centimetres(truth.corner_spread_m) +
                    " from their mean (at most " + centimetres(params.corner_stack_m) + ")";

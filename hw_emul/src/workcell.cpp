@@ -111,7 +111,7 @@ bool Workcell::grasp_from_pile(int a, const Eigen::Vector3d& point, double jaw_y
   jaws.open();
   move_arms({a}, {pointing_down(tip + Eigen::Vector3d(0, 0, 0.15), jaw_yaw_rad)}, 0.4 * motion_s);
   move_arms({a}, {pointing_down(tip, jaw_yaw_rad)}, 0.2 * motion_s);
-  const bool held = jaws.close();
+  const bool held = close_and_log(a);
   move_arms({a}, {pointing_down(tip + Eigen::Vector3d(0, 0, lift_m), jaw_yaw_rad)}, 0.4 * motion_s);
   return held && jaws.holding();
 }
@@ -120,7 +120,13 @@ bool Workcell::regrasp(int a, const Eigen::Isometry3d& pose) {
   JawGripper& jaws = gripper(a);
   jaws.open();
   move_arms({a}, {pose}, options_.durations.regrasp_s - 2 * options_.durations.gripper_actuation_s);
-  return jaws.close();
+  return close_and_log(a);
+}
+
+bool Workcell::close_and_log(int a) {
+  const bool held = gripper(a).close();
+  if (held) grasp_log_.push_back({clock_.now_s(), a, nearest_landmark(a)});
+  return held;
 }
 
 void Workcell::hold_up(int a, const Eigen::Vector3d& point) {

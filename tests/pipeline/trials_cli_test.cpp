@@ -51,6 +51,14 @@ TEST(TrialsCli, KeepsTheContractAndJudgesHonestly) {
     EXPECT_EQ(e["events"][0]["what"].get<std::string>().rfind("pile:", 0), 0u) << e["events"][0].dump();
     for (std::size_t k = 1; k < e["events"].size(); ++k)
       EXPECT_GE(e["events"][k]["robot_s"].get<double>(), e["events"][k - 1]["robot_s"].get<double>());
+    // Truth beside the log: a garment picked up was held by some grasp, each near a named landmark.
+    if (e["stages"][0]["passed"].get<bool>()) {
+      EXPECT_FALSE(e["truth_grasps"].empty()) << e.dump();
+    }
+    for (const auto& g : e["truth_grasps"]) {
+      EXPECT_FALSE(g["landmark"].get<std::string>().empty()) << g.dump();
+      EXPECT_TRUE(g["distance_m"].get<double>() >= 0 && g["distance_m"].get<double>() < 2) << g.dump();
+    }
   }
   EXPECT_EQ(j["successes"].get<int>(), successes);
   const double lo = j["wilson95"][0], hi = j["wilson95"][1];

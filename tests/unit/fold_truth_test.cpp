@@ -60,6 +60,18 @@ TEST(FoldTruth, ATowelFoldedInQuartersIsFolded) {
   EXPECT_NEAR(t.footprint_share, 0.25, 0.06);
 }
 
+// The same folded towel 10 cm up, as one let go of in the air and judged before it lands, or a heap.
+TEST(FoldTruth, AFoldedTowelStandingHighIsNot) {
+  Garment g = flat(GarmentType::towel, on_area);
+  mirror(g, 0, (landmark(g, "corner_a", 0) + landmark(g, "corner_d", 0)) / 2, false);
+  mirror(g, 1, (landmark(g, "corner_a", 1) + landmark(g, "corner_b", 1)) / 2, true);
+  for (auto& v : g.mesh.vertices) v.z() += 0.1f;
+  const FoldTruth t = judge(g);
+  EXPECT_FALSE(t.folded);
+  EXPECT_NEAR(t.height_m, 0.118, 0.001);  // 2 mm, two 8 mm layers and the 10 cm
+  EXPECT_NE(t.reason.find("stands"), std::string::npos) << t.reason;
+}
+
 TEST(FoldTruth, ATShirtFoldedSidesInThenInHalfIsFolded) {
   Garment g = flat(GarmentType::tshirt, on_area);
   const float left = landmark(g, "left_bottom_corner", 0), right = landmark(g, "right_bottom_corner", 0);

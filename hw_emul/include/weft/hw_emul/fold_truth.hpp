@@ -23,6 +23,9 @@ struct FoldTruthParams {
   // Two folds leave a quarter of the flat area, three about a fifth; a crumpled, unfolded garment covers far
   // more than this share of its flat area.
   double max_footprint_share = 0.4;
+  // Folded, it lies as a few flat layers (measured: 2.8 cm for a towel folded twice at its landmarks, 3.4 cm
+  // for shorts folded in a trial); a crumpled heap stands 6–8 cm, a garment still falling far higher.
+  double max_height_m = 0.05;
   double footprint_cell_m = 0.01;  // raster of the top-down footprint
   // A desired point was grasped when the gripper let go this close to it (seed 002 §VII-B's 10 cm).
   double desired_point_m = 0.10;
@@ -34,6 +37,7 @@ struct FoldTruth {
   bool folded = false;
   double corner_spread_m = 0;  // the four corners' largest distance from their mean
   double footprint_share = 0;  // top-down footprint over the flat area (half the two-layer mesh's area)
+  double height_m = 0;         // its highest vertex above the table
   std::string reason;          // why it is not folded; empty when it is
   // Seed 002 Fig. 1e–f: the garment was stretched and laid between a pair of its desired points.
   bool laid_at_desired_points = false;
@@ -49,8 +53,9 @@ std::vector<std::array<const char*, 2>> desired_point_pairs(GarmentType type);
 // for a cap, which is not folded.
 std::array<const char*, 4> folded_corner_landmarks(GarmentType type);
 
-// Judges the garment most on `cell`'s folding area. Not folded when no garment lies there, a gripper still
-// holds cloth, its corners do not stack or its footprint is too large.
+// Judges the garment most on `cell`'s folding area as it lies now (a caller judging an episode settles the
+// cloth first: what the robot let go of in the air falls). Not folded when no garment lies there, a gripper
+// still holds cloth, it stands too high, its corners do not stack or its footprint is too large.
 FoldTruth fold_truth(Workcell& cell, const FoldTruthParams& params = {});
 
 }  // namespace weft::hw_emul

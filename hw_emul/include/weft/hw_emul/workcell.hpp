@@ -29,6 +29,13 @@ struct LaidGrasp {
   double distance_m = 0;
 };
 
+// hw_emul's truth about a grasp that closed on cloth, kept for the trials' diagnosis (never the loop's).
+struct GraspTruth {
+  double robot_s = 0;  // the clock when the jaws closed
+  int arm = 0;
+  LaidGrasp nearest;  // the held garment's landmark nearest the fingertips
+};
+
 struct WorkcellOptions {
   std::uint64_t seed = 0;  // sensor noise and faults
   bool dual_arm = true;    // false: one WAM arm
@@ -50,6 +57,7 @@ class Workcell final : public engine::GarmentRobot {
   ClothWorld& world() { return world_; }
   FaultInjector& faults() { return faults_; }
   const ActionDurations& durations() const { return options_.durations; }
+  float table_height_m() const { return options_.cloth.table_height_m; }  // NaN: no table
   int arm_count() const override { return static_cast<int>(arms_.size()); }
   KinematicArm& arm(int i) override;
   JawGripper& gripper(int i) override;
@@ -84,6 +92,8 @@ class Workcell final : public engine::GarmentRobot {
   void stretch_and_lay_flat(double width_m, double height_m = 0.6) override;
   // Per arm, what it held at the last lay-flat (empty before any).
   const std::vector<LaidGrasp>& laid_between() const { return laid_between_; }
+  // Every grasp and regrasp that closed on cloth, in order.
+  const std::vector<GraspTruth>& grasp_log() const { return grasp_log_; }
   // Seed 002 §V: sweep a brush (a capsule lying on the table) from `from` to `to`, the cloth within the
   // closed fingertips' reach of `hold` pressed still on the table for the stroke.
   void spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Vector3d& hold) override;
@@ -94,6 +104,7 @@ class Workcell final : public engine::GarmentRobot {
  private:
   std::size_t index(int arm) const;  // throws weft::Error for an arm that does not exist
   LaidGrasp nearest_landmark(int arm);
+  bool close_and_log(int arm);  // closes the jaws; a grasp that holds cloth goes into grasp_log_
   void move_arms(const std::vector<int>& arms, const std::vector<Eigen::Isometry3d>& targets, double duration_s);
 
   WorkcellOptions options_;
@@ -108,6 +119,7 @@ class Workcell final : public engine::GarmentRobot {
   std::unique_ptr<WorkcellCamera> view_camera_;
   int brush_ = -1;
   std::vector<LaidGrasp> laid_between_;
+  std::vector<GraspTruth> grasp_log_;
 };
 
 }  // namespace weft::hw_emul

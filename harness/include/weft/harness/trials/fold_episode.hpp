@@ -10,6 +10,7 @@
 #include "weft/harness/robot/garment_knowledge.hpp"
 #include "weft/harness/trials/episode_verdict.hpp"
 #include "weft/hw_emul/garment.hpp"
+#include "weft/hw_emul/workcell.hpp"
 
 namespace weft::harness {
 
@@ -29,6 +30,7 @@ struct FoldEpisodeResult {
   double perception_s = 0;                     // wall time of the loop's perception stages
   double wall_s = 0;                           // the whole episode's wall time: pile, physics, rendering and perception
   std::vector<engine::RobotLoopEvent> events;  // the loop's log, to read why an episode failed
+  std::vector<hw_emul::GraspTruth> grasps;     // hw_emul's truth of what each closed grasp held, beside it
 };
 
 // Runs the episode with `knowledge` (trained on other seeds). `ctx` is the engine's kernels' context; the
