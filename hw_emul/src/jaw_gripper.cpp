@@ -12,6 +12,7 @@ namespace weft::hw_emul {
 namespace {
 
 constexpr int frames_after_motion = 30;  // let the cloth catch up once the tool stops (0.5 s of physics)
+constexpr float dropped_above_m = 0.1f;  // cloth let go this high above the table with nothing else holding it falls
 
 }  // namespace
 
@@ -97,10 +98,28 @@ bool JawGripper::close() {
 void JawGripper::open() {
   clock_->advance(durations_.gripper_actuation_s, arm_->name() + ": open gripper");
   for (int p : held_) world_->simulation().release(p);
+  const bool dropped = falls_free(held_);
   held_.clear();
   grip_.clear();
   slip_pending_ = false;
   opening_m_ = geometry_.max_opening_m;
+  if (dropped) world_->settle();  // it lands before anyone looks again, as it would while the robot waits
+}
+
+// Whether the released particles were high in the air and no other grip holds their garment.
+bool JawGripper::falls_free(const std::vector<int>& released) const {
+  const ClothSimulation& cloth = world_->simulation();
+  const float table = std::isnan(world_->parameters().table_height_m) ? 0.0f : world_->parameters().table_height_m;
+  const bool high = std::any_of(released.begin(), released.end(), [&](int p) {
+    return cloth.positions()[static_cast<std::size_t>(p)].z() > table + dropped_above_m;
+  });
+  if (!high) return false;
+  std::set<int> garments;
+  for (int p : released) garments.insert(world_->garment_of(p));
+  for (int i = 0; i < static_cast<int>(cloth.positions().size()); ++i) {
+    if (cloth.attached(i) && garments.count(world_->garment_of(i)) != 0) return false;
+  }
+  return true;
 }
 
 void JawGripper::follow(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) {

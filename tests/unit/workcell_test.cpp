@@ -95,6 +95,23 @@ TEST(Workcell, TheJawsTakeExactlyTheClothBetweenThem) {
   EXPECT_EQ(cell.gripper(0).opening_m(), cell.gripper(0).max_opening_m());
 }
 
+// Let go high with nothing else holding it, the towel falls and lies on the table before anyone looks
+// again; let go by one arm of two, it goes on hanging from the other.
+TEST(Workcell, ClothLetGoInTheAirLandsOnTheTable) {
+  Workcell cell({towel_on_table(4)});
+  ASSERT_TRUE(cell.grasp_from_pile(0, on_cloth(cell, {-0.2, 0, 0.002}), 0.0, 0.0));
+  ASSERT_TRUE(cell.grasp_from_pile(1, on_cloth(cell, {0.2, 0, 0.002}), 0.0, 0.6));
+  const auto top = [&] {
+    float z = -1;
+    for (const auto& x : cell.world().simulation().positions()) z = std::max(z, x.z());
+    return z;
+  };
+  cell.gripper(0).open();
+  EXPECT_GT(top(), 0.5f) << "still held by arm 1";
+  cell.gripper(1).open();
+  EXPECT_LT(top(), 0.2f) << "fallen into a heap on the table (measured 12 cm high)";
+}
+
 TEST(Workcell, AHandOverLeavesTheGarmentHangingFromTheOtherArm) {
   Workcell cell({towel_on_table(5)});
   ASSERT_TRUE(cell.grasp_from_pile(0, on_cloth(cell, {-0.2, 0, 0.002}), 0.0, 0.0));

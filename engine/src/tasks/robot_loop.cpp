@@ -78,6 +78,8 @@ class LoopRun {
   RgbdFrame capture(RgbdCamera& camera);
   bool pick_from_pile();
   bool pick_laid_garment();
+  bool pick_dropped_garment();
+  void learn_table();
   bool pick(const std::function<std::optional<PickTarget>(const RgbdFrame&, const std::vector<Eigen::Vector3d>&)>&
                 untried_target);
   std::optional<PickTarget> pile_target(const RgbdFrame& frame, const std::vector<Eigen::Vector3d>& tried);
@@ -255,6 +257,26 @@ std::optional<PickTarget> LoopRun::highest_laid_point(const RgbdFrame& frame,
     }
   }
   return top;
+}
+
+// A garment lost in the air falls below the viewing point, on the folding area: it is picked up there,
+// seen by colour as a laid one is, and from the pile when nothing lies there.
+bool LoopRun::pick_dropped_garment() {
+  if (table_background_ && pick_laid_garment()) return true;
+  event("nothing picked up on the folding area: the pile again");
+  return pick_from_pile();
+}
+
+// The table's colours on the empty folding area, against which a garment lying there is seen.
+void LoopRun::learn_table() {
+  table_background_.reset();
+  try {
+    table_background_ = folding::learn_table_background(capture(), robot_.table_camera_pose(), folding_.outline,
+                                                        folding_.background_components);
+  } catch (const Error& e) {
+    if (e.code() == ErrorCode::device_failure) throw;
+    event(std::string("the table's colours could not be learned (") + e.what() + ")");
+  }
 }
 
 // Seed 002 §III's grasp candidates on the pile, reachable by the pick arm's inverse kinematics.
@@ -465,14 +487,7 @@ bool LoopRun::lay_flat() {
   const double apart = (robot_.arm(0).tool_pose().translation() - robot_.arm(1).tool_pose().translation()).norm();
   const double width = std::clamp(apart, 0.25, params_.max_stretch_width_m);
   bool laid = false;
-  table_background_.reset();
-  try {
-    table_background_ = folding::learn_table_background(capture(), robot_.table_camera_pose(), folding_.outline,
-                                                        folding_.background_components);
-  } catch (const Error& e) {
-    if (e.code() == ErrorCode::device_failure) throw;
-    event(std::string("the table's colours could not be learned (") + e.what() + ")");
-  }
+  learn_table();
   robot_stage("robot_place_flat", [&] {
     for (int attempt = 0; attempt <= params_.max_motion_retries && !laid; ++attempt) {
       try {
@@ -614,15 +629,21 @@ RobotLoopResult LoopRun::run() {
 // between points other than its desired pair); it is picked up from the folding area and unfolded again.
 // Laid but still not unfolded after the last restart, it is spread and folded as it lies, and judged.
 RobotLoopResult LoopRun::stages() {
-  bool again_from_table = false, unfolded = false;
+  bool again_from_table = false, lost = false, unfolded = false;
+  learn_table();  // the folding area is empty now
   for (int restart = 0;; ++restart) {
     stage_ = "pick_up";
-    if (!(again_from_table ? pick_laid_garment() : pick_from_pile())) {
+    const bool picked = again_from_table ? pick_laid_garment() : lost ? pick_dropped_garment() : pick_from_pile();
+    if (!picked) {
       if (again_from_table) {  // it still lies there: spread and fold it as it lies
         judge("unfolding", false,
               "laid deformed " + centimetres(result_.deformation_m) +
                   " cm, and the laid garment could not be picked up again");
         break;
+      }
+      if (lost) {  // picked from the pile once: the garment was lost in unfolding
+        judge("unfolding", false, "garment lost in the air, and not picked up again where it fell nor from the pile");
+        return result_;
       }
       judge("pick_up", false,
             "no candidate came up within " + std::to_string(1 + params_.grasp_check.max_retries) + " attempts");
@@ -631,7 +652,7 @@ RobotLoopResult LoopRun::stages() {
     judge("pick_up", true);
     stage_ = "unfolding";
     std::string why;
-    again_from_table = false;
+    again_from_table = lost = false;
     if (find_and_regrasp() && holding_both() && lay_flat()) {
       const std::optional<double> deformation = laid_deformation();
       if (!deformation) {
@@ -649,6 +670,7 @@ RobotLoopResult LoopRun::stages() {
             centimetres(params_.unfolded_max_deformation_m) + " cm): not unfolded";
     } else {
       ++result_.lost_garment;
+      lost = true;
       why = "garment lost or not regrasped";
       let_go();
     }
@@ -663,7 +685,7 @@ RobotLoopResult LoopRun::stages() {
       result_.perception_ms["laid_garment"].push_back(laid_look_->contour_ms + laid_look_->plan_ms);
       laid_look_.reset();
     }
-    event(why + (again_from_table ? ": unfolded again from the folding area" : ": back to the pile"));
+    event(why + (again_from_table ? ": unfolded again from the folding area" : ": picked up again where it fell"));
   }
   if (unfolded) judge("unfolding", true);
   stage_ = "spreading";

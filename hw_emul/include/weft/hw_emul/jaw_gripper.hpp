@@ -43,6 +43,7 @@ class JawGripper final : public engine::Gripper, public engine::TactileSensor {
   const std::vector<int>& held_particles() const { return held_; }
 
  private:
+  bool falls_free(const std::vector<int>& released) const;
   struct Held {
     int particle;
     Eigen::Vector3f offset;  // in the tool frame, where the particle was when the jaws closed
