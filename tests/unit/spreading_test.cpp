@@ -140,6 +140,31 @@ TEST(SpreadingPlan, AFoldedCornerGetsAStrokeTowardsIt) {
   EXPECT_FALSE(spread.stroke.has_value()) << spread.deformation.max_distance_m;
 }
 
+// A garment 15 % longer than its template (and turned) is fitted whole; one 60 % longer is fitted no more than
+// 25 % longer, so it stays deformed (a garment folded in half must not look like a shorter one).
+TEST(SpreadingPlan, TheTemplateStretchesToTheGarmentsProportionsWithinABound) {
+  const Contour2 templ = weft::engine::resample_closed({{0, 0}, {0.6, 0}, {0.6, 0.4}, {0, 0.4}}, 240);
+  const auto stretched = [&](double along_y) {
+    Contour2 c;
+    for (const Vector2d& p : templ) c.push_back(Eigen::Rotation2Dd(0.3) * Vector2d(p.x(), along_y * p.y()));
+    return c;
+  };
+  std::vector<int> same(240);
+  for (int i = 0; i < 240; ++i) same[static_cast<std::size_t>(i)] = i;
+  const Contour2 longer = stretched(1.15), much_longer = stretched(1.6);
+  const Eigen::Affine2d fit = weft::engine::similarity_from_matches(longer, templ, same);
+  for (int i = 0; i < 240; i += 7)
+    EXPECT_LT((fit * templ[static_cast<std::size_t>(i)] - longer[static_cast<std::size_t>(i)]).norm(),
+              1e-4);  // 4 alternations settle within 0.1 mm
+  weft::engine::SimilarityParams paper;
+  paper.max_proportion_change = 1;  // the paper's similarity leaves the proportions as a deformation
+  const Eigen::Affine2d rigid = weft::engine::similarity_from_matches(longer, templ, same, paper);
+  EXPECT_GT((rigid * templ[0] - longer[0]).norm(), 0.005);
+  const Eigen::Affine2d bounded = weft::engine::similarity_from_matches(much_longer, templ, same);
+  const double ratio = (bounded.linear() * Vector2d(0, 1)).norm() / (bounded.linear() * Vector2d(1, 0)).norm();
+  EXPECT_NEAR(ratio, 1.25, 1e-6);
+}
+
 // A template inside the garment everywhere leaves nothing to brush out; one outside it everywhere is the
 // garment's deformation, as far as its points are apart (a 0.8 m square against 0.85 and 1.15 of it).
 TEST(SpreadingPlan, OnlyClothMissingFromTheTemplateCountsAsDeformed) {

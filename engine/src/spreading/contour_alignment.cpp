@@ -25,8 +25,8 @@ Eigen::Matrix2d principal_axes(const Contour2& templ) {
   return axes;
 }
 
-// Rotation R and per-axis scales S (in the template's axes Q) minimising Σ|R Q S Qᵀ t + τ − g|², the ratio of
-// the scales bounded; starting from Umeyama's similarity.
+// Rotation R and scales S along the template's axes Q (diagonal) minimising Σ|R S Qᵀ t + τ − g|², the
+// ratio of the two scales bounded; starting from Umeyama's similarity.
 Eigen::Affine2d fit(const Contour2& garment, const Contour2& templ, const std::vector<int>& partner,
                     const std::vector<std::size_t>& pairs, const Eigen::Matrix2d& axes, double max_ratio) {
   const auto n = static_cast<Eigen::Index>(pairs.size());
