@@ -128,7 +128,8 @@ FoldTruth fold_truth(Workcell& cell, const FoldTruthParams& params) {
   const double flat_area = mesh_area(laid->mesh) / (laid->type == GarmentType::towel ? 1 : 2);  // towels are one layer
   truth.footprint_share = footprint_area(laid->mesh, params.footprint_cell_m) / flat_area;
   truth.corner_spread_m = corner_spread(*laid);
-  const double table = std::isnan(cell.table_height_m()) ? 0.0 : cell.table_height_m();
+  const float table_top = cell.world().parameters().table_height_m;  // NaN: no table, the ground at 0
+  const double table = std::isnan(table_top) ? 0.0 : table_top;
   for (const Eigen::Vector3f& v : laid->mesh.vertices) truth.height_m = std::max(truth.height_m, v.z() - table);
   const bool held = cell.gripper(0).holding() || (cell.arm_count() > 1 && cell.gripper(1).holding());
   if (!truth.garment_on_area) {

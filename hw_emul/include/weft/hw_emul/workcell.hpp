@@ -57,7 +57,6 @@ class Workcell final : public engine::GarmentRobot {
   ClothWorld& world() { return world_; }
   FaultInjector& faults() { return faults_; }
   const ActionDurations& durations() const { return options_.durations; }
-  float table_height_m() const { return options_.cloth.table_height_m; }  // NaN: no table
   int arm_count() const override { return static_cast<int>(arms_.size()); }
   KinematicArm& arm(int i) override;
   JawGripper& gripper(int i) override;
