@@ -249,17 +249,18 @@ void ClothSimulation::find_contacts() {
   std::size_t buckets = 1;
   while (buckets < 2 * x_.size()) buckets <<= 1;
   const std::uint64_t mask = buckets - 1;
-  const auto bucket = [&](const Eigen::Vector3f& q, int dx, int dy, int dz) {
-    const auto c = (q / reach).array().floor().cast<std::int64_t>();
+  const auto bucket = [&](const Eigen::Array<std::int64_t, 3, 1>& c, int dx, int dy, int dz) {
     const auto h =
         static_cast<std::uint64_t>(((c.x() + dx) * 73856093) ^ ((c.y() + dy) * 19349663) ^ ((c.z() + dz) * 83492791));
     return static_cast<int>(h & mask);
   };
+  cell_.resize(x_.size());
   cell_key_.resize(x_.size());
   cell_order_.resize(x_.size());
   cell_start_.assign(buckets + 1, 0);
   for (int i = 0; i < n; ++i) {
-    cell_key_[i] = bucket(x_[i], 0, 0, 0);
+    cell_[i] = (x_[i] / reach).array().floor().cast<std::int64_t>();
+    cell_key_[i] = bucket(cell_[i], 0, 0, 0);
     ++cell_start_[static_cast<std::size_t>(cell_key_[i]) + 1];
   }
   for (std::size_t b = 0; b < buckets; ++b) cell_start_[b + 1] += cell_start_[b];
@@ -273,7 +274,7 @@ void ClothSimulation::find_contacts() {
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dz = -1; dz <= 1; ++dz) {
-          const int b = bucket(x_[i], dx, dy, dz);
+          const int b = bucket(cell_[i], dx, dy, dz);
           if (std::find(visited.begin(), visited.begin() + seen, b) != visited.begin() + seen) continue;  // a collision
           visited[static_cast<std::size_t>(seen++)] = b;
           for (int k = cell_start_[b]; k < cell_start_[b + 1]; ++k) {

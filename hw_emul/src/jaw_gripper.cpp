@@ -28,7 +28,9 @@ JawGripper::JawGripper(ClothWorld& world, KinematicArm& arm, engine::SimulatedCl
   require(geometry.max_opening_m > 0 && geometry.finger_length_m > 0 && geometry.finger_width_m > 0 &&
               geometry.max_step_m > 0 && geometry.max_step_rad > 0,
           ErrorCode::invalid_argument, "jaw gripper: sizes and step limits must be positive");
-  arm.set_follower([this](const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) { follow(from, to); });
+  arm.set_follower([this](const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, bool motion_ends) {
+    follow(from, to, motion_ends);
+  });
 }
 
 std::vector<int> JawGripper::between_jaws(const Eigen::Isometry3f& tool) const {
@@ -122,16 +124,19 @@ bool JawGripper::falls_free(const std::vector<int>& released) const {
   return true;
 }
 
-void JawGripper::follow(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to) {
-  if (grip_.empty()) {  // nothing held: the cloth only goes on settling while the arm moves
-    world_->step(frames_after_motion);
-    return;
-  }
+// A motion takes one frame per step whether or not the jaws hold cloth, so the world's cloth goes on
+// moving (falling, settling) for as long; the catch-up frames come once, when the whole motion ends.
+void JawGripper::follow(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, bool motion_ends) {
   const Eigen::Quaterniond q0(from.linear()), q1(to.linear());
   const double distance = (to.translation() - from.translation()).norm();
   const double angle = q0.angularDistance(q1);
   const int steps = std::max(
       1, static_cast<int>(std::ceil(std::max(distance / geometry_.max_step_m, angle / geometry_.max_step_rad))));
+  const int catch_up = motion_ends ? frames_after_motion : 0;
+  if (grip_.empty()) {  // nothing held: the cloth only goes on settling while the arm moves
+    world_->step(steps + catch_up);
+    return;
+  }
   for (int s = 1; s <= steps; ++s) {
     const double t = static_cast<double>(s) / steps;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -147,7 +152,7 @@ void JawGripper::follow(const Eigen::Isometry3d& from, const Eigen::Isometry3d& 
     for (const Held& h : grip_) world_->simulation().attach(h.particle, tool * h.offset);
     world_->step(1);
   }
-  world_->step(frames_after_motion);
+  world_->step(catch_up);
 }
 
 std::vector<int> JawGripper::held_objects() const {

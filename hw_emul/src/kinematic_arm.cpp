@@ -166,11 +166,11 @@ std::optional<Eigen::VectorXd> KinematicArm::solve_ik(const Eigen::Isometry3d& p
   return std::nullopt;
 }
 
-void KinematicArm::go(const Eigen::VectorXd& q, double duration_s, const std::string& action) {
+void KinematicArm::go(const Eigen::VectorXd& q, double duration_s, const std::string& action, bool motion_ends) {
   const Eigen::Isometry3d from = tool_pose();
   clock_->advance(duration_s, model_.name + ": " + action);
   joints_ = q;
-  if (follower_) follower_(from, tool_pose());
+  if (follower_) follower_(from, tool_pose(), motion_ends);
 }
 
 void KinematicArm::move_to(const Eigen::Isometry3d& pose, double duration_s) {
@@ -179,10 +179,10 @@ void KinematicArm::move_to(const Eigen::Isometry3d& pose, double duration_s) {
   go(*q, duration_s, "move");
 }
 
-void KinematicArm::continue_to(const Eigen::Isometry3d& pose, double duration_s) {
-  const std::optional<Eigen::VectorXd> q = solve_ik(pose);
+void KinematicArm::move_through(const Eigen::Isometry3d& pose, double duration_s, Waypoint waypoint) {
+  const std::optional<Eigen::VectorXd> q = waypoint.first ? inverse_kinematics(pose) : solve_ik(pose);
   require(q.has_value(), ErrorCode::invalid_argument, "arm '" + model_.name + "': the pose is not reachable");
-  go(*q, duration_s, "move");
+  go(*q, duration_s, "move", waypoint.last);
 }
 
 void KinematicArm::rotate_gripper(double angle_rad, double duration_s) {

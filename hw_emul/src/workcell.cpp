@@ -92,10 +92,7 @@ void Workcell::move_arms(const std::vector<int>& arms, const std::vector<Eigen::
       // An injected IK failure is a motion that cannot be planned, drawn once per motion at its first
       // waypoint, not at each 5 cm step (which would make a long motion almost never succeed).
       const Eigen::Isometry3d waypoint = lerp(starts[k], targets[k], static_cast<double>(s) / steps);
-      if (s == 1)
-        arm(arms[k]).move_to(waypoint, charge);
-      else
-        arm(arms[k]).continue_to(waypoint, charge);
+      arm(arms[k]).move_through(waypoint, charge, {s == 1, s == steps});
     }
   }
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "weft/core/error.hpp"
 #include "weft/hw_emul/kinematic_arm.hpp"
@@ -92,13 +93,31 @@ TEST(KinematicArm, MotionAdvancesTheClockAndMovesTheTool) {
   target.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
   target.translation() = Eigen::Vector3d(-0.2, 0.1, 0.3);
   Eigen::Isometry3d followed_to = Eigen::Isometry3d::Identity();
-  robot.left->set_follower([&](const Eigen::Isometry3d&, const Eigen::Isometry3d& to) { followed_to = to; });
+  robot.left->set_follower([&](const Eigen::Isometry3d&, const Eigen::Isometry3d& to, bool) { followed_to = to; });
   robot.left->move_to(target, 7.5);
   EXPECT_DOUBLE_EQ(clock.now_s(), 7.5);
   ASSERT_EQ(clock.log().size(), 1u);
   EXPECT_EQ(clock.log()[0].action, "left: move");
   EXPECT_LT((robot.left->tool_pose().translation() - target.translation()).norm(), 1e-4);
   EXPECT_LT((followed_to.translation() - target.translation()).norm(), 1e-4);
+}
+
+// The workcell's 5 cm waypoints are one motion: held cloth catches up once, after the last.
+TEST(KinematicArm, TheFollowerHearsWhetherAWaypointEndsItsMotion) {
+  engine::SimulatedClock clock;
+  DualArmRobot robot = make_dual_arm_robot(clock);
+  std::vector<bool> ends;
+  robot.left->set_follower(
+      [&](const Eigen::Isometry3d&, const Eigen::Isometry3d&, bool motion_ends) { ends.push_back(motion_ends); });
+  Eigen::Isometry3d pose = robot.left->tool_pose();
+  pose.translation() += Eigen::Vector3d(0, 0.05, 0);
+  robot.left->move_through(pose, 1, {.first = true, .last = false});
+  pose.translation() += Eigen::Vector3d(0, 0.05, 0);
+  robot.left->move_through(pose, 1, {.first = false, .last = true});
+  robot.left->move_to(pose, 1);
+  robot.left->rotate_gripper(0.1, 1);
+  EXPECT_EQ(ends, (std::vector<bool>{false, true, true, true}));
+  EXPECT_DOUBLE_EQ(clock.now_s(), 4);
 }
 
 TEST(KinematicArm, RotatingTheGripperTurnsAboutItsAxisOnly) {

@@ -115,8 +115,10 @@ class ClothSimulation {
   std::vector<std::vector<int>> neighbours_;  // particles joined by an edge: never pushed apart
   std::vector<Piece> pieces_;
   std::vector<int> piece_of_;  // particle → its index in pieces_
-  std::vector<int> cell_key_, cell_order_, cell_start_,
-      cell_fill_;                  // find_contacts's spatial hash, kept to reuse memory
+  // find_contacts's spatial hash, kept to reuse memory: each particle's cell, its bucket, the particles by
+  // bucket and where each bucket starts.
+  std::vector<Eigen::Array<std::int64_t, 3, 1>> cell_;
+  std::vector<int> cell_key_, cell_order_, cell_start_, cell_fill_;
   std::vector<Contact> contacts_;  // this frame's, each pair once
 };
 

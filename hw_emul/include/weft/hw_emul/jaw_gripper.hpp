@@ -48,7 +48,7 @@ class JawGripper final : public engine::Gripper, public engine::TactileSensor {
     int particle;
     Eigen::Vector3f offset;  // in the tool frame, where the particle was when the jaws closed
   };
-  void follow(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to);
+  void follow(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, bool motion_ends);
   void hold(const std::vector<int>& particles, const Eigen::Isometry3f& tool);
   std::vector<int> between_jaws(const Eigen::Isometry3f& tool) const;
   std::vector<int> second_garment_near(const Eigen::Isometry3f& tool, const std::vector<int>& taken) const;

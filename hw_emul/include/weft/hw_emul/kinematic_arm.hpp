@@ -47,18 +47,22 @@ class KinematicArm final : public engine::Arm {
   Eigen::VectorXd joints() const override { return joints_; }
   Eigen::Isometry3d forward_kinematics(const Eigen::VectorXd& joints) const override;
   std::optional<Eigen::VectorXd> inverse_kinematics(const Eigen::Isometry3d& pose) const override;
-  void move_to(const Eigen::Isometry3d& pose, double duration_s) override;
-  // The next waypoint of a motion that move_to began: solved without drawing another IK fault, since a
-  // planner that found the motion does not fail part way along it (a pose out of reach still throws).
-  void continue_to(const Eigen::Isometry3d& pose, double duration_s);
+  void move_to(const Eigen::Isometry3d& pose, double duration_s) override;  // a motion of one waypoint
+  // One waypoint of a motion of several (the workcell's 5 cm steps). Only the first draws an IK fault, since
+  // a planner that found the motion does not fail part way along it (a pose out of reach still throws); the
+  // follower hears whether it is the last, after which held cloth catches up with the stopped tool.
+  struct Waypoint {
+    bool first = true, last = true;
+  };
+  void move_through(const Eigen::Isometry3d& pose, double duration_s, Waypoint waypoint);
   void rotate_gripper(double angle_rad, double duration_s) override;
 
-  using Follower = std::function<void(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to)>;
+  using Follower = std::function<void(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, bool motion_ends)>;
   void set_follower(Follower follower) { follower_ = std::move(follower); }
 
  private:
   std::optional<Eigen::VectorXd> solve_ik(const Eigen::Isometry3d& pose) const;  // KDL, no fault drawn
-  void go(const Eigen::VectorXd& joints, double duration_s, const std::string& action);
+  void go(const Eigen::VectorXd& joints, double duration_s, const std::string& action, bool motion_ends = true);
   bool within_limits(const Eigen::VectorXd& joints) const;
 
   struct Kdl;
