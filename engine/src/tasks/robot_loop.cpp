@@ -633,6 +633,7 @@ RobotLoopResult LoopRun::stages() {
   learn_table();  // the folding area is empty now
   for (int restart = 0;; ++restart) {
     stage_ = "pick_up";
+    const int attempts_before = result_.pick_attempts;
     const bool picked = again_from_table ? pick_laid_garment() : lost ? pick_dropped_garment() : pick_from_pile();
     if (!picked) {
       if (again_from_table) {  // it still lies there: spread and fold it as it lies
@@ -645,8 +646,12 @@ RobotLoopResult LoopRun::stages() {
         judge("unfolding", false, "garment lost in the air, and not picked up again where it fell nor from the pile");
         return result_;
       }
+      const int attempts = result_.pick_attempts - attempts_before;
       judge("pick_up", false,
-            "no candidate came up within " + std::to_string(1 + params_.grasp_check.max_retries) + " attempts");
+            attempts == 0 ? std::string("the pile gave no grasp candidate")
+            : attempts <= params_.grasp_check.max_retries
+                ? "no candidate came up in " + std::to_string(attempts) + " attempts, and no untried one was left"
+                : "no candidate came up within " + std::to_string(attempts) + " attempts");
       return result_;
     }
     judge("pick_up", true);
