@@ -66,7 +66,13 @@ weft_add_test(trials_cli_test LABEL pipeline FIXTURE small_loop_forest COST 600 
   LIBRARIES nlohmann_json::nlohmann_json)
 weft_add_test(trials_threads_test LABEL slow FIXTURE small_loop_forest COST 600 SOURCES trials_threads_test.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
-foreach(trials_test trials_cli_test trials_threads_test)
+# 20 episodes with the loop's default forests (trained by the loop_forest fixture when missing, minutes):
+# each stage at or above the floor under its measured rate (issue 17), about 6 minutes on 2 cores.
+add_test(NAME loop_forest COMMAND weft arf cache --dir ${CMAKE_BINARY_DIR}/cache)
+set_tests_properties(loop_forest PROPERTIES LABELS slow FIXTURES_SETUP loop_forest)
+weft_add_test(trials_floor_test LABEL slow FIXTURE loop_forest COST 400 SOURCES trials_floor_test.cpp
+  LIBRARIES nlohmann_json::nlohmann_json)
+foreach(trials_test trials_cli_test trials_threads_test trials_floor_test)
   target_compile_definitions(${trials_test} PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
   add_dependencies(${trials_test} weft)
 endforeach()
