@@ -1,6 +1,7 @@
 // Twenty fold-from-pile episodes with the loop's default forests keep each stage at or above a floor one
-// episode under its rate measured at c919511 (bench_results/trials_fold.md, "the floor test's episodes"):
-// a change that makes these episodes' pick-up or recognition worse fails here (issue 17, `make check`).
+// episode under its rate measured with the height map's segments unbordered (bench_results/trials_fold.md,
+// "the floor test's episodes"): a change that makes these episodes' pick-up, recognition or unfolding worse
+// fails here (issue 17, `make check`).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -24,9 +25,9 @@ TEST(TrialsFloor, TwentyEpisodesKeepEachStageAboveItsMeasuredFloor) {
   const nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
   fs::remove(json);
   ASSERT_EQ(j["trials"].get<int>(), 20);
-  // Measured: pick-up 16 of 20, recognition 7 of 16. Unfolding (1), spreading, folding and the whole
-  // pipeline (0) have no floor: one episode under their rate is none, a check that cannot fail.
-  const std::map<std::string, int> floors{{"pick_up", 15}, {"recognition", 6}};
+  // Measured: pick-up 18 of 20, recognition 9 of 18, unfolding 2 of 18. Spreading (1), folding and the
+  // whole pipeline (0) have no floor: one episode under their rate is none, a check that cannot fail.
+  const std::map<std::string, int> floors{{"pick_up", 17}, {"recognition", 8}, {"unfolding", 1}};
   for (const auto& [stage, floor] : floors) {
     EXPECT_GE(j["stages"][stage]["successes"].get<int>(), floor) << stage << "\n" << run.output;
   }

@@ -60,8 +60,8 @@ PileGraspSelection select_pile_grasps(const DepthFrame& frame, ConstImageView<fl
             "texture image " + describe_size(texture) + " does not match the depth frame");
     s.segments = segment_texture(texture, params.texture, ctx);
   }
-  const std::vector<RankedGrasp> ranked =
-      order_by_region(candidates, s.segments.labels.view(), params.region_border_px);
+  const std::vector<RankedGrasp> ranked = order_by_region(
+      candidates, s.segments.labels.view(), texture.empty() ? params.height_region_border_px : params.region_border_px);
   s.grasps = reachable_only(ranked, cloud, params, s.unreachable);
   return s;
 }

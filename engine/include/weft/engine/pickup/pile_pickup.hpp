@@ -35,7 +35,11 @@ struct PileGraspParams {
   float crest_straight_m = 0.001f;  // over the jaw's width, the crest stays within this of a straight line
   GraspabilityParams graspability;  // its metres_per_pixel is replaced by the table's (distance / fx)
   TextureSegmentationParams texture;
-  int region_border_px = 6;
+  int region_border_px = 6;  // texture segments: a candidate this near another region is dropped (§III-C)
+  // Segments of the height map border along the very folds the candidates lie on, so the border rule
+  // drops the crests themselves: on 120 tuning piles (seeds 3 and 5) 6 px left 10 more piles without any
+  // candidate than 0 px, and two garments were grasped together as often (9 and 8 times).
+  int height_region_border_px = 0;
   WorkspaceBox workspace;
   // When set, decides reachability instead of the workspace box: the robot loop asks its arm's inverse
   // kinematics (seed 002 §III-B) whether it can grasp at this camera-frame point.
