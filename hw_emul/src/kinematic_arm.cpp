@@ -174,9 +174,7 @@ void KinematicArm::go(const Eigen::VectorXd& q, double duration_s, const std::st
 }
 
 void KinematicArm::move_to(const Eigen::Isometry3d& pose, double duration_s) {
-  const std::optional<Eigen::VectorXd> q = inverse_kinematics(pose);
-  require(q.has_value(), ErrorCode::invalid_argument, "arm '" + model_.name + "': the pose is not reachable");
-  go(*q, duration_s, "move");
+  move_through(pose, duration_s, {.first = true, .last = true});
 }
 
 void KinematicArm::move_through(const Eigen::Isometry3d& pose, double duration_s, Waypoint waypoint) {

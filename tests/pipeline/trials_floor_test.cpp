@@ -3,33 +3,27 @@
 // "the floor test's episodes"): a change that makes these episodes' pick-up, recognition or unfolding worse
 // fails here (issue 17, `make check`).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cli_runner.hpp"
+#include "trials_runner.hpp"
 
 namespace {
 
 TEST(TrialsFloor, TwentyEpisodesKeepEachStageAboveItsMeasuredFloor) {
-  namespace fs = std::filesystem;
-  const fs::path json = fs::temp_directory_path() / ("weft-trials-floor-" + std::to_string(getpid()) + ".json");
   // Seed 11: neither a reported seed (1, 7) nor the tuning seed (3).
-  const weft::testing_cli::CliRun run =
-      weft::testing_cli::run_weft("trials --task fold-from-pile --trials 20 --seed 11 --json " + json.string());
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  const nlohmann::json j = nlohmann::json::parse(std::ifstream(json));
-  fs::remove(json);
+  const weft::testing_cli::TrialsRun run =
+      weft::testing_cli::run_trials("--task fold-from-pile --trials 20 --seed 11", "trials-floor");
+  ASSERT_EQ(run.cli.exit_code, 0) << run.cli.output;
+  const nlohmann::json& j = run.json;
   ASSERT_EQ(j["trials"].get<int>(), 20);
   // Measured: pick-up 18 of 20, recognition 9 of 18, unfolding 2 of 18. Spreading (1), folding and the
   // whole pipeline (0) have no floor: one episode under their rate is none, a check that cannot fail.
   const std::map<std::string, int> floors{{"pick_up", 17}, {"recognition", 8}, {"unfolding", 1}};
   for (const auto& [stage, floor] : floors) {
-    EXPECT_GE(j["stages"][stage]["successes"].get<int>(), floor) << stage << "\n" << run.output;
+    EXPECT_GE(j["stages"][stage]["successes"].get<int>(), floor) << stage << "\n" << run.cli.output;
   }
 }
 

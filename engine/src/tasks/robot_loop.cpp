@@ -53,6 +53,14 @@ bool near_any(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& poin
 }
 
 // The garment type a class names: "tshirt" of "tshirt/sleeve".
+// Why picking from the pile failed, from the attempts made (each try_pick) out of `max_attempts`.
+std::string pick_failure(int attempts, int max_attempts) {
+  if (attempts == 0) return "the pile gave no grasp candidate";
+  if (attempts < max_attempts)
+    return "no candidate came up in " + std::to_string(attempts) + " attempts, and no untried one was left";
+  return "no candidate came up within " + std::to_string(attempts) + " attempts";
+}
+
 std::string type_of(const std::string& garment_class) { return garment_class.substr(0, garment_class.find('/')); }
 
 std::string table_point(const Eigen::Vector2d& p) {
@@ -646,12 +654,8 @@ RobotLoopResult LoopRun::stages() {
         judge("unfolding", false, "garment lost in the air, and not picked up again where it fell nor from the pile");
         return result_;
       }
-      const int attempts = result_.pick_attempts - attempts_before;
       judge("pick_up", false,
-            attempts == 0 ? std::string("the pile gave no grasp candidate")
-            : attempts <= params_.grasp_check.max_retries
-                ? "no candidate came up in " + std::to_string(attempts) + " attempts, and no untried one was left"
-                : "no candidate came up within " + std::to_string(attempts) + " attempts");
+            pick_failure(result_.pick_attempts - attempts_before, 1 + params_.grasp_check.max_retries));
       return result_;
     }
     judge("pick_up", true);
