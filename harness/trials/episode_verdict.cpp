@@ -35,9 +35,12 @@ EpisodeVerdict judge_episode(const engine::RobotLoopResult& loop, const hw_emul:
   }
   v.engine_folded = loop.folded();
   v.truth_folded = truth.folded && recognised && recognised->passed;
-  // Unfolding passes only when truth saw it laid between desired points, folding only when truth sees the
-  // garment folded too.
+  // Pick-up passes only when truth saw a single garment lifted, unfolding only when truth saw it laid between
+  // desired points, folding only when truth sees the garment folded too.
   for (engine::StageVerdict& s : v.stages) {
+    if (s.stage == "pick_up" && s.passed && truth.garments_lifted > 1)
+      s = {"pick_up", false,
+           "hw_emul truth: " + std::to_string(truth.garments_lifted) + " garments came up together, not one"};
     if (s.stage == "unfolding" && s.passed && !truth.laid_at_desired_points)
       s = {"unfolding", false, truth.laid_reason};
     if (s.stage == "folding" && s.passed && !truth.folded) s = {"folding", false, "hw_emul truth: " + truth.reason};

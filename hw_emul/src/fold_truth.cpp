@@ -110,6 +110,7 @@ std::array<const char*, 4> folded_corner_landmarks(GarmentType type) {
 
 FoldTruth fold_truth(Workcell& cell, const FoldTruthParams& params) {
   FoldTruth truth;
+  for (const LiftTruth& lift : cell.lift_log()) truth.garments_lifted = std::max(truth.garments_lifted, lift.garments);
   const std::vector<Garment> garments = cell.world().garments();
   const Garment* laid = nullptr;
   std::size_t most = 0;

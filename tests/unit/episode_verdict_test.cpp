@@ -72,6 +72,16 @@ TEST(EpisodeVerdict, TruthFailsAnUnfoldingLaidBetweenTheWrongPoints) {
   EXPECT_EQ(v.summary(), "failed at unfolding: " + truth.laid_reason);
 }
 
+TEST(EpisodeVerdict, TruthFailsAPickUpThatLiftedTwoGarments) {
+  hw_emul::FoldTruth truth = folded_truth();
+  truth.garments_lifted = 2;
+  const EpisodeVerdict v = judge_episode(all_passed(), truth, GarmentType::towel);
+  EXPECT_FALSE(v.success());
+  EXPECT_EQ(v.summary(), "failed at pick_up: hw_emul truth: 2 garments came up together, not one");
+  truth.garments_lifted = 1;
+  EXPECT_TRUE(judge_episode(all_passed(), truth, GarmentType::towel).success());
+}
+
 TEST(EpisodeVerdict, ATowelFoldedAsATShirtFailsAtRecognition) {
   const EpisodeVerdict v = judge_episode(all_passed("tshirt/hem"), folded_truth(), GarmentType::towel);
   EXPECT_FALSE(v.success());

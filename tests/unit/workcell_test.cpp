@@ -200,6 +200,12 @@ TEST(Workcell, DoublePickFaultLiftsTwoGarments) {
   ASSERT_TRUE(faulty.grasp_from_pile(0, on_cloth(faulty, {0, 0, 0.008}), 0.0));
   EXPECT_EQ(clean.gripper(0).held_objects().size(), 1u);
   EXPECT_EQ(faulty.gripper(0).held_objects(), (std::vector<int>{1, 2}));
+  clean.hold_up(0, clean.viewing_point());
+  faulty.hold_up(0, faulty.viewing_point());
+  ASSERT_EQ(clean.lift_log().size(), 1u);
+  EXPECT_EQ(clean.lift_log()[0].garments, 1);  // the other towel stayed on the table
+  ASSERT_EQ(faulty.lift_log().size(), 1u);
+  EXPECT_EQ(faulty.lift_log()[0].garments, 2);
 }
 
 TEST(Workcell, IkFaultMakesAReachablePoseFail) {

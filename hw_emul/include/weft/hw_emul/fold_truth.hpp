@@ -42,6 +42,8 @@ struct FoldTruth {
   // Seed 002 Fig. 1e–f: the garment was stretched and laid between a pair of its desired points.
   bool laid_at_desired_points = false;
   std::string laid_reason;  // why not; empty when it was
+  // Seed 002 §VII-B: a pick-up lifts a single item. The most garments one hold-up lifted (Workcell::lift_log).
+  int garments_lifted = 0;
 };
 
 // The pairs of landmarks a garment of `type` is laid flat between (seed 002 Fig. 1d–f): a towel's short
@@ -54,8 +56,9 @@ std::vector<std::array<const char*, 2>> desired_point_pairs(GarmentType type);
 std::array<const char*, 4> folded_corner_landmarks(GarmentType type);
 
 // Judges the garment most on `cell`'s folding area as it lies now (a caller judging an episode settles the
-// cloth first: what the robot let go of in the air falls). Not folded when no garment lies there, a gripper
-// still holds cloth, it stands too high, its corners do not stack or its footprint is too large.
+// cloth first: what the robot let go of in the air falls), and what the episode's hold-ups lifted. Not folded when no
+// garment lies there, a gripper still holds cloth, it stands too high, its corners do not stack or its footprint is too
+// large.
 FoldTruth fold_truth(Workcell& cell, const FoldTruthParams& params = {});
 
 }  // namespace weft::hw_emul

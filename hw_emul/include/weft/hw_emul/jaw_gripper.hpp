@@ -37,9 +37,10 @@ class JawGripper final : public engine::Gripper, public engine::TactileSensor {
   void open() override;
   bool close() override;
   bool holding() const override { return !held_.empty(); }
-  std::vector<int> held_objects() const override;
   engine::TactileReading read() const override;
 
+  // hw_emul's truth, not the engine's Gripper: the ids of the garments and the particles between the jaws.
+  std::vector<int> held_objects() const;
   const std::vector<int>& held_particles() const { return held_; }
 
  private:

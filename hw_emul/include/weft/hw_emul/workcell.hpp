@@ -36,6 +36,14 @@ struct GraspTruth {
   LaidGrasp nearest;  // the held garment's landmark nearest the fingertips
 };
 
+// hw_emul's truth about a garment held up (hold_up): how many garments came up in the jaws together. Seed
+// 002 §VII-B counts a pick-up only when it lifted a single item.
+struct LiftTruth {
+  double robot_s = 0;  // the clock when the garment hung at the point
+  int arm = 0;
+  int garments = 0;
+};
+
 struct WorkcellOptions {
   std::uint64_t seed = 0;  // sensor noise and faults
   bool dual_arm = true;    // false: one WAM arm
@@ -93,6 +101,8 @@ class Workcell final : public engine::GarmentRobot {
   const std::vector<LaidGrasp>& laid_between() const { return laid_between_; }
   // Every grasp and regrasp that closed on cloth, in order.
   const std::vector<GraspTruth>& grasp_log() const { return grasp_log_; }
+  // Every hold-up, in order: the garments the arm lifted.
+  const std::vector<LiftTruth>& lift_log() const { return lift_log_; }
   // Seed 002 §V: sweep a brush (a capsule lying on the table) from `from` to `to`, the cloth within the
   // closed fingertips' reach of `hold` pressed still on the table for the stroke.
   void spreading_step(const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Vector3d& hold) override;
@@ -103,7 +113,8 @@ class Workcell final : public engine::GarmentRobot {
  private:
   std::size_t index(int arm) const;  // throws weft::Error for an arm that does not exist
   LaidGrasp nearest_landmark(int arm);
-  bool close_and_log(int arm);  // closes the jaws; a grasp that holds cloth goes into grasp_log_
+  int garments_lifted(int arm) const;  // held by the arm's jaws, or off the table entirely
+  bool close_and_log(int arm);         // closes the jaws; a grasp that holds cloth goes into grasp_log_
   void move_arms(const std::vector<int>& arms, const std::vector<Eigen::Isometry3d>& targets, double duration_s);
 
   WorkcellOptions options_;
@@ -119,6 +130,7 @@ class Workcell final : public engine::GarmentRobot {
   int brush_ = -1;
   std::vector<LaidGrasp> laid_between_;
   std::vector<GraspTruth> grasp_log_;
+  std::vector<LiftTruth> lift_log_;
 };
 
 }  // namespace weft::hw_emul

@@ -1,7 +1,6 @@
-// The engine's view of a jaw gripper: open, close, and what it holds.
+// The engine's view of a jaw gripper: open, close, and whether it holds something (a real gripper knows
+// no more: which object it holds is hw_emul's truth, never the loop's).
 #pragma once
-
-#include <vector>
 
 namespace weft::engine {
 
@@ -14,8 +13,6 @@ class Gripper {
   // Closes the jaws; returns whether something is now held between them.
   virtual bool close() = 0;
   virtual bool holding() const = 0;
-  // The ids of the objects held (garment ids in hw_emul; a real gripper may only know "something").
-  virtual std::vector<int> held_objects() const = 0;
 };
 
 }  // namespace weft::engine

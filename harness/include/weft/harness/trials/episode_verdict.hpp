@@ -13,9 +13,9 @@
 namespace weft::harness {
 
 struct EpisodeVerdict {
-  // pick_up, recognition (judged by truth: the forest's type against the picked garment's), unfolding
-  // (passed only when truth saw it laid between a pair of desired points), spreading, folding: those the
-  // episode reached, in that order.
+  // pick_up (failed by truth when it lifted more than one garment), recognition (judged by truth: the forest's type
+  // against the picked garment's), unfolding (passed only when truth saw it laid between a pair of desired points),
+  // spreading, folding: those the episode reached, in that order.
   std::vector<engine::StageVerdict> stages;
   bool engine_folded = false;  // every engine stage passed up to folding
   bool truth_folded = false;   // hw_emul: folded as its true type is, and recognised as that type
