@@ -17,6 +17,7 @@ add_library(weft_engine
   src/recognition/arf_model.cpp
   src/recognition/arf_training.cpp
   src/recognition/descriptor_clusters.cpp
+  src/recognition/grasp_in_view.cpp
   src/recognition/hanging_view.cpp
   src/recognition/mean_curvature.cpp
   src/spreading/contour_alignment.cpp

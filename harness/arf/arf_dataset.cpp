@@ -115,6 +115,8 @@ engine::ArfGarmentViews garment_views(const Instance& g, int cls, const Eigen::V
                                       const ArfDatasetOptions& o, CaseRandom& random) {
   engine::ArfGarmentViews out;
   out.garment_class = cls;
+  // render's pinhole, its principal point in pixel-index coordinates (pixel px spans [px, px + 1)).
+  out.camera = {o.focal_px, o.focal_px, o.width / 2.0 - 0.5, o.height / 2.0 - 0.5, o.width, o.height};
   const ClassShape& s = *g.shape;
   for (int v = 0; v < o.viewpoints; ++v) {
     const float angle = 2 * std::numbers::pi_v<float> * v / o.viewpoints;

@@ -63,7 +63,7 @@ MethodRun run_method(const ArfDataset& test, Infer infer) {
       return arf::ViewInput{g.views[a].view(), g.boxes[a]};
     };
     const Clock::time_point start = Clock::now();
-    const engine::ArfEstimate e = infer(source);
+    const engine::ArfEstimate e = infer(source, g.camera);
     const double seconds = seconds_since(start);
     run.all.add(e, g, s.start, seconds);
     run.per_class[static_cast<std::size_t>(g.garment_class)].add(e, g, s.start, seconds);
@@ -115,15 +115,16 @@ ArfEvaluation evaluate_arf(const ArfDataset& train_data, const ArfDataset& test_
   const arf::ValidForest arf_forest(arf_model.forest), rf_forest(rf_model.forest);
   ExecutionContext ctx = ExecutionContext::from_environment();
   ctx.threads = 1;  // one view is a few thousand node steps
-  const MethodRun active_run = run_method(test_data, [&](const engine::ArfViewSource& source) {
-    return engine::infer_active(arf_model, arf_forest, source, ctx);
-  });
+  const MethodRun active_run =
+      run_method(test_data, [&](const engine::ArfViewSource& source, const CameraIntrinsics& camera) {
+        return engine::infer_active(arf_model, arf_forest, source, camera, ctx);
+      });
   const ArfMethodScore active = active_run.all.score("ARF");
   const std::vector<std::string> names = arf_class_names();
   for (std::size_t c = 0; c < active_run.per_class.size(); ++c)
     out.arf_per_class.push_back(active_run.per_class[c].score(names.at(c)));
-  out.methods.push_back(run_method(test_data, [&](const engine::ArfViewSource& source) {
-                          return engine::infer_single_view(rf_model, rf_forest, source, ctx);
+  out.methods.push_back(run_method(test_data, [&](const engine::ArfViewSource& source, const CameraIntrinsics& camera) {
+                          return engine::infer_single_view(rf_model, rf_forest, source, camera, ctx);
                         }).all.score("Single RF"));
   // The random strategy gets as many views as ARF used on average.
   const int extra = std::clamp(static_cast<int>(std::lround(active.mean_views)) - 1, 0, test_data.viewpoints - 1);
@@ -131,8 +132,9 @@ ArfEvaluation evaluate_arf(const ArfDataset& train_data, const ArfDataset& test_
   const engine::ArfFrameChange to_start = [&](const Eigen::Vector3f& v, int k, bool direction) {
     return to_start_frame(test_data, v, k, direction);
   };
-  out.methods.push_back(run_method(test_data, [&](const engine::ArfViewSource& source) {
-                          return engine::infer_random_views(rf_model, rf_forest, source, to_start, extra, seed++, ctx);
+  out.methods.push_back(run_method(test_data, [&](const engine::ArfViewSource& source, const CameraIntrinsics& camera) {
+                          return engine::infer_random_views(rf_model, rf_forest, source, camera, to_start, extra,
+                                                            seed++, ctx);
                         }).all.score("Random RF"));
   out.methods.push_back(active);
   return out;

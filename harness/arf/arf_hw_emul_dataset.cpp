@@ -250,6 +250,7 @@ engine::ArfGarmentViews render_views(const HwEmulArfOptions& o, const Configurat
   table.d = camera_to_world.translation().z();
   engine::ArfGarmentViews out;
   out.garment_class = g.garment_class;
+  out.camera = o.camera;
   for (int v = 0; v < o.viewpoints; ++v) {
     const Eigen::Isometry3f turn = view_turn(o, g, v);
     hw_emul::Scene scene;

@@ -132,7 +132,7 @@ void arf_unfolding_view(const engine::DepthFrame& frame) {
   const UnfoldingForest& f = unfolding_forest();
   const arf::ViewInput view{channels.view(), {x0, y0, x1 - x0 + 1, y1 - y0 + 1}};
   const engine::ArfEstimate e = engine::infer_single_view(
-      f.model, f.forest, [&](int) { return view; }, ExecutionContext::from_environment());
+      f.model, f.forest, [&](int) { return view; }, frame.camera, ExecutionContext::from_environment());
   static_cast<void>(e);
 }
 

@@ -52,6 +52,7 @@ weft_add_test(workcell_scenario_test LABEL unit SOURCES workcell_scenario_test.c
 
 # Active Random Forests: layout, traversal definition, model file, training and inference.
 weft_add_test(arf_test LABEL unit SOURCES arf_test.cpp LIBRARIES weft_kernels weft_engine weft_harness)
+weft_add_test(grasp_in_view_test LABEL unit SOURCES grasp_in_view_test.cpp LIBRARIES weft_engine)
 # weft trials: the verdict of an episode, hw_emul's fold truth, and the trial arithmetic (issue 17 parts 0–1).
 weft_add_test(episode_verdict_test LABEL unit SOURCES episode_verdict_test.cpp LIBRARIES weft_harness)
 weft_add_test(fold_truth_test LABEL unit SOURCES fold_truth_test.cpp LIBRARIES weft_hw_emul)

@@ -268,10 +268,13 @@ TEST(ArfInference, BeatsChanceOnHeldOutGarmentsAndUsesMoreViews) {
   int correct = 0, views = 0;
   for (const engine::ArfSample& s : test.samples) {
     const engine::ArfGarmentViews& g = test.garments[s.garment];
-    const engine::ArfEstimate e = engine::infer_active(model, forest, [&](int k) {
-      const int a = (s.start + k) % test.viewpoints;
-      return arf::ViewInput{g.views[a].view(), g.boxes[a]};
-    });
+    const engine::ArfEstimate e = engine::infer_active(
+        model, forest,
+        [&](int k) {
+          const int a = (s.start + k) % test.viewpoints;
+          return arf::ViewInput{g.views[a].view(), g.boxes[a]};
+        },
+        g.camera);
     correct += e.garment_class == g.garment_class ? 1 : 0;
     views += e.views;
     EXPECT_GT(e.leaves, forest.trees() / 2);

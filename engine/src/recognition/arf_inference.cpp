@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include "weft/core/error.hpp"
+#include "weft/engine/recognition/grasp_in_view.hpp"
 
 namespace weft::engine {
 namespace {
@@ -47,7 +49,9 @@ struct ReachedLeaf {
   int relative_viewpoint;
 };
 
-ArfEstimate estimate(const ArfModel& model, const std::vector<ReachedLeaf>& leaves, const ArfFrameChange& to_start) {
+// `views[k]`: relative viewpoint k's view, in which its leaves' grasp modes (grasp_in_view.hpp) are read.
+ArfEstimate estimate(const ArfModel& model, const std::vector<ReachedLeaf>& leaves, const ArfFrameChange& to_start,
+                     const std::vector<arf::ViewInput>& views, const CameraIntrinsics& camera) {
   ArfEstimate e;
   e.leaves = static_cast<int>(leaves.size());
   e.class_probability.assign(static_cast<std::size_t>(model.classes), 0.0f);
@@ -64,7 +68,9 @@ ArfEstimate estimate(const ArfModel& model, const std::vector<ReachedLeaf>& leav
       const ArfMode& g = model.grasp_mode(l.node, e.garment_class, m);
       const ArfMode& p = model.pose_mode(l.node, e.garment_class, m);
       const bool moved = l.relative_viewpoint != 0;
-      if (g.weight > 0) grasp.push_back({moved ? to_start(g.value, l.relative_viewpoint, false) : g.value, g.weight});
+      const std::optional<Eigen::Vector3f> seen =
+          g.weight > 0 ? point_in_view(g.value, views[l.relative_viewpoint], camera) : std::nullopt;
+      if (seen) grasp.push_back({moved ? to_start(*seen, l.relative_viewpoint, false) : *seen, g.weight});
       if (p.weight > 0) pose.push_back({moved ? to_start(p.value, l.relative_viewpoint, true) : p.value, p.weight});
     }
   }
@@ -101,7 +107,7 @@ const ArfFrameChange& no_frame_change() {
 }  // namespace
 
 ArfEstimate infer_active(const ArfModel& model, const arf::ValidForest& forest, const ArfViewSource& source,
-                         const ExecutionContext& ctx) {
+                         const CameraIntrinsics& camera, const ExecutionContext& ctx) {
   const int viewpoints = forest.viewpoints();
   const int n_leaf = forest.trees() / 2;  // N_leaf: half the trees (§IV-C)
   SeenViews seen(source, viewpoints);
@@ -127,19 +133,19 @@ ArfEstimate infer_active(const ArfModel& model, const arf::ValidForest& forest, 
   for (std::int32_t node : reached) {
     if (forest.forest().nodes[node].is_leaf()) leaves.push_back({node, 0});
   }
-  ArfEstimate e = estimate(model, leaves, no_frame_change());
+  ArfEstimate e = estimate(model, leaves, no_frame_change(), seen.all(), camera);
   e.views = seen.count();
   return e;
 }
 
 ArfEstimate infer_single_view(const ArfModel& model, const arf::ValidForest& forest, const ArfViewSource& source,
-                              const ExecutionContext& ctx) {
-  return infer_random_views(model, forest, source, no_frame_change(), 0, 0, ctx);
+                              const CameraIntrinsics& camera, const ExecutionContext& ctx) {
+  return infer_random_views(model, forest, source, camera, no_frame_change(), 0, 0, ctx);
 }
 
 ArfEstimate infer_random_views(const ArfModel& model, const arf::ValidForest& forest, const ArfViewSource& source,
-                               const ArfFrameChange& to_start, int extra_views, std::uint64_t seed,
-                               const ExecutionContext& ctx) {
+                               const CameraIntrinsics& camera, const ArfFrameChange& to_start, int extra_views,
+                               std::uint64_t seed, const ExecutionContext& ctx) {
   const int viewpoints = forest.viewpoints();
   require(extra_views >= 0 && extra_views < viewpoints, ErrorCode::invalid_argument,
           std::to_string(extra_views) + " extra views of " + std::to_string(viewpoints) + " viewpoints");
@@ -151,14 +157,14 @@ ArfEstimate infer_random_views(const ArfModel& model, const arf::ValidForest& fo
   order.insert(order.begin(), 0);
   std::vector<ReachedLeaf> leaves;
   // Each view is read by the single-view forest as if it were a start view: its viewpoint 0 slot.
-  std::vector<arf::ViewInput> one(static_cast<std::size_t>(viewpoints));
+  std::vector<arf::ViewInput> one(static_cast<std::size_t>(viewpoints)), seen(one.size());
   for (int v : order) {
-    one[0] = source(v);
+    one[0] = seen[v] = source(v);
     for (std::int32_t node : arf::traverse_views(forest, one, ctx)) {
       if (forest.forest().nodes[node].is_leaf()) leaves.push_back({node, v});
     }
   }
-  ArfEstimate e = estimate(model, leaves, to_start);
+  ArfEstimate e = estimate(model, leaves, to_start, seen, camera);
   e.views = static_cast<int>(order.size());
   return e;
 }

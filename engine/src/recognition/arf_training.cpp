@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "weft/core/error.hpp"
+#include "weft/engine/recognition/grasp_in_view.hpp"
 #include "weft/reference/arf.hpp"
 
 namespace weft::engine {
@@ -47,9 +48,9 @@ struct Data {
     const int a = absolute(s, relative);
     return {garment(s).views[a].view(), garment(s).boxes[a]};
   }
+  std::vector<Eigen::Vector3f> grasp_in_view;  // per sample: g in its start view (grasp_in_view.hpp)
   const Eigen::Vector3f& target(int s, Objective o) const {
-    const ArfGarmentViews& g = garment(s);
-    return o == Objective::pose ? g.pose[samples[s].start] : g.grasp[samples[s].start];
+    return o == Objective::pose ? garment(s).pose[samples[s].start] : grasp_in_view[s];
   }
 };
 
@@ -372,6 +373,11 @@ void validate_data(std::span<const ArfGarmentViews> garments, std::span<const Ar
     require(g.views.size() == v && g.boxes.size() == v && g.grasp.size() == v && g.pose.size() == v &&
                 g.grasp_visible.size() == v,
             ErrorCode::invalid_argument, "every ARF training garment needs the same viewpoints and targets");
+    validate(g.camera);
+    for (const Eigen::Vector3f& point : g.grasp) {
+      require(point.allFinite() && point.z() > 0, ErrorCode::invalid_argument,
+              "ARF training grasp points must lie in front of the camera");
+    }
     require(g.garment_class >= 0 && g.garment_class < classes, ErrorCode::invalid_argument,
             "ARF garment class " + std::to_string(g.garment_class) + " outside 0.." + std::to_string(classes - 1));
     for (const Image<float>& view : g.views) {
@@ -406,7 +412,11 @@ ArfModel train_arf(std::span<const ArfGarmentViews> garments, std::span<const Ar
               parameters.tests_per_node >= 1 && parameters.thresholds_per_test >= 1,
           ErrorCode::invalid_argument, "ARF training parameters out of range");
   const int viewpoints = static_cast<int>(garments.front().views.size());
-  const Data d{garments, samples, classes, viewpoints, parameters};
+  Data d{garments, samples, classes, viewpoints, parameters, {}};
+  for (const ArfSample& s : samples) {
+    const ArfGarmentViews& g = garments[s.garment];
+    d.grasp_in_view.push_back(grasp_in_view(g.grasp[s.start], {g.views[s.start].view(), g.boxes[s.start]}, g.camera));
+  }
   std::vector<std::vector<BuildNode>> trees(static_cast<std::size_t>(parameters.trees));
   std::vector<int> all(samples.size());
   std::iota(all.begin(), all.end(), 0);

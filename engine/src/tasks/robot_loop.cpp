@@ -390,7 +390,7 @@ std::optional<ArfEstimate> LoopRun::look(int arm, const ArfModel& model, const a
   StageTimer views_timer(nullptr, "arf_unfolding");
   ArfEstimate estimate;
   try {
-    estimate = infer_active(model, forest, source, ctx_);
+    estimate = infer_active(model, forest, source, robot_.view_camera().intrinsics(), ctx_);
   } catch (const Error& e) {  // a view the robot could not turn to, or one without the garment
     ++result_.ik_interruptions;
     event(std::string("views interrupted (") + e.what() + ")");

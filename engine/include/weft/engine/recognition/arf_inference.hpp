@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "weft/core/camera.hpp"
 #include "weft/engine/recognition/arf_model.hpp"
 #include "weft/kernels/arf.hpp"
 
@@ -33,18 +34,19 @@ using ArfFrameChange =
 // Algorithm 1: trees are traversed with the seen views; trees that stop at an action-selection node vote
 // for its viewpoint, the most voted one (lowest on ties) is visited next, until more than N_leaf =
 // trees / 2 leaves are reached or no tree asks for a view. Class by averaging P(c), g and p by Hough
-// voting of the leaves' modes for that class.
+// voting of the leaves' modes for that class; each grasp mode (a place in the garment's box) is read as the
+// surface point there in the view's depth, `camera` being the views' camera.
 ArfEstimate infer_active(const ArfModel& model, const arf::ValidForest& forest, const ArfViewSource& source,
-                         const ExecutionContext& ctx = {});
+                         const CameraIntrinsics& camera, const ExecutionContext& ctx = {});
 
 // Plain Random Forest on the first view only (a forest trained without action-selection nodes).
 ArfEstimate infer_single_view(const ArfModel& model, const arf::ValidForest& forest, const ArfViewSource& source,
-                              const ExecutionContext& ctx = {});
+                              const CameraIntrinsics& camera, const ExecutionContext& ctx = {});
 
 // Table I's random strategy: the single-view forest on the first view and `extra_views` further viewpoints
 // drawn at random (seeded), each view's leaves mapped into the start frame and voted together.
 ArfEstimate infer_random_views(const ArfModel& model, const arf::ValidForest& forest, const ArfViewSource& source,
-                               const ArfFrameChange& to_start, int extra_views, std::uint64_t seed,
-                               const ExecutionContext& ctx = {});
+                               const CameraIntrinsics& camera, const ArfFrameChange& to_start, int extra_views,
+                               std::uint64_t seed, const ExecutionContext& ctx = {});
 
 }  // namespace weft::engine

@@ -25,7 +25,8 @@ struct ArfModel {
   int classes = 0;
   arf::Forest forest;
   // Per node (leaves meaningful, split nodes zero): nodes × classes probabilities, and nodes × classes ×
-  // arf_modes_per_class modes, in the start view's camera frame (metres; p a unit vector).
+  // arf_modes_per_class modes in the start view: g as its place in the garment box and its depth behind
+  // the seen surface (grasp_in_view.hpp), p a unit vector in the camera frame.
   std::vector<float> class_probability;
   std::vector<ArfMode> grasp_modes;
   std::vector<ArfMode> pose_modes;
@@ -47,7 +48,8 @@ void validate(const ArfModel& model);
 // nodes), the tables in little-endian order, and an FNV-1a 64-bit checksum of everything before it. load
 // throws weft::Error(bad_file) for a missing, truncated, tampered (checksum), wrong-version or
 // inconsistent file, naming which.
-inline constexpr std::uint32_t arf_file_version = 1;
+// Version 2: grasp modes in grasp_in_view's coordinates (version 1 held camera-frame metres).
+inline constexpr std::uint32_t arf_file_version = 2;
 void save(const ArfModel& model, const std::string& path);
 ArfModel load_arf_model(const std::string& path);
 

@@ -2,7 +2,8 @@
 // node's classes are pure enough (max P(c) > t_c, eq. 2), then by Q_reg (eq. 4) on the grasp point or the
 // pose; training and validation halves whose Jeffrey divergence decides action-selection nodes (t_Δ),
 // where the test's viewpoint is drawn from P(v) = W(v)·B(v) (eqs. 5–7); leaves with P(c) and two modes of
-// g and p per class.
+// g and p per class. g is regressed as its place in the start view's garment box and its depth behind the surface seen
+// there (grasp_in_view.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "weft/core/arf_forest.hpp"
+#include "weft/core/camera.hpp"
 #include "weft/core/image.hpp"
 #include "weft/engine/recognition/arf_model.hpp"
 
@@ -27,6 +29,7 @@ struct ArfGarmentViews {
   std::vector<Eigen::Vector3f> grasp;       // g(v): the desired grasp point in viewpoint v's camera frame
   std::vector<Eigen::Vector3f> pose;        // p(v): the unit pose vector in viewpoint v's camera frame
   std::vector<std::uint8_t> grasp_visible;  // b(s, v) of eq. (7)
+  CameraIntrinsics camera;                  // the views' camera: the trees regress g by its place in the box
 };
 
 // A sample: a configuration and the viewpoint inference starts from. Its relative viewpoint k is

@@ -43,7 +43,7 @@ TrainedKnowledge train_knowledge(const KnowledgeOptions& options = {});
 // The forest is cached in a file named after what it was trained from. Bump knowledge_data_version with
 // any change to the training views (hw_emul_hanging_garments, the workcell, the cloth) or to training, so
 // that no run uses a forest trained on views the loop no longer sees.
-inline constexpr int knowledge_data_version = 5;
+inline constexpr int knowledge_data_version = 6;
 // The cache file of one forest: `second_point` false for the lowest point's forest, true for the other.
 std::string knowledge_cache_path(const KnowledgeOptions& options, const std::string& cache_dir, bool second_point);
 // $WEFT_CACHE, or the cache/ folder beside the running executable's folder (build/<preset>/cache).
