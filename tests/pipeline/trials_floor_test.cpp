@@ -1,7 +1,6 @@
 // Twenty fold-from-pile episodes with the loop's default forests keep each stage at or above a floor one
-// episode under its rate measured with the height map's segments unbordered (bench_results/trials_fold.md,
-// "the floor test's episodes"): a change that makes these episodes' pick-up, recognition or unfolding worse
-// fails here (issue 17, `make check`).
+// episode under its measured rate (bench_results/trials_fold.md, "the floor test's episodes"): a change
+// that makes these episodes' pick-up, recognition or unfolding worse fails here (issue 17, `make check`).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -19,9 +18,10 @@ TEST(TrialsFloor, TwentyEpisodesKeepEachStageAboveItsMeasuredFloor) {
   ASSERT_EQ(run.cli.exit_code, 0) << run.cli.output;
   const nlohmann::json& j = run.json;
   ASSERT_EQ(j["trials"].get<int>(), 20);
-  // Measured: pick-up 18 of 20, recognition 9 of 18, unfolding 2 of 18. Spreading (1), folding and the
-  // whole pipeline (0) have no floor: one episode under their rate is none, a check that cannot fail.
-  const std::map<std::string, int> floors{{"pick_up", 17}, {"recognition", 8}, {"unfolding", 1}};
+  // Measured since truth fails a pick-up that lifted two garments: pick-up 15 of 20, recognition 10 of 18,
+  // unfolding 1 of 18. Unfolding's floor is its rate (one under would be none); spreading (2), folding and
+  // the whole pipeline (0) have none: a floor of zero is a check that cannot fail.
+  const std::map<std::string, int> floors{{"pick_up", 14}, {"recognition", 9}, {"unfolding", 1}};
   for (const auto& [stage, floor] : floors) {
     EXPECT_GE(j["stages"][stage]["successes"].get<int>(), floor) << stage << "\n" << run.cli.output;
   }
