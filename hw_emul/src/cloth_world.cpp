@@ -39,6 +39,19 @@ int ClothWorld::garment_of(int particle) const {
   return static_cast<int>(after - first_particle_.begin());
 }
 
+float ClothWorld::lowest_z(int garment_id) const {
+  require(garment_id >= 1 && garment_id <= garment_count(), ErrorCode::invalid_argument,
+          "cloth world: no garment " + std::to_string(garment_id));
+  const auto& positions = simulation_.positions();
+  const std::size_t first = static_cast<std::size_t>(first_particle_[static_cast<std::size_t>(garment_id - 1)]);
+  const std::size_t end = garment_id < garment_count()
+                              ? static_cast<std::size_t>(first_particle_[static_cast<std::size_t>(garment_id)])
+                              : positions.size();
+  float lowest = INFINITY;
+  for (std::size_t i = first; i < end; ++i) lowest = std::min(lowest, positions[i].z());
+  return lowest;
+}
+
 int ClothWorld::particle(int garment_id, const std::string& landmark) const {
   require(garment_id >= 1 && garment_id <= garment_count(), ErrorCode::invalid_argument,
           "cloth world: no garment " + std::to_string(garment_id));

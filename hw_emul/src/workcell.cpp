@@ -16,7 +16,8 @@ constexpr float brush_radius_m = 0.015f, brush_half_length_m = 0.1f;
 // Closed fingertips pressing cloth onto the table hold what lies under them (2 cm fingers, 4 cm long) by
 // friction: emulated as the cloth within this radius and this height of the table staying where it is.
 constexpr float press_radius_m = 0.02f, press_height_m = 0.012f;
-// A garment whose every particle is this high above the table has come up (held, or hanging on one held).
+// A garment whose every particle is this high above the table (z = 0) has come up (held, or hanging on one
+// held).
 constexpr float lifted_clearance_m = 0.05f;
 
 Capsule parked_brush() {  // off the table's near-left corner, out of the cameras' way
@@ -140,18 +141,10 @@ void Workcell::hold_up(int a, const Eigen::Vector3d& point) {
 }
 
 int Workcell::garments_lifted(int a) const {
-  const float table_top = world_.parameters().table_height_m;  // NaN: no table, the ground at 0
-  const float floor_z = (std::isnan(table_top) ? 0.0f : table_top) + lifted_clearance_m;
-  std::vector<float> lowest(static_cast<std::size_t>(world_.garment_count()) + 1, INFINITY);
-  const auto& positions = world_.simulation().positions();
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    float& low = lowest[static_cast<std::size_t>(world_.garment_of(static_cast<int>(i)))];
-    low = std::min(low, positions[i].z());
-  }
   std::set<int> lifted;
   for (int g : grippers_[index(a)]->held_objects()) lifted.insert(g);
   for (int g = 1; g <= world_.garment_count(); ++g) {
-    if (lowest[static_cast<std::size_t>(g)] > floor_z) lifted.insert(g);
+    if (world_.lowest_z(g) > lifted_clearance_m) lifted.insert(g);
   }
   return static_cast<int>(lifted.size());
 }
@@ -196,10 +189,7 @@ void Workcell::stretch_and_lay_flat(double width_m, double height) {
     for (int g : gripper(a).held_objects()) held.insert(g);
   }
   float lowest = INFINITY;
-  const auto& positions = world_.simulation().positions();
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    if (held.count(world_.garment_of(static_cast<int>(i)))) lowest = std::min(lowest, positions[i].z());
-  }
+  for (int g : held) lowest = std::min(lowest, world_.lowest_z(g));
   const double hanging = std::max(0.0, height - std::max(0.0f, lowest));
   // Lower the grippers until the hem touches the table, then draw them back by the hanging length while
   // lowering them to the table, as a person lays a shirt down: the cloth lands along +y from the grippers,

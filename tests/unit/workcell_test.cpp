@@ -193,6 +193,19 @@ TEST(Workcell, SlipFaultDropsTheGarmentOnTheWayUp) {
   for (const auto& x : cell.world().simulation().positions()) EXPECT_LT(x.z(), 0.2f);  // back on the table
 }
 
+TEST(Workcell, EachGarmentsLowestPointIsItsOwn) {
+  Workcell cell({towel_on_table(7), towel_on_table(8, {0.03f, 0.02f}, 0.3f)});  // the second 30 cm up
+  const auto& x = cell.world().simulation().positions();
+  std::vector<float> lowest(3, INFINITY);  // by garment id, from each particle's garment
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    float& low = lowest[static_cast<std::size_t>(cell.world().garment_of(static_cast<int>(i)))];
+    low = std::min(low, x[i].z());
+  }
+  EXPECT_EQ(cell.world().lowest_z(1), lowest[1]);
+  EXPECT_EQ(cell.world().lowest_z(2), lowest[2]);
+  EXPECT_THROW(cell.world().lowest_z(3), Error);
+}
+
 TEST(Workcell, DoublePickFaultLiftsTwoGarments) {
   const std::vector<Garment> pile{towel_on_table(7), towel_on_table(8, {0.03f, 0.02f}, 0.008f)};
   Workcell clean(pile), faulty(pile, with_faults(FaultRates{0, 0, 0, 0, 1.0}));

@@ -32,17 +32,23 @@ std::optional<Eigen::Vector3f> seen_point_at(const Eigen::Vector2f& in_box, cons
   const long reach = std::max(1, std::max(box.width, box.height) / 4);
   std::optional<Eigen::Vector3f> best;
   long best_d2 = reach * reach + 1;
-  // Rings outward from (u, v): the first ring with a reading holds the nearest one within a pixel.
+  const auto consider = [&](long x, long y) {
+    if (x < 0 || x >= depth.width) return;
+    const float z = depth.at(static_cast<int>(x), static_cast<int>(y));
+    const long d2 = (x - u) * (x - u) + (y - v) * (y - v);
+    if (!std::isfinite(z) || d2 >= best_d2) return;
+    best_d2 = d2;
+    best = Eigen::Vector3f(static_cast<float>((x - camera.cx) * z / camera.fx),
+                           static_cast<float>((y - camera.cy) * z / camera.fy), z);
+  };
+  // Square rings outward from (u, v), each's perimeter row by row; the first ring with a reading ends it.
   for (long r = 0; r <= reach && !best; ++r) {
     for (long y = std::max(0L, v - r); y <= std::min<long>(depth.height - 1, v + r); ++y) {
-      for (long x = std::max(0L, u - r); x <= std::min<long>(depth.width - 1, u + r); ++x) {
-        if (std::max(std::abs(x - u), std::abs(y - v)) != r) continue;
-        const float z = depth.at(static_cast<int>(x), static_cast<int>(y));
-        const long d2 = (x - u) * (x - u) + (y - v) * (y - v);
-        if (!std::isfinite(z) || d2 >= best_d2) continue;
-        best_d2 = d2;
-        best = Eigen::Vector3f(static_cast<float>((x - camera.cx) * z / camera.fx),
-                               static_cast<float>((y - camera.cy) * z / camera.fy), z);
+      if (std::abs(y - v) == r) {
+        for (long x = u - r; x <= u + r; ++x) consider(x, y);
+      } else {
+        consider(u - r, y);
+        consider(u + r, y);
       }
     }
   }

@@ -30,6 +30,7 @@ class ClothWorld {
   int garment_count() const { return static_cast<int>(garments_.size()); }
   int garment_of(int particle) const;  // 1.. ; throws weft::Error for a particle that does not exist
   int particle(int garment_id, const std::string& landmark) const;  // a landmark's particle index
+  float lowest_z(int garment_id) const;  // its lowest particle's height now (the table's top is z = 0)
 
   int add_prop(const std::string& name, const Capsule& capsule);  // returns its index in props()
   void move_prop(int prop, const Capsule& capsule);

@@ -36,8 +36,8 @@ struct GraspTruth {
   LaidGrasp nearest;  // the held garment's landmark nearest the fingertips
 };
 
-// hw_emul's truth about a garment held up (hold_up): how many garments came up in the jaws together. Seed
-// 002 §VII-B counts a pick-up only when it lifted a single item.
+// hw_emul's truth about a garment held up (hold_up): how many garments came up together, in the jaws or
+// hanging clear of the table on what they hold. Seed 002 §VII-B counts a pick-up only when it lifted one.
 struct LiftTruth {
   double robot_s = 0;  // the clock when the garment hung at the point
   int arm = 0;

@@ -21,8 +21,9 @@ Eigen::Vector3f grasp_in_view(const Eigen::Vector3f& point, const arf::ViewInput
 std::optional<Eigen::Vector3f> point_in_view(const Eigen::Vector3f& in_view, const arf::ViewInput& view,
                                              const CameraIntrinsics& camera);
 
-// The seen surface point (camera frame) at the box place, or at the nearest pixel with a depth reading
-// within a quarter of the box's larger side; nothing when there is none.
+// The seen surface point (camera frame) at the box place or, without a reading there, at the nearest pixel
+// with one in the first square ring around it that has any, out to a quarter of the box's larger side;
+// nothing when there is none.
 std::optional<Eigen::Vector3f> seen_point_at(const Eigen::Vector2f& in_box, const arf::ViewInput& view,
                                              const CameraIntrinsics& camera);
 
