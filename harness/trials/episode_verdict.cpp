@@ -19,7 +19,8 @@ std::optional<engine::StageVerdict> recognition(const engine::RobotLoopResult& l
 }  // namespace
 
 std::string EpisodeVerdict::summary() const {
-  return success() ? "folded" : "failed at " + failed_stage + ": " + reason;
+  if (!success()) return "failed at " + failed_stage + ": " + reason;
+  return failed_stage.empty() ? "folded" : "folded (" + failed_stage + " fell short: " + reason + ")";
 }
 
 EpisodeVerdict judge_episode(const engine::RobotLoopResult& loop, const hw_emul::FoldTruth& truth,
@@ -34,7 +35,7 @@ EpisodeVerdict judge_episode(const engine::RobotLoopResult& loop, const hw_emul:
     v.stages.insert(after_pick == v.stages.end() ? v.stages.begin() : after_pick + 1, *recognised);
   }
   v.engine_folded = loop.folded();
-  v.truth_folded = truth.folded && recognised && recognised->passed;
+  v.truth_folded = truth.folded && recognised && recognised->passed && truth.garments_lifted <= 1;
   // Pick-up passes only when truth saw a single garment lifted, unfolding only when truth saw it laid between
   // desired points, folding only when truth sees the garment folded too.
   for (engine::StageVerdict& s : v.stages) {

@@ -26,24 +26,25 @@ TEST(TrialsCli, KeepsTheContractAndJudgesHonestly) {
   EXPECT_EQ(j["episodes"][1]["type"], "shorts");
   int successes = 0;
   for (const auto& e : j["episodes"]) {
-    // A success needs the engine's check and truth to agree; a failure names its first failed stage.
+    // A success needs the engine's check and truth to agree; a failure names its first failed stage, and so
+    // does a success that got past a stage which fell short.
     const bool success = e["success"].get<bool>();
     EXPECT_EQ(success, e["engine_folded"].get<bool>() && e["truth_folded"].get<bool>()) << e.dump();
     EXPECT_EQ(e["truth_folded"].get<bool>() && !e["truth"]["folded"].get<bool>(), false) << e.dump();
     successes += success ? 1 : 0;
     const std::string verdict = e["verdict"];
-    if (success) {
-      EXPECT_EQ(verdict, "folded");
-      for (const auto& s : e["stages"]) EXPECT_TRUE(s["passed"].get<bool>()) << e.dump();
-    } else {
-      std::string first;
-      for (const auto& s : e["stages"]) {
-        if (!s["passed"].get<bool>()) {
-          first = "failed at " + s["stage"].get<std::string>() + ": " + s["reason"].get<std::string>();
-          break;
-        }
+    std::string first;
+    for (const auto& s : e["stages"]) {
+      if (success && (s["stage"] == "pick_up" || s["stage"] == "recognition" || s["stage"] == "folding")) {
+        EXPECT_TRUE(s["passed"].get<bool>()) << e.dump();
       }
-      EXPECT_EQ(verdict, first) << e.dump();
+      if (first.empty() && !s["passed"].get<bool>())
+        first = s["stage"].get<std::string>() + (success ? " fell short: " : ": ") + s["reason"].get<std::string>();
+    }
+    if (success) {
+      EXPECT_EQ(verdict, first.empty() ? "folded" : "folded (" + first + ")") << e.dump();
+    } else {
+      EXPECT_EQ(verdict, "failed at " + first) << e.dump();
     }
     EXPECT_GT(e["robot_s"].get<double>(), 0);
     // The loop's log: the first event is the pile's look, and the times never go back.

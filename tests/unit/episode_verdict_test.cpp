@@ -1,5 +1,6 @@
 // An episode's verdict names the first stage that failed, whichever it is, and succeeds only when the
-// engine's checks and hw_emul's truth both say folded (truth judging the garment's true type).
+// engine's checks and hw_emul's truth both say folded (truth judging the garment's true type); an unfolding
+// or spreading that fell short fails only a garment that did not end folded (seed 002 §VII-B).
 #include <gtest/gtest.h>
 
 #include "weft/harness/trials/episode_verdict.hpp"
@@ -37,11 +38,27 @@ TEST(EpisodeVerdict, FoldedOnlyWhenEngineAndTruthAgree) {
 TEST(EpisodeVerdict, NamesEachEngineStageThatFails) {
   for (std::size_t failing = 0; failing < 4; ++failing) {
     engine::RobotLoopResult r = all_passed();
-    r.verdicts[failing] = {r.verdicts[failing].stage, false, "injected failure"};
+    const std::string stage = r.verdicts[failing].stage;
+    r.verdicts[failing] = {stage, false, "injected failure"};
     const EpisodeVerdict v = judge_episode(r, folded_truth(), GarmentType::towel);
-    EXPECT_FALSE(v.success());
-    EXPECT_EQ(v.summary(), "failed at " + r.verdicts[failing].stage + ": injected failure");
+    EXPECT_EQ(v.failed_stage, stage);
+    if (stage == "pick_up" || stage == "folding") {
+      EXPECT_FALSE(v.success());
+      EXPECT_EQ(v.summary(), "failed at " + stage + ": injected failure");
+    } else {  // a stage on the way: the garment still ended folded
+      EXPECT_TRUE(v.success());
+      EXPECT_EQ(v.summary(), "folded (" + stage + " fell short: injected failure)");
+    }
   }
+}
+
+TEST(EpisodeVerdict, AStageThatFellShortFailsAGarmentThatWasNotFolded) {
+  engine::RobotLoopResult r = all_passed();
+  r.verdicts[2] = {"spreading", false, "largest deformation 7.0 cm exceeds d_thresh 4.0 cm after 3 strokes"};
+  r.verdicts[3] = {"folding", false, "1 of 2 folds confirmed by perception"};
+  const EpisodeVerdict v = judge_episode(r, folded_truth(), GarmentType::towel);
+  EXPECT_FALSE(v.success());
+  EXPECT_EQ(v.summary(), "failed at spreading: " + r.verdicts[2].reason);
 }
 
 TEST(EpisodeVerdict, AFoldingTheEngineDidNotConfirmIsATruthOnlyDisagreement) {
@@ -67,6 +84,10 @@ TEST(EpisodeVerdict, TruthFailsAnUnfoldingLaidBetweenTheWrongPoints) {
   hw_emul::FoldTruth truth = folded_truth();
   truth.laid_at_desired_points = false;
   truth.laid_reason = "truth: laid between corner_a (2.0 cm away) and corner_c (3.0 cm), not a pair of desired points";
+  EXPECT_EQ(judge_episode(all_passed(), truth, GarmentType::towel).summary(),
+            "folded (unfolding fell short: " + truth.laid_reason + ")");
+  truth.folded = false;
+  truth.reason = "its corners do not stack";
   const EpisodeVerdict v = judge_episode(all_passed(), truth, GarmentType::towel);
   EXPECT_FALSE(v.success());
   EXPECT_EQ(v.summary(), "failed at unfolding: " + truth.laid_reason);
@@ -77,6 +98,7 @@ TEST(EpisodeVerdict, TruthFailsAPickUpThatLiftedTwoGarments) {
   truth.garments_lifted = 2;
   const EpisodeVerdict v = judge_episode(all_passed(), truth, GarmentType::towel);
   EXPECT_FALSE(v.success());
+  EXPECT_FALSE(v.truth_folded);
   EXPECT_EQ(v.summary(), "failed at pick_up: hw_emul truth: 2 garments came up together, not one");
   truth.garments_lifted = 1;
   EXPECT_TRUE(judge_episode(all_passed(), truth, GarmentType::towel).success());

@@ -713,7 +713,11 @@ int folds_for(const std::string& garment_type) {
 }
 
 bool RobotLoopResult::folded() const {
-  return first_failure() == nullptr && !verdicts.empty() && verdicts.back().stage == "folding";
+  const auto passed = [&](const std::string& stage) {
+    return std::any_of(verdicts.begin(), verdicts.end(),
+                       [&](const StageVerdict& v) { return v.stage == stage && v.passed; });
+  };
+  return passed("pick_up") && passed("folding");
 }
 
 const StageVerdict* RobotLoopResult::first_failure() const {

@@ -97,7 +97,8 @@ struct RobotLoopResult {
   int views = 0, spreading_steps = 0, folds = 0;
   double deformation_m = -1;  // the last spreading analysis's largest deformation; -1 when none was seen
 
-  // The engine's own verdict: every stage ran up to folding and passed.
+  // The engine's own verdict on the task: the garment was picked up and the folding stage confirmed every
+  // fold by perception (a lay that unfolding or spreading judged short of its bound may still be folded).
   bool folded() const;
   // The first stage that failed, or nullptr.
   const StageVerdict* first_failure() const;

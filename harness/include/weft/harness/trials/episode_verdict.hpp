@@ -1,6 +1,8 @@
 // An episode's verdict: the engine's own stage checks and hw_emul's truth, combined. The episode succeeds
 // only when both say the garment was folded, and truth judges it against the garment's true type (a towel
-// folded as a T-shirt fails at recognition).
+// folded as a T-shirt fails at recognition). Seed 002 §VII-B counts folded garments: its T-shirts not well
+// spread after unfolding went on to be folded, and failed or not at folding. So unfolding and spreading
+// are judged and tallied as stages, yet one that fell short does not fail a garment that ends folded.
 #pragma once
 
 #include <optional>
@@ -17,13 +19,14 @@ struct EpisodeVerdict {
   // against the picked garment's), unfolding (passed only when truth saw it laid between a pair of desired points),
   // spreading, folding: those the episode reached, in that order.
   std::vector<engine::StageVerdict> stages;
-  bool engine_folded = false;  // every engine stage passed up to folding
-  bool truth_folded = false;   // hw_emul: folded as its true type is, and recognised as that type
-  // Both say folded, and no stage failed (truth fails an unfolding laid between the wrong points).
-  bool success() const { return engine_folded && truth_folded && failed_stage.empty(); }
-  std::string failed_stage;  // the first failing stage; "folding" when only truth disagrees
+  bool engine_folded = false;  // the engine's folding stage confirmed every fold by perception
+  // hw_emul: one garment came up from the pile, was recognised as its true type and lies folded as that type is.
+  bool truth_folded = false;
+  bool success() const { return engine_folded && truth_folded; }
+  std::string failed_stage;  // the first failing stage, empty when none; "folding" when only truth disagrees
   std::string reason;
-  std::string summary() const;  // "folded", or "failed at <stage>: <reason>"
+  // "folded", "folded (<stage> fell short: <reason>)", or "failed at <stage>: <reason>"
+  std::string summary() const;
 };
 
 // `picked_type`: the true type of the garment the robot picked, when hw_emul knows it (every garment of a
