@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -181,6 +182,24 @@ TEST(FoldGeometry, AFoldInHalfPredictsHalfTheTowelAndGraspsItsFarCorners) {
   EXPECT_NEAR((grasps[0] - Eigen::Vector2d(0, 0.6)).norm(), 0, 1e-12);
   EXPECT_NEAR((grasps[1] - Eigen::Vector2d(0.4, 0.6)).norm(), 0, 1e-12);
   EXPECT_NEAR((mirror(line, grasps[0]) - Eigen::Vector2d(0, 0)).norm(), 0, 1e-12);
+}
+
+// A side fold's flap is the sleeve and the body strip down to the hem: grasping the sleeve's two outer
+// corners would leave the hem corner to be dragged; the grasps hold the sleeve's end and the hem corner.
+TEST(FoldGeometry, AT_ShirtsSideFoldGraspsItsSleeveEndAndItsHemCorner) {
+  const PolygonModel model = polygon_model("tshirt");
+  ModelFit fit;
+  fit.vertices = model.shape;
+  const FoldLine side = fold_lines(model, fit).front();
+  const auto vertex = [&](const std::string& name) {
+    return model.shape[static_cast<std::size_t>(std::find(model.vertex_names.begin(), model.vertex_names.end(), name) -
+                                                model.vertex_names.begin())];
+  };
+  const std::vector<Eigen::Vector2d> grasps = fold_grasps(model.shape, side);
+  ASSERT_EQ(grasps.size(), 2u);
+  const bool sleeve_first = (grasps[0] - vertex("sleeve_left_outer")).norm() < 1e-12;
+  EXPECT_NEAR((grasps[sleeve_first ? 0 : 1] - vertex("sleeve_left_outer")).norm(), 0, 1e-12);
+  EXPECT_NEAR((grasps[sleeve_first ? 1 : 0] - vertex("bottom_left")).norm(), 0, 1e-12);
 }
 
 TEST(FoldPlan, ATShirtsSidesThenBottomFoldToAQuarterOfItsWidth) {

@@ -88,7 +88,7 @@ std::vector<Eigen::Vector2d> fold_polygon(const std::vector<Eigen::Vector2d>& po
 }
 
 std::vector<Eigen::Vector2d> fold_grasps(const std::vector<Eigen::Vector2d>& polygon, const FoldLine& line,
-                                         double min_share) {
+                                         double min_reach_m) {
   const Eigen::Vector2d d = line.direction.normalized();
   std::vector<Eigen::Vector2d> flap;
   for (const auto& p : polygon) {
@@ -99,11 +99,11 @@ std::vector<Eigen::Vector2d> fold_grasps(const std::vector<Eigen::Vector2d>& pol
   const Eigen::Vector2d first = *std::max_element(
       flap.begin(), flap.end(), [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
   std::vector<Eigen::Vector2d> grasps = {first};
-  double apart = 0;
+  double span = 0, apart = 0;
   Eigen::Vector2d second = first;
   for (const auto& p : flap) {
     const double along = std::abs((p - first).dot(d));
-    if (distance(p) >= min_share * distance(first) && along > apart) apart = along, second = p;
+    if (distance(p) >= min_reach_m && along * distance(p) > span) span = along * distance(p), apart = along, second = p;
   }
   if (apart > 0.05) grasps.push_back(second);  // a second grasp only where it holds another part of the edge
   return grasps;

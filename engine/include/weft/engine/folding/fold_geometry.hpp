@@ -27,11 +27,13 @@ std::vector<Eigen::Vector2d> fold_polygon(const std::vector<Eigen::Vector2d>& po
                                           double cell_m = 0.002, double tolerance_m = 0.01);
 
 // The vertices of `polygon` to grasp for the fold (at most two, one per arm): the flap vertex farthest from
-// the line, and the flap vertex farthest from it along the line among those at least `min_share` as far
-// from the line (so that both grasps hold the flap's far edge and the hanging part stays immobilized by
-// gravity). Empty when no vertex is on the flap's side.
+// the line, and of those at least `min_reach_m` from the line the one with the largest product of its
+// distance from the first along the line and its own distance from the line. Seed 002 §VI-C picks grasps
+// that keep the hanging part immobilized: a far part of the flap no gripper holds (a T-shirt's hem corner
+// when both grasps are on its sleeve) is dragged across the table instead of being folded, and a part near
+// the line (the shorts' crotch) hangs short and needs none. Empty when no vertex is on the flap's side.
 std::vector<Eigen::Vector2d> fold_grasps(const std::vector<Eigen::Vector2d>& polygon, const FoldLine& line,
-                                         double min_share = 0.6);
+                                         double min_reach_m = 0.03);
 
 // The rotation and translation that best take `from` onto `to` (corresponding points, least squares: the 2D
 // Kabsch solution). Throws weft::Error for fewer than 2 pairs or different counts.
