@@ -14,6 +14,8 @@
 namespace weft::engine {
 namespace {
 
+constexpr double grasp_approach_m = 0.15;  // a grasp from the table comes down from this high (GarmentRobot)
+
 using folding::FoldLine;
 
 // One pose estimate: the frame it came from, the garment outline and the model matched to it.
@@ -104,11 +106,27 @@ bool FoldingRun::g_fold(const std::vector<Eigen::Vector2d>& grasps, const FoldLi
   std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.x() < b.x(); });
   const Eigen::Vector2d d = line.direction.normalized();
   const double yaw = std::atan2(d.y(), d.x());  // the jaws close along the fold line, across the flap's edge
+  const auto inset = [&](const Eigen::Vector2d& p) {
+    return Eigen::Vector2d(p + params_.grasp_inset_m * (folding::mirror(line, p) - p).normalized());
+  };
+  // Arm k takes order[k] (the left arm the grasp further to −x), unless the other way round reaches more of
+  // the grasps, then of their mirror images: a T-shirt's side fold has both grasps on one side. (A grasp out
+  // of reach leaves its part of the flap behind; a mirror image out of reach only stops the fold short.)
+  if (order.size() == 2) {
+    const auto reaches = [&](int arm, const Eigen::Vector2d& p) {
+      const Eigen::Vector2d at = inset(p), end = folding::mirror(line, at);
+      const Arm& a = robot_.arm(arm);
+      const bool grasp = a.reachable(pointing_down({at.x(), at.y(), table_z(at)}, yaw)) &&
+                         a.reachable(pointing_down({at.x(), at.y(), table_z(at) + grasp_approach_m}, yaw));
+      return 2 * int{grasp} + int{a.reachable(pointing_down({end.x(), end.y(), table_z(end)}, yaw))};
+    };
+    if (reaches(0, order[1]) + reaches(1, order[0]) > reaches(0, order[0]) + reaches(1, order[1]))
+      std::swap(order[0], order[1]);
+  }
   bool held = false;
   for (std::size_t k = 0; k < order.size(); ++k) {
     const int arm = order.size() == 1 ? (order[k].x() < 0 ? 0 : 1) : static_cast<int>(k);
-    const Eigen::Vector2d inward = (folding::mirror(line, order[k]) - order[k]).normalized();
-    const Eigen::Vector2d at = order[k] + params_.grasp_inset_m * inward;
+    const Eigen::Vector2d at = inset(order[k]);
     // The fingertips go down to the table, so the jaws close on every layer of the flap (a folded stack
     // too): holding the top layer alone pulls it off the layers under it. The flap is carried as high above
     // the table as it is thick and grasp_lift_m more, so it lands on the part that stays (a stack as thick)
