@@ -14,7 +14,9 @@
 namespace weft::engine {
 namespace {
 
-constexpr double grasp_approach_m = 0.15;  // a grasp from the table comes down from this high (GarmentRobot)
+// How high above the table a grasp's approach is checked for reach: grasp_from_pile comes down from above
+// the point (hw_emul's workcell from 15 cm).
+constexpr double grasp_approach_m = 0.15;
 
 using folding::FoldLine;
 

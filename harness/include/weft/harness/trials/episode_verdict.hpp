@@ -1,8 +1,9 @@
 // An episode's verdict: the engine's own stage checks and hw_emul's truth, combined. The episode succeeds
 // only when both say the garment was folded, and truth judges it against the garment's true type (a towel
 // folded as a T-shirt fails at recognition). Seed 002 §VII-B counts folded garments: its T-shirts not well
-// spread after unfolding went on to be folded, and failed or not at folding. So unfolding and spreading
-// are judged and tallied as stages, yet one that fell short does not fail a garment that ends folded.
+// spread after unfolding went on to be folded, and counted as failed foldings when they did not fold. So
+// unfolding and spreading are judged and tallied as stages, yet one that fell short does not fail a garment
+// that ends folded.
 #pragma once
 
 #include <optional>
@@ -19,7 +20,7 @@ struct EpisodeVerdict {
   // against the picked garment's), unfolding (passed only when truth saw it laid between a pair of desired points),
   // spreading, folding: those the episode reached, in that order.
   std::vector<engine::StageVerdict> stages;
-  bool engine_folded = false;  // the engine's folding stage confirmed every fold by perception
+  bool engine_folded = false;  // the engine's pick-up passed and its folding stage confirmed every fold
   // hw_emul: one garment came up from the pile, was recognised as its true type and lies folded as that type is.
   bool truth_folded = false;
   bool success() const { return engine_folded && truth_folded; }
