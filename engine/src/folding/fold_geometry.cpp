@@ -98,14 +98,14 @@ std::vector<Eigen::Vector2d> fold_grasps(const std::vector<Eigen::Vector2d>& pol
   const auto distance = [&](const Eigen::Vector2d& p) { return std::abs(side(line, p)); };
   const Eigen::Vector2d first = *std::max_element(
       flap.begin(), flap.end(), [&](const auto& a, const auto& b) { return distance(a) < distance(b); });
+  const auto along = [&](const Eigen::Vector2d& p) { return std::abs((p - first).dot(d)); };
   std::vector<Eigen::Vector2d> grasps = {first};
-  double span = 0, apart = 0;
+  double span = 0;
   Eigen::Vector2d second = first;
   for (const auto& p : flap) {
-    const double along = std::abs((p - first).dot(d));
-    if (distance(p) >= min_reach_m && along * distance(p) > span) span = along * distance(p), apart = along, second = p;
+    if (distance(p) >= min_reach_m && along(p) * distance(p) > span) span = along(p) * distance(p), second = p;
   }
-  if (apart > 0.05) grasps.push_back(second);  // a second grasp only where it holds another part of the edge
+  if (along(second) > 0.05) grasps.push_back(second);  // a second grasp only where it holds another part of the edge
   return grasps;
 }
 

@@ -720,11 +720,6 @@ bool RobotLoopResult::folded() const {
   return passed("pick_up") && passed("folding");
 }
 
-const StageVerdict* RobotLoopResult::first_failure() const {
-  const auto failed = std::find_if(verdicts.begin(), verdicts.end(), [](const StageVerdict& v) { return !v.passed; });
-  return failed == verdicts.end() ? nullptr : &*failed;
-}
-
 double RobotLoopResult::robot_s(const std::string& stage, const SimulatedClock& clock) const {
   double s = 0;
   for (const RobotStageSpan& span : spans) {

@@ -100,8 +100,6 @@ struct RobotLoopResult {
   // The engine's own verdict on the task: the garment was picked up and the folding stage confirmed every
   // fold by perception (a lay that unfolding or spreading judged short of its bound may still be folded).
   bool folded() const;
-  // The first stage that failed, or nullptr.
-  const StageVerdict* first_failure() const;
   double robot_s(const std::string& stage, const SimulatedClock& clock) const;  // summed over its spans
   int actions(const std::string& stage) const;  // spans of the stage that charged robot time
 };
