@@ -28,6 +28,7 @@ add_library(weft_engine
   src/spreading/spreading_plan.cpp
   src/spreading/spreading_stroke.cpp
   src/spreading/table_contour.cpp
+  src/folding/fold_check.cpp
   src/folding/fold_geometry.cpp
   src/folding/fold_plan.cpp
   src/folding/garment_folding.cpp

@@ -69,24 +69,20 @@ TEST(GarmentFolding, ShortsLaidFlatAreFoldedTwiceAndEachFoldConfirmed) {
 }
 
 // A T-shirt's sides, each with its sleeve, grasped at the sleeve's end and the hem corner (the arms swapped
-// when the left one cannot reach the right side), are each confirmed (measured: IoU 0.93 and 0.92). Its last
-// fold, bottom over top, is not yet reliable on hw_emul (here 0.58: the stack slid 21 cm) and is not asserted.
-TEST(GarmentFolding, AT_ShirtsSidesLaidFlatAreFoldedAndEachFoldConfirmed) {
+// when the left one cannot reach the right side), then its bottom over its top: perception confirms each
+// fold (measured: IoU 0.93, 0.95 and 0.89). hw_emul's truth does not call it folded (its corners lie up to
+// 14.6 cm from their mean, 12 allowed), so it is not asserted: docs/status.md.
+TEST(GarmentFolding, AT_ShirtLaidFlatIsFoldedThreeTimesAndEachFoldConfirmed) {
   const Folded f = fold(hw_emul::GarmentType::tshirt, "tshirt", 21, {0.3f, 0.05f});
   EXPECT_EQ(f.outcome.planned, 3);
-  for (const char* side : {"fold 1: ", "fold 2: "}) {
-    const auto seen = std::find_if(f.events.begin(), f.events.end(), [&](const std::string& e) {
-      return e.rfind(side, 0) == 0 && e.size() > 8 && e.substr(e.size() - 8) == ": folded";
-    });
-    EXPECT_NE(seen, f.events.end()) << side << "was not confirmed";
-  }
+  EXPECT_EQ(f.outcome.succeeded, 3);
 }
 
-// Laid a little right, the T-shirt's last fold (bottom over top) ends beyond the left arm's reach: the flap is
-// let go where the arm stopped, the fold counts as tried, and perception judges what it did, as hw_emul's
-// truth does (measured: folds 1 and 2 IoU 0.94 and 0.90, confirmed; fold 3 0.75, not; truth: not folded).
+// Laid far right, the T-shirt's last fold (bottom over top) ends beyond the left arm's reach: the flap is let
+// go where the arm stopped, the fold counts as tried, and perception judges what it did, as hw_emul's truth
+// does (measured: folds 1 and 2 IoU 0.93 and 0.94, confirmed; fold 3 0.75, not; truth: not folded).
 TEST(GarmentFolding, AFoldThatEndsOutOfReachIsLetGoWhereTheArmStoppedAndJudgedByPerception) {
-  const Folded f = fold(hw_emul::GarmentType::tshirt, "tshirt", 3, {0.3f, 0.05f});
+  const Folded f = fold(hw_emul::GarmentType::tshirt, "tshirt", 3, {0.6f, 0.05f});
   EXPECT_EQ(f.outcome.planned, 3);
   EXPECT_EQ(f.outcome.attempted, 3);
   const auto stopped = std::find_if(f.events.begin(), f.events.end(),

@@ -11,6 +11,7 @@ weft_add_test(boundary_grasp_test LABEL unit SOURCES boundary_grasp_test.cpp LIB
 weft_add_test(pickup_grasp_test LABEL unit SOURCES pickup_grasp_test.cpp LIBRARIES weft_engine)
 weft_add_test(surface_normal_test LABEL unit SOURCES surface_normal_test.cpp LIBRARIES weft_engine)
 weft_add_test(folding_pose_test LABEL unit SOURCES folding_pose_test.cpp LIBRARIES weft_engine)
+weft_add_test(fold_check_test LABEL unit SOURCES fold_check_test.cpp LIBRARIES weft_engine)
 weft_add_test(spreading_test LABEL unit SOURCES spreading_test.cpp LIBRARIES weft_engine OpenMP::OpenMP_CXX)
 weft_add_test(finddd_test LABEL unit SOURCES finddd_test.cpp LIBRARIES weft_kernels weft_harness)
 weft_add_test(descriptor_pca_test LABEL unit SOURCES descriptor_pca_test.cpp LIBRARIES weft_kernels weft_harness)

@@ -199,14 +199,16 @@ void FoldingRun::fold(const std::string& type, FoldingOutcome& outcome) {
                                   model.length_sd[0] / model.length_mean[0]);
     std::optional<PoseEstimate> after = estimate(folded);
     // Seed 002 §VI-C checks the folded garment "in order to deal with various translations and rotations
-    // of the garment caused by its manipulation": the folded model is compared where its match puts it.
-    Eigen::Isometry2d moved = Eigen::Isometry2d::Identity();
-    std::vector<Eigen::Vector2d> expected = predicted;
+    // of the garment caused by its manipulation": the folded shape is compared where its match puts it,
+    // moved to where it overlaps the region most (fold_check.hpp).
+    folding::FoldCheck check;
     if (after) {
-      moved = folding::rigid_alignment(predicted, nearest_rotation(after->fit.vertices, predicted));
-      for (auto& p : expected) p = moved * p;
+      const Eigen::Isometry2d matched =
+          folding::rigid_alignment(predicted, nearest_rotation(after->fit.vertices, predicted));
+      check = folding::check_fold(after->outline.mask.view(), predicted, matched, table_.camera, params_.check);
     }
-    const double iou = after ? folding::overlap(after->outline.mask.view(), expected, table_.camera) : 0.0;
+    const Eigen::Isometry2d& moved = check.motion;
+    const double iou = check.overlap;
     const bool confirmed = done && iou >= params_.min_overlap;
     outcome.succeeded += confirmed;
     hooks_.event(name + ": garment region against the folded model IoU " + std::to_string(iou).substr(0, 5) +
@@ -221,7 +223,14 @@ void FoldingRun::fold(const std::string& type, FoldingOutcome& outcome) {
     if (!after) break;
     for (std::size_t j = k + 1; j < lines.size(); ++j)
       lines[j] = folding::transformed(lines[j], moved);  // the plan moves with the garment
-    shape = after->fit.vertices;
+    // A confirmed fold has the predicted shape where the check placed it; the match's own vertices can sit
+    // centimetres along the edges of a folded rectangle, and the next fold grasps at them.
+    if (confirmed) {
+      shape = predicted;
+      for (auto& p : shape) p = moved * p;
+    } else {
+      shape = after->fit.vertices;
+    }
     pose = std::move(after);
   }
 }

@@ -1,14 +1,15 @@
 // The folding stage of the robot loop (seed 002 §VI): estimate the spread garment's pose by its polygonal
 // model, plan the type's folds from the model's landmarks, and for each fold grasp the flap at the model's
 // vertices, g-fold it across the line, release it low, and check the result by perception: the garment's
-// new region must overlap the folded model's shape (the model folded across the line, Fig. 11) by at least
-// `min_overlap` (intersection over union), and the folded model matched to the new contour places the next
-// fold's grasps.
+// new region must overlap the folded model's shape (the model folded across the line, Fig. 11), placed where
+// it overlaps most near the folded model's match (fold_check.hpp), by at least `min_overlap` (intersection
+// over union); that placed shape carries the next fold's grasps and line.
 #pragma once
 
 #include <functional>
 #include <string>
 
+#include "weft/engine/folding/fold_check.hpp"
 #include "weft/engine/folding/garment_outline.hpp"
 #include "weft/engine/folding/polygon_model.hpp"
 #include "weft/engine/robot/garment_robot.hpp"
@@ -19,10 +20,11 @@ struct FoldingParams {
   folding::OutlineParams outline;
   int background_components = 6;  // the table and what else lies on it: the rest of the pile
   double min_overlap = 0.8;       // IoU of the garment's region with the folded model for a fold to count
-  double grasp_inset_m = 0.025;   // grasps this far inside the flap from the model's vertex, towards the line
-  double grasp_lift_m = 0.02;     // the g-fold's triangle starts and ends this high above the grasped cloth
-  double release_rise_m = 0.1;    // the open grippers rise this much after the fold, while the cloth settles
-  double rise_s = 1.0;            // robot time of that rise
+  folding::FoldCheckParams check;
+  double grasp_inset_m = 0.025;  // grasps this far inside the flap from the model's vertex, towards the line
+  double grasp_lift_m = 0.02;    // the g-fold's triangle starts and ends this high above the grasped cloth
+  double release_rise_m = 0.1;   // the open grippers rise this much after the fold, while the cloth settles
+  double rise_s = 1.0;           // robot time of that rise
 };
 
 // What the loop lends the stage: its camera capture with retries, its event log, its timing of robot stages
