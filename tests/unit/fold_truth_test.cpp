@@ -1,8 +1,9 @@
 // hw_emul's truth about a fold: a garment folded as its type should be (folded here by mirroring its mesh,
-// no physics) passes; the same garment flat, folded only in part, or off the folding area does not.
+// no physics) passes; the same garment flat, folded only in part, crumpled, or off the folding area does not.
 #include <gtest/gtest.h>
 
 #include "weft/core/error.hpp"
+#include "weft/hw_emul/cloth_scenarios.hpp"
 #include "weft/hw_emul/fold_truth.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
@@ -70,6 +71,21 @@ TEST(FoldTruth, AFoldedTowelStandingHighIsNot) {
   EXPECT_FALSE(t.folded);
   EXPECT_NEAR(t.height_m, 0.118, 0.001);  // 2 mm, two 8 mm layers and the 10 cm
   EXPECT_NE(t.reason.find("stands"), std::string::npos) << t.reason;
+}
+
+// Dropped crumpled onto the folding area, a garment can stand as low as a folded one and cover as little
+// of the table; its corners do not stack.
+TEST(FoldTruth, ACrumpledHeapIsNotFolded) {
+  Garment g = drop_and_crumple({flat(GarmentType::shorts, {0, 0})}, 903).front();
+  for (auto& v : g.mesh.vertices) v.head<2>() += on_area;
+  WorkcellOptions options;
+  options.rest_frames = 0;
+  Workcell cell({std::move(g)}, options);
+  const FoldTruth t = fold_truth(cell);
+  EXPECT_TRUE(t.garment_on_area);
+  EXPECT_FALSE(t.folded);
+  EXPECT_GT(t.corner_spread_m, FoldTruthParams{}.corner_stack_m);
+  EXPECT_NE(t.reason.find("corners do not stack"), std::string::npos) << t.reason;
 }
 
 TEST(FoldTruth, ATShirtFoldedSidesInThenInHalfIsFolded) {

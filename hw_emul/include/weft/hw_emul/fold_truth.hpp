@@ -23,9 +23,11 @@ struct FoldTruthParams {
   // Two folds leave a quarter of the flat area, three about a fifth; a crumpled, unfolded garment covers far
   // more than this share of its flat area.
   double max_footprint_share = 0.4;
-  // Folded, it lies as a few flat layers (measured: 2.8 cm for a towel folded twice at its landmarks, 3.4 cm
-  // for shorts folded in a trial); a crumpled heap stands 6–8 cm, a garment still falling far higher.
-  double max_height_m = 0.05;
+  // Not a folded garment's thickness: folded flat by the loop's g-folds, hw_emul's shorts and T-shirts stand
+  // 5–7 cm at their rounded creases, and crumpled heaps 4–8 cm (18 of them, towels, shorts, T-shirts), so
+  // the corners tell a heap from a fold (the heaps' lie 25–42 cm from their mean). The height only rejects
+  // a garment still in the air or standing up, as one let go of high.
+  double max_height_m = 0.1;
   double footprint_cell_m = 0.01;  // raster of the top-down footprint
   // A desired point was grasped when the gripper let go this close to it (seed 002 §VII-B's 10 cm).
   double desired_point_m = 0.10;
