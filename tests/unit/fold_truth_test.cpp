@@ -84,8 +84,7 @@ TEST(FoldTruth, ACrumpledHeapIsNotFolded) {
   const FoldTruth t = fold_truth(cell);
   EXPECT_TRUE(t.garment_on_area);
   EXPECT_FALSE(t.folded);
-  EXPECT_GT(t.corner_spread_m, FoldTruthParams{}.corner_stack_m);
-  EXPECT_NE(t.reason.find("corners do not stack"), std::string::npos) << t.reason;
+  EXPECT_GT(t.corner_spread_m, FoldTruthParams{}.corner_stack_m);  // whatever its height, the corners fail it
 }
 
 TEST(FoldTruth, ATShirtFoldedSidesInThenInHalfIsFolded) {

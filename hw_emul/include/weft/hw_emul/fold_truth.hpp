@@ -23,11 +23,12 @@ struct FoldTruthParams {
   // Two folds leave a quarter of the flat area, three about a fifth; a crumpled, unfolded garment covers far
   // more than this share of its flat area.
   double max_footprint_share = 0.4;
-  // Not a folded garment's thickness: folded flat by the loop's g-folds, hw_emul's shorts and T-shirts stand
-  // 5–7 cm at their rounded creases, and crumpled heaps 4–8 cm (18 of them, towels, shorts, T-shirts), so
-  // the corners tell a heap from a fold (the heaps' lie 25–42 cm from their mean). The height only rejects
-  // a garment still in the air or standing up, as one let go of high.
-  double max_height_m = 0.1;
+  // Folded flat by the loop's g-folds, hw_emul's towels, shorts and T-shirts stand up to 6.8 cm at their
+  // rounded creases (a towel folded twice at its landmarks 2.8 cm), so the bound is 7 cm. Crumpled heaps
+  // stand 4–8 cm too (18 of them, towels, shorts, T-shirts): the corners tell a heap from a fold (the heaps'
+  // lie 25–42 cm from their mean); the height rejects a lump or a flap standing up, or a garment still in
+  // the air.
+  double max_height_m = 0.07;
   double footprint_cell_m = 0.01;  // raster of the top-down footprint
   // A desired point was grasped when the gripper let go this close to it (seed 002 §VII-B's 10 cm).
   double desired_point_m = 0.10;
