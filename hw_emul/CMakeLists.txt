@@ -3,7 +3,9 @@
 find_package(embree 3 REQUIRED)
 find_package(orocos_kdl REQUIRED)  # Debian's liborocos-kdl-dev: no imported target, a plain library name
 add_library(weft_hw_emul
+  src/cap_drop.cpp
   src/cloth_scenarios.cpp
+  src/coat_check_truth.cpp
   src/cloth_simulation.cpp
   src/cloth_world.cpp
   src/dihedral_angle.cpp

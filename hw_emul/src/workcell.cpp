@@ -57,7 +57,7 @@ Workcell::Workcell(std::vector<Garment> garments, const WorkcellOptions& options
       world_, kinect, look_at(options.layout.camera_eye, options.layout.camera_target, {0, 1, 0}), options.seed,
       &faults_);
   view_camera_ = std::make_unique<WorkcellCamera>(
-      world_, view_camera_intrinsics,
+      world_, options.layout.view_camera,
       look_at(options.layout.view_camera_eye, options.layout.view_camera_target, {0, 0, 1}), options.seed + 7919,
       &faults_);
   brush_ = world_.add_prop("brush", parked_brush());

@@ -21,4 +21,16 @@ std::vector<Garment> on_pile_area(std::vector<Garment> garments, const WorkcellL
   return garments;
 }
 
+WorkcellLayout coat_check_layout() {
+  WorkcellLayout layout;
+  layout.pile_centre = {0.0, 0.05};  // the middle of the table, under the base camera
+  // The camera 0.75 m from where the held cap's rim hangs, 30° below it: the 18 cm opening spans about
+  // 120 × 60 px, as in the `cap-hanging` scene the boundary detector is tested on.
+  const Eigen::Vector3f rim(0.1f, -0.2f, 0.98f);
+  layout.view_camera_target = rim;
+  layout.view_camera_eye = rim + 0.75f * Eigen::Vector3f(0, -std::cos(0.7854f), -std::sin(0.7854f));
+  layout.view_camera = CameraIntrinsics{525, 525, 319.5, 239.5, 640, 480};
+  return layout;
+}
+
 }  // namespace weft::hw_emul

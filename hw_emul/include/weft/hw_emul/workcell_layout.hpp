@@ -11,6 +11,9 @@
 
 namespace weft::hw_emul {
 
+// The view camera's intrinsics (Kinect v1's depth stream at 320 × 240).
+inline constexpr CameraIntrinsics view_camera_intrinsics{262.5, 262.5, 159.5, 119.5, 320, 240};
+
 struct WorkcellLayout {
   Eigen::Vector2d pile_centre{-0.45, 0.2};  // a pile is placed centred here (world x, y; the table is 1.6 × 1.2 m)
   // stretch_and_lay_flat lays a garment centred on x = laying_x, from y = laying_far_y back towards the robot.
@@ -28,10 +31,13 @@ struct WorkcellLayout {
   Eigen::Vector3d viewing_point{0.1, -0.2, 1.15};
   Eigen::Vector3f view_camera_eye{0.1f, -1.5f, 0.6f};
   Eigen::Vector3f view_camera_target{0.1f, -0.2f, 0.6f};
+  CameraIntrinsics view_camera = view_camera_intrinsics;
 };
 
-// The view camera's intrinsics (Kinect v1's depth stream at 320 × 240).
-inline constexpr CameraIntrinsics view_camera_intrinsics{262.5, 262.5, 159.5, 119.5, 320, 240};
+// Seed 004 §V-B's workcell: the cap is dropped in the middle of the table and held up before a Kinect
+// (640 × 480) that sees its opening. The paper's Kinect looks down at 45° on a cap held with its opening
+// sideways; hw_emul's cap hangs opening down from its grasp, so the camera looks up at it from 30° below.
+WorkcellLayout coat_check_layout();
 
 // `garments` (a pile settled on the table, e.g. from drop_and_crumple) shifted across the table so that
 // their bounding box is centred on the layout's pile centre: the physics of a pile on a level table does

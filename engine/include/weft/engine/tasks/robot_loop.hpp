@@ -15,6 +15,7 @@
 #include "weft/engine/recognition/arf_model.hpp"
 #include "weft/engine/robot/garment_robot.hpp"
 #include "weft/engine/spreading/spreading_plan.hpp"
+#include "weft/engine/tasks/task_log.hpp"
 #include "weft/kernels/arf.hpp"
 
 namespace weft::engine {
@@ -64,29 +65,17 @@ struct GarmentKnowledge {
 // other types are folded as shirts, an assumption).
 int folds_for(const std::string& garment_type);
 
-struct RobotLoopEvent {
-  double robot_time_s = 0;
-  std::string what;
-};
-
 // The clock entries [first, end) of robot.clock().log() that one robot stage charged.
 struct RobotStageSpan {
   std::string stage;  // the robot stage's name in bench_results/latency_budgets.json
   std::size_t first = 0, end = 0;
 };
 
-// One stage's verdict by the engine's own checks. The stages, in seed 002's order: "pick_up" (§III),
-// "unfolding" (§IV: views, regrasps, lay flat), "spreading" (§V) and "folding" (§VI). A step of the paper
-// the loop does not carry out fails its stage.
-struct StageVerdict {
-  std::string stage;
-  bool passed = false;
-  std::string reason;  // why it failed; empty when it passed
-};
-
 struct RobotLoopResult {
-  // In the order the stages ran. After a failed stage the loop goes on where the garment allows it (a
-  // deformed garment can still be folded), so later stages are judged too; it stops when it cannot.
+  // The stages, in seed 002's order: "pick_up" (§III), "unfolding" (§IV: views, regrasps, lay flat),
+  // "spreading" (§V) and "folding" (§VI). In the order the stages ran. After a failed stage the loop goes on where the
+  // garment allows it (a deformed garment can still be folded), so later stages are judged too; it stops when it
+  // cannot.
   std::vector<StageVerdict> verdicts;
   std::map<std::string, std::vector<double>> perception_ms;  // per perception stage: wall ms of each call
   std::vector<RobotStageSpan> spans;
