@@ -35,8 +35,14 @@ add_library(weft_harness
   robot/robot_run.cpp
   robot/garment_knowledge.cpp
   robot/spread_templates.cpp
+  trials/coat_check_episode.cpp
+  trials/coat_check_report.cpp
+  trials/coat_check_trials.cpp
   trials/episode_verdict.cpp
   trials/fold_episode.cpp
+  trials/parallel_episodes.cpp
+  trials/task_tally.cpp
+  trials/trial_json.cpp
   trials/trial_report.cpp
   trials/trial_run.cpp
   report/comparison_chart.cpp

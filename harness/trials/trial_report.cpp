@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "trial_json.hpp"
 #include "weft/harness/common/progress.hpp"
 #include "weft/harness/report/gnuplot.hpp"
 
@@ -27,27 +28,11 @@ std::string paper_stage(const std::string& stage) {
   return "-";
 }
 
-std::string rate(const Tally& t) {
-  char text[96];
-  const auto ci = wilson95(t.successes, t.trials);
-  std::snprintf(text, sizeof text, "%3d/%-3d %5.1f %%  [%5.1f, %5.1f] %%", t.successes, t.trials,
-                t.trials ? 100.0 * t.successes / t.trials : 0.0, 100 * ci[0], 100 * ci[1]);
-  return text;
-}
-
 std::string paper_rate(const std::optional<Tally>& t) {
   if (!t) return "- (not folded in the paper)";
   char text[48];
   std::snprintf(text, sizeof text, "%d/%d %.0f %%", t->successes, t->trials, 100.0 * t->successes / t->trials);
   return text;
-}
-
-nlohmann::json tally_json(const Tally& t) { return {{"successes", t.successes}, {"trials", t.trials}}; }
-
-nlohmann::json stages_json(const std::map<std::string, Tally>& stages) {
-  nlohmann::json out = nlohmann::json::object();
-  for (const auto& [name, t] : stages) out[name] = tally_json(t);
-  return out;
 }
 
 }  // namespace
@@ -60,18 +45,19 @@ std::string trials_table(const TrialSummary& s) {
   std::snprintf(line, sizeof line, "%-10s %-36s %s\n", "garment", "weft: folded  rate  wilson95", "seed 002 Table III");
   out << line;
   for (const auto& [type, t] : s.by_type) {
-    std::snprintf(line, sizeof line, "%-10s %-36s %s\n", type.c_str(), rate(t).c_str(),
+    std::snprintf(line, sizeof line, "%-10s %-36s %s\n", type.c_str(), rate_text(t).c_str(),
                   paper_rate(paper_type(type)).c_str());
     out << line;
   }
-  std::snprintf(line, sizeof line, "%-10s %-36s %s\n\n", "total", rate(s.total).c_str(), "76/96 79 %");
+  std::snprintf(line, sizeof line, "%-10s %-36s %s\n\n", "total", rate_text(s.total).c_str(), "76/96 79 %");
   out << line;
   std::snprintf(line, sizeof line, "%-12s %-36s %s\n", "stage", "passed/reached  rate  wilson95", "paper");
   out << line;
   for (const char* stage : {"pick_up", "recognition", "unfolding", "spreading", "folding"}) {
     const auto t = s.stages.find(stage);
     if (t == s.stages.end()) continue;
-    std::snprintf(line, sizeof line, "%-12s %-36s %s\n", stage, rate(t->second).c_str(), paper_stage(stage).c_str());
+    std::snprintf(line, sizeof line, "%-12s %-36s %s\n", stage, rate_text(t->second).c_str(),
+                  paper_stage(stage).c_str());
     out << line;
   }
   out << "\nfailures (stage: reason, numbers as #):\n";
@@ -95,10 +81,6 @@ std::string trials_json(const TrialSummary& s) {
     entry["wilson95"] = {ci[0], ci[1]};
     entry["stages"] = stages_json(s.stages_by_type.at(type));
     by_type[type] = entry;
-  }
-  nlohmann::json failures = nlohmann::json::object();
-  for (const auto& [stage, reasons] : s.failures) {
-    for (const auto& [reason, count] : reasons) failures[stage][reason] = count;
   }
   nlohmann::json episodes = nlohmann::json::array();
   for (const FoldEpisodeResult& e : s.episodes) {
@@ -136,22 +118,16 @@ std::string trials_json(const TrialSummary& s) {
                         {"events", events},
                         {"truth_grasps", grasps}});
   }
-  const auto ci = wilson95(s.total.successes, s.total.trials);
-  const nlohmann::json json = {{"task", s.options.task},
-                               {"seed", s.options.seed},
-                               {"trials", s.total.trials},
-                               {"successes", s.total.successes},
-                               {"wilson95", {ci[0], ci[1]}},
-                               {"stages", stages_json(s.stages)},
-                               {"by_type", by_type},
-                               {"failures", failures},
-                               {"disagreements", {{"engine_only", s.engine_only}, {"truth_only", s.truth_only}}},
-                               {"robot_s_mean", s.robot_s_mean},
-                               {"perception_share", s.perception_share},
-                               {"fault_rate", s.options.fault_rate},
-                               {"wall_s", s.wall_s},
-                               {"episode_wall_s_mean", s.episode_wall_s_mean},
-                               {"episodes", episodes}};
+  nlohmann::json json = task_tally_json(s);
+  json.update(nlohmann::json{{"task", s.options.task},
+                             {"seed", s.options.seed},
+                             {"by_type", by_type},
+                             {"robot_s_mean", s.robot_s_mean},
+                             {"perception_share", s.perception_share},
+                             {"fault_rate", s.options.fault_rate},
+                             {"wall_s", s.wall_s},
+                             {"episode_wall_s_mean", s.episode_wall_s_mean},
+                             {"episodes", episodes}});
   return json.dump(2) + "\n";
 }
 
