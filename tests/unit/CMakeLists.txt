@@ -57,3 +57,7 @@ weft_add_test(grasp_in_view_test LABEL unit SOURCES grasp_in_view_test.cpp LIBRA
 weft_add_test(episode_verdict_test LABEL unit SOURCES episode_verdict_test.cpp LIBRARIES weft_harness)
 weft_add_test(fold_truth_test LABEL unit SOURCES fold_truth_test.cpp LIBRARIES weft_hw_emul)
 weft_add_test(trial_statistics_test LABEL unit SOURCES trial_statistics_test.cpp LIBRARIES weft_harness)
+# The coat check (seed 004 §V-B, issue 21): hw_emul's cap drop and truth, the loop's hand choice and the
+# episode's verdict.
+weft_add_test(coat_check_truth_test LABEL unit SOURCES coat_check_truth_test.cpp LIBRARIES weft_hw_emul)
+weft_add_test(coat_check_test LABEL unit SOURCES coat_check_test.cpp LIBRARIES weft_harness)
