@@ -82,7 +82,7 @@ bool cap_picked(Workcell& cell, int arm) {
   return std::find(held.begin(), held.end(), 1) != held.end() && cell.world().lowest_z(1) > off_table_m;
 }
 
-RimHoldTruth rim_hold_truth(Workcell& cell, int arm, double max_arc_share) {
+RimHoldTruth rim_hold_truth(Workcell& cell, int arm, double max_arc_m) {
   RimHoldTruth truth;
   const std::vector<int> rim = cap_rim(cell.world());
   const std::set<int> held(cell.gripper(arm).held_particles().begin(), cell.gripper(arm).held_particles().end());
@@ -99,10 +99,16 @@ RimHoldTruth rim_hold_truth(Workcell& cell, int arm, double max_arc_share) {
   int largest_gap = at.front() + n - at.back();
   for (std::size_t i = 1; i < at.size(); ++i) largest_gap = std::max(largest_gap, at[i] - at[i - 1]);
   truth.arc_share = static_cast<double>(n - largest_gap) / n;
-  truth.held = truth.arc_share <= max_arc_share;
+  const std::vector<Eigen::Vector3f> made = cell.world().garments().front().rest_vertices;
+  double perimeter = 0;
+  for (std::size_t i = 0; i < rim.size(); ++i)
+    perimeter +=
+        (made[static_cast<std::size_t>(rim[(i + 1) % rim.size()])] - made[static_cast<std::size_t>(rim[i])]).norm();
+  truth.arc_m = truth.arc_share * perimeter;
+  truth.held = truth.arc_m <= max_arc_m;
   if (!truth.held)
-    truth.reason = "the jaws squeeze " + std::to_string(std::lround(100 * truth.arc_share)) +
-                   " % of the rim: its opposite part too (Fig. 9c)";
+    truth.reason = "the jaws hold rim " + std::to_string(std::lround(100 * truth.arc_m)) +
+                   " cm apart along it: its opposite part too (Fig. 9c)";
   return truth;
 }
 

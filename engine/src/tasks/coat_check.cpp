@@ -20,15 +20,20 @@ std::string centimetres(double m) {
 }
 
 // The tool pose of a boundary grasp for jaws: the fingers along the approach, the jaws closing across the
-// segment (approach × orientation), the fingertips `reach_m` past the segment's middle.
-Eigen::Isometry3d jaw_pose(const boundary::BoundaryGrasp& g, double reach_m) {
+// segment (approach × orientation), the fingertips `reach_m` past the segment's middle. The jaws' middle
+// lies `outside_m` out of the opening (away from `centre`, the boundary's middle), so that the inner jaw,
+// the paper's thumb, reaches just inside the rim and the jaws do not span the opening's far side.
+Eigen::Isometry3d jaw_pose(const boundary::BoundaryGrasp& g, const Eigen::Vector3d& centre, double reach_m,
+                           double outside_m) {
   const Eigen::Vector3d z = g.approach.normalized();
-  const Eigen::Vector3d x = z.cross(g.orientation).normalized();
+  const Eigen::Vector3d held = 0.5 * (g.segment.points.front() + g.segment.points.back());
+  Eigen::Vector3d x = z.cross(g.orientation).normalized();
+  if (x.dot(held - centre) < 0) x = -x;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear().col(0) = x;
   pose.linear().col(1) = z.cross(x);
   pose.linear().col(2) = z;
-  pose.translation() = 0.5 * (g.segment.points.front() + g.segment.points.back()) + reach_m * z;
+  pose.translation() = held + reach_m * z + outside_m * x;
   return pose;
 }
 
@@ -216,13 +221,17 @@ bool CoatCheckRun::observe() {
 // The boundary grasp of the last look at the steepest approach the free arm reaches; the jaws' rim point.
 std::optional<Eigen::Vector3d> CoatCheckRun::reach_boundary() {
   const Eigen::Isometry3d to_world = robot_.view_camera_pose();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : last_polygon_camera_) centre += to_world * p;
+  centre /= static_cast<double>(last_polygon_camera_.size());
   for (double elevation : params_.approach_elevations_deg) {
     boundary::GraspParams p = params_.grasp;
     p.max_elevation_deg = elevation;
     const std::optional<boundary::BoundaryGrasp> g =
         boundary::boundary_grasp_seen(last_polygon_camera_, to_world, segment_before_, p);
     if (!g) return std::nullopt;
-    const Eigen::Isometry3d pose = jaw_pose(*g, params_.rim_reach_m);
+    const double outside = 0.5 * robot_.gripper(result_.regrasp_arm).max_opening_m() - params_.thumb_inside_m;
+    const Eigen::Isometry3d pose = jaw_pose(*g, centre, params_.rim_reach_m, std::max(0.0, outside));
     if (!robot_.arm(result_.regrasp_arm).reachable(pose)) continue;
     result_.grasp = g;
     try {
@@ -292,8 +301,9 @@ CoatCheckResult run_coat_check(GarmentRobot& robot, const CoatCheckParams& param
   require(robot.arm_count() >= 2, ErrorCode::invalid_argument, "coat check: needs a dual-arm robot");
   require(params.lift_m > 0 && params.frames_per_look >= 1 && params.looks >= 1 && params.min_detections >= 1 &&
               params.min_detections <= params.looks && params.camera_hz > 0 && params.roi_radius_m > 0 &&
-              params.rim_reach_m >= 0 && params.held_rim_m > 0 && params.max_frame_retries >= 0 &&
-              !params.approach_elevations_deg.empty() && !params.viewpoints_deg.empty(),
+              params.rim_reach_m >= 0 && params.thumb_inside_m >= 0 && params.held_rim_m > 0 &&
+              params.max_frame_retries >= 0 && !params.approach_elevations_deg.empty() &&
+              !params.viewpoints_deg.empty(),
           ErrorCode::invalid_argument,
           "coat check: lift, frames, looks (≥ min_detections ≥ 1), camera rate, region, reach and check distance "
           "must be positive, and some viewpoint and approach elevation given");

@@ -39,11 +39,14 @@ struct RimHoldTruth {
   bool held = false;
   int rim_particles = 0;  // of the rim, between the jaws
   double arc_share = 0;   // the shortest arc of the rim that covers them, as a share of the whole rim
+  double arc_m = 0;       // … and its length along the rim as made
   std::string reason;     // why the rim is not held
 };
 
 // Seed 004 §V-B.4: the regrasp holds the boundary when `arm`'s jaws hold rim particles of garment 1 on one
-// side only: spread over more than `max_arc_share` of the rim they also squeeze its opposite part (Fig. 9c).
-RimHoldTruth rim_hold_truth(Workcell& cell, int arm, double max_arc_share = 0.25);
+// side only. Jaws 2 cm wide that cross the rim once hold it over their width and a mesh spacing either side;
+// rim particles spread along more than `max_arc_m` of it mean the rim runs through the jaws twice: they
+// also squeeze its opposite part (Fig. 9c).
+RimHoldTruth rim_hold_truth(Workcell& cell, int arm, double max_arc_m = 0.06);
 
 }  // namespace weft::hw_emul

@@ -36,6 +36,9 @@ struct CoatCheckParams {
   // The jaws' fingertips go this far past the rim along the approach, so that the rim lies between the 4 cm
   // long jaws (the paper's 7 cm is its Shadow hand's reach, thumb inside the opening).
   double rim_reach_m = 0.02;
+  // "The thumb reaches into the opening while the other fingers grasp it from outside": the inner jaw goes
+  // this far inside the rim, the jaws' middle outside it, so that they close on the near side alone.
+  double thumb_inside_m = 0.01;
   // Approach elevations above the table plane tried in turn until the free arm reaches the pose. The paper
   // limits its PA-10's approach to 20° for a relaxed elbow with the opening facing sideways; hw_emul's cap
   // hangs opening down, so the jaws reach up into it first.
