@@ -72,7 +72,12 @@ add_test(NAME loop_forest COMMAND weft arf cache --dir ${CMAKE_BINARY_DIR}/cache
 set_tests_properties(loop_forest PROPERTIES LABELS slow FIXTURES_SETUP loop_forest)
 weft_add_test(trials_floor_test LABEL slow FIXTURE loop_forest COST 400 SOURCES trials_floor_test.cpp
   LIBRARIES nlohmann_json::nlohmann_json)
-foreach(trials_test trials_cli_test trials_threads_test trials_floor_test)
+# weft trials --task coat-check (seed 004 §V-B, issue 21): 2 episodes for the contract (seconds), and 50
+# on a seed of their own against a floor under their measured rate (about a minute on 2 cores).
+weft_add_test(coat_check_cli_test LABEL pipeline SOURCES coat_check_cli_test.cpp LIBRARIES nlohmann_json::nlohmann_json)
+weft_add_test(coat_check_floor_test LABEL slow COST 120 SOURCES coat_check_floor_test.cpp
+  LIBRARIES nlohmann_json::nlohmann_json)
+foreach(trials_test trials_cli_test trials_threads_test trials_floor_test coat_check_cli_test coat_check_floor_test)
   target_compile_definitions(${trials_test} PRIVATE WEFT_CLI="$<TARGET_FILE:weft>")
   add_dependencies(${trials_test} weft)
 endforeach()
