@@ -18,7 +18,8 @@ build: configure
 # The main job: the simulated robot loop for one garment from an emulated pile (seed 002 §VII) with its
 # latency report and verdict, every perception stage that exists timed against the papers' latency budgets
 # on frames of the pile and on recorded Kinect frames, and a 4-episode fold-from-pile trial (tables, JSON,
-# charts and Chrome traces in build/$(PRESET)/), after the table of which backends this machine can run.
+# charts and Chrome traces in build/$(PRESET)/) and a 4-episode coat-check trial (seed 004 §V-B), after the
+# table of which backends this machine can run.
 # The loop's forests are trained first when build/$(PRESET)/cache lacks them (loop_forest, minutes, once).
 # `weft robot` exits 1 when the garment was not folded: the run goes on to show every report, and stops
 # only for bad input (2) or an internal error (3).
@@ -29,6 +30,7 @@ run: build
 	$(WEFT) loop --scene pile-3 --json build/$(PRESET)/loop-pile-3.json --trace build/$(PRESET)/loop-pile-3.trace.json
 	$(WEFT) loop --scene clopema --json build/$(PRESET)/loop-clopema.json
 	$(WEFT) trials --task fold-from-pile --trials 4 --seed 2 --json build/$(PRESET)/trials-fold.json --chart build/$(PRESET)/trials-fold.png
+	$(WEFT) trials --task coat-check --trials 4 --seed 2 --json build/$(PRESET)/trials-coat-check.json
 
 # Every test but the slow ones (ctest label `slow`); `make check` runs those too.
 test: build
