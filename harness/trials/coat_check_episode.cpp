@@ -79,6 +79,8 @@ CoatCheckEpisodeResult run_coat_check_episode(const CoatCheckEpisodeSpec& spec, 
   if (loop.regrasp_arm >= 0) result.truth.rim = hw_emul::rim_hold_truth(cell, loop.regrasp_arm);
   result.stages = judge_coat_check(loop, result.truth);
   result.engine_rim_held = loop.rim_held();
+  result.held_up = !loop.verdicts.empty() && loop.verdicts.front().passed;
+  result.boundary_found = !loop.boundary_world.empty();
   result.truth_rim_held = result.truth.picked && result.truth.boundary.perceived && result.truth.rim.held;
   result.robot_s = cell.clock().now_s();
   result.events = loop.events;

@@ -31,6 +31,7 @@ nlohmann::json episode_json(const CoatCheckEpisodeResult& e) {
           {"engine_rim_held", e.engine_rim_held},
           {"truth_rim_held", e.truth_rim_held},
           {"verdict", e.summary()},
+          {"boundary_found", e.boundary_found},
           {"stages", stages},
           {"truth",
            {{"picked", e.truth.picked},
@@ -67,6 +68,12 @@ std::string coat_check_table(const CoatCheckSummary& s) {
                 " 8/12  66.7 %");
   out << line;
   out << "§V-C hang on the hat stand: not carried out (the paper gives no figure)\n";
+  const DetectionQuality& q = s.detection;
+  std::snprintf(line, sizeof line,
+                "\ndetection on the held caps: a polygon for %d of %d; on the rim for %d of them, off it (false "
+                "positives) %d;\n  corners to the rim: median %.1f mm, 90th percentile %.1f mm\n",
+                q.found, q.held_caps, q.on_rim, q.found - q.on_rim, 1000 * q.median_mean_m, 1000 * q.p90_mean_m);
+  out << line;
   out << "\nfailures (stage: reason, numbers as #):\n";
   for (const auto& [stage, reasons] : s.failures) {
     for (const auto& [reason, count] : reasons) out << "  " << stage << ": " << reason << "  ×" << count << "\n";
@@ -91,6 +98,13 @@ std::string coat_check_json(const CoatCheckSummary& s) {
                              {"fault_rate", s.options.fault_rate},
                              {"wall_s", s.wall_s},
                              {"episode_wall_s_mean", s.episode_wall_s_mean},
+                             {"detection",
+                              {{"held_caps", s.detection.held_caps},
+                               {"found", s.detection.found},
+                               {"on_rim", s.detection.on_rim},
+                               {"false_positives", s.detection.found - s.detection.on_rim},
+                               {"median_mean_m", s.detection.median_mean_m},
+                               {"p90_mean_m", s.detection.p90_mean_m}}},
                              {"episodes", episodes}});
   return json.dump(2) + "\n";
 }

@@ -1,12 +1,34 @@
 // Scheduling, running and tallying coat-check trials (coat_check_trials.hpp).
 #include "weft/harness/trials/coat_check_trials.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "weft/core/error.hpp"
 #include "weft/harness/trials/parallel_episodes.hpp"
 
 namespace weft::harness {
+
+DetectionQuality detection_quality(const std::vector<CoatCheckEpisodeResult>& episodes) {
+  DetectionQuality q;
+  std::vector<double> distances;
+  for (const CoatCheckEpisodeResult& e : episodes) {
+    if (!e.held_up) continue;
+    ++q.held_caps;
+    if (!e.boundary_found) continue;
+    ++q.found;
+    q.on_rim += e.truth.boundary.perceived ? 1 : 0;
+    distances.push_back(e.truth.boundary.mean_m);
+  }
+  if (distances.empty()) return q;
+  std::sort(distances.begin(), distances.end());
+  const auto at = [&](double share) {
+    return distances[std::min(distances.size() - 1, static_cast<std::size_t>(share * distances.size()))];
+  };
+  q.median_mean_m = at(0.5);
+  q.p90_mean_m = at(0.9);
+  return q;
+}
 
 std::vector<CoatCheckEpisodeSpec> schedule_coat_check(const TrialOptions& o) {
   require(o.task == "coat-check", ErrorCode::invalid_argument, "coat-check trials: the task is '" + o.task + "'");
@@ -39,6 +61,7 @@ CoatCheckSummary run_coat_check_trials(const TrialOptions& options,
     robot_s += e.robot_s, perception_s += e.perception_s;
     summary.episode_wall_s_mean += e.wall_s / static_cast<double>(specs.size());
   }
+  summary.detection = detection_quality(summary.episodes);
   summary.robot_s_mean = robot_s / static_cast<double>(specs.size());
   summary.perception_share = robot_s > 0 ? perception_s / robot_s : 0;
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -12,15 +12,15 @@ namespace {
 
 TEST(CoatCheckCli, KeepsTheTrialsContractAndJudgesHonestly) {
   const weft::testing_cli::TrialsRun two =
-      weft::testing_cli::run_trials("--task coat-check --trials 2 --seed 5 --jobs 2", "coat-check-2");
+      weft::testing_cli::run_trials("--task coat-check --trials 2 --seed 4 --jobs 2", "coat-check-2");
   ASSERT_EQ(two.cli.exit_code, 0) << two.cli.output;
   const nlohmann::json& j = two.json;
   for (const char* key : {"task", "seed", "trials", "successes", "wilson95", "stages", "failures", "disagreements",
-                          "robot_s_mean", "perception_share", "episodes"}) {
+                          "robot_s_mean", "perception_share", "detection", "episodes"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["task"], "coat-check");
-  EXPECT_EQ(j["seed"].get<int>(), 5);
+  EXPECT_EQ(j["seed"].get<int>(), 4);  // its first episode fails (no viewpoint), its second holds the rim
   EXPECT_EQ(j["trials"].get<int>(), 2);
   ASSERT_EQ(j["episodes"].size(), 2u);
   int successes = 0;
@@ -37,7 +37,9 @@ TEST(CoatCheckCli, KeepsTheTrialsContractAndJudgesHonestly) {
     ASSERT_FALSE(e["stages"].empty()) << e.dump();
     for (std::size_t k = 0; k < e["stages"].size(); ++k) {
       EXPECT_EQ(e["stages"][k]["stage"], order[k]) << e.dump();
-      if (k + 1 < e["stages"].size()) EXPECT_TRUE(e["stages"][k]["passed"].get<bool>()) << e.dump();
+      if (k + 1 < e["stages"].size()) {
+        EXPECT_TRUE(e["stages"][k]["passed"].get<bool>()) << e.dump();
+      }
     }
     if (success) {
       EXPECT_EQ(e["verdict"], "rim held");
@@ -53,6 +55,10 @@ TEST(CoatCheckCli, KeepsTheTrialsContractAndJudgesHonestly) {
   }
   EXPECT_EQ(j["successes"].get<int>(), successes);
   EXPECT_EQ(j["stages"]["picked"]["trials"].get<int>(), 2);  // every episode is judged at the pick-up
+  // Detection quality counts the held caps' polygons: on the rim and off it add up to those found.
+  const nlohmann::json& q = j["detection"];
+  EXPECT_LE(q["found"].get<int>(), q["held_caps"].get<int>());
+  EXPECT_EQ(q["on_rim"].get<int>() + q["false_positives"].get<int>(), q["found"].get<int>());
   const double lo = j["wilson95"][0], hi = j["wilson95"][1];
   EXPECT_TRUE(lo <= successes / 2.0 && successes / 2.0 <= hi) << j["wilson95"];
   EXPECT_NE(two.cli.output.find("seed 004 Table I"), std::string::npos) << two.cli.output;

@@ -76,6 +76,24 @@ TEST(TaskTally, CountsReachedStagesFailuresAndDisagreements) {
   EXPECT_EQ(t.truth_only, 1);
 }
 
+TEST(DetectionQuality, CountsPolygonsOnAndOffTheRimOfHeldCapsOnly) {
+  std::vector<harness::CoatCheckEpisodeResult> episodes(5);
+  const double means[] = {0.004, 0.006, 0.05, 0.002, 0};
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    episodes[i].held_up = i != 4;  // the last was never picked
+    episodes[i].boundary_found = i != 3;
+    episodes[i].truth.boundary.mean_m = means[i];
+    episodes[i].truth.boundary.perceived = means[i] > 0 && means[i] < 0.02;
+  }
+  const harness::DetectionQuality q = harness::detection_quality(episodes);
+  EXPECT_EQ(q.held_caps, 4);
+  EXPECT_EQ(q.found, 3);
+  EXPECT_EQ(q.on_rim, 2);                    // the 5 cm polygon is a false positive
+  EXPECT_DOUBLE_EQ(q.median_mean_m, 0.006);  // of 4, 6 and 50 mm
+  EXPECT_DOUBLE_EQ(q.p90_mean_m, 0.05);
+  EXPECT_EQ(harness::detection_quality({}).found, 0);
+}
+
 TEST(CoatCheckTrials, ScheduleIsSeededAndBadOptionsNameThemselves) {
   harness::TrialOptions o;
   o.task = "coat-check";

@@ -30,6 +30,8 @@ struct CoatCheckEpisodeResult {
   // "picked", "boundary_perceived", "boundary_regrasp", up to the first that failed by either judge.
   std::vector<engine::StageVerdict> stages;
   bool engine_rim_held = false;  // the engine's checks passed every stage
+  bool held_up = false;          // the cap came up and was looked at (the engine's pick passed)
+  bool boundary_found = false;   // the loop's looks at the held cap gave a 3D polygon
   bool truth_rim_held = false;   // hw_emul: picked, the boundary perceived and the rim held by the free hand
   bool success() const { return engine_rim_held && truth_rim_held; }
   CoatCheckTruth truth;

@@ -11,7 +11,8 @@ namespace weft::harness {
 std::string coat_check_table(const CoatCheckSummary& summary);
 
 // The keys of trials_json but by_type: task, seed, trials, successes, wilson95, stages, failures,
-// disagreements, robot_s_mean, perception_share, fault_rate, wall_s, episode_wall_s_mean, episodes.
+// disagreements, robot_s_mean, perception_share, fault_rate, wall_s, episode_wall_s_mean, detection
+// (DetectionQuality's fields and false_positives), episodes.
 std::string coat_check_json(const CoatCheckSummary& summary);
 
 }  // namespace weft::harness
