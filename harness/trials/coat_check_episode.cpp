@@ -3,21 +3,12 @@
 
 #include <chrono>
 
+#include "weft/harness/trials/episode_random.hpp"
 #include "weft/hw_emul/cap_drop.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
 namespace weft::harness {
 namespace {
-
-// splitmix64: the episode's random choices, the same with every standard library.
-std::uint64_t next(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-
-double uniform(std::uint64_t& state) { return static_cast<double>(next(state) >> 11) * 0x1.0p-53; }
 
 const engine::StageVerdict* engine_stage(const engine::CoatCheckResult& loop, const std::string& stage) {
   for (const engine::StageVerdict& v : loop.verdicts)
@@ -62,14 +53,14 @@ CoatCheckEpisodeResult run_coat_check_episode(const CoatCheckEpisodeSpec& spec, 
   result.spec = spec;
   hw_emul::GarmentOptions options;
   options.vertex_spacing_m = spec.vertex_spacing_m;
-  options.size_scale = static_cast<float>(0.9 + 0.2 * uniform(state));  // make_garment adds its ±8 % proportions
-  const hw_emul::Garment cap = hw_emul::make_garment(hw_emul::GarmentType::cap, next(state), options);
+  options.size_scale = static_cast<float>(0.9 + 0.2 * uniform_random(state));  // make_garment adds its ±8 % proportions
+  const hw_emul::Garment cap = hw_emul::make_garment(hw_emul::GarmentType::cap, next_random(state), options);
   hw_emul::WorkcellOptions cell_options;
-  cell_options.seed = next(state);
+  cell_options.seed = next_random(state);
   cell_options.faults.dropped_frame = cell_options.faults.grasp_slip = cell_options.faults.ik_failure = spec.fault_rate;
   cell_options.layout = hw_emul::coat_check_layout();
-  const hw_emul::Garment lying =
-      hw_emul::dropped_cap(cap, cell_options.layout.pile_centre.cast<float>(), next(state), 0.5f, cell_options.cloth);
+  const hw_emul::Garment lying = hw_emul::dropped_cap(cap, cell_options.layout.pile_centre.cast<float>(),
+                                                      next_random(state), 0.5f, cell_options.cloth);
   engine::CoatCheckParams params;
   params.pickup.opening_heading = hw_emul::opening_heading(lying);  // the user's decision (§V-B.2)
   hw_emul::Workcell cell({lying}, cell_options);

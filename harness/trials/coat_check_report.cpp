@@ -74,10 +74,7 @@ std::string coat_check_table(const CoatCheckSummary& s) {
                 "positives) %d;\n  corners to the rim: median %.1f mm, 90th percentile %.1f mm\n",
                 q.found, q.held_caps, q.on_rim, q.found - q.on_rim, 1000 * q.median_mean_m, 1000 * q.p90_mean_m);
   out << line;
-  out << "\nfailures (stage: reason, numbers as #):\n";
-  for (const auto& [stage, reasons] : s.failures) {
-    for (const auto& [reason, count] : reasons) out << "  " << stage << ": " << reason << "  ×" << count << "\n";
-  }
+  out << failures_text(s);
   std::snprintf(line, sizeof line,
                 "\ndisagreements: engine said rim held, truth did not: %d; truth saw it held, engine did not: %d\n"
                 "robot time: %.0f s an episode on average (the paper gives none); perception: %.3f %% of it\n"

@@ -3,23 +3,11 @@
 
 #include <chrono>
 
+#include "weft/harness/trials/episode_random.hpp"
 #include "weft/hw_emul/cloth_scenarios.hpp"
 #include "weft/hw_emul/workcell.hpp"
 
 namespace weft::harness {
-namespace {
-
-// splitmix64: the episode's random choices, the same with every standard library.
-std::uint64_t next(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-
-double uniform(std::uint64_t& state) { return static_cast<double>(next(state) >> 11) * 0x1.0p-53; }
-
-}  // namespace
 
 FoldEpisodeResult run_fold_episode(const FoldEpisodeSpec& spec, const TrainedKnowledge& knowledge,
                                    const ExecutionContext& ctx) {
@@ -27,19 +15,21 @@ FoldEpisodeResult run_fold_episode(const FoldEpisodeSpec& spec, const TrainedKno
   std::uint64_t state = spec.seed;
   FoldEpisodeResult result;
   result.spec = spec;
-  result.garments = 1 + static_cast<int>(next(state) % 3);
+  result.garments = 1 + static_cast<int>(next_random(state) % 3);
   std::vector<hw_emul::Garment> garments;
   for (int i = 0; i < result.garments; ++i) {
     hw_emul::GarmentOptions options;
     options.vertex_spacing_m = spec.vertex_spacing_m;
-    options.size_scale = static_cast<float>(0.9 + 0.2 * uniform(state));  // make_garment adds its ±8 % proportions
-    garments.push_back(hw_emul::make_garment(spec.type, next(state), options));
+    options.size_scale =
+        static_cast<float>(0.9 + 0.2 * uniform_random(state));  // make_garment adds its ±8 % proportions
+    garments.push_back(hw_emul::make_garment(spec.type, next_random(state), options));
   }
   hw_emul::WorkcellOptions cell_options;
-  cell_options.seed = next(state);
+  cell_options.seed = next_random(state);
   cell_options.faults.dropped_frame = cell_options.faults.grasp_slip = cell_options.faults.ik_failure = spec.fault_rate;
-  hw_emul::Workcell cell(hw_emul::on_pile_area(hw_emul::drop_and_crumple(garments, next(state)), cell_options.layout),
-                         cell_options);
+  hw_emul::Workcell cell(
+      hw_emul::on_pile_area(hw_emul::drop_and_crumple(garments, next_random(state)), cell_options.layout),
+      cell_options);
   const engine::RobotLoopResult loop = engine::run_garment_loop(cell, knowledge.view(), {}, ctx);
   cell.world().settle();  // the robot has stopped: what it let go of in the air falls before truth looks
   result.truth = hw_emul::fold_truth(cell);

@@ -37,6 +37,15 @@ std::string rate_text(const Tally& t) {
   return text;
 }
 
+std::string failures_text(const TaskTally& tally) {
+  std::string out = "\nfailures (stage: reason, numbers as #):\n";
+  for (const auto& [stage, reasons] : tally.failures) {
+    for (const auto& [reason, count] : reasons)
+      out += "  " + stage + ": " + reason + "  ×" + std::to_string(count) + "\n";
+  }
+  return out;
+}
+
 std::string reason_kind(const std::string& reason) {
   std::string kind;
   for (std::size_t i = 0; i < reason.size();) {

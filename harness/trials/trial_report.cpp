@@ -60,10 +60,7 @@ std::string trials_table(const TrialSummary& s) {
                   paper_stage(stage).c_str());
     out << line;
   }
-  out << "\nfailures (stage: reason, numbers as #):\n";
-  for (const auto& [stage, reasons] : s.failures) {
-    for (const auto& [reason, count] : reasons) out << "  " << stage << ": " << reason << "  ×" << count << "\n";
-  }
+  out << failures_text(s);
   std::snprintf(line, sizeof line,
                 "\ndisagreements: engine said folded, truth did not: %d; truth saw folded, engine did not: %d\n"
                 "robot time: %.0f s a garment on average (paper: 480 s); perception: %.3f %% of it (target ≤ 1 %%)\n"

@@ -35,6 +35,9 @@ std::array<double, 2> wilson95(int successes, int trials);
 // "k/n  rate %  [lo, hi] %", the tables' column.
 std::string rate_text(const Tally& t);
 
+// The tables' failure lines: "failures (stage: reason, numbers as #):" and one "  stage: reason  ×n" each.
+std::string failures_text(const TaskTally& tally);
+
 // A reason with its numbers replaced by '#', so that reasons of one kind are counted together.
 std::string reason_kind(const std::string& reason);
 
