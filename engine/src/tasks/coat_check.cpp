@@ -116,7 +116,7 @@ std::optional<boundary::PickupGrasp> CoatCheckRun::pickup_target() {
   }
 }
 
-// §V-B.2: the grasp of eq. (6) straight down, the jaws closing across v_1 (the thumb–forefinger hole along
+// §V-B.2: the grasp of eq. (6) straight down, the jaws closing along v_2 (the thumb–forefinger hole along
 // −v_1), lifted and held up before the view camera; the gripper's sensor says whether the cap came along.
 bool CoatCheckRun::pick() {
   const std::optional<boundary::PickupGrasp> target = pickup_target();
@@ -124,12 +124,19 @@ bool CoatCheckRun::pick() {
   result_.pick_arm = pickup_hand(*target);
   const double jaw_yaw = std::atan2(target->v1.x(), -target->v1.y());  // v_2 = v_1 turned a quarter
   event("pick-up grasp at " + centimetres(target->position.z()) + " height by arm " + std::to_string(result_.pick_arm));
-  try {
-    if (!robot_.grasp_from_pile(result_.pick_arm, target->position, jaw_yaw, params_.lift_m))
-      return judge("picked", false, "nothing between the jaws after the pick-up grasp");
-    robot_.hold_up(result_.pick_arm, robot_.viewing_point());
-  } catch (const Error& e) {
-    return judge("picked", false, std::string("pick-up motion failed (") + e.what() + ")");
+  // A motion that failed (an IK failure) is tried again from the start: the failure may be the solver's.
+  for (int motion = 0;; ++motion) {
+    try {
+      if (!robot_.grasp_from_pile(result_.pick_arm, target->position, jaw_yaw, params_.lift_m))
+        return judge("picked", false, "nothing between the jaws after the pick-up grasp");
+      robot_.hold_up(result_.pick_arm, robot_.viewing_point());
+      break;
+    } catch (const Error& e) {
+      if (robot_.gripper(result_.pick_arm).holding()) robot_.gripper(result_.pick_arm).open();
+      const std::string failed = std::string("pick-up motion failed (") + e.what() + ")";
+      if (motion == params_.max_motion_retries) return judge("picked", false, failed);
+      event(failed + ", tried again");
+    }
   }
   const bool held = robot_.gripper(result_.pick_arm).holding();
   return judge("picked", held, "the cap slipped out while it was held up");
@@ -274,7 +281,6 @@ bool CoatCheckRun::regrasp() {
 
 CoatCheckResult CoatCheckRun::run() {
   try {
-    params_.grasp.left_hand = true;  // set again once the pick arm is known
     if (!pick()) return result_;
     params_.grasp.left_hand = result_.pick_arm == 1;  // eq. (4)'s v_des is the free hand's
     if (!observe()) return result_;
@@ -302,8 +308,8 @@ CoatCheckResult run_coat_check(GarmentRobot& robot, const CoatCheckParams& param
   require(params.lift_m > 0 && params.frames_per_look >= 1 && params.looks >= 1 && params.min_detections >= 1 &&
               params.min_detections <= params.looks && params.camera_hz > 0 && params.roi_radius_m > 0 &&
               params.rim_reach_m >= 0 && params.thumb_inside_m >= 0 && params.held_rim_m > 0 &&
-              params.max_frame_retries >= 0 && !params.approach_elevations_deg.empty() &&
-              !params.viewpoints_deg.empty(),
+              params.max_frame_retries >= 0 && params.max_motion_retries >= 0 &&
+              !params.approach_elevations_deg.empty() && !params.viewpoints_deg.empty(),
           ErrorCode::invalid_argument,
           "coat check: lift, frames, looks (≥ min_detections ≥ 1), camera rate, region, reach and check distance "
           "must be positive, and some viewpoint and approach elevation given");

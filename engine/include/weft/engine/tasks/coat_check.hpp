@@ -45,6 +45,7 @@ struct CoatCheckParams {
   std::vector<double> approach_elevations_deg{90, 60, 40, 20};
   double held_rim_m = 0.03;  // the check: the opening, seen again, passes this near the jaws' rim point
   int max_frame_retries = 5;
+  int max_motion_retries = 3;  // a pick-up interrupted by an IK failure is tried again this many times
 };
 
 struct CoatCheckResult {
