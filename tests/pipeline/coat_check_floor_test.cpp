@@ -17,9 +17,8 @@ TEST(CoatCheckFloor, FiftyEpisodesKeepEachStageAboveItsMeasuredFloor) {
   ASSERT_EQ(run.cli.exit_code, 0) << run.cli.output;
   const nlohmann::json& j = run.json;
   ASSERT_EQ(j["trials"].get<int>(), 50);
-  // Measured at this commit's parent (bench_results/trials_coat_check.md): picked 49 of 50, the boundary
-  // perceived 30 of 49, regrasped 19 of 30, the whole sequence 19 of 50; each floor 3 under, as a platform's
-  // rounding may turn an episode or two.
+  // Measured on this seed at 1236c69 (bench_results/trials_coat_check.md): picked 49/50, perceived 30/49,
+  // regrasped 19/30, whole 19/50; each floor 3 under, as a platform's rounding may turn an episode or two.
   const std::map<std::string, int> floors{{"picked", 46}, {"boundary_perceived", 27}, {"boundary_regrasp", 16}};
   for (const auto& [stage, floor] : floors) {
     EXPECT_GE(j["stages"][stage]["successes"].get<int>(), floor) << stage << "\n" << run.cli.output;
