@@ -38,6 +38,7 @@ nlohmann::json episode_json(const CoatCheckEpisodeResult& e) {
             {"boundary_perceived", e.truth.boundary.perceived},
             {"boundary_mean_m", e.truth.boundary.mean_m},
             {"boundary_max_m", e.truth.boundary.max_m},
+            {"boundary_rim_covered", e.truth.boundary.rim_covered},
             {"rim_held", e.truth.rim.held},
             {"rim_particles_held", e.truth.rim.rim_particles},
             {"rim_arc_share", e.truth.rim.arc_share},
@@ -71,8 +72,10 @@ std::string coat_check_table(const CoatCheckSummary& s) {
   const DetectionQuality& q = s.detection;
   std::snprintf(line, sizeof line,
                 "\ndetection on the held caps: a polygon for %d of %d; on the rim for %d of them, off it (false "
-                "positives) %d;\n  corners to the rim: median %.1f mm, 90th percentile %.1f mm\n",
-                q.found, q.held_caps, q.on_rim, q.found - q.on_rim, 1000 * q.median_mean_m, 1000 * q.p90_mean_m);
+                "positives) %d;\n  corners to the rim: median %.1f mm, 90th percentile %.1f mm; the polygons on the "
+                "rim trace a median %.0f %% of it\n",
+                q.found, q.held_caps, q.on_rim, q.found - q.on_rim, 1000 * q.median_mean_m, 1000 * q.p90_mean_m,
+                100 * q.median_rim_covered);
   out << line;
   out << failures_text(s);
   std::snprintf(line, sizeof line,
@@ -101,7 +104,8 @@ std::string coat_check_json(const CoatCheckSummary& s) {
                                {"on_rim", s.detection.on_rim},
                                {"false_positives", s.detection.found - s.detection.on_rim},
                                {"median_mean_m", s.detection.median_mean_m},
-                               {"p90_mean_m", s.detection.p90_mean_m}}},
+                               {"p90_mean_m", s.detection.p90_mean_m},
+                               {"median_rim_covered", s.detection.median_rim_covered}}},
                              {"episodes", episodes}});
   return json.dump(2) + "\n";
 }

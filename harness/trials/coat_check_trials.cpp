@@ -9,9 +9,20 @@
 
 namespace weft::harness {
 
+namespace {
+
+// The value `share` of the way up the sorted values (0 for none).
+double quantile(std::vector<double> values, double share) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  return values[std::min(values.size() - 1, static_cast<std::size_t>(share * static_cast<double>(values.size())))];
+}
+
+}  // namespace
+
 DetectionQuality detection_quality(const std::vector<CoatCheckEpisodeResult>& episodes) {
   DetectionQuality q;
-  std::vector<double> distances;
+  std::vector<double> distances, covered;
   for (const CoatCheckEpisodeResult& e : episodes) {
     if (!e.held_up) continue;
     ++q.held_caps;
@@ -19,14 +30,11 @@ DetectionQuality detection_quality(const std::vector<CoatCheckEpisodeResult>& ep
     ++q.found;
     q.on_rim += e.truth.boundary.perceived ? 1 : 0;
     distances.push_back(e.truth.boundary.mean_m);
+    if (e.truth.boundary.perceived) covered.push_back(e.truth.boundary.rim_covered);
   }
-  if (distances.empty()) return q;
-  std::sort(distances.begin(), distances.end());
-  const auto at = [&](double share) {
-    return distances[std::min(distances.size() - 1, static_cast<std::size_t>(share * distances.size()))];
-  };
-  q.median_mean_m = at(0.5);
-  q.p90_mean_m = at(0.9);
+  q.median_mean_m = quantile(distances, 0.5);
+  q.p90_mean_m = quantile(distances, 0.9);
+  q.median_rim_covered = quantile(covered, 0.5);
   return q;
 }
 

@@ -26,6 +26,16 @@ double distance_to_loop(const std::vector<Eigen::Vector3f>& x, const std::vector
   return best;
 }
 
+double distance_to_polygon(const std::vector<Eigen::Vector3d>& polygon, const Eigen::Vector3d& p) {
+  double best = INFINITY;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector3d a = polygon[i], ab = polygon[(i + 1) % polygon.size()] - a;
+    const double t = std::clamp((p - a).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
+    best = std::min(best, (p - (a + t * ab)).norm());
+  }
+  return best;
+}
+
 std::vector<int> cap_rim(const ClothWorld& world) {
   require(world.garment_count() >= 1, ErrorCode::invalid_argument, "coat-check truth: the world holds no garment");
   return rim_vertices(world.simulation().mesh());  // garment 1's particles come first
@@ -70,6 +80,12 @@ BoundaryTruth boundary_truth(const ClothWorld& world, const std::vector<Eigen::V
     truth.mean_m += d / static_cast<double>(polygon_world.size());
     truth.max_m = std::max(truth.max_m, d);
   }
+  int covered = 0;
+  for (int v : rim) {
+    const Eigen::Vector3d p = world.simulation().positions()[static_cast<std::size_t>(v)].cast<double>();
+    covered += distance_to_polygon(polygon_world, p) <= tolerance.max_m ? 1 : 0;
+  }
+  truth.rim_covered = static_cast<double>(covered) / static_cast<double>(rim.size());
   truth.perceived = truth.mean_m <= tolerance.mean_m && truth.max_m <= tolerance.max_m;
   if (!truth.perceived)
     truth.reason = "the polygon lies " + std::to_string(std::lround(1000 * truth.mean_m)) + " mm from the rim (max " +

@@ -84,6 +84,7 @@ TEST(DetectionQuality, CountsPolygonsOnAndOffTheRimOfHeldCapsOnly) {
     episodes[i].boundary_found = i != 3;
     episodes[i].truth.boundary.mean_m = means[i];
     episodes[i].truth.boundary.perceived = means[i] > 0 && means[i] < 0.02;
+    episodes[i].truth.boundary.rim_covered = 0.1 * static_cast<double>(i + 1);
   }
   const harness::DetectionQuality q = harness::detection_quality(episodes);
   EXPECT_EQ(q.held_caps, 4);
@@ -91,6 +92,7 @@ TEST(DetectionQuality, CountsPolygonsOnAndOffTheRimOfHeldCapsOnly) {
   EXPECT_EQ(q.on_rim, 2);                    // the 5 cm polygon is a false positive
   EXPECT_DOUBLE_EQ(q.median_mean_m, 0.006);  // of 4, 6 and 50 mm
   EXPECT_DOUBLE_EQ(q.p90_mean_m, 0.05);
+  EXPECT_DOUBLE_EQ(q.median_rim_covered, 0.2);  // of the two on the rim (0.1, 0.2), the upper middle
   EXPECT_EQ(harness::detection_quality({}).found, 0);
 }
 

@@ -67,9 +67,16 @@ TEST(BoundaryTruth, AcceptsTheRimAndRejectsAPolygonBesideIt) {
   const BoundaryTruth good = boundary_truth(world, on_rim);
   EXPECT_TRUE(good.perceived) << good.reason;
   EXPECT_LT(good.max_m, 1e-6);
+  EXPECT_DOUBLE_EQ(good.rim_covered, 1.0);  // it runs round the whole rim
+  std::vector<Eigen::Vector3d> part(on_rim.begin(), on_rim.begin() + 3);
+  const BoundaryTruth partial = boundary_truth(world, part);
+  EXPECT_TRUE(partial.perceived);  // on the rim, if along a part of it only
+  EXPECT_GT(partial.rim_covered, 0.1);
+  EXPECT_LT(partial.rim_covered, 0.6);
   const BoundaryTruth bad = boundary_truth(world, beside);
   EXPECT_FALSE(bad.perceived);
   EXPECT_NEAR(bad.mean_m, 0.05, 0.005);
+  EXPECT_EQ(bad.rim_covered, 0);  // 5 cm off, beyond the 4 cm a corner may be
   EXPECT_FALSE(boundary_truth(world, {}).perceived);
 }
 

@@ -25,7 +25,10 @@ struct BoundaryTolerance {
 struct BoundaryTruth {
   bool perceived = false;
   double mean_m = 0, max_m = 0;  // the corners' distances to the rim; 0 for no polygon
-  std::string reason;            // why not perceived
+  // The share of the rim's vertices within max_m of the polygon's edges: how much of the opening it traces
+  // (reported, not judged: a polygon along part of a flattened rim is on it all the same).
+  double rim_covered = 0;
+  std::string reason;  // why not perceived
 };
 
 // `polygon_world`: the engine's 3D boundary polygon in the world frame; the rim is garment 1's, as it is now.

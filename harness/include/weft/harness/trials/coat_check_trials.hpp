@@ -15,11 +15,12 @@ namespace weft::harness {
 // Issue 21 part 4, on the held caps of the episodes: how often the detection gave a polygon, how far its
 // corners lie from the mesh rim, and how many polygons were off it (false positives: folds and dents).
 struct DetectionQuality {
-  int held_caps = 0;         // episodes whose cap was picked and looked at
-  int found = 0;             // of them, those whose looks gave a 3D polygon
-  int on_rim = 0;            // of those, within truth's tolerance of the rim
-  double median_mean_m = 0;  // over the found polygons: the median of their corners' mean distance to the rim
-  double p90_mean_m = 0;     // … and its 90th percentile
+  int held_caps = 0;              // episodes whose cap was picked and looked at
+  int found = 0;                  // of them, those whose looks gave a 3D polygon
+  int on_rim = 0;                 // of those, within truth's tolerance of the rim
+  double median_mean_m = 0;       // over the found polygons: the median of their corners' mean distance to the rim
+  double p90_mean_m = 0;          // … and its 90th percentile
+  double median_rim_covered = 0;  // over the polygons on the rim: the median share of the rim they trace
 };
 
 DetectionQuality detection_quality(const std::vector<CoatCheckEpisodeResult>& episodes);
