@@ -53,6 +53,7 @@ add_library(weft_engine
   src/boundary/contour_polygon.cpp
   src/boundary/edge_cleanup.cpp
   src/boundary/pickup_grasp.cpp
+  src/boundary/polygon_distance.cpp
   src/boundary/simple_cycles.cpp
   src/boundary/skeleton_cleanup.cpp
   src/tasks/coat_check.cpp

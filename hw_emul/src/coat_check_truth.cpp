@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "weft/core/error.hpp"
+#include "weft/engine/boundary/polygon_distance.hpp"
 
 namespace weft::hw_emul {
 namespace {
@@ -15,25 +16,10 @@ namespace {
 // A cap lying with any part lower than this above the table top has not come up.
 constexpr float off_table_m = 0.02f;
 
-double distance_to_loop(const std::vector<Eigen::Vector3f>& x, const std::vector<int>& loop, const Eigen::Vector3d& p) {
-  double best = INFINITY;
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const Eigen::Vector3d a = x[static_cast<std::size_t>(loop[i])].cast<double>();
-    const Eigen::Vector3d ab = x[static_cast<std::size_t>(loop[(i + 1) % loop.size()])].cast<double>() - a;
-    const double t = std::clamp((p - a).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
-    best = std::min(best, (p - (a + t * ab)).norm());
-  }
-  return best;
-}
-
-double distance_to_polygon(const std::vector<Eigen::Vector3d>& polygon, const Eigen::Vector3d& p) {
-  double best = INFINITY;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const Eigen::Vector3d a = polygon[i], ab = polygon[(i + 1) % polygon.size()] - a;
-    const double t = std::clamp((p - a).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
-    best = std::min(best, (p - (a + t * ab)).norm());
-  }
-  return best;
+std::vector<Eigen::Vector3d> rim_positions(const ClothWorld& world, const std::vector<int>& rim) {
+  std::vector<Eigen::Vector3d> at;
+  for (int v : rim) at.push_back(world.simulation().positions()[static_cast<std::size_t>(v)].cast<double>());
+  return at;
 }
 
 std::vector<int> cap_rim(const ClothWorld& world) {
@@ -75,16 +61,15 @@ BoundaryTruth boundary_truth(const ClothWorld& world, const std::vector<Eigen::V
     return truth;
   }
   const std::vector<int> rim = cap_rim(world);
+  const std::vector<Eigen::Vector3d> rim_loop = rim_positions(world, rim);
   for (const Eigen::Vector3d& p : polygon_world) {
-    const double d = distance_to_loop(world.simulation().positions(), rim, p);
+    const double d = boundary::distance_to_polygon(rim_loop, p);
     truth.mean_m += d / static_cast<double>(polygon_world.size());
     truth.max_m = std::max(truth.max_m, d);
   }
   int covered = 0;
-  for (int v : rim) {
-    const Eigen::Vector3d p = world.simulation().positions()[static_cast<std::size_t>(v)].cast<double>();
-    covered += distance_to_polygon(polygon_world, p) <= tolerance.max_m ? 1 : 0;
-  }
+  for (const Eigen::Vector3d& p : rim_loop)
+    covered += boundary::distance_to_polygon(polygon_world, p) <= tolerance.max_m ? 1 : 0;
   truth.rim_covered = static_cast<double>(covered) / static_cast<double>(rim.size());
   truth.perceived = truth.mean_m <= tolerance.mean_m && truth.max_m <= tolerance.max_m;
   if (!truth.perceived)

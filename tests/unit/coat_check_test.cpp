@@ -2,7 +2,10 @@
 // episode's verdict combining the engine's checks with truth, the shared tally, and bad parameters.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "weft/core/error.hpp"
+#include "weft/engine/boundary/polygon_distance.hpp"
 #include "weft/engine/tasks/coat_check.hpp"
 #include "weft/harness/trials/coat_check_episode.hpp"
 #include "weft/harness/trials/coat_check_trials.hpp"
@@ -18,6 +21,15 @@ TEST(PickupHand, IsTheArmOnWhoseSideTheOrientationVectorPoints) {
   EXPECT_EQ(engine::pickup_hand(g), 0);  // arm 0 is the left one
   g.orientation = Eigen::Vector3d(0.6, -0.8, 0);
   EXPECT_EQ(engine::pickup_hand(g), 1);
+}
+
+TEST(PolygonDistance, IsTheNearestEdgeTheClosingOneIncluded) {
+  const std::vector<Eigen::Vector3d> square{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  EXPECT_DOUBLE_EQ(boundary::distance_to_polygon(square, {0.5, 0.5, 0}), 0.5);
+  EXPECT_DOUBLE_EQ(boundary::distance_to_polygon(square, {0, 0.5, 0}), 0);  // on the edge back to the first corner
+  EXPECT_DOUBLE_EQ(boundary::distance_to_polygon(square, {2, 0.5, 0}), 1);
+  EXPECT_DOUBLE_EQ(boundary::distance_to_polygon(square, {0.5, 0.5, 2}), std::sqrt(4.25));
+  EXPECT_TRUE(std::isinf(boundary::distance_to_polygon({}, {0, 0, 0})));
 }
 
 engine::CoatCheckResult all_passed() {

@@ -9,6 +9,7 @@
 
 #include "weft/core/error.hpp"
 #include "weft/core/stage_timer.hpp"
+#include "weft/engine/boundary/polygon_distance.hpp"
 
 namespace weft::engine {
 namespace {
@@ -35,16 +36,6 @@ Eigen::Isometry3d jaw_pose(const boundary::BoundaryGrasp& g, const Eigen::Vector
   pose.linear().col(2) = z;
   pose.translation() = held + reach_m * z + outside_m * x;
   return pose;
-}
-
-double distance_to_polygon(const std::vector<Eigen::Vector3d>& polygon, const Eigen::Vector3d& p) {
-  double best = INFINITY;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const Eigen::Vector3d a = polygon[i], ab = polygon[(i + 1) % polygon.size()] - a;
-    const double t = std::clamp((p - a).dot(ab) / std::max(1e-12, ab.squaredNorm()), 0.0, 1.0);
-    best = std::min(best, (p - (a + t * ab)).norm());
-  }
-  return best;
 }
 
 // One look: the detection on the averaged frames and its polygon in the world frame.
@@ -264,7 +255,7 @@ bool CoatCheckRun::rim_seen_held(const Eigen::Vector3d& rim_point) {
     const Look l = look();
     if (l.polygon_world.empty()) continue;
     StageTimer timer(&result_.perception_ms["rim_check"], "rim_check");
-    const double off = distance_to_polygon(l.polygon_world, rim_point);
+    const double off = boundary::distance_to_polygon(l.polygon_world, rim_point);
     event("rim check: the boundary seen again passes " + centimetres(off) + " from the jaws");
     return off <= params_.held_rim_m;
   }
