@@ -58,6 +58,7 @@ add_library(weft_engine
   src/boundary/simple_cycles.cpp
   src/boundary/skeleton_cleanup.cpp
   src/tasks/coat_check.cpp
+  src/tasks/frame_capture.cpp
   src/tasks/robot_loop.cpp)
 add_library(weft::engine ALIAS weft_engine)
 target_include_directories(weft_engine PUBLIC

@@ -21,18 +21,13 @@ constexpr PaperRow table_one[] = {{"picked", "picked", "11/12  91.7 %"},
                                   {"boundary_regrasp", "boundary regrasp", " 8/10  80.0 %"}};
 
 nlohmann::json episode_json(const CoatCheckEpisodeResult& e) {
-  nlohmann::json stages = nlohmann::json::array();
-  for (const auto& v : e.stages) stages.push_back({{"stage", v.stage}, {"passed", v.passed}, {"reason", v.reason}});
-  nlohmann::json events = nlohmann::json::array();
-  for (const engine::RobotLoopEvent& event : e.events)
-    events.push_back({{"robot_s", event.robot_time_s}, {"what", event.what}});
   return {{"seed", e.spec.seed},
           {"success", e.success()},
           {"engine_rim_held", e.engine_rim_held},
           {"truth_rim_held", e.truth_rim_held},
           {"verdict", e.summary()},
           {"boundary_found", e.boundary_found},
-          {"stages", stages},
+          {"stages", verdicts_json(e.stages)},
           {"truth",
            {{"picked", e.truth.picked},
             {"boundary_perceived", e.truth.boundary.perceived},
@@ -46,7 +41,7 @@ nlohmann::json episode_json(const CoatCheckEpisodeResult& e) {
           {"robot_s", e.robot_s},
           {"perception_s", e.perception_s},
           {"wall_s", e.wall_s},
-          {"events", events}};
+          {"events", events_json(e.events)}};
 }
 
 }  // namespace
@@ -90,15 +85,8 @@ std::string coat_check_table(const CoatCheckSummary& s) {
 std::string coat_check_json(const CoatCheckSummary& s) {
   nlohmann::json episodes = nlohmann::json::array();
   for (const CoatCheckEpisodeResult& e : s.episodes) episodes.push_back(episode_json(e));
-  nlohmann::json json = task_tally_json(s);
-  json.update(nlohmann::json{{"task", s.options.task},
-                             {"seed", s.options.seed},
-                             {"robot_s_mean", s.robot_s_mean},
-                             {"perception_share", s.perception_share},
-                             {"fault_rate", s.options.fault_rate},
-                             {"wall_s", s.wall_s},
-                             {"episode_wall_s_mean", s.episode_wall_s_mean},
-                             {"detection",
+  nlohmann::json json = run_json(s, s.options);
+  json.update(nlohmann::json{{"detection",
                               {{"held_caps", s.detection.held_caps},
                                {"found", s.detection.found},
                                {"on_rim", s.detection.on_rim},

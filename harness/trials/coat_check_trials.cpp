@@ -40,9 +40,7 @@ DetectionQuality detection_quality(const std::vector<CoatCheckEpisodeResult>& ep
 
 std::vector<CoatCheckEpisodeSpec> schedule_coat_check(const TrialOptions& o) {
   require(o.task == "coat-check", ErrorCode::invalid_argument, "coat-check trials: the task is '" + o.task + "'");
-  require(o.trials >= 1, ErrorCode::invalid_argument, "--trials must be at least 1");
-  require(o.fault_rate >= 0 && o.fault_rate <= 1, ErrorCode::invalid_argument, "--faults must be in [0, 1]");
-  require(o.jobs >= 0, ErrorCode::invalid_argument, "--jobs must not be negative");
+  require_run_options(o);
   std::vector<CoatCheckEpisodeSpec> specs(static_cast<std::size_t>(o.trials));
   for (int i = 0; i < o.trials; ++i)
     specs[static_cast<std::size_t>(i)] = {episode_seed(o.seed, i), o.fault_rate, o.vertex_spacing_m};
@@ -63,16 +61,10 @@ CoatCheckSummary run_coat_check_trials(const TrialOptions& options,
       [&](std::size_t i) {
         if (on_episode) on_episode(++done, summary.episodes[i]);
       });
-  double robot_s = 0, perception_s = 0;
-  for (const CoatCheckEpisodeResult& e : summary.episodes) {
+  for (const CoatCheckEpisodeResult& e : summary.episodes)
     count_episode(summary, e.stages, e.success(), e.engine_rim_held, e.truth_rim_held);
-    robot_s += e.robot_s, perception_s += e.perception_s;
-    summary.episode_wall_s_mean += e.wall_s / static_cast<double>(specs.size());
-  }
   summary.detection = detection_quality(summary.episodes);
-  summary.robot_s_mean = robot_s / static_cast<double>(specs.size());
-  summary.perception_share = robot_s > 0 ? perception_s / robot_s : 0;
-  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  time_run(summary, summary.episodes, start);
   return summary;
 }
 

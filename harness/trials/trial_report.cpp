@@ -81,12 +81,6 @@ std::string trials_json(const TrialSummary& s) {
   }
   nlohmann::json episodes = nlohmann::json::array();
   for (const FoldEpisodeResult& e : s.episodes) {
-    nlohmann::json stages = nlohmann::json::array();
-    for (const auto& v : e.verdict.stages)
-      stages.push_back({{"stage", v.stage}, {"passed", v.passed}, {"reason", v.reason}});
-    nlohmann::json events = nlohmann::json::array();
-    for (const engine::RobotLoopEvent& event : e.events)
-      events.push_back({{"robot_s", event.robot_time_s}, {"what", event.what}});
     nlohmann::json grasps = nlohmann::json::array();
     for (const hw_emul::GraspTruth& g : e.grasps)
       grasps.push_back({{"robot_s", g.robot_s},
@@ -100,7 +94,7 @@ std::string trials_json(const TrialSummary& s) {
                         {"engine_folded", e.verdict.engine_folded},
                         {"truth_folded", e.verdict.truth_folded},
                         {"verdict", e.verdict.summary()},
-                        {"stages", stages},
+                        {"stages", verdicts_json(e.verdict.stages)},
                         {"truth",
                          {{"garment_on_area", e.truth.garment_on_area},
                           {"folded", e.truth.folded},
@@ -112,19 +106,11 @@ std::string trials_json(const TrialSummary& s) {
                         {"robot_s", e.robot_s},
                         {"perception_s", e.perception_s},
                         {"wall_s", e.wall_s},
-                        {"events", events},
+                        {"events", events_json(e.events)},
                         {"truth_grasps", grasps}});
   }
-  nlohmann::json json = task_tally_json(s);
-  json.update(nlohmann::json{{"task", s.options.task},
-                             {"seed", s.options.seed},
-                             {"by_type", by_type},
-                             {"robot_s_mean", s.robot_s_mean},
-                             {"perception_share", s.perception_share},
-                             {"fault_rate", s.options.fault_rate},
-                             {"wall_s", s.wall_s},
-                             {"episode_wall_s_mean", s.episode_wall_s_mean},
-                             {"episodes", episodes}});
+  nlohmann::json json = run_json(s, s.options);
+  json.update(nlohmann::json{{"by_type", by_type}, {"episodes", episodes}});
   return json.dump(2) + "\n";
 }
 

@@ -13,13 +13,11 @@ namespace {
 void validate(const TrialOptions& o) {
   require(o.task == "fold-from-pile", ErrorCode::invalid_argument,
           "unknown task '" + o.task + "' (weft trials runs: fold-from-pile, coat-check)");
-  require(o.trials >= 1, ErrorCode::invalid_argument, "--trials must be at least 1");
+  require_run_options(o);
   require(!o.types.empty(), ErrorCode::invalid_argument, "--types names no garment type");
   for (hw_emul::GarmentType t : o.types) {
     require(t != hw_emul::GarmentType::cap, ErrorCode::invalid_argument, "--types: a cap is not folded");
   }
-  require(o.fault_rate >= 0 && o.fault_rate <= 1, ErrorCode::invalid_argument, "--faults must be in [0, 1]");
-  require(o.jobs >= 0, ErrorCode::invalid_argument, "--jobs must not be negative");
 }
 
 void tally(TrialSummary& s, const FoldEpisodeResult& e) {
@@ -35,6 +33,12 @@ void tally(TrialSummary& s, const FoldEpisodeResult& e) {
 }
 
 }  // namespace
+
+void require_run_options(const TrialOptions& o) {
+  require(o.trials >= 1, ErrorCode::invalid_argument, "--trials must be at least 1");
+  require(o.fault_rate >= 0 && o.fault_rate <= 1, ErrorCode::invalid_argument, "--faults must be in [0, 1]");
+  require(o.jobs >= 0, ErrorCode::invalid_argument, "--jobs must not be negative");
+}
 
 std::vector<std::string> trial_tasks() { return {"fold-from-pile", "coat-check"}; }
 
@@ -71,15 +75,8 @@ TrialSummary run_trials(const TrialOptions& options,
       [&](std::size_t i) {
         if (on_episode) on_episode(++done, summary.episodes[i]);
       });
-  double robot_s = 0, perception_s = 0;
-  for (const FoldEpisodeResult& e : summary.episodes) {
-    tally(summary, e);
-    robot_s += e.robot_s, perception_s += e.perception_s;
-    summary.episode_wall_s_mean += e.wall_s / static_cast<double>(specs.size());
-  }
-  summary.robot_s_mean = robot_s / static_cast<double>(specs.size());
-  summary.perception_share = robot_s > 0 ? perception_s / robot_s : 0;
-  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const FoldEpisodeResult& e : summary.episodes) tally(summary, e);
+  time_run(summary, summary.episodes, start);
   return summary;
 }
 

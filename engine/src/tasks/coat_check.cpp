@@ -10,6 +10,7 @@
 #include "weft/core/error.hpp"
 #include "weft/core/stage_timer.hpp"
 #include "weft/engine/boundary/polygon_distance.hpp"
+#include "weft/engine/tasks/frame_capture.hpp"
 
 namespace weft::engine {
 namespace {
@@ -78,14 +79,8 @@ bool CoatCheckRun::judge(const std::string& stage, bool passed, const std::strin
 }
 
 RgbdFrame CoatCheckRun::capture(RgbdCamera& camera) {
-  for (int attempt = 0;; ++attempt) {
-    try {
-      return camera.capture();
-    } catch (const Error& e) {
-      if (e.code() != ErrorCode::device_failure || attempt >= params_.max_frame_retries) throw;
-      event(std::string("dropped frame (") + e.what() + "): captured again");
-    }
-  }
+  return capture_with_retries(camera, params_.max_frame_retries,
+                              [&](const std::string& why) { event("dropped frame (" + why + "): captured again"); });
 }
 
 // Eq. (6) on the table camera's cloud in the world frame; nothing when no cap is seen.

@@ -21,6 +21,7 @@
 #include "weft/engine/recognition/arf_inference.hpp"
 #include "weft/engine/recognition/hanging_view.hpp"
 #include "weft/engine/spreading/table_contour.hpp"
+#include "weft/engine/tasks/frame_capture.hpp"
 
 namespace weft::engine {
 namespace {
@@ -152,15 +153,10 @@ void LoopRun::robot_stage(const std::string& stage, const std::function<void()>&
 }
 
 RgbdFrame LoopRun::capture(RgbdCamera& camera) {
-  for (int attempt = 0;; ++attempt) {
-    try {
-      return camera.capture();
-    } catch (const Error& e) {
-      if (e.code() != ErrorCode::device_failure || attempt >= params_.max_frame_retries) throw;
-      ++result_.frames_dropped;
-      event(std::string("dropped frame (") + e.what() + "): captured again");
-    }
-  }
+  return capture_with_retries(camera, params_.max_frame_retries, [&](const std::string& why) {
+    ++result_.frames_dropped;
+    event("dropped frame (" + why + "): captured again");
+  });
 }
 
 void LoopRun::let_go() {

@@ -29,10 +29,6 @@ struct CoatCheckSummary : TaskTally {
   TrialOptions options;  // its task is coat-check; its garment types, forest and cache are not used
   std::vector<CoatCheckEpisodeResult> episodes;  // in schedule order
   DetectionQuality detection;
-  double robot_s_mean = 0;
-  double perception_share = 0;  // perception wall time over simulated robot time, all episodes together
-  double wall_s = 0;
-  double episode_wall_s_mean = 0;  // one episode on one core
 };
 
 // The episode specs of a run, in order. Throws weft::Error for another task, no trials or a rate outside [0, 1].

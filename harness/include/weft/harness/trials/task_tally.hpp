@@ -2,7 +2,9 @@
 // failures by reason, and where the engine's own check and hw_emul's truth disagreed; Wilson intervals.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <map>
 #include <string>
 #include <vector>
@@ -22,7 +24,23 @@ struct TaskTally {
   std::map<std::string, std::map<std::string, int>> failures;  // stage → reason (numbers as #) → episodes
   int engine_only = 0;                                         // the engine said it succeeded, truth did not
   int truth_only = 0;                                          // truth saw it succeed, the engine did not
+  double robot_s_mean = 0;
+  double perception_share = 0;     // perception wall time over simulated robot time, all episodes together
+  double wall_s = 0;               // the whole run (fold-from-pile's: the forest's training included)
+  double episode_wall_s_mean = 0;  // one episode on one core
 };
+
+// Sets the time figures from the episodes (each with robot_s, perception_s and wall_s) and the run's start.
+template <class Episode>
+void time_run(TaskTally& tally, const std::vector<Episode>& episodes, std::chrono::steady_clock::time_point start) {
+  double robot_s = 0, perception_s = 0, wall_s = 0;
+  for (const Episode& e : episodes) robot_s += e.robot_s, perception_s += e.perception_s, wall_s += e.wall_s;
+  const double n = static_cast<double>(std::max<std::size_t>(1, episodes.size()));
+  tally.robot_s_mean = robot_s / n;
+  tally.perception_share = robot_s > 0 ? perception_s / robot_s : 0;
+  tally.episode_wall_s_mean = wall_s / n;
+  tally.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 // Counts one episode: its stages as reached (passed or failed with a reason), whether it succeeded, and
 // whether the engine's verdict on the whole task and truth's disagree.

@@ -35,11 +35,11 @@ struct TrialSummary : TaskTally {
   std::vector<FoldEpisodeResult> episodes;  // in schedule order
   std::map<std::string, Tally> by_type;
   std::map<std::string, std::map<std::string, Tally>> stages_by_type;
-  double robot_s_mean = 0;
-  double perception_share = 0;     // perception wall time over simulated robot time, all episodes together
-  double wall_s = 0;               // the whole run, the forest's training included
-  double episode_wall_s_mean = 0;  // one episode on one core
 };
+
+// What every task's run requires of its options: at least one trial, a fault rate in [0, 1], jobs ≥ 0.
+// Throws weft::Error(invalid_argument) naming the option.
+void require_run_options(const TrialOptions& options);
 
 std::vector<std::string> trial_tasks();  // the tasks `weft trials` runs
 
